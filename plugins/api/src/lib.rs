@@ -1,0 +1,25 @@
+//! The plugin API of swarmsim: what the core stages and every plugin share.
+//!
+//! A plugin sees robots through components ([`Robot`], [`Kinematics`], [`Percept`]),
+//! acts only by adding to each robot's [`ForceAccumulator`], schedules its systems into
+//! the [`StepSystems`] sets, and learns about collisions from [`CollisionStarted`]
+//! messages. It never sees the physics engine.
+
+mod collision;
+mod components;
+mod neighbor_grid;
+mod plugin;
+mod potential_field;
+mod sim_clock;
+mod step_systems;
+
+pub use collision::{CollisionKind, CollisionStarted};
+pub use components::{
+    ContactSource, DesiredVelocity, ForceAccumulator, Kinematics, Percept, Robot, SensedContact,
+};
+pub use glam::DVec2;
+pub use neighbor_grid::NeighborGrid;
+pub use plugin::{Plugin, PluginConfigError, PluginContext, ScenarioInfo, SummaryExtras};
+pub use potential_field::{ForceLaw, PotentialField};
+pub use sim_clock::SimClock;
+pub use step_systems::StepSystems;

@@ -1,0 +1,79 @@
+//! The plugin trait: how a crate under `plugins/` adds behaviour to a simulation.
+
+use std::path::Path;
+
+use bevy_ecs::prelude::{Resource, Schedule, World};
+use glam::DVec2;
+
+/// What a plugin may know about the scenario it is built into.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ScenarioInfo {
+    /// Scenario name.
+    pub name: String,
+    /// Time step (s).
+    pub dt: f64,
+    /// Scenario seed; plugins derive their own named random streams from it.
+    pub seed: u64,
+    /// Number of robots.
+    pub robots: usize,
+    /// `[controller] v_des` (m/s).
+    pub desired_velocity: DVec2,
+    /// `[controller] k`.
+    pub k: f64,
+    /// `[controller] k_r`.
+    pub k_r: f64,
+    /// Default robot radius (m).
+    pub robot_radius: f64,
+    /// Default sensing range (m).
+    pub sensing_range: f64,
+}
+
+/// Everything a plugin touches while it installs itself.
+pub struct PluginContext<'a> {
+    /// The world; the robots are already spawned.
+    pub world: &'a mut World,
+    /// The step schedule: add systems only into [`crate::StepSystems`] sets.
+    pub step: &'a mut Schedule,
+    /// Runs once after the last step: flush files, fill [`SummaryExtras`].
+    pub finish: &'a mut Schedule,
+    /// The scenario.
+    pub scenario: &'a ScenarioInfo,
+    /// Where the run writes its files; `None` when nothing is written (benchmarks).
+    pub output_dir: Option<&'a Path>,
+}
+
+/// A configuration problem, reported against `plugins.<name>.<key>` in the scenario.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("{key}: {message}")]
+pub struct PluginConfigError {
+    /// The key inside the plugin's table (empty for the table itself).
+    pub key: String,
+    /// What is wrong, naming the offending value.
+    pub message: String,
+}
+
+impl PluginConfigError {
+    /// An error about `key`.
+    pub fn new(key: impl Into<String>, message: impl Into<String>) -> Self {
+        Self {
+            key: key.into(),
+            message: message.into(),
+        }
+    }
+}
+
+/// A plugin: a small description plus a `build` that adds systems into the shared sets.
+pub trait Plugin: Send + Sync {
+    /// The name under `[plugins.<name>]` in a scenario.
+    fn name(&self) -> &'static str;
+    /// One line for `swarmsim plugins`.
+    fn summary(&self) -> &'static str;
+    /// A complete example `[plugins.<name>]` table, valid TOML.
+    fn example_config(&self) -> &'static str;
+    /// Parses `config` (unknown keys are errors) and installs the plugin.
+    fn build(&self, config: toml::Value, ctx: &mut PluginContext<'_>) -> Result<(), PluginConfigError>;
+}
+
+/// Sections plugins add to `summary.json`, keyed by section name.
+#[derive(Resource, Debug, Default, Clone, PartialEq)]
+pub struct SummaryExtras(pub std::collections::BTreeMap<String, serde_json::Value>);

@@ -1,0 +1,30 @@
+//! The simulation clock.
+
+use bevy_ecs::prelude::Resource;
+
+/// Step counter and time step. `step` counts completed steps.
+#[derive(Resource, Clone, Copy, Debug, PartialEq)]
+pub struct SimClock {
+    /// Completed steps.
+    pub step: u64,
+    /// Time step (s).
+    pub dt: f64,
+    /// Steps between recorded trajectory rows.
+    pub record_every: u64,
+    /// `true` during the last pass, which only observes the final state: sensing,
+    /// control and recording run, the engine does not step.
+    pub final_observation: bool,
+}
+
+impl SimClock {
+    /// Time of the state the current step starts from (s).
+    pub fn time(&self) -> f64 {
+        self.step as f64 * self.dt
+    }
+
+    /// `true` when the state at the start of this step is a recorded one; the final state
+    /// is always recorded.
+    pub fn is_record_step(&self) -> bool {
+        self.final_observation || (self.record_every > 0 && self.step % self.record_every == 0)
+    }
+}

@@ -1,0 +1,43 @@
+//! The systems of the `Control` and `Actuate` stages that run the paper's law.
+
+use bevy_ecs::prelude::{Query, Res, Resource};
+use swarmsim_api::{DesiredVelocity, ForceAccumulator, Kinematics, Percept, Robot, SimClock};
+
+use super::actuator_limits::ActuatorLimits;
+use super::paper_controller::PaperController;
+
+/// The paper's controller and the actuator limits, shared by every robot.
+#[derive(Resource, Clone, Copy, Debug, PartialEq)]
+pub struct PaperControl {
+    /// The control law.
+    pub controller: PaperController,
+    /// Saturation and speed limit.
+    pub limits: ActuatorLimits,
+}
+
+/// Adds `m u` of the paper's law to every robot's accumulator.
+pub fn accumulate_paper_control(
+    control: Res<PaperControl>,
+    mut robots: Query<(&Robot, &Percept, &DesiredVelocity, &mut ForceAccumulator)>,
+) {
+    let controller = control.controller;
+    robots.par_iter_mut().for_each(|(robot, percept, v_des, mut force)| {
+        force.add_acceleration(robot, controller.acceleration(percept, v_des.0));
+    });
+}
+
+/// Applies the actuator limits to the accumulated force.
+pub fn saturate_forces(
+    control: Res<PaperControl>,
+    clock: Res<SimClock>,
+    mut robots: Query<(&Robot, &Kinematics, &mut ForceAccumulator)>,
+) {
+    let limits = control.limits;
+    if limits.max_force.is_none() && limits.max_speed.is_none() {
+        return;
+    }
+    let dt = clock.dt;
+    robots.par_iter_mut().for_each(|(robot, k, mut force)| {
+        force.force = limits.apply(force.force, k.velocity, robot.mass, dt);
+    });
+}

@@ -1,0 +1,10 @@
+//! Controllers: the paper's law as a pure function, actuator limits, and the systems that
+//! run them.
+
+mod actuator_limits;
+mod control_systems;
+mod paper_controller;
+
+pub use actuator_limits::ActuatorLimits;
+pub use control_systems::{PaperControl, accumulate_paper_control, saturate_forces};
+pub use paper_controller::PaperController;

@@ -1,0 +1,83 @@
+//! An obstacle: a shape placed in the world, with exact projection of world points.
+
+use glam::DVec2;
+
+use super::shape::Shape;
+
+/// A strictly convex obstacle: a [`Shape`] rotated by `rotation` and moved to `center`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Obstacle {
+    /// The shape in its local frame.
+    pub shape: Shape,
+    /// World position of the shape's centre (m).
+    pub center: DVec2,
+    /// `(cos, sin)` of the rotation from the local to the world frame.
+    pub rotation: DVec2,
+}
+
+/// The exact projection of a world point onto an obstacle's boundary.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Projection {
+    /// The closest boundary point, world frame.
+    pub point: DVec2,
+    /// Distance from the query point to `point`, negative when the query is inside.
+    pub signed_distance: f64,
+}
+
+impl Obstacle {
+    /// An obstacle with rotation `rotation_rad` (counter-clockwise).
+    pub fn new(shape: Shape, center: DVec2, rotation_rad: f64) -> Self {
+        Self {
+            shape,
+            center,
+            rotation: DVec2::from_angle(rotation_rad),
+        }
+    }
+
+    /// World point `q` in the local frame.
+    pub fn to_local(&self, q: DVec2) -> DVec2 {
+        let d = q - self.center;
+        // The inverse rotation: rotate by the conjugate (cos, -sin).
+        DVec2::new(self.rotation.x, -self.rotation.y).rotate(d)
+    }
+
+    /// Local point `p` in the world frame.
+    pub fn to_world(&self, p: DVec2) -> DVec2 {
+        self.rotation.rotate(p) + self.center
+    }
+
+    /// The closest boundary point to world point `q`, and the signed distance to it.
+    pub fn project(&self, q: DVec2) -> Projection {
+        let local = self.to_local(q);
+        let boundary = self.shape.closest_point(local);
+        let distance = (local - boundary.point).length();
+        Projection {
+            point: self.to_world(boundary.point),
+            signed_distance: if boundary.inside { -distance } else { distance },
+        }
+    }
+
+    /// `true` when world point `q` lies strictly inside.
+    pub fn contains(&self, q: DVec2) -> bool {
+        self.shape.contains(self.to_local(q))
+    }
+
+    /// The world boundary point whose outward world normal has angle `beta`.
+    pub fn point_with_normal(&self, beta: f64) -> DVec2 {
+        let local_beta = beta - self.rotation.to_angle();
+        self.to_world(self.shape.point_with_normal(local_beta))
+    }
+
+    /// Half extents of the world axis-aligned bounding box around `center`.
+    pub fn aabb_half_extents(&self) -> DVec2 {
+        match self.shape {
+            super::shape::Shape::Circle(c) => DVec2::splat(c.radius),
+            _ => {
+                // The rotated local box contains the shape; its AABB is conservative.
+                let h = self.shape.half_extents();
+                let (c, s) = (self.rotation.x.abs(), self.rotation.y.abs());
+                DVec2::new(h.x * c + h.y * s, h.x * s + h.y * c)
+            }
+        }
+    }
+}

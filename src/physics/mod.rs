@@ -1,0 +1,9 @@
+//! The only module that uses rapier: bodies, colliders, the step, and contact events.
+
+mod collision_detector;
+mod physics_systems;
+mod physics_world;
+
+pub use collision_detector::CollisionDetector;
+pub use physics_systems::{StepEvents, apply_forces, detect_collisions, step_physics, write_back};
+pub use physics_world::{ColliderOwner, ContactSample, PhysicsParams, PhysicsWorld};

@@ -1,0 +1,78 @@
+//! The systems of the `Actuate`, `Physics`, `Writeback` and `Events` stages.
+
+use bevy_ecs::prelude::{MessageWriter, Query, Res, ResMut, Resource};
+use rapier2d_f64::prelude::CollisionEvent;
+use swarmsim_api::{CollisionKind, CollisionStarted, ForceAccumulator, Kinematics, Robot, SimClock};
+
+use super::collision_detector::CollisionDetector;
+use super::physics_world::{ColliderOwner, PhysicsWorld};
+use crate::record::RunFailure;
+
+/// The events of the last physics step, handed from `Physics` to `Events`.
+#[derive(Resource, Default)]
+pub struct StepEvents(pub(crate) Vec<CollisionEvent>);
+
+/// Hands every robot's saturated force to the engine (reset, then add, since rapier keeps
+/// forces until reset).
+pub fn apply_forces(mut physics: ResMut<PhysicsWorld>, robots: Query<(&Robot, &ForceAccumulator)>) {
+    for (robot, force) in &robots {
+        physics.set_robot_force(robot.id, force.force);
+    }
+}
+
+/// Steps the engine.
+pub fn step_physics(mut physics: ResMut<PhysicsWorld>, mut events: ResMut<StepEvents>) {
+    events.0 = physics.step();
+}
+
+/// Copies positions and velocities back into the ECS; a non-finite state stops the run.
+pub fn write_back(
+    physics: Res<PhysicsWorld>,
+    clock: Res<SimClock>,
+    mut failure: ResMut<RunFailure>,
+    mut robots: Query<(&Robot, &mut Kinematics)>,
+) {
+    let physics = &*physics;
+    robots.par_iter_mut().for_each(|(robot, mut k)| {
+        let (position, velocity) = physics.robot_state(robot.id);
+        k.position = position;
+        k.velocity = velocity;
+    });
+    if let Some((robot, k)) = robots.iter().find(|(_, k)| !(k.position.is_finite() && k.velocity.is_finite())) {
+        failure.fail(format!(
+            "robot {} has a non-finite state after t = {} s (position {:?}, velocity {:?}); the run is stopped",
+            robot.id,
+            clock.time() + clock.dt,
+            k.position,
+            k.velocity
+        ));
+    }
+}
+
+/// Turns contact manifolds that reached distance <= 0 into `CollisionStarted` messages.
+pub fn detect_collisions(
+    physics: Res<PhysicsWorld>,
+    events: Res<StepEvents>,
+    clock: Res<SimClock>,
+    mut detector: ResMut<CollisionDetector>,
+    mut out: MessageWriter<CollisionStarted>,
+) {
+    // Manifolds are computed at the start of the engine step, so they describe the state
+    // at the time the step started.
+    let time = crate::record::step_time(clock.step, clock.dt);
+    for start in detector.update(&physics, &events.0) {
+        let (kind, robot, other) = match start.owners {
+            (ColliderOwner::Robot(a), ColliderOwner::Robot(b)) => (CollisionKind::RobotRobot, a, b),
+            (ColliderOwner::Robot(a), ColliderOwner::Obstacle(o)) => (CollisionKind::RobotObstacle, a, o),
+            (ColliderOwner::Obstacle(_), _) => continue,
+        };
+        out.write(CollisionStarted {
+            time,
+            kind,
+            robot,
+            other,
+            point: start.contact.point,
+            depth: start.contact.depth,
+        });
+    }
+}

@@ -1,0 +1,8 @@
+//! The plugins this build of swarmsim links, as `[plugins.<name>]` tables may name them.
+
+use swarmsim_api::Plugin;
+
+/// Every available plugin, in name order.
+pub fn available_plugins() -> Vec<Box<dyn Plugin>> {
+    Vec::new()
+}

@@ -1,0 +1,81 @@
+//! `events.csv` and the collision counts of the summary.
+
+use std::fs::File;
+use std::io::BufWriter;
+use std::path::Path;
+
+use bevy_ecs::prelude::{MessageReader, ResMut, Resource};
+use serde::Serialize;
+use swarmsim_api::{CollisionKind, CollisionStarted};
+
+use super::run_failure::RunFailure;
+
+#[derive(Serialize)]
+struct EventRow<'a> {
+    t: f64,
+    kind: &'a str,
+    robot: u32,
+    other: u32,
+    x: f64,
+    y: f64,
+    depth: f64,
+}
+
+/// Collision counts, and the open `events.csv` when the run writes files.
+#[derive(Resource, Default)]
+pub struct EventLog {
+    writer: Option<csv::Writer<BufWriter<File>>>,
+    /// Robot-obstacle collisions so far.
+    pub robot_obstacle: u64,
+    /// Robot-robot collisions so far.
+    pub robot_robot: u64,
+}
+
+impl EventLog {
+    /// Creates `dir/events.csv` with its header.
+    pub fn create(dir: &Path) -> std::io::Result<Self> {
+        let file = File::create(dir.join("events.csv"))?;
+        let mut writer = csv::Writer::from_writer(BufWriter::new(file));
+        writer.write_record(["t", "kind", "robot", "other", "x", "y", "depth"])?;
+        Ok(Self {
+            writer: Some(writer),
+            ..Self::default()
+        })
+    }
+
+    /// Flushes buffered rows to disk.
+    pub fn flush(&mut self) -> std::io::Result<()> {
+        match &mut self.writer {
+            Some(w) => w.flush(),
+            None => Ok(()),
+        }
+    }
+}
+
+/// Counts this step's collisions and appends them to `events.csv`.
+pub fn record_events(
+    mut messages: MessageReader<CollisionStarted>,
+    mut log: ResMut<EventLog>,
+    mut failure: ResMut<RunFailure>,
+) {
+    for m in messages.read() {
+        match m.kind {
+            CollisionKind::RobotObstacle => log.robot_obstacle += 1,
+            CollisionKind::RobotRobot => log.robot_robot += 1,
+        }
+        if let Some(writer) = &mut log.writer {
+            let row = EventRow {
+                t: m.time,
+                kind: m.kind.name(),
+                robot: m.robot,
+                other: m.other,
+                x: m.point.x,
+                y: m.point.y,
+                depth: m.depth,
+            };
+            if let Err(e) = writer.serialize(row) {
+                failure.fail(format!("cannot write events.csv: {e}"));
+            }
+        }
+    }
+}

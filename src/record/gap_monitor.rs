@@ -1,0 +1,90 @@
+//! Ground truth from exact geometry: per-robot minimum gaps, analytic collisions and
+//! closest-obstacle switches.
+
+use bevy_ecs::prelude::Component;
+use swarmsim_api::{ContactSource, Percept};
+
+/// What one robot has been through, updated from its exact percept every step.
+#[derive(Component, Clone, Debug, PartialEq)]
+pub struct GapMonitor {
+    /// Smallest exact gap to any obstacle so far (m); infinite if none was ever sensed.
+    pub min_obstacle_gap: f64,
+    /// Smallest rim-to-rim gap to any other robot so far (m); infinite if never near one.
+    pub min_robot_gap: f64,
+    /// Times the closest sensed obstacle changed from one obstacle to another.
+    pub switches: u32,
+    /// Starts of exact overlaps (gap <= 0) with obstacles.
+    pub analytic_obstacle_collisions: u32,
+    /// Starts of exact overlaps with robots of higher id (each pair counted once).
+    pub analytic_robot_collisions: u32,
+    last_closest: Option<u32>,
+    overlapping: Vec<ContactSource>,
+}
+
+impl Default for GapMonitor {
+    fn default() -> Self {
+        Self {
+            min_obstacle_gap: f64::INFINITY,
+            min_robot_gap: f64::INFINITY,
+            switches: 0,
+            analytic_obstacle_collisions: 0,
+            analytic_robot_collisions: 0,
+            last_closest: None,
+            overlapping: Vec::new(),
+        }
+    }
+}
+
+impl GapMonitor {
+    /// Updates from the exact contacts of robot `id`: its percept, plus robot overlaps the
+    /// robot itself does not sense (`extra_robot_gaps`, used when robots do not avoid
+    /// each other).
+    pub fn observe(&mut self, id: u32, percept: &Percept, extra_robot_gaps: &[(u32, f64)]) {
+        for c in &percept.contacts {
+            match c.source {
+                ContactSource::Obstacle(_) => self.min_obstacle_gap = self.min_obstacle_gap.min(c.gap),
+                ContactSource::Robot(_) => self.min_robot_gap = self.min_robot_gap.min(c.gap),
+            }
+        }
+        for &(_, gap) in extra_robot_gaps {
+            self.min_robot_gap = self.min_robot_gap.min(gap);
+        }
+        let overlaps_now = percept.contacts.iter().any(|c| c.gap <= 0.0)
+            || extra_robot_gaps.iter().any(|&(_, gap)| gap <= 0.0);
+        // Overlaps are rare; only then is the per-pair bookkeeping (and its allocation) done.
+        if overlaps_now || !self.overlapping.is_empty() {
+            let now: Vec<ContactSource> = percept
+                .contacts
+                .iter()
+                .filter(|c| c.gap <= 0.0)
+                .map(|c| c.source)
+                .chain(
+                    extra_robot_gaps
+                        .iter()
+                        .filter(|&&(_, gap)| gap <= 0.0)
+                        .map(|&(other, _)| ContactSource::Robot(other)),
+                )
+                .collect();
+            for source in &now {
+                if !self.overlapping.contains(source) {
+                    match *source {
+                        ContactSource::Obstacle(_) => self.analytic_obstacle_collisions += 1,
+                        ContactSource::Robot(other) if other > id => self.analytic_robot_collisions += 1,
+                        ContactSource::Robot(_) => {}
+                    }
+                }
+            }
+            self.overlapping = now;
+        }
+        let closest = percept.closest_obstacle().map(|c| match c.source {
+            ContactSource::Obstacle(i) => i,
+            ContactSource::Robot(_) => unreachable!("closest_obstacle returns obstacles"),
+        });
+        if let (Some(before), Some(after)) = (self.last_closest, closest)
+            && before != after
+        {
+            self.switches += 1;
+        }
+        self.last_closest = closest;
+    }
+}

@@ -1,0 +1,17 @@
+//! Output: trajectory and event files, exact-gap monitoring, traps, and the summary.
+
+mod event_log;
+mod gap_monitor;
+mod run_directory;
+mod run_failure;
+mod run_summary;
+mod trajectory_writer;
+mod trap_detector;
+
+pub use event_log::{EventLog, record_events};
+pub use gap_monitor::GapMonitor;
+pub use run_directory::{RunDirectory, RunDirectoryError};
+pub use run_failure::RunFailure;
+pub use run_summary::{CollisionCounts, RunSummary, TrappedReport, TrappedRobot};
+pub use trajectory_writer::{TrajectoryRow, TrajectoryWriter, record_trajectory, step_time};
+pub use trap_detector::{TrapDetector, snapshot_for_traps};

@@ -1,0 +1,16 @@
+//! A run-stopping failure raised inside a system, checked by the run loop after each step.
+
+use bevy_ecs::prelude::Resource;
+
+/// The first failure of the run, if any.
+#[derive(Resource, Debug, Default, Clone, PartialEq)]
+pub struct RunFailure(pub Option<String>);
+
+impl RunFailure {
+    /// Records `message` unless an earlier failure is already recorded.
+    pub fn fail(&mut self, message: impl Into<String>) {
+        if self.0.is_none() {
+            self.0 = Some(message.into());
+        }
+    }
+}

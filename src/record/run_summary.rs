@@ -1,0 +1,88 @@
+//! `summary.json`: what a run did, in numbers.
+
+use serde::Serialize;
+
+/// Collisions by kind.
+#[derive(Serialize, Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct CollisionCounts {
+    /// Robot-obstacle collisions.
+    pub robot_obstacle: u64,
+    /// Robot-robot collisions (each pair once).
+    pub robot_robot: u64,
+}
+
+/// A robot that stopped making progress without converging.
+#[derive(Serialize, Clone, Copy, Debug, PartialEq)]
+pub struct TrappedRobot {
+    /// Robot id.
+    pub robot: u32,
+    /// Final position x (m).
+    pub x: f64,
+    /// Final position y (m).
+    pub y: f64,
+    /// Net displacement over the trap window (m).
+    pub displacement: f64,
+}
+
+/// The trapped robots.
+#[derive(Serialize, Clone, Debug, Default, PartialEq)]
+pub struct TrappedReport {
+    /// How many.
+    pub count: usize,
+    /// Window used (s).
+    pub window_s: f64,
+    /// Displacement below which a non-converged robot counts as trapped (m).
+    pub threshold_m: f64,
+    /// Each trapped robot, by id.
+    pub robots: Vec<TrappedRobot>,
+}
+
+/// Everything `summary.json` holds.
+#[derive(Serialize, Clone, Debug, PartialEq)]
+pub struct RunSummary {
+    /// Scenario name.
+    pub scenario: String,
+    /// Number of robots.
+    pub robots: usize,
+    /// Number of obstacles.
+    pub obstacles: usize,
+    /// Steps run.
+    pub steps: u64,
+    /// Time step (s).
+    pub dt: f64,
+    /// Simulated time (s).
+    pub sim_time: f64,
+    /// Wall-clock time of the step loop (s).
+    pub wall_time_s: f64,
+    /// `robots * steps / wall_time_s`.
+    pub robot_steps_per_s: f64,
+    /// Worker threads.
+    pub threads: usize,
+    /// The force law used.
+    pub force_law: String,
+    /// Collisions from engine contacts (manifold distance <= 0).
+    pub collisions: CollisionCounts,
+    /// Collisions from exact geometry (gap <= 0), counted when they start.
+    pub analytic_collisions: CollisionCounts,
+    /// Smallest exact robot-obstacle gap over the run (m); null if none was ever sensed.
+    pub min_gap: Option<f64>,
+    /// Smallest rim-to-rim robot gap seen (m); null if no two robots were ever in range.
+    pub min_robot_gap: Option<f64>,
+    /// Trapped robots.
+    pub trapped: TrappedReport,
+    /// Robots with `|v - v_des| < 1e-3` m/s and no obstacle sensed at the end.
+    pub converged: usize,
+    /// Largest final `|v - v_des|` (m/s).
+    pub final_velocity_error_max: f64,
+    /// Changes of the closest sensed obstacle, summed over robots.
+    pub switches: u64,
+    /// Largest distance between a curved obstacle and its contact polygon (m).
+    pub max_collider_deviation: f64,
+    /// Scenario seed.
+    pub seed: u64,
+    /// swarmsim version.
+    pub swarmsim_version: String,
+    /// Sections added by plugins.
+    #[serde(flatten)]
+    pub extras: std::collections::BTreeMap<String, serde_json::Value>,
+}

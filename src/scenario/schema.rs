@@ -1,0 +1,254 @@
+//! The scenario file format, as serde reads it. Every key is documented in
+//! `scenarios/README.md`; unknown keys are errors.
+
+use std::collections::BTreeMap;
+
+use serde::{Deserialize, Serialize};
+use swarmsim_api::ForceLaw;
+
+/// A whole scenario file.
+#[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct ScenarioFile {
+    /// Short identifier, used in output.
+    pub name: String,
+    /// Free text: what the scenario shows and how its geometry was chosen.
+    #[serde(default)]
+    pub description: String,
+    /// Time stepping and run length.
+    pub simulation: SimulationSection,
+    /// Defaults for every robot.
+    #[serde(default)]
+    pub robot: RobotDefaults,
+    /// The paper's controller.
+    pub controller: ControllerSection,
+    /// Robots listed one by one.
+    #[serde(default)]
+    pub robots: Vec<RobotEntry>,
+    /// Generated groups of robots.
+    #[serde(default)]
+    pub spawn: Vec<SpawnEntry>,
+    /// Obstacles listed one by one; indices in output follow this order from 0.
+    #[serde(default)]
+    pub obstacles: Vec<ObstacleEntry>,
+    /// What the run writes.
+    #[serde(default)]
+    pub output: OutputSection,
+    /// Plugin tables, `[plugins.<name>]`; each plugin checks its own keys.
+    #[serde(default)]
+    pub plugins: BTreeMap<String, toml::Value>,
+}
+
+/// `[simulation]`.
+#[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct SimulationSection {
+    /// Time step (s).
+    pub dt: f64,
+    /// Simulated time (s).
+    pub duration: f64,
+    /// Seed of every random stream.
+    #[serde(default)]
+    pub seed: u64,
+    /// Steps between trajectory rows.
+    #[serde(default = "default_record_every")]
+    pub record_every: u64,
+    /// Largest allowed distance between a curved obstacle and its contact polygon (m).
+    #[serde(default = "default_collider_tolerance")]
+    pub collider_tolerance: f64,
+    /// Engine substeps per step; 1 (default) makes free motion exactly semi-implicit Euler.
+    #[serde(default = "default_substeps")]
+    pub substeps: usize,
+    /// Whether robots collide physically with each other (contacts are always counted).
+    #[serde(default = "default_true")]
+    pub robot_contacts: bool,
+    /// Window for the trapped test (s).
+    #[serde(default = "default_trap_time")]
+    pub trap_time: f64,
+    /// Speed below which a robot's net displacement over `trap_time` counts as trapped
+    /// (m/s); default 1% of `|v_des|`.
+    #[serde(default)]
+    pub trap_speed: Option<f64>,
+}
+
+/// `[robot]`: defaults for every robot (the paper's values when absent).
+#[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct RobotDefaults {
+    /// Radius `r` (m).
+    #[serde(default = "default_radius")]
+    pub radius: f64,
+    /// Mass (kg).
+    #[serde(default = "default_mass")]
+    pub mass: f64,
+    /// Sensing range `delta_c` (m).
+    #[serde(default = "default_sensing_range")]
+    pub sensing_range: f64,
+}
+
+impl Default for RobotDefaults {
+    fn default() -> Self {
+        Self {
+            radius: default_radius(),
+            mass: default_mass(),
+            sensing_range: default_sensing_range(),
+        }
+    }
+}
+
+/// `[controller]`: Eqs. (1), (2), (40).
+#[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct ControllerSection {
+    /// Velocity gain `k` (1/s).
+    pub k: f64,
+    /// Repulsion gain `k_R`.
+    pub k_r: f64,
+    /// Potential shape parameter `p`.
+    pub p: f64,
+    /// Desired velocity (m/s).
+    pub v_des: [f64; 2],
+    /// `gradient` (default, the derivative of Eq. 1) or `as-printed` (Eq. 3 as typeset).
+    #[serde(default)]
+    pub force_law: ForceLaw,
+    /// Also sense other robots as disk obstacles.
+    #[serde(default)]
+    pub avoid_robots: bool,
+    /// Saturation of `|m u|` (N); off when absent.
+    #[serde(default)]
+    pub max_force: Option<f64>,
+    /// Speed limit (m/s) enforced through the force; off when absent.
+    #[serde(default)]
+    pub max_speed: Option<f64>,
+}
+
+/// One `[[robots]]` entry.
+#[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct RobotEntry {
+    /// Initial position (m).
+    pub position: [f64; 2],
+    /// Initial velocity (m/s), default zero.
+    #[serde(default)]
+    pub velocity: [f64; 2],
+}
+
+/// One `[[spawn]]` group.
+#[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct SpawnEntry {
+    /// `grid`, `random` or `disk`.
+    pub kind: SpawnKind,
+    /// Number of robots.
+    pub count: usize,
+    /// Smallest centre-to-centre distance between spawned robots (m).
+    pub min_spacing: f64,
+    /// Region corner with the smallest coordinates (`grid`, `random`).
+    #[serde(default)]
+    pub min: Option<[f64; 2]>,
+    /// Region corner with the largest coordinates (`grid`, `random`).
+    #[serde(default)]
+    pub max: Option<[f64; 2]>,
+    /// Disk centre (`disk`).
+    #[serde(default)]
+    pub center: Option<[f64; 2]>,
+    /// Disk radius (`disk`).
+    #[serde(default)]
+    pub radius: Option<f64>,
+    /// Initial velocity of every robot in the group (m/s), default zero.
+    #[serde(default)]
+    pub velocity: [f64; 2],
+    /// Adds a random velocity of uniform direction and speed in `[0, random_speed]`.
+    #[serde(default)]
+    pub random_speed: f64,
+    /// Uniform random offset of each grid point, at most this in x and y (m) (`grid`).
+    #[serde(default)]
+    pub jitter: f64,
+}
+
+/// How a spawn group places its robots.
+#[derive(Clone, Copy, Debug, Deserialize, Serialize, PartialEq, Eq)]
+#[serde(rename_all = "lowercase")]
+pub enum SpawnKind {
+    /// A regular grid filling the region.
+    Grid,
+    /// Uniform random in the rectangle, rejecting points closer than `min_spacing`.
+    Random,
+    /// Uniform random in a disk, rejecting points closer than `min_spacing`.
+    Disk,
+}
+
+/// One `[[obstacles]]` entry.
+#[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
+#[serde(tag = "shape", rename_all = "lowercase", deny_unknown_fields)]
+pub enum ObstacleEntry {
+    /// A circle.
+    Circle {
+        /// Centre (m).
+        center: [f64; 2],
+        /// Radius (m).
+        radius: f64,
+    },
+    /// An ellipse.
+    Ellipse {
+        /// Centre (m).
+        center: [f64; 2],
+        /// Semi-axes `[a, b]` along the rotated x and y axes (m).
+        semi_axes: [f64; 2],
+        /// Counter-clockwise rotation (degrees).
+        #[serde(default)]
+        rotation_deg: f64,
+    },
+    /// A superellipse `|x/a|^n + |y/b|^n = 1`.
+    Superellipse {
+        /// Centre (m).
+        center: [f64; 2],
+        /// Semi-axes `[a, b]` (m).
+        semi_axes: [f64; 2],
+        /// Exponent `n > 1`.
+        exponent: f64,
+        /// Counter-clockwise rotation (degrees).
+        #[serde(default)]
+        rotation_deg: f64,
+    },
+}
+
+/// `[output]`.
+#[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct OutputSection {
+    /// Write `trajectory.csv`; `false` keeps only the summary and events.
+    #[serde(default = "default_true")]
+    pub trajectory: bool,
+}
+
+impl Default for OutputSection {
+    fn default() -> Self {
+        Self { trajectory: true }
+    }
+}
+
+fn default_record_every() -> u64 {
+    10
+}
+fn default_collider_tolerance() -> f64 {
+    5e-4
+}
+fn default_substeps() -> usize {
+    1
+}
+fn default_true() -> bool {
+    true
+}
+fn default_trap_time() -> f64 {
+    20.0
+}
+fn default_radius() -> f64 {
+    0.1
+}
+fn default_mass() -> f64 {
+    1.0
+}
+fn default_sensing_range() -> f64 {
+    0.5
+}

@@ -1,0 +1,206 @@
+//! Generated robot groups: grids, uniform random rectangles and disks.
+
+use std::collections::HashMap;
+
+use glam::DVec2;
+use rand::Rng;
+use rand_chacha::ChaCha8Rng;
+
+use crate::geometry::ObstacleIndex;
+
+use super::scenario::RobotInit;
+use super::schema::{SpawnEntry, SpawnKind};
+
+/// A spawn failure: the offending field of the group (empty for the group) and why.
+pub type SpawnError = (&'static str, String);
+
+/// Accepted positions, bucketed for spacing checks.
+struct Placed {
+    cell: f64,
+    buckets: HashMap<(i64, i64), Vec<DVec2>>,
+}
+
+impl Placed {
+    fn new(cell: f64) -> Self {
+        Self {
+            cell,
+            buckets: HashMap::new(),
+        }
+    }
+
+    fn key(&self, p: DVec2) -> (i64, i64) {
+        ((p.x / self.cell).floor() as i64, (p.y / self.cell).floor() as i64)
+    }
+
+    fn clear_of(&self, p: DVec2, spacing: f64) -> bool {
+        let (cx, cy) = self.key(p);
+        let reach = (spacing / self.cell).ceil() as i64;
+        for dy in -reach..=reach {
+            for dx in -reach..=reach {
+                if let Some(points) = self.buckets.get(&(cx + dx, cy + dy))
+                    && points.iter().any(|q| (*q - p).length() < spacing)
+                {
+                    return false;
+                }
+            }
+        }
+        true
+    }
+
+    fn insert(&mut self, p: DVec2) {
+        let key = self.key(p);
+        self.buckets.entry(key).or_default().push(p);
+    }
+}
+
+/// Places the robots of `group`, clear of obstacles (gap above `clearance`) and of
+/// `existing` robots (centres at least `min_spacing` apart).
+pub fn spawn_group(
+    group: &SpawnEntry,
+    radius: f64,
+    clearance: f64,
+    obstacles: &ObstacleIndex,
+    existing: &[RobotInit],
+    rng: &mut ChaCha8Rng,
+) -> Result<Vec<RobotInit>, SpawnError> {
+    let spacing = group.min_spacing;
+    let mut placed = Placed::new(spacing);
+    for r in existing {
+        placed.insert(r.position);
+    }
+    let free = |p: DVec2, placed: &Placed| {
+        let mut clear = true;
+        obstacles.for_each_near(p, radius + clearance, |_, o| {
+            if o.project(p).signed_distance - radius <= clearance {
+                clear = false;
+            }
+        });
+        clear && placed.clear_of(p, spacing)
+    };
+    let positions = match group.kind {
+        SpawnKind::Grid => {
+            let (min, max) = rectangle(group)?;
+            grid_positions(group, min, max, rng, |p| free(p, &placed))?
+        }
+        SpawnKind::Random | SpawnKind::Disk => {
+            let sample: Box<dyn Fn(&mut ChaCha8Rng) -> DVec2> = if group.kind == SpawnKind::Random {
+                let (min, max) = rectangle(group)?;
+                Box::new(move |rng: &mut ChaCha8Rng| {
+                    DVec2::new(rng.random_range(min.x..=max.x), rng.random_range(min.y..=max.y))
+                })
+            } else {
+                let center = DVec2::from(group.center.ok_or(("center", "a disk spawn needs `center`".to_string()))?);
+                let r = group.radius.ok_or(("radius", "a disk spawn needs `radius`".to_string()))?;
+                if !(r.is_finite() && r > 0.0) || !center.is_finite() {
+                    return Err(("radius", format!("disk radius {r} and centre must be finite, radius > 0")));
+                }
+                Box::new(move |rng: &mut ChaCha8Rng| {
+                    let rho = r * rng.random::<f64>().sqrt();
+                    center + DVec2::from_angle(rng.random_range(0.0..std::f64::consts::TAU)) * rho
+                })
+            };
+            let attempts = 200 * group.count + 1000;
+            let mut out = Vec::with_capacity(group.count);
+            for _ in 0..attempts {
+                if out.len() == group.count {
+                    break;
+                }
+                let p = sample(rng);
+                if free(p, &placed) {
+                    placed.insert(p);
+                    out.push(p);
+                }
+            }
+            if out.len() < group.count {
+                return Err((
+                    "count",
+                    format!(
+                        "cannot fit {} robots {} m apart in the region clear of obstacles: placed {} in {attempts} attempts",
+                        group.count,
+                        spacing,
+                        out.len()
+                    ),
+                ));
+            }
+            out
+        }
+    };
+    Ok(positions
+        .into_iter()
+        .map(|position| {
+            let mut velocity = DVec2::from(group.velocity);
+            if group.random_speed > 0.0 {
+                let speed = group.random_speed * rng.random::<f64>();
+                velocity += DVec2::from_angle(rng.random_range(0.0..std::f64::consts::TAU)) * speed;
+            }
+            RobotInit { position, velocity }
+        })
+        .collect())
+}
+
+fn rectangle(group: &SpawnEntry) -> Result<(DVec2, DVec2), SpawnError> {
+    let min = DVec2::from(group.min.ok_or(("min", "this spawn kind needs `min`".to_string()))?);
+    let max = DVec2::from(group.max.ok_or(("max", "this spawn kind needs `max`".to_string()))?);
+    if !(min.is_finite() && max.is_finite()) || max.x < min.x || max.y < min.y {
+        return Err(("max", format!("region min {min:?} / max {max:?} must be finite with max >= min")));
+    }
+    Ok((min, max))
+}
+
+/// The widest regular grid, centred in the region, with at least `count` free points;
+/// the first `count` in row-major order are taken.
+fn grid_positions(
+    group: &SpawnEntry,
+    min: DVec2,
+    max: DVec2,
+    rng: &mut ChaCha8Rng,
+    free: impl Fn(DVec2) -> bool,
+) -> Result<Vec<DVec2>, SpawnError> {
+    let size = max - min;
+    let count = group.count;
+    let mut spacing = (size.x * size.y / count.max(1) as f64).sqrt().max(group.min_spacing);
+    if !spacing.is_finite() || spacing <= 0.0 {
+        spacing = group.min_spacing;
+    }
+    loop {
+        let cols = (size.x / spacing).floor() as usize + 1;
+        let rows = (size.y / spacing).floor() as usize + 1;
+        if cols.saturating_mul(rows) >= count {
+            let jitter = group.jitter.min(0.5 * (spacing - group.min_spacing)).max(0.0);
+            let offset = min + 0.5 * (size - DVec2::new((cols - 1) as f64, (rows - 1) as f64) * spacing);
+            let mut out = Vec::with_capacity(count);
+            'rows: for j in 0..rows {
+                for i in 0..cols {
+                    let mut p = offset + DVec2::new(i as f64, j as f64) * spacing;
+                    if jitter > 0.0 {
+                        p += DVec2::new(rng.random_range(-jitter..=jitter), rng.random_range(-jitter..=jitter));
+                    }
+                    if free(p) {
+                        out.push(p);
+                        if out.len() == count {
+                            break 'rows;
+                        }
+                    }
+                }
+            }
+            if out.len() == count {
+                return Ok(out);
+            }
+        }
+        let next = spacing * 0.97;
+        if next < group.min_spacing {
+            if spacing > group.min_spacing {
+                spacing = group.min_spacing;
+                continue;
+            }
+            return Err((
+                "count",
+                format!(
+                    "cannot fit {count} robots on a grid with spacing >= {} in [{}, {}] x [{}, {}] clear of obstacles",
+                    group.min_spacing, min.x, max.x, min.y, max.y
+                ),
+            ));
+        }
+        spacing = next;
+    }
+}

@@ -1,0 +1,67 @@
+//! The paper's sensor: collision vectors to everything within sensing range.
+
+use glam::DVec2;
+use swarmsim_api::{ContactSource, NeighborGrid, SensedContact};
+
+use crate::geometry::ObstacleIndex;
+
+/// One robot's sensing parameters.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SensorParams {
+    /// Robot radius `r` (m).
+    pub radius: f64,
+    /// Sensing range `delta_c` (m).
+    pub sensing_range: f64,
+}
+
+/// Fills `out` with every obstacle whose exact gap `||d|| - r` is at most `delta_c`,
+/// then, when `robots` is given, every other robot sensed as a disk obstacle.
+///
+/// `d = q - q_P` points from the closest boundary point to the centre. If the centre is
+/// inside an obstacle (a collision the controller could not prevent), `d` is reversed so
+/// that the repulsion still points out of the obstacle; the gap is then negative.
+pub fn sense_contacts(
+    id: u32,
+    q: DVec2,
+    params: SensorParams,
+    obstacles: &ObstacleIndex,
+    robots: Option<&NeighborGrid>,
+    out: &mut Vec<SensedContact>,
+) {
+    out.clear();
+    let SensorParams {
+        radius,
+        sensing_range,
+    } = params;
+    obstacles.for_each_near(q, radius + sensing_range, |index, obstacle| {
+        let projection = obstacle.project(q);
+        let gap = projection.signed_distance - radius;
+        if gap <= sensing_range {
+            let outward = q - projection.point;
+            out.push(SensedContact {
+                collision_vector: if projection.signed_distance < 0.0 { -outward } else { outward },
+                gap,
+                source: ContactSource::Obstacle(index),
+            });
+        }
+    });
+    if let Some(grid) = robots {
+        // Robots share one radius, so another robot is sensed when its centre is within
+        // 2r + delta_c.
+        grid.for_each_within(q, 2.0 * radius + sensing_range, |other| {
+            if other == id {
+                return;
+            }
+            let centre = grid.position(other);
+            let offset = q - centre;
+            let distance = offset.length();
+            let direction = if distance > 0.0 { offset / distance } else { DVec2::X };
+            out.push(SensedContact {
+                // Measured from the other rim, always pointing away from the other centre.
+                collision_vector: direction * (distance - radius).abs(),
+                gap: distance - 2.0 * radius,
+                source: ContactSource::Robot(other),
+            });
+        });
+    }
+}

@@ -1,0 +1,9 @@
+//! The world, the step schedule and the run loop.
+
+mod sim_error;
+mod simulation;
+mod stage_timer;
+
+pub use sim_error::SimError;
+pub use simulation::{FinishSchedule, Simulation, SimulationOptions, StepSchedule};
+pub use stage_timer::StageTimer;

@@ -1,0 +1,42 @@
+//! Wall time per stage of the step, for `swarmsim bench`.
+
+use std::time::{Duration, Instant};
+
+use bevy_ecs::prelude::{Resource, World};
+use swarmsim_api::StepSystems;
+
+/// Accumulated wall time of each stage, measured between stage boundaries.
+#[derive(Resource, Debug, Default, Clone)]
+pub struct StageTimer {
+    last: Option<Instant>,
+    /// Total time per stage, in [`StageTimer::STAGES`] order.
+    pub totals: [Duration; 7],
+}
+
+impl StageTimer {
+    /// The stages, in run order.
+    pub const STAGES: [StepSystems; 7] = [
+        StepSystems::Sense,
+        StepSystems::Control,
+        StepSystems::Actuate,
+        StepSystems::Physics,
+        StepSystems::Writeback,
+        StepSystems::Events,
+        StepSystems::Record,
+    ];
+
+    /// The lower-case stage names, in the same order.
+    pub const NAMES: [&'static str; 7] = ["sense", "control", "actuate", "physics", "writeback", "events", "record"];
+}
+
+/// Marks boundary `i`: the end of stage `i - 1` and the start of stage `i`.
+pub fn mark_stage_boundary(world: &mut World, boundary: usize) {
+    let now = Instant::now();
+    let mut timer = world.resource_mut::<StageTimer>();
+    if boundary > 0
+        && let Some(last) = timer.last
+    {
+        timer.totals[boundary - 1] += now - last;
+    }
+    timer.last = Some(now);
+}
