@@ -3,7 +3,10 @@
 use std::process::ExitCode;
 
 use clap::Parser;
-use swarmsim::cli::{Cli, Command, human_summary, plugins_command, run_command};
+use swarmsim::cli::{
+    Cli, Command, bench_command, check_command, human_summary, plot_command, plugins_command, replay_command,
+    run_command,
+};
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
@@ -20,9 +23,24 @@ fn main() -> ExitCode {
                 ExitCode::FAILURE
             }
         },
+        Command::Check(args) => finish(check_command(&args)),
+        Command::Bench(args) => finish(bench_command(&args)),
+        Command::Plot(args) => finish(plot_command(&args)),
+        Command::Replay(args) => finish(replay_command(&args)),
         Command::Plugins => {
             plugins_command();
             ExitCode::SUCCESS
+        }
+    }
+}
+
+/// Prints an error and maps the outcome to the exit code.
+fn finish(result: Result<(), String>) -> ExitCode {
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(message) => {
+            eprintln!("error: {message}");
+            ExitCode::FAILURE
         }
     }
 }

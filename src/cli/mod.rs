@@ -1,6 +1,10 @@
 //! The command line: `run`, `plugins`.
 
+mod bench_command;
+mod check_command;
+mod plot_command;
 mod plugins_command;
+mod replay_command;
 mod run_command;
 mod thread_pool;
 
@@ -8,7 +12,11 @@ use std::path::PathBuf;
 
 use clap::{Parser, Subcommand};
 
+pub use bench_command::{BenchArgs, bench_command};
+pub use check_command::{CheckArgs, check_command};
+pub use plot_command::{PlotArgs, plot_command};
 pub use plugins_command::plugins_command;
+pub use replay_command::{ReplayArgs, replay_command};
 pub use run_command::{human_summary, run_command};
 pub use thread_pool::init_thread_pool;
 
@@ -26,6 +34,15 @@ pub struct Cli {
 pub enum Command {
     /// Run a scenario and write trajectory.csv, events.csv, summary.json, scenario.toml.
     Run(RunArgs),
+    /// Evaluate the paper's guarantees (equilibrium gap, Assumption 2.4, no-trap bound,
+    /// head-on clearance, force bound) for a scenario.
+    Check(CheckArgs),
+    /// Measure throughput of the full pipeline against the reference integrator.
+    Bench(BenchArgs),
+    /// Draw the paper's figures (trajectory, velocity, gap) from a run directory.
+    Plot(PlotArgs),
+    /// Write a self-contained HTML replay of a run directory.
+    Replay(ReplayArgs),
     /// List the available plugins with an example configuration each.
     Plugins,
 }
