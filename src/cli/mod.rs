@@ -6,7 +6,6 @@ mod plot_command;
 mod plugins_command;
 mod replay_command;
 mod run_command;
-mod thread_pool;
 
 use std::path::PathBuf;
 
@@ -18,7 +17,6 @@ pub use plot_command::{PlotArgs, plot_command};
 pub use plugins_command::plugins_command;
 pub use replay_command::{ReplayArgs, replay_command};
 pub use run_command::{human_summary, run_command};
-pub use thread_pool::init_thread_pool;
 
 /// swarmsim: potential-field navigation of disk robots among strictly convex obstacles.
 #[derive(Parser, Debug)]

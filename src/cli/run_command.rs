@@ -6,11 +6,10 @@ use std::path::PathBuf;
 use indicatif::{ProgressBar, ProgressStyle};
 
 use super::RunArgs;
-use super::thread_pool::init_thread_pool;
 use crate::plugin_registry::available_plugins;
 use crate::record::{RunDirectory, RunSummary};
 use crate::scenario::{ScenarioOverrides, load_scenario};
-use crate::sim::{Simulation, SimulationOptions};
+use crate::sim::{Simulation, SimulationOptions, init_thread_pool};
 
 /// Runs the scenario; errors are returned as text for `main` to print.
 pub fn run_command(args: &RunArgs) -> Result<(RunSummary, PathBuf), String> {

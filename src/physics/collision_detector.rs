@@ -5,6 +5,7 @@ use std::collections::BTreeMap;
 
 use bevy_ecs::prelude::Resource;
 use rapier2d_f64::prelude::{ColliderHandle, CollisionEvent};
+use swarmsim_api::ContactThresholds;
 
 use super::physics_world::{ColliderOwner, ContactSample, PhysicsWorld};
 
@@ -30,13 +31,26 @@ pub struct CollisionStart {
 ///
 /// rapier raises `Started` as soon as two colliders come within the prediction distance
 /// (0.02 m by default); that is a near-miss, not a collision. A collision starts when a
-/// tracked pair's deepest manifold point goes from distance > 0 to distance <= 0.
-#[derive(Resource, Default)]
+/// tracked pair's deepest manifold point reaches distance <= 0 (within
+/// [`ContactThresholds::TOUCH`]) and lasts until the pair separates by more than the
+/// release distance.
+#[derive(Resource)]
 pub struct CollisionDetector {
+    thresholds: ContactThresholds,
     near: BTreeMap<(ColliderOwner, ColliderOwner), NearPair>,
+    proximity_events: u64,
 }
 
 impl CollisionDetector {
+    /// A detector with the given thresholds.
+    pub fn new(thresholds: ContactThresholds) -> Self {
+        Self {
+            thresholds,
+            near: BTreeMap::new(),
+            proximity_events: 0,
+        }
+    }
+
     /// Applies this step's events, then returns the collisions that started, in owner
     /// order (deterministic).
     pub fn update(&mut self, physics: &PhysicsWorld, events: &[CollisionEvent]) -> Vec<CollisionStart> {
@@ -47,6 +61,7 @@ impl CollisionDetector {
             };
             let key = if oa <= ob { (oa, ob) } else { (ob, oa) };
             if event.started() {
+                self.proximity_events += 1;
                 self.near.entry(key).or_insert(NearPair {
                     a,
                     b,
@@ -59,16 +74,24 @@ impl CollisionDetector {
         let mut started = Vec::new();
         for (owners, pair) in &mut self.near {
             let contact = physics.deepest_contact(pair.a, pair.b);
-            let touching = contact.is_some_and(|c| c.depth >= 0.0);
-            if touching && !pair.touching {
+            let distance = contact.map_or(f64::INFINITY, |c| -c.depth);
+            if !pair.touching && distance <= ContactThresholds::TOUCH {
+                pair.touching = true;
                 started.push(CollisionStart {
                     owners: *owners,
-                    contact: contact.expect("touching implies a contact"),
+                    contact: contact.expect("a finite distance comes from a contact"),
                 });
+            } else if pair.touching && distance > self.thresholds.release {
+                pair.touching = false;
             }
-            pair.touching = touching;
         }
         started
+    }
+
+    /// How many times the engine reported a pair coming within its prediction distance:
+    /// every collision starts as one, most are near-misses.
+    pub fn proximity_events(&self) -> u64 {
+        self.proximity_events
     }
 
     /// Pairs currently inside the prediction distance.

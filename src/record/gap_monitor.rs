@@ -2,7 +2,7 @@
 //! closest-obstacle switches.
 
 use bevy_ecs::prelude::Component;
-use swarmsim_api::{ContactSource, Percept};
+use swarmsim_api::{ContactSource, ContactThresholds, Percept};
 
 /// What one robot has been through, updated from its exact percept every step.
 #[derive(Component, Clone, Debug, PartialEq)]
@@ -13,7 +13,8 @@ pub struct GapMonitor {
     pub min_robot_gap: f64,
     /// Times the closest sensed obstacle changed from one obstacle to another.
     pub switches: u32,
-    /// Starts of exact overlaps (gap <= 0) with obstacles.
+    /// Starts of exact touches (gap <= 0, within [`ContactThresholds::TOUCH`]) with
+    /// obstacles; a touch lasts until the gap exceeds the release distance.
     pub analytic_obstacle_collisions: u32,
     /// Starts of exact overlaps with robots of higher id (each pair counted once).
     pub analytic_robot_collisions: u32,
@@ -39,7 +40,13 @@ impl GapMonitor {
     /// Updates from the exact contacts of robot `id`: its percept, plus robot overlaps the
     /// robot itself does not sense (`extra_robot_gaps`, used when robots do not avoid
     /// each other).
-    pub fn observe(&mut self, id: u32, percept: &Percept, extra_robot_gaps: &[(u32, f64)]) {
+    pub fn observe(
+        &mut self,
+        id: u32,
+        percept: &Percept,
+        extra_robot_gaps: &[(u32, f64)],
+        thresholds: ContactThresholds,
+    ) {
         for c in &percept.contacts {
             match c.source {
                 ContactSource::Obstacle(_) => self.min_obstacle_gap = self.min_obstacle_gap.min(c.gap),
@@ -49,32 +56,50 @@ impl GapMonitor {
         for &(_, gap) in extra_robot_gaps {
             self.min_robot_gap = self.min_robot_gap.min(gap);
         }
-        let overlaps_now = percept.contacts.iter().any(|c| c.gap <= 0.0)
-            || extra_robot_gaps.iter().any(|&(_, gap)| gap <= 0.0);
-        // Overlaps are rare; only then is the per-pair bookkeeping (and its allocation) done.
-        if overlaps_now || !self.overlapping.is_empty() {
-            let now: Vec<ContactSource> = percept
+        let touch = ContactThresholds::TOUCH;
+        let release = thresholds.release;
+        let touching_now = percept.contacts.iter().any(|c| c.gap <= touch)
+            || extra_robot_gaps.iter().any(|&(_, gap)| gap <= touch);
+        // Touches are rare; only then is the per-pair bookkeeping (and its allocation) done.
+        if touching_now || !self.overlapping.is_empty() {
+            let gap_of = |source: ContactSource| {
+                percept
+                    .contacts
+                    .iter()
+                    .filter(|c| c.source == source)
+                    .map(|c| c.gap)
+                    .chain(
+                        extra_robot_gaps
+                            .iter()
+                            .filter(|&&(other, _)| ContactSource::Robot(other) == source)
+                            .map(|&(_, gap)| gap),
+                    )
+                    .fold(f64::INFINITY, f64::min)
+            };
+            // Ongoing touches end only beyond the release distance.
+            self.overlapping.retain(|&s| gap_of(s) <= release);
+            let new_touches: Vec<ContactSource> = percept
                 .contacts
                 .iter()
-                .filter(|c| c.gap <= 0.0)
+                .filter(|c| c.gap <= touch)
                 .map(|c| c.source)
                 .chain(
                     extra_robot_gaps
                         .iter()
-                        .filter(|&&(_, gap)| gap <= 0.0)
+                        .filter(|&&(_, gap)| gap <= touch)
                         .map(|&(other, _)| ContactSource::Robot(other)),
                 )
                 .collect();
-            for source in &now {
-                if !self.overlapping.contains(source) {
-                    match *source {
+            for source in new_touches {
+                if !self.overlapping.contains(&source) {
+                    match source {
                         ContactSource::Obstacle(_) => self.analytic_obstacle_collisions += 1,
                         ContactSource::Robot(other) if other > id => self.analytic_robot_collisions += 1,
                         ContactSource::Robot(_) => {}
                     }
+                    self.overlapping.push(source);
                 }
             }
-            self.overlapping = now;
         }
         let closest = percept.closest_obstacle().map(|c| match c.source {
             ContactSource::Obstacle(i) => i,

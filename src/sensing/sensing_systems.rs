@@ -17,6 +17,8 @@ pub struct SensingConfig {
     pub sensing_range: f64,
     /// Other robots are sensed as disk obstacles.
     pub avoid_robots: bool,
+    /// When exact gaps count as touching, and when a touch is over.
+    pub thresholds: swarmsim_api::ContactThresholds,
 }
 
 /// Rebuilds the robot neighbour grid from the current state.
@@ -73,15 +75,16 @@ pub fn monitor_gaps(
     let grid = &*grid;
     let radius = config.radius;
     let check_overlaps = !config.avoid_robots;
+    let thresholds = config.thresholds;
     robots.par_iter_mut().for_each(|(robot, k, percept, mut monitor)| {
         let mut overlaps = Vec::new();
         if check_overlaps {
-            grid.for_each_within(k.position, 2.0 * radius, |other| {
+            grid.for_each_within(k.position, 2.0 * radius + thresholds.release, |other| {
                 if other != robot.id {
                     overlaps.push((other, (grid.position(other) - k.position).length() - 2.0 * radius));
                 }
             });
         }
-        monitor.observe(robot.id, percept, &overlaps);
+        monitor.observe(robot.id, percept, &overlaps, thresholds);
     });
 }

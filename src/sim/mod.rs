@@ -3,7 +3,9 @@
 mod sim_error;
 mod simulation;
 mod stage_timer;
+mod thread_pool;
 
 pub use sim_error::SimError;
 pub use simulation::{FinishSchedule, Simulation, SimulationOptions, StepSchedule};
 pub use stage_timer::StageTimer;
+pub use thread_pool::init_thread_pool;

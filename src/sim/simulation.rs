@@ -8,7 +8,7 @@ use bevy_ecs::prelude::*;
 use bevy_ecs::schedule::{ScheduleLabel, SingleThreadedExecutor};
 use glam::DVec2;
 use swarmsim_api::{
-    CollisionStarted, DesiredVelocity, ForceAccumulator, Kinematics, NeighborGrid, Percept, Plugin,
+    CollisionStarted, ContactThresholds, DesiredVelocity, ForceAccumulator, Kinematics, NeighborGrid, Percept, Plugin,
     PluginContext, Robot, ScenarioInfo, SimClock, StepSystems, SummaryExtras,
 };
 
@@ -69,6 +69,8 @@ impl Simulation {
         plugins: &[Box<dyn Plugin>],
         options: SimulationOptions,
     ) -> Result<Self, SimError> {
+        // Tools that did not size the pool get one thread per core.
+        super::thread_pool::init_thread_pool(None);
         let mut world = World::new();
         let sim = &scenario.file.simulation;
         world.insert_resource(SimClock {
@@ -92,10 +94,14 @@ impl Simulation {
         );
         world.insert_resource(physics);
         world.insert_resource(ObstacleIndex::new(scenario.obstacles.clone()));
+        // Sliding along a contact polygon changes the exact gap by up to the polygon's
+        // deviation; a collision ends only beyond it.
+        let thresholds = ContactThresholds::new(sim.collider_tolerance);
         world.insert_resource(SensingConfig {
             radius: scenario.robot_radius,
             sensing_range: scenario.sensing_range,
             avoid_robots: scenario.controller.avoid_robots,
+            thresholds,
         });
         let c = scenario.controller;
         world.insert_resource(PaperControl {
@@ -111,7 +117,7 @@ impl Simulation {
         });
         world.init_resource::<NeighborGrid>();
         world.init_resource::<RunFailure>();
-        world.init_resource::<CollisionDetector>();
+        world.insert_resource(CollisionDetector::new(thresholds));
         world.init_resource::<StepEvents>();
         world.init_resource::<SummaryExtras>();
         world.init_resource::<StageTimer>();

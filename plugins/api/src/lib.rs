@@ -13,7 +13,7 @@ mod potential_field;
 mod sim_clock;
 mod step_systems;
 
-pub use collision::{CollisionKind, CollisionStarted};
+pub use collision::{CollisionKind, CollisionStarted, ContactThresholds};
 pub use components::{
     ContactSource, DesiredVelocity, ForceAccumulator, Kinematics, Percept, Robot, SensedContact,
 };
