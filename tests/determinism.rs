@@ -1,0 +1,55 @@
+//! The same scenario, seed and thread count give byte-identical trajectory.csv and
+//! events.csv; so do one and two threads (every parallel stage is per robot, with no
+//! cross-thread reduction, and the physics engine runs on one thread).
+
+mod common;
+
+use std::path::Path;
+
+fn run_to(scenario: &str, out: &Path, threads: &str, duration: &str) {
+    let (ok, _, stderr) = common::swarmsim(&[
+        "run",
+        scenario,
+        "--out",
+        out.to_str().unwrap(),
+        "--threads",
+        threads,
+        "--duration",
+        duration,
+        "--quiet",
+    ]);
+    assert!(ok, "{scenario}: {stderr}");
+}
+
+fn assert_same_files(a: &Path, b: &Path) {
+    for file in ["trajectory.csv", "events.csv"] {
+        let left = std::fs::read(a.join(file)).unwrap();
+        let right = std::fs::read(b.join(file)).unwrap();
+        assert!(left.len() > 100 || file == "events.csv", "{file} is suspiciously short");
+        assert!(left == right, "{file} differs between {} and {}", a.display(), b.display());
+    }
+}
+
+fn check(scenario: &str, duration: &str) {
+    let dir = tempfile::tempdir().unwrap();
+    let first = dir.path().join("first");
+    let again = dir.path().join("again");
+    let two = dir.path().join("two-threads");
+    run_to(scenario, &first, "1", duration);
+    run_to(scenario, &again, "1", duration);
+    run_to(scenario, &two, "2", duration);
+    assert_same_files(&first, &again);
+    assert_same_files(&first, &two);
+}
+
+#[test]
+fn paper_scenario_output_is_byte_identical_across_runs_and_thread_counts() {
+    check("scenarios/paper/fig12_four_convex.toml", "150");
+}
+
+#[test]
+fn swarm_output_is_byte_identical_across_runs_and_thread_counts() {
+    // 80 s takes the front of the swarm into the obstacle field, with robots sensing each
+    // other throughout.
+    check("scenarios/swarm/swarm_600_mixed_field.toml", "80");
+}
