@@ -1,6 +1,7 @@
 //! The systems of the `Control` and `Actuate` stages that run the paper's law.
 
 use bevy_ecs::prelude::{Query, Res, Resource};
+use crate::sim::for_each_robot;
 use swarmsim_api::{DesiredVelocity, ForceAccumulator, Kinematics, Percept, Robot, SimClock};
 
 use super::actuator_limits::ActuatorLimits;
@@ -21,7 +22,7 @@ pub fn accumulate_paper_control(
     mut robots: Query<(&Robot, &Percept, &DesiredVelocity, &mut ForceAccumulator)>,
 ) {
     let controller = control.controller;
-    robots.par_iter_mut().for_each(|(robot, percept, v_des, mut force)| {
+    for_each_robot!(robots, |(robot, percept, v_des, mut force)| {
         force.add_acceleration(robot, controller.acceleration(percept, v_des.0));
     });
 }
@@ -37,7 +38,7 @@ pub fn saturate_forces(
         return;
     }
     let dt = clock.dt;
-    robots.par_iter_mut().for_each(|(robot, k, mut force)| {
+    for_each_robot!(robots, |(robot, k, mut force)| {
         force.force = limits.apply(force.force, k.velocity, robot.mass, dt);
     });
 }

@@ -2,6 +2,7 @@
 
 use bevy_ecs::prelude::{MessageWriter, Query, Res, ResMut, Resource};
 use rapier2d_f64::prelude::CollisionEvent;
+use crate::sim::for_each_robot;
 use swarmsim_api::{CollisionKind, CollisionStarted, ForceAccumulator, Kinematics, Robot, SimClock};
 
 use super::collision_detector::CollisionDetector;
@@ -33,7 +34,7 @@ pub fn write_back(
     mut robots: Query<(&Robot, &mut Kinematics)>,
 ) {
     let physics = &*physics;
-    robots.par_iter_mut().for_each(|(robot, mut k)| {
+    for_each_robot!(robots, |(robot, mut k)| {
         let (position, velocity) = physics.robot_state(robot.id);
         k.position = position;
         k.velocity = velocity;

@@ -2,6 +2,7 @@
 
 use bevy_ecs::prelude::{Query, Res, ResMut, Resource};
 use glam::DVec2;
+use crate::sim::for_each_robot;
 use swarmsim_api::{ForceAccumulator, Kinematics, NeighborGrid, Percept, Robot};
 
 use super::contact_sensor::{SensorParams, sense_contacts};
@@ -57,7 +58,7 @@ pub fn sense(
     };
     let neighbors = config.avoid_robots.then_some(&*grid);
     let obstacles = &*obstacles;
-    robots.par_iter_mut().for_each(|(robot, k, mut percept, mut force)| {
+    for_each_robot!(robots, |(robot, k, mut percept, mut force)| {
         let percept = &mut *percept;
         percept.velocity = k.velocity;
         sense_contacts(robot.id, k.position, params, obstacles, neighbors, &mut percept.contacts);
@@ -76,7 +77,7 @@ pub fn monitor_gaps(
     let radius = config.radius;
     let check_overlaps = !config.avoid_robots;
     let thresholds = config.thresholds;
-    robots.par_iter_mut().for_each(|(robot, k, percept, mut monitor)| {
+    for_each_robot!(robots, |(robot, k, percept, mut monitor)| {
         let mut overlaps = Vec::new();
         if check_overlaps {
             grid.for_each_within(k.position, 2.0 * radius + thresholds.release, |other| {

@@ -1,10 +1,13 @@
 //! The world, the step schedule and the run loop.
 
+mod parallel;
 mod sim_error;
 mod simulation;
 mod stage_timer;
 mod thread_pool;
 
+pub use parallel::MIN_PARALLEL_ROBOTS;
+pub(crate) use parallel::for_each_robot;
 pub use sim_error::SimError;
 pub use simulation::{FinishSchedule, Simulation, SimulationOptions, StepSchedule};
 pub use stage_timer::StageTimer;

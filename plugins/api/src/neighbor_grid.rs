@@ -3,21 +3,40 @@
 use bevy_ecs::prelude::Resource;
 use glam::DVec2;
 
-/// Robot positions and velocities bucketed by a hashed uniform grid.
+/// Robot positions and velocities bucketed by a uniform grid.
 ///
-/// Rebuilt from scratch each step by a counting sort, so its memory is `O(N)` however
-/// far robots spread, and its contents depend only on the input order (robot ids), never
-/// on hash-map iteration. The core rebuilds it in `Sense` with a cell size that covers
-/// the largest reach any consumer asked for ([`NeighborGrid::request_reach`]).
+/// Rebuilt from scratch each step by a counting sort, so its contents depend only on the
+/// input order (robot ids), never on hash-map iteration. While the robots' bounding box
+/// spans at most a few cells per robot the grid is dense, and a query scans one
+/// contiguous run of entries per row of cells; when robots spread far apart, cells are
+/// hashed into `O(N)` buckets instead, so memory stays `O(N)` however far they go. The
+/// core rebuilds it in `Sense` with a cell size that covers the largest reach any
+/// consumer asked for ([`NeighborGrid::request_reach`]).
 #[derive(Resource, Debug, Default)]
 pub struct NeighborGrid {
     cell_size: f64,
-    mask: usize,
+    layout: Layout,
     bucket_start: Vec<u32>,
-    entries: Vec<u32>,
+    entries: Vec<(DVec2, u32)>,
     positions: Vec<DVec2>,
     velocities: Vec<DVec2>,
+    cursor: Vec<u32>,
     requested_reach: f64,
+}
+
+#[derive(Debug, Default, Clone, Copy)]
+enum Layout {
+    #[default]
+    Empty,
+    Dense {
+        min_x: i64,
+        min_y: i64,
+        nx: i64,
+        ny: i64,
+    },
+    Hashed {
+        mask: usize,
+    },
 }
 
 impl NeighborGrid {
@@ -33,34 +52,65 @@ impl NeighborGrid {
     }
 
     /// Rebuilds from `(position, velocity)` pairs indexed by robot id.
-    pub fn rebuild(&mut self, cell_size: f64, states: impl ExactSizeIterator<Item = (DVec2, DVec2)>) {
-        assert!(cell_size > 0.0 && cell_size.is_finite(), "cell size {cell_size}");
+    pub fn rebuild(
+        &mut self,
+        cell_size: f64,
+        states: impl ExactSizeIterator<Item = (DVec2, DVec2)>,
+    ) {
+        assert!(
+            cell_size > 0.0 && cell_size.is_finite(),
+            "cell size {cell_size}"
+        );
         let n = states.len();
         self.cell_size = cell_size;
         self.positions.clear();
         self.velocities.clear();
+        let (mut lo, mut hi) = ((i64::MAX, i64::MAX), (i64::MIN, i64::MIN));
         for (p, v) in states {
             self.positions.push(p);
             self.velocities.push(v);
+            let c = self.cell_of(p);
+            lo = (lo.0.min(c.0), lo.1.min(c.1));
+            hi = (hi.0.max(c.0), hi.1.max(c.1));
         }
-        let buckets = (2 * n).next_power_of_two().max(16);
-        self.mask = buckets - 1;
+        if n == 0 {
+            self.layout = Layout::Empty;
+            self.entries.clear();
+            return;
+        }
+        let (nx, ny) = (hi.0 - lo.0 + 1, hi.1 - lo.1 + 1);
+        let dense_cells = (nx as u128) * (ny as u128);
+        let buckets = if dense_cells <= (4 * n + 1024) as u128 {
+            self.layout = Layout::Dense {
+                min_x: lo.0,
+                min_y: lo.1,
+                nx,
+                ny,
+            };
+            dense_cells as usize
+        } else {
+            let buckets = (2 * n).next_power_of_two().max(16);
+            self.layout = Layout::Hashed { mask: buckets - 1 };
+            buckets
+        };
         self.bucket_start.clear();
         self.bucket_start.resize(buckets + 1, 0);
-        for p in &self.positions {
-            let b = self.bucket_of(self.cell_of(*p));
+        for i in 0..n {
+            let b = self.stored_bucket(self.positions[i]);
             self.bucket_start[b + 1] += 1;
         }
         for b in 0..buckets {
             self.bucket_start[b + 1] += self.bucket_start[b];
         }
         self.entries.clear();
-        self.entries.resize(n, 0);
-        let mut cursor = self.bucket_start[..buckets].to_vec();
-        for (id, p) in self.positions.iter().enumerate() {
-            let b = self.bucket_of(self.cell_of(*p));
-            self.entries[cursor[b] as usize] = id as u32;
-            cursor[b] += 1;
+        self.entries.resize(n, (DVec2::ZERO, 0));
+        self.cursor.clear();
+        self.cursor.extend_from_slice(&self.bucket_start[..buckets]);
+        for id in 0..n {
+            let p = self.positions[id];
+            let b = self.stored_bucket(p);
+            self.entries[self.cursor[b] as usize] = (p, id as u32);
+            self.cursor[b] += 1;
         }
     }
 
@@ -84,57 +134,79 @@ impl NeighborGrid {
         self.velocities[id as usize]
     }
 
-    /// Calls `visit(id)` once for every robot whose centre is within `radius` of `q`,
-    /// in increasing id order within each bucket (deterministic).
+    /// Calls `visit(id)` once for every robot whose centre is within `radius` of `q`.
+    /// The order depends only on the positions, so it is the same on every run.
     pub fn for_each_within(&self, q: DVec2, radius: f64, mut visit: impl FnMut(u32)) {
-        if self.positions.is_empty() {
-            return;
-        }
         let rings = (radius / self.cell_size).ceil().max(1.0) as i64;
         let (cx, cy) = self.cell_of(q);
         let r2 = radius * radius;
-        // Distinct cells can hash to one bucket; visit each bucket once. Queries of up
-        // to two rings (the common case) stay on the stack.
-        let side = (2 * rings + 1) as usize;
-        let mut on_stack = [0usize; 25];
-        let mut on_heap = Vec::new();
-        let buckets: &mut [usize] = if side * side <= on_stack.len() {
-            &mut on_stack[..side * side]
-        } else {
-            on_heap.resize(side * side, 0);
-            &mut on_heap
-        };
-        let mut i = 0;
-        for dy in -rings..=rings {
-            for dx in -rings..=rings {
-                buckets[i] = self.bucket_of((cx + dx, cy + dy));
-                i += 1;
-            }
-        }
-        buckets.sort_unstable();
-        let mut previous = usize::MAX;
-        for &b in buckets.iter() {
-            if b == previous {
-                continue;
-            }
-            previous = b;
-            let range = self.bucket_start[b] as usize..self.bucket_start[b + 1] as usize;
-            for &id in &self.entries[range] {
-                if (self.positions[id as usize] - q).length_squared() <= r2 {
+        let mut scan = |range: std::ops::Range<usize>| {
+            for &(p, id) in &self.entries[range] {
+                if (p - q).length_squared() <= r2 {
                     visit(id);
+                }
+            }
+        };
+        match self.layout {
+            Layout::Empty => {}
+            Layout::Dense {
+                min_x,
+                min_y,
+                nx,
+                ny,
+            } => {
+                // The cells of one row are consecutive buckets: one contiguous run each.
+                let x0 = (cx - rings - min_x).max(0);
+                let x1 = (cx + rings - min_x).min(nx - 1);
+                if x0 > x1 {
+                    return;
+                }
+                for y in (cy - rings - min_y).max(0)..=(cy + rings - min_y).min(ny - 1) {
+                    let first = (y * nx + x0) as usize;
+                    let last = (y * nx + x1) as usize;
+                    scan(self.bucket_start[first] as usize..self.bucket_start[last + 1] as usize);
+                }
+            }
+            Layout::Hashed { mask } => {
+                // Distinct cells can hash to one bucket; visit each bucket once.
+                let mut seen: Vec<usize> = Vec::new();
+                for dy in -rings..=rings {
+                    for dx in -rings..=rings {
+                        let b = hash_cell((cx + dx, cy + dy)) & mask;
+                        if seen.contains(&b) {
+                            continue;
+                        }
+                        seen.push(b);
+                        scan(self.bucket_start[b] as usize..self.bucket_start[b + 1] as usize);
+                    }
                 }
             }
         }
     }
 
     fn cell_of(&self, p: DVec2) -> (i64, i64) {
-        ((p.x / self.cell_size).floor() as i64, (p.y / self.cell_size).floor() as i64)
+        (
+            (p.x / self.cell_size).floor() as i64,
+            (p.y / self.cell_size).floor() as i64,
+        )
     }
 
-    fn bucket_of(&self, (x, y): (i64, i64)) -> usize {
-        let h = (x as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15) ^ (y as u64).wrapping_mul(0xC2B2_AE3D_27D4_EB4F);
-        ((h ^ (h >> 29)) as usize) & self.mask
+    fn stored_bucket(&self, p: DVec2) -> usize {
+        let (x, y) = self.cell_of(p);
+        match self.layout {
+            Layout::Dense {
+                min_x, min_y, nx, ..
+            } => ((y - min_y) * nx + (x - min_x)) as usize,
+            Layout::Hashed { mask } => hash_cell((x, y)) & mask,
+            Layout::Empty => unreachable!("no robots are stored in an empty grid"),
+        }
     }
+}
+
+fn hash_cell((x, y): (i64, i64)) -> usize {
+    let h = (x as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15)
+        ^ (y as u64).wrapping_mul(0xC2B2_AE3D_27D4_EB4F);
+    (h ^ (h >> 29)) as usize
 }
 
 #[cfg(test)]
@@ -147,16 +219,20 @@ mod tests {
         let points: Vec<DVec2> = (0..400)
             .map(|i| DVec2::new((i % 20) as f64 * 0.37 - 3.0, (i / 20) as f64 * 0.29 + 1e3))
             .collect();
-        grid.rebuild(0.7, points.iter().map(|&p| (p, DVec2::ZERO)));
-        for (qi, &q) in points.iter().enumerate().step_by(7) {
-            for radius in [0.3, 0.7, 1.9] {
-                let mut found = Vec::new();
-                grid.for_each_within(q, radius, |id| found.push(id));
-                found.sort_unstable();
-                let expected: Vec<u32> = (0..points.len() as u32)
-                    .filter(|&j| (points[j as usize] - q).length() <= radius)
-                    .collect();
-                assert_eq!(found, expected, "query {qi} radius {radius}");
+        let mut far = points.clone();
+        far.push(DVec2::new(1e7, -1e7));
+        for (layout, points) in [("dense", &points), ("hashed", &far)] {
+            grid.rebuild(0.7, points.iter().map(|&p| (p, DVec2::ZERO)));
+            for (qi, &q) in points.iter().enumerate().step_by(7) {
+                for radius in [0.3, 0.7, 1.9] {
+                    let mut found = Vec::new();
+                    grid.for_each_within(q, radius, |id| found.push(id));
+                    found.sort_unstable();
+                    let expected: Vec<u32> = (0..points.len() as u32)
+                        .filter(|&j| (points[j as usize] - q).length() <= radius)
+                        .collect();
+                    assert_eq!(found, expected, "{layout}: query {qi} radius {radius}");
+                }
             }
         }
     }
