@@ -4,5 +4,5 @@ use swarmsim_api::Plugin;
 
 /// Every available plugin, in name order.
 pub fn available_plugins() -> Vec<Box<dyn Plugin>> {
-    Vec::new()
+    vec![Box::new(swarmsim_flocking::FlockingPlugin)]
 }
