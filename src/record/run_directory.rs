@@ -37,23 +37,22 @@ impl RunDirectory {
         };
         if target.exists() {
             if !target.is_dir() {
-                return Err(unwritable(std::io::Error::other("it exists and is not a directory")));
+                return Err(unwritable(std::io::Error::other(
+                    "it exists and is not a directory",
+                )));
             }
-            let non_empty = std::fs::read_dir(target).map_err(unwritable)?.next().is_some();
+            let non_empty = std::fs::read_dir(target)
+                .map_err(unwritable)?
+                .next()
+                .is_some();
             if non_empty && !force {
                 return Err(RunDirectoryError::NotEmpty(target.to_path_buf()));
             }
         }
-        let name = target
-            .file_name()
-            .map(|n| n.to_string_lossy().into_owned())
-            .unwrap_or_else(|| "run".to_string());
-        let parent = match target.parent() {
-            Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
-            _ => PathBuf::from("."),
-        };
-        std::fs::create_dir_all(&parent).map_err(unwritable)?;
-        let staging = parent.join(format!(".{name}.partial-{}", std::process::id()));
+        let staging = sibling(target, "partial");
+        if let Some(parent) = staging.parent() {
+            std::fs::create_dir_all(parent).map_err(unwritable)?;
+        }
         if staging.exists() {
             std::fs::remove_dir_all(&staging).map_err(unwritable)?;
         }
@@ -79,14 +78,43 @@ impl RunDirectory {
     }
 
     /// Moves the finished run into place, replacing what `--force` allowed to replace.
+    ///
+    /// The old directory is moved aside first and deleted only once the new one is in
+    /// place, so a failed move leaves the old result untouched.
     pub fn commit(mut self) -> std::io::Result<PathBuf> {
-        if self.target.exists() {
-            std::fs::remove_dir_all(&self.target)?;
+        let replaced = self
+            .target
+            .exists()
+            .then(|| sibling(&self.target, "replaced"));
+        if let Some(aside) = &replaced {
+            std::fs::rename(&self.target, aside)?;
         }
-        std::fs::rename(&self.staging, &self.target)?;
+        if let Err(e) = std::fs::rename(&self.staging, &self.target) {
+            if let Some(aside) = &replaced {
+                let _ = std::fs::rename(aside, &self.target);
+            }
+            return Err(e);
+        }
         self.committed = true;
+        if let Some(aside) = &replaced {
+            std::fs::remove_dir_all(aside)?;
+        }
         Ok(self.target.clone())
     }
+}
+
+/// A hidden directory beside `target`, `.<name>.<purpose>-<pid>`, on the same file
+/// system so that renaming it into place is atomic.
+fn sibling(target: &Path, purpose: &str) -> PathBuf {
+    let name = target
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "run".to_string());
+    let parent = match target.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
+        _ => PathBuf::from("."),
+    };
+    parent.join(format!(".{name}.{purpose}-{}", std::process::id()))
 }
 
 impl Drop for RunDirectory {

@@ -1,16 +1,19 @@
 //! Reads a scenario file, checks every value, and expands generators.
 
+use std::ops::Range;
 use std::path::Path;
 
 use glam::DVec2;
 
-use crate::geometry::{Circle, CircumscribedPolygon, Ellipse, Obstacle, ObstacleIndex, Shape, Superellipse};
+use crate::geometry::{
+    Circle, CircumscribedPolygon, Ellipse, Obstacle, ObstacleIndex, Shape, Superellipse,
+};
 
-use super::key_locator::{line_column, locate};
-use super::scenario::{ControllerParams, RobotInit, Scenario};
+use super::key_locator::{key_at, line_column, locate, written_value};
 use super::scenario_error::ScenarioError;
-use super::schema::{ObstacleEntry, ScenarioFile};
+use super::schema::{ObstacleEntry, ScenarioFile, SpawnEntry, SpawnKind};
 use super::spawn::spawn_group;
+use super::validated_scenario::{ControllerParams, RobotInit, Scenario};
 
 /// Command-line values that replace the file's.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -34,33 +37,121 @@ pub fn parse_scenario(
     source: String,
     overrides: ScenarioOverrides,
 ) -> Result<Scenario, ScenarioError> {
-    let mut file: ScenarioFile = toml::from_str(&source).map_err(|e| {
-        let location = e.span().map(|s| line_column(&source, s.start));
-        let message = e.message().to_string();
-        let value = e.span().map(|s| source[s].trim().to_string()).filter(|v| !v.is_empty());
-        let mut err = ScenarioError::new(path, "", message).at(location);
-        err.value = value;
-        err
-    })?;
+    let mut file: ScenarioFile =
+        toml::from_str(&source).map_err(|e| parse_error(path, &source, &e))?;
+    let mut overridden = Vec::new();
     if let Some(duration) = overrides.duration {
         file.simulation.duration = duration;
+        overridden.push(("simulation.duration", "--duration"));
     }
     if let Some(seed) = overrides.seed {
         file.simulation.seed = seed;
+        overridden.push(("simulation.seed", "--seed"));
     }
-    Checker { path, source: &source }.resolve(file, source.clone())
+    Checker {
+        path,
+        source: &source,
+        overridden: &overridden,
+    }
+    .resolve(file, source.clone())
 }
+
+/// A toml error names only a span; this finds the key and the value written there.
+fn parse_error(path: &Path, source: &str, error: &toml::de::Error) -> ScenarioError {
+    let message = error.message();
+    let named_field = field_named_in(message);
+    let Some(span) = error.span() else {
+        return ScenarioError::new(path, named_field.unwrap_or_default(), message);
+    };
+    let mut location = Some(line_column(source, span.start));
+    let (mut key, mut value) = match key_at(source, span.start) {
+        Some(at) if !(at.table || at.path.is_empty()) => (at.path, at.value),
+        Some(at) => (at.path, None),
+        None => (String::new(), None),
+    };
+    // Errors about a whole table (a missing key, a key the chosen shape does not take)
+    // come with the table's span; the key they name is inside it.
+    if let Some(field) = named_field
+        && value.is_none()
+    {
+        key = if key.is_empty() {
+            field.to_string()
+        } else {
+            format!("{key}.{field}")
+        };
+        if let Some(written) = written_value(source, &key) {
+            value = Some(written);
+            location = locate(source, &key);
+        }
+    }
+    let mut err = ScenarioError::new(path, key, message).at(location);
+    err.value = value;
+    err
+}
+
+/// The key a serde message such as "missing field `k`" or "unknown field `foo`, ..." names.
+fn field_named_in(message: &str) -> Option<&str> {
+    let rest = ["missing field `", "unknown field `"]
+        .iter()
+        .find_map(|prefix| message.strip_prefix(prefix))?;
+    rest.split('`').next().filter(|f| !f.is_empty())
+}
+
+/// More steps than any run could finish; a larger count means a mistyped `dt` or
+/// `duration`.
+const MAX_STEPS: f64 = 1e12;
+
+/// A robot closer than this to an obstacle's contact shape or to another robot counts as
+/// touching it (m): exact zero gaps do not survive rounding, so "touching" needs a margin.
+pub const TOUCHING_TOLERANCE: f64 = 1e-9;
 
 struct Checker<'a> {
     path: &'a Path,
     source: &'a str,
+    /// Keys whose values came from the command line, with the flag that set them.
+    overridden: &'a [(&'static str, &'static str)],
 }
 
 impl Checker<'_> {
+    /// An error at `key`: the value is shown as written in the file when the key is there,
+    /// else as `value` (a computed position, say, or a command-line value).
     fn error(&self, key: &str, value: impl std::fmt::Display, message: &str) -> ScenarioError {
+        if let Some((_, flag)) = self.overridden.iter().find(|(k, _)| *k == key) {
+            return ScenarioError::new(
+                self.path,
+                key,
+                format!("{message} (the value was given by {flag})"),
+            )
+            .with_value(value);
+        }
+        let written = written_value(self.source, key).unwrap_or_else(|| value.to_string());
         ScenarioError::new(self.path, key, message)
-            .with_value(value)
+            .with_value(written)
             .at(locate(self.source, key))
+    }
+
+    /// The name becomes the default output directory `runs/<name>`, so it must be one
+    /// plain path component.
+    fn name(&self, name: &str) -> Result<(), ScenarioError> {
+        let plain = name
+            .chars()
+            .all(|c| c.is_ascii_alphanumeric() || matches!(c, '-' | '_' | '.'));
+        if name.is_empty() || !plain || name.starts_with('.') {
+            return Err(self.error(
+                "name",
+                format!("{name:?}"),
+                "must be non-empty, use only ASCII letters, digits, `-`, `_` and `.`, and not start with `.`",
+            ));
+        }
+        Ok(())
+    }
+
+    fn non_negative(&self, key: &str, value: f64) -> Result<f64, ScenarioError> {
+        if value.is_finite() && value >= 0.0 {
+            Ok(value)
+        } else {
+            Err(self.error(key, value, "must be a finite number, zero or greater"))
+        }
     }
 
     fn finite(&self, key: &str, value: f64) -> Result<f64, ScenarioError> {
@@ -88,6 +179,7 @@ impl Checker<'_> {
     }
 
     fn resolve(&self, file: ScenarioFile, source: String) -> Result<Scenario, ScenarioError> {
+        self.name(&file.name)?;
         let sim = &file.simulation;
         let dt = self.positive("simulation.dt", sim.dt)?;
         let duration = self.positive("simulation.duration", sim.duration)?;
@@ -103,16 +195,32 @@ impl Checker<'_> {
             ));
         }
         if sim.substeps == 0 || sim.substeps > 64 {
-            return Err(self.error("simulation.substeps", sim.substeps, "must be between 1 and 64"));
+            return Err(self.error(
+                "simulation.substeps",
+                sim.substeps,
+                "must be between 1 and 64",
+            ));
         }
         self.positive("simulation.trap_time", sim.trap_time)?;
         if let Some(s) = sim.trap_speed {
             self.positive("simulation.trap_speed", s)?;
         }
-        let steps = (duration / dt).round() as u64;
-        if steps == 0 {
-            return Err(self.error("simulation.duration", duration, "is shorter than one time step"));
+        let steps = (duration / dt).round();
+        if steps < 1.0 {
+            return Err(self.error(
+                "simulation.duration",
+                duration,
+                "is shorter than one time step",
+            ));
         }
+        if steps > MAX_STEPS {
+            return Err(self.error(
+                "simulation.duration",
+                duration,
+                &format!("needs {steps:e} steps of dt = {dt} s; at most {MAX_STEPS:e} are allowed"),
+            ));
+        }
+        let steps = steps as u64;
 
         let radius = self.positive("robot.radius", file.robot.radius)?;
         let mass = self.positive("robot.mass", file.robot.mass)?;
@@ -126,8 +234,14 @@ impl Checker<'_> {
             v_des: self.vector("controller.v_des", c.v_des)?,
             force_law: c.force_law,
             avoid_robots: c.avoid_robots,
-            max_force: c.max_force.map(|f| self.positive("controller.max_force", f)).transpose()?,
-            max_speed: c.max_speed.map(|s| self.positive("controller.max_speed", s)).transpose()?,
+            max_force: c
+                .max_force
+                .map(|f| self.positive("controller.max_force", f))
+                .transpose()?,
+            max_speed: c
+                .max_speed
+                .map(|s| self.positive("controller.max_speed", s))
+                .transpose()?,
         };
 
         let obstacles = file
@@ -143,6 +257,18 @@ impl Checker<'_> {
                 _ => CircumscribedPolygon::around(o, tolerance).deviation,
             })
             .collect();
+        // Refinement stops at a vertex cap; a shape it cannot follow closely enough would
+        // have a contact polygon further out than promised.
+        if let Some((i, deviation)) = deviations.iter().enumerate().find(|(_, d)| **d > tolerance) {
+            return Err(self.error(
+                &format!("obstacles[{i}]"),
+                "…",
+                &format!(
+                    "its contact polygon stays {deviation:.3e} m from the true shape even with {} vertices, more than `simulation.collider_tolerance` = {tolerance} m",
+                    CircumscribedPolygon::MAX_VERTICES
+                ),
+            ));
+        }
 
         let index = ObstacleIndex::new(obstacles.clone());
         let max_deviation = deviations.iter().copied().fold(0.0, f64::max);
@@ -153,29 +279,30 @@ impl Checker<'_> {
                 velocity: self.vector(&format!("robots[{i}].velocity"), r.velocity)?,
             });
         }
+        let mut groups = Vec::with_capacity(file.spawn.len());
         let mut rng = crate::seeded_rng(sim.seed, "spawn");
         for (i, group) in file.spawn.iter().enumerate() {
-            let key = format!("spawn[{i}]");
-            self.positive(&format!("{key}.min_spacing"), group.min_spacing)?;
-            if group.min_spacing < 2.0 * radius {
-                return Err(self.error(
-                    &format!("{key}.min_spacing"),
-                    group.min_spacing,
-                    &format!("must be at least the robot diameter 2r = {}", 2.0 * radius),
-                ));
-            }
-            let placed = spawn_group(group, radius, max_deviation.max(tolerance), &index, &robots, &mut rng)
-                .map_err(|(field, message)| {
-                    let field_key = if field.is_empty() { key.clone() } else { format!("{key}.{field}") };
-                    let value = match field {
-                        "count" | "" => group.count.to_string(),
-                        _ => "…".to_string(),
-                    };
-                    self.error(&field_key, value, &message)
-                })?;
+            self.spawn_entry(i, group, radius)?;
+            let placed = spawn_group(
+                group,
+                radius,
+                max_deviation.max(tolerance) + TOUCHING_TOLERANCE,
+                &index,
+                &robots,
+                &mut rng,
+            )
+            .map_err(|(field, message)| {
+                let key = if field.is_empty() {
+                    format!("spawn[{i}]")
+                } else {
+                    format!("spawn[{i}].{field}")
+                };
+                self.error(&key, group.count, &message)
+            })?;
+            groups.push(robots.len()..robots.len() + placed.len());
             robots.extend(placed);
         }
-        self.check_clearances(&robots, radius, &index, &deviations, file.robots.len())?;
+        self.check_clearances(&robots, radius, &index, &deviations, &groups)?;
 
         Ok(Scenario {
             path: self.path.to_path_buf(),
@@ -212,7 +339,8 @@ impl Checker<'_> {
                     semi_axes: self.semi_axes(&key("semi_axes"), semi_axes)?,
                 }),
                 self.vector(&key("center"), center)?,
-                self.finite(&key("rotation_deg"), rotation_deg)?.to_radians(),
+                self.finite(&key("rotation_deg"), rotation_deg)?
+                    .to_radians(),
             ),
             ObstacleEntry::Superellipse {
                 center,
@@ -233,7 +361,8 @@ impl Checker<'_> {
                         exponent,
                     }),
                     self.vector(&key("center"), center)?,
-                    self.finite(&key("rotation_deg"), rotation_deg)?.to_radians(),
+                    self.finite(&key("rotation_deg"), rotation_deg)?
+                        .to_radians(),
                 )
             }
         })
@@ -243,8 +372,88 @@ impl Checker<'_> {
         if value.iter().all(|v| v.is_finite() && *v > 0.0) {
             Ok(DVec2::from(value))
         } else {
-            Err(self.error(key, format!("{value:?}"), "both semi-axes must be finite and greater than zero"))
+            Err(self.error(
+                key,
+                format!("{value:?}"),
+                "both semi-axes must be finite and greater than zero",
+            ))
         }
+    }
+
+    /// Checks one `[[spawn]]` table before placing it.
+    fn spawn_entry(&self, i: usize, group: &SpawnEntry, radius: f64) -> Result<(), ScenarioError> {
+        let key = |field: &str| format!("spawn[{i}].{field}");
+        if group.count == 0 {
+            return Err(self.error(&key("count"), 0, "must be at least 1"));
+        }
+        let spacing = self.positive(&key("min_spacing"), group.min_spacing)?;
+        if spacing <= 2.0 * radius + TOUCHING_TOLERANCE {
+            return Err(self.error(
+                &key("min_spacing"),
+                spacing,
+                &format!(
+                    "must exceed the robot diameter 2r = {} m, or neighbours would start touching",
+                    2.0 * radius
+                ),
+            ));
+        }
+        self.vector(&key("velocity"), group.velocity)?;
+        self.non_negative(&key("random_speed"), group.random_speed)?;
+        self.non_negative(&key("jitter"), group.jitter)?;
+        let (needs, unused): (&[&str], &[&str]) = match group.kind {
+            SpawnKind::Grid => (&["min", "max"], &["center", "radius"]),
+            SpawnKind::Random => (&["min", "max"], &["center", "radius", "jitter"]),
+            SpawnKind::Disk => (&["center", "radius"], &["min", "max", "jitter"]),
+        };
+        let present = |field: &str| match field {
+            "min" => group.min.is_some(),
+            "max" => group.max.is_some(),
+            "center" => group.center.is_some(),
+            "radius" => group.radius.is_some(),
+            "jitter" => group.jitter != 0.0,
+            _ => false,
+        };
+        let kind = match group.kind {
+            SpawnKind::Grid => "grid",
+            SpawnKind::Random => "random",
+            SpawnKind::Disk => "disk",
+        };
+        if let Some(field) = needs.iter().find(|f| !present(f)) {
+            return Err(ScenarioError::new(
+                self.path,
+                key(field),
+                format!("missing: a `{kind}` spawn needs `{field}`"),
+            )
+            .at(locate(self.source, &format!("spawn[{i}]"))));
+        }
+        if let Some(field) = unused.iter().find(|f| present(f)) {
+            return Err(self.error(
+                &key(field),
+                "…",
+                &format!("a `{kind}` spawn does not use `{field}`; remove it"),
+            ));
+        }
+        if let (Some(min), Some(max)) = (group.min, group.max) {
+            let min = self.vector(&key("min"), min)?;
+            let max = self.vector(&key("max"), max)?;
+            if max.x < min.x || max.y < min.y {
+                return Err(self.error(
+                    &key("max"),
+                    format!("[{}, {}]", max.x, max.y),
+                    &format!(
+                        "must be at least `min` = [{}, {}] in both coordinates",
+                        min.x, min.y
+                    ),
+                ));
+            }
+        }
+        if let Some(center) = group.center {
+            self.vector(&key("center"), center)?;
+        }
+        if let Some(r) = group.radius {
+            self.positive(&key("radius"), r)?;
+        }
+        Ok(())
     }
 
     /// Every robot must start clear of every obstacle's contact polygon and of every
@@ -255,50 +464,76 @@ impl Checker<'_> {
         radius: f64,
         obstacles: &ObstacleIndex,
         deviations: &[f64],
-        listed: usize,
+        groups: &[Range<usize>],
     ) -> Result<(), ScenarioError> {
-        let robot_key = |i: usize| {
+        let listed = groups.first().map_or(robots.len(), |g| g.start);
+        // The key to blame for robot `i`, and how to tell the reader which robot it is.
+        let origin = |i: usize| -> (String, String) {
             if i < listed {
-                format!("robots[{i}].position")
+                (
+                    format!("robots[{i}].position"),
+                    format!("robot {i} (robots[{i}])"),
+                )
             } else {
-                "spawn".to_string()
+                let g = groups.iter().position(|g| g.contains(&i)).unwrap_or(0);
+                let nth = i - groups.get(g).map_or(0, |g| g.start);
+                (
+                    format!("spawn[{g}]"),
+                    format!("robot {i} (spawn[{g}], number {nth} of the group)"),
+                )
             }
         };
-        let reach = radius + deviations.iter().copied().fold(0.0, f64::max);
+        let position = |r: &RobotInit| format!("[{}, {}]", r.position.x, r.position.y);
+        let reach = radius + deviations.iter().copied().fold(0.0, f64::max) + TOUCHING_TOLERANCE;
         for (i, r) in robots.iter().enumerate() {
             let mut clash: Option<(u32, f64)> = None;
             obstacles.for_each_near(r.position, reach, |j, o| {
                 let gap = o.project(r.position).signed_distance - radius;
-                if clash.is_none() && gap <= deviations[j as usize] {
+                if clash.is_none() && gap <= deviations[j as usize] + TOUCHING_TOLERANCE {
                     clash = Some((j, gap));
                 }
             });
             if let Some((j, gap)) = clash {
+                let (key, who) = origin(i);
+                let how = if gap < 0.0 { "inside" } else { "touching" };
                 return Err(self.error(
-                    &robot_key(i),
-                    format!("[{}, {}]", r.position.x, r.position.y),
+                    &key,
+                    position(r),
                     &format!(
-                        "robot {i} starts inside or touching obstacle {j} (gap {gap:.6} m; it must exceed the contact polygon's deviation {:.6} m)",
-                        deviations[j as usize]
+                        "{who} starts {how} obstacle {j} (obstacles[{j}]): its gap is {gap:.3e} m and must exceed {:.3e} m (the contact polygon's deviation from the true shape, plus {TOUCHING_TOLERANCE:e} m)",
+                        deviations[j as usize] + TOUCHING_TOLERANCE
                     ),
                 ));
             }
         }
+        let contact = 2.0 * radius + TOUCHING_TOLERANCE;
         let mut grid = swarmsim_api::NeighborGrid::default();
-        grid.rebuild(2.0 * radius, robots.iter().map(|r| (r.position, r.velocity)));
+        grid.rebuild(contact, robots.iter().map(|r| (r.position, r.velocity)));
         for (i, r) in robots.iter().enumerate() {
             let mut clash = None;
-            grid.for_each_within(r.position, 2.0 * radius, |j| {
+            grid.for_each_within(r.position, contact, |j| {
                 if j as usize != i && clash.is_none() {
                     clash = Some(j as usize);
                 }
             });
             if let Some(j) = clash {
                 let (a, b) = (i.min(j), i.max(j));
+                let (key, who) = origin(b);
+                let (_, other) = origin(a);
+                let distance = (robots[a].position - robots[b].position).length();
+                let how = if distance < 2.0 * radius {
+                    "inside"
+                } else {
+                    "touching"
+                };
                 return Err(self.error(
-                    &robot_key(b),
-                    format!("[{}, {}]", robots[b].position.x, robots[b].position.y),
-                    &format!("robot {b} starts inside or touching robot {a} (centres {:.6} m apart, diameter {})", (robots[a].position - robots[b].position).length(), 2.0 * radius),
+                    &key,
+                    position(&robots[b]),
+                    &format!(
+                        "{who} starts {how} {other} at {}: their centres are {distance:.6} m apart and must be more than 2r = {} m apart",
+                        position(&robots[a]),
+                        2.0 * radius
+                    ),
                 ));
             }
         }

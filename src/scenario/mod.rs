@@ -2,17 +2,17 @@
 
 mod key_locator;
 mod loader;
-mod scenario;
+mod pair_field;
 mod scenario_error;
 mod schema;
 mod spawn;
+mod validated_scenario;
 
 pub use key_locator::locate as locate_key;
-pub use loader::{ScenarioOverrides, load_scenario, parse_scenario};
-pub use scenario::{ControllerParams, RobotInit, Scenario};
+pub use loader::{ScenarioOverrides, TOUCHING_TOLERANCE, load_scenario, parse_scenario};
 pub use scenario_error::ScenarioError;
 pub use schema::{
-    ControllerSection, ObstacleEntry, OutputSection, RobotDefaults, RobotEntry, ScenarioFile,
-    SimulationSection, SpawnEntry, SpawnKind,
+    ControllerSection, ObstacleEntry, ObstacleFields, OutputSection, RobotDefaults, RobotEntry,
+    ScenarioFile, ShapeKind, SimulationSection, SpawnEntry, SpawnKind,
 };
-
+pub use validated_scenario::{ControllerParams, RobotInit, Scenario};

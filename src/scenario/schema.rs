@@ -2,9 +2,14 @@
 //! `scenarios/README.md`; unknown keys are errors.
 
 use std::collections::BTreeMap;
+use std::fmt;
 
-use serde::{Deserialize, Serialize};
+use serde::de::value::MapAccessDeserializer;
+use serde::de::{Error as _, MapAccess, Visitor};
+use serde::{Deserialize, Deserializer, Serialize};
 use swarmsim_api::ForceLaw;
+
+use super::pair_field::{optional_pair, pair};
 
 /// A whole scenario file.
 #[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
@@ -107,6 +112,7 @@ pub struct ControllerSection {
     /// Potential shape parameter `p`.
     pub p: f64,
     /// Desired velocity (m/s).
+    #[serde(deserialize_with = "pair")]
     pub v_des: [f64; 2],
     /// `gradient` (default, the derivative of Eq. 1) or `as-printed` (Eq. 3 as typeset).
     #[serde(default)]
@@ -127,9 +133,10 @@ pub struct ControllerSection {
 #[serde(deny_unknown_fields)]
 pub struct RobotEntry {
     /// Initial position (m).
+    #[serde(deserialize_with = "pair")]
     pub position: [f64; 2],
     /// Initial velocity (m/s), default zero.
-    #[serde(default)]
+    #[serde(default, deserialize_with = "pair")]
     pub velocity: [f64; 2],
 }
 
@@ -144,19 +151,19 @@ pub struct SpawnEntry {
     /// Smallest centre-to-centre distance between spawned robots (m).
     pub min_spacing: f64,
     /// Region corner with the smallest coordinates (`grid`, `random`).
-    #[serde(default)]
+    #[serde(default, deserialize_with = "optional_pair")]
     pub min: Option<[f64; 2]>,
     /// Region corner with the largest coordinates (`grid`, `random`).
-    #[serde(default)]
+    #[serde(default, deserialize_with = "optional_pair")]
     pub max: Option<[f64; 2]>,
     /// Disk centre (`disk`).
-    #[serde(default)]
+    #[serde(default, deserialize_with = "optional_pair")]
     pub center: Option<[f64; 2]>,
     /// Disk radius (`disk`).
     #[serde(default)]
     pub radius: Option<f64>,
     /// Initial velocity of every robot in the group (m/s), default zero.
-    #[serde(default)]
+    #[serde(default, deserialize_with = "pair")]
     pub velocity: [f64; 2],
     /// Adds a random velocity of uniform direction and speed in `[0, random_speed]`.
     #[serde(default)]
@@ -179,8 +186,12 @@ pub enum SpawnKind {
 }
 
 /// One `[[obstacles]]` entry.
-#[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
-#[serde(tag = "shape", rename_all = "lowercase", deny_unknown_fields)]
+///
+/// Read through [`ObstacleFields`] rather than as an internally tagged enum: serde
+/// buffers a tagged enum's table before picking the variant, which loses the position of
+/// a wrong-typed or unknown key, so errors could only point at the `[[obstacles]]` line.
+#[derive(Clone, Debug, Serialize, PartialEq)]
+#[serde(tag = "shape", rename_all = "lowercase")]
 pub enum ObstacleEntry {
     /// A circle.
     Circle {
@@ -195,8 +206,7 @@ pub enum ObstacleEntry {
         center: [f64; 2],
         /// Semi-axes `[a, b]` along the rotated x and y axes (m).
         semi_axes: [f64; 2],
-        /// Counter-clockwise rotation (degrees).
-        #[serde(default)]
+        /// Counter-clockwise rotation (degrees), default 0.
         rotation_deg: f64,
     },
     /// A superellipse `|x/a|^n + |y/b|^n = 1`.
@@ -207,10 +217,129 @@ pub enum ObstacleEntry {
         semi_axes: [f64; 2],
         /// Exponent `n > 1`.
         exponent: f64,
-        /// Counter-clockwise rotation (degrees).
-        #[serde(default)]
+        /// Counter-clockwise rotation (degrees), default 0.
         rotation_deg: f64,
     },
+}
+
+/// The shape names of `[[obstacles]] shape`.
+#[derive(Clone, Copy, Debug, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "lowercase")]
+pub enum ShapeKind {
+    /// `circle`: `center`, `radius`.
+    Circle,
+    /// `ellipse`: `center`, `semi_axes`, optional `rotation_deg`.
+    Ellipse,
+    /// `superellipse`: `center`, `semi_axes`, `exponent`, optional `rotation_deg`.
+    Superellipse,
+}
+
+/// Every key any obstacle shape takes; [`ObstacleEntry`] checks which belong to the
+/// chosen shape.
+#[derive(Clone, Debug, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct ObstacleFields {
+    /// `circle`, `ellipse` or `superellipse`.
+    pub shape: ShapeKind,
+    /// Centre (m).
+    #[serde(default, deserialize_with = "optional_pair")]
+    pub center: Option<[f64; 2]>,
+    /// Circle radius (m).
+    #[serde(default)]
+    pub radius: Option<f64>,
+    /// Ellipse and superellipse semi-axes (m).
+    #[serde(default, deserialize_with = "optional_pair")]
+    pub semi_axes: Option<[f64; 2]>,
+    /// Superellipse exponent.
+    #[serde(default)]
+    pub exponent: Option<f64>,
+    /// Ellipse and superellipse rotation (degrees).
+    #[serde(default)]
+    pub rotation_deg: Option<f64>,
+}
+
+impl TryFrom<ObstacleFields> for ObstacleEntry {
+    type Error = String;
+
+    fn try_from(fields: ObstacleFields) -> Result<Self, String> {
+        let (name, takes): (&str, &[&str]) = match fields.shape {
+            ShapeKind::Circle => ("circle", &["center", "radius"]),
+            ShapeKind::Ellipse => ("ellipse", &["center", "semi_axes", "rotation_deg"]),
+            ShapeKind::Superellipse => (
+                "superellipse",
+                &["center", "semi_axes", "exponent", "rotation_deg"],
+            ),
+        };
+        let present = [
+            ("radius", fields.radius.is_some()),
+            ("semi_axes", fields.semi_axes.is_some()),
+            ("exponent", fields.exponent.is_some()),
+            ("rotation_deg", fields.rotation_deg.is_some()),
+        ];
+        let expected = || {
+            takes
+                .iter()
+                .map(|k| format!("`{k}`"))
+                .collect::<Vec<_>>()
+                .join(", ")
+        };
+        if let Some((key, _)) = present
+            .iter()
+            .find(|(key, set)| *set && !takes.contains(key))
+        {
+            return Err(format!(
+                "unknown field `{key}` for shape `{name}`, expected {}",
+                expected()
+            ));
+        }
+        let missing = |key: &str| {
+            format!(
+                "missing field `{key}` (shape `{name}` takes {})",
+                expected()
+            )
+        };
+        let center = fields.center.ok_or_else(|| missing("center"))?;
+        let rotation_deg = fields.rotation_deg.unwrap_or(0.0);
+        Ok(match fields.shape {
+            ShapeKind::Circle => ObstacleEntry::Circle {
+                center,
+                radius: fields.radius.ok_or_else(|| missing("radius"))?,
+            },
+            ShapeKind::Ellipse => ObstacleEntry::Ellipse {
+                center,
+                semi_axes: fields.semi_axes.ok_or_else(|| missing("semi_axes"))?,
+                rotation_deg,
+            },
+            ShapeKind::Superellipse => ObstacleEntry::Superellipse {
+                center,
+                semi_axes: fields.semi_axes.ok_or_else(|| missing("semi_axes"))?,
+                exponent: fields.exponent.ok_or_else(|| missing("exponent"))?,
+                rotation_deg,
+            },
+        })
+    }
+}
+
+impl<'de> Deserialize<'de> for ObstacleEntry {
+    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        // The shape check runs inside the table's visitor, not after it (as
+        // `#[serde(try_from)]` would), so toml attributes its errors to this table rather
+        // than to the first `[[obstacles]]`.
+        struct EntryVisitor;
+        impl<'de> Visitor<'de> for EntryVisitor {
+            type Value = ObstacleEntry;
+
+            fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+                f.write_str("an obstacle table with a `shape` key")
+            }
+
+            fn visit_map<A: MapAccess<'de>>(self, map: A) -> Result<ObstacleEntry, A::Error> {
+                let fields = ObstacleFields::deserialize(MapAccessDeserializer::new(map))?;
+                ObstacleEntry::try_from(fields).map_err(A::Error::custom)
+            }
+        }
+        deserializer.deserialize_map(EntryVisitor)
+    }
 }
 
 /// `[output]`.

@@ -8,11 +8,14 @@ use rand_chacha::ChaCha8Rng;
 
 use crate::geometry::ObstacleIndex;
 
-use super::scenario::RobotInit;
 use super::schema::{SpawnEntry, SpawnKind};
+use super::validated_scenario::RobotInit;
 
 /// A spawn failure: the offending field of the group (empty for the group) and why.
 pub type SpawnError = (&'static str, String);
+
+/// Draws one candidate position; `None` rejects the draw.
+type Sampler = Box<dyn Fn(&mut ChaCha8Rng) -> Option<DVec2>>;
 
 /// Accepted positions, bucketed for spacing checks.
 struct Placed {
@@ -29,7 +32,10 @@ impl Placed {
     }
 
     fn key(&self, p: DVec2) -> (i64, i64) {
-        ((p.x / self.cell).floor() as i64, (p.y / self.cell).floor() as i64)
+        (
+            (p.x / self.cell).floor() as i64,
+            (p.y / self.cell).floor() as i64,
+        )
     }
 
     fn clear_of(&self, p: DVec2, spacing: f64) -> bool {
@@ -83,20 +89,36 @@ pub fn spawn_group(
             grid_positions(group, min, max, rng, |p| free(p, &placed))?
         }
         SpawnKind::Random | SpawnKind::Disk => {
-            let sample: Box<dyn Fn(&mut ChaCha8Rng) -> DVec2> = if group.kind == SpawnKind::Random {
+            let sample: Sampler = if group.kind == SpawnKind::Random {
                 let (min, max) = rectangle(group)?;
                 Box::new(move |rng: &mut ChaCha8Rng| {
-                    DVec2::new(rng.random_range(min.x..=max.x), rng.random_range(min.y..=max.y))
+                    Some(DVec2::new(
+                        rng.random_range(min.x..=max.x),
+                        rng.random_range(min.y..=max.y),
+                    ))
                 })
             } else {
-                let center = DVec2::from(group.center.ok_or(("center", "a disk spawn needs `center`".to_string()))?);
-                let r = group.radius.ok_or(("radius", "a disk spawn needs `radius`".to_string()))?;
-                if !(r.is_finite() && r > 0.0) || !center.is_finite() {
-                    return Err(("radius", format!("disk radius {r} and centre must be finite, radius > 0")));
+                let center = DVec2::from(
+                    group
+                        .center
+                        .ok_or(("center", "a disk spawn needs `center`".to_string()))?,
+                );
+                let r = group
+                    .radius
+                    .ok_or(("radius", "a disk spawn needs `radius`".to_string()))?;
+                if !(r.is_finite() && r > 0.0 && center.is_finite()) {
+                    return Err((
+                        "radius",
+                        format!("disk radius {r} and centre must be finite, radius > 0"),
+                    ));
                 }
                 Box::new(move |rng: &mut ChaCha8Rng| {
                     let rho = r * rng.random::<f64>().sqrt();
-                    center + DVec2::from_angle(rng.random_range(0.0..std::f64::consts::TAU)) * rho
+                    let p = center
+                        + DVec2::from_angle(rng.random_range(0.0..std::f64::consts::TAU)) * rho;
+                    // Rounding can put a point on the rim a hair outside; such a draw is
+                    // rejected like any other.
+                    ((p - center).length() <= r).then_some(p)
                 })
             };
             let attempts = 200 * group.count + 1000;
@@ -105,8 +127,9 @@ pub fn spawn_group(
                 if out.len() == group.count {
                     break;
                 }
-                let p = sample(rng);
-                if free(p, &placed) {
+                if let Some(p) = sample(rng)
+                    && free(p, &placed)
+                {
                     placed.insert(p);
                     out.push(p);
                 }
@@ -139,10 +162,21 @@ pub fn spawn_group(
 }
 
 fn rectangle(group: &SpawnEntry) -> Result<(DVec2, DVec2), SpawnError> {
-    let min = DVec2::from(group.min.ok_or(("min", "this spawn kind needs `min`".to_string()))?);
-    let max = DVec2::from(group.max.ok_or(("max", "this spawn kind needs `max`".to_string()))?);
+    let min = DVec2::from(
+        group
+            .min
+            .ok_or(("min", "this spawn kind needs `min`".to_string()))?,
+    );
+    let max = DVec2::from(
+        group
+            .max
+            .ok_or(("max", "this spawn kind needs `max`".to_string()))?,
+    );
     if !(min.is_finite() && max.is_finite()) || max.x < min.x || max.y < min.y {
-        return Err(("max", format!("region min {min:?} / max {max:?} must be finite with max >= min")));
+        return Err((
+            "max",
+            format!("region min {min:?} / max {max:?} must be finite with max >= min"),
+        ));
     }
     Ok((min, max))
 }
@@ -158,7 +192,9 @@ fn grid_positions(
 ) -> Result<Vec<DVec2>, SpawnError> {
     let size = max - min;
     let count = group.count;
-    let mut spacing = (size.x * size.y / count.max(1) as f64).sqrt().max(group.min_spacing);
+    let mut spacing = (size.x * size.y / count.max(1) as f64)
+        .sqrt()
+        .max(group.min_spacing);
     if !spacing.is_finite() || spacing <= 0.0 {
         spacing = group.min_spacing;
     }
@@ -166,14 +202,24 @@ fn grid_positions(
         let cols = (size.x / spacing).floor() as usize + 1;
         let rows = (size.y / spacing).floor() as usize + 1;
         if cols.saturating_mul(rows) >= count {
-            let jitter = group.jitter.min(0.5 * (spacing - group.min_spacing)).max(0.0);
-            let offset = min + 0.5 * (size - DVec2::new((cols - 1) as f64, (rows - 1) as f64) * spacing);
+            let margin = 0.5 * (size - DVec2::new((cols - 1) as f64, (rows - 1) as f64) * spacing);
+            // Half the slack between neighbours keeps them `min_spacing` apart; the margin
+            // keeps every centre inside the region.
+            let jitter = group
+                .jitter
+                .min(0.5 * (spacing - group.min_spacing))
+                .min(margin.min_element())
+                .max(0.0);
+            let offset = min + margin;
             let mut out = Vec::with_capacity(count);
             'rows: for j in 0..rows {
                 for i in 0..cols {
                     let mut p = offset + DVec2::new(i as f64, j as f64) * spacing;
                     if jitter > 0.0 {
-                        p += DVec2::new(rng.random_range(-jitter..=jitter), rng.random_range(-jitter..=jitter));
+                        p += DVec2::new(
+                            rng.random_range(-jitter..=jitter),
+                            rng.random_range(-jitter..=jitter),
+                        );
                     }
                     if free(p) {
                         out.push(p);

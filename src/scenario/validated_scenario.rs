@@ -71,7 +71,11 @@ pub struct Scenario {
 impl Scenario {
     /// The potential field every robot uses.
     pub fn potential_field(&self) -> PotentialField {
-        PotentialField::new(self.controller.p, self.sensing_range, self.controller.force_law)
+        PotentialField::new(
+            self.controller.p,
+            self.sensing_range,
+            self.controller.force_law,
+        )
     }
 
     /// The trap window (s).
