@@ -2,7 +2,7 @@
 
 use bevy_ecs::prelude::{Query, Res, Resource};
 use crate::sim::for_each_robot;
-use swarmsim_api::{DesiredVelocity, ForceAccumulator, Kinematics, Percept, Robot, SimClock};
+use swarmsim_api::{DesiredVelocity, ForceAccumulator, Kinematics, PaperTerms, Percept, Robot, SimClock};
 
 use super::actuator_limits::ActuatorLimits;
 use super::paper_controller::PaperController;
@@ -16,14 +16,28 @@ pub struct PaperControl {
     pub limits: ActuatorLimits,
 }
 
-/// Adds `m u` of the paper's law to every robot's accumulator.
+/// Adds `m u` of the paper's law to every robot's accumulator (only the terms a
+/// robot's [`PaperTerms`] keeps, when it has one).
 pub fn accumulate_paper_control(
     control: Res<PaperControl>,
-    mut robots: Query<(&Robot, &Percept, &DesiredVelocity, &mut ForceAccumulator)>,
+    mut robots: Query<(&Robot, &Percept, &DesiredVelocity, &mut ForceAccumulator, Option<&PaperTerms>)>,
 ) {
     let controller = control.controller;
-    for_each_robot!(robots, |(robot, percept, v_des, mut force)| {
-        force.add_acceleration(robot, controller.acceleration(percept, v_des.0));
+    for_each_robot!(robots, |(robot, percept, v_des, mut force, terms)| {
+        let u = match terms {
+            None => controller.acceleration(percept, v_des.0),
+            Some(t) => {
+                let mut u = glam::DVec2::ZERO;
+                if t.regulation {
+                    u += controller.regulation(percept.velocity, v_des.0);
+                }
+                if t.repulsion {
+                    u += controller.repulsion(percept);
+                }
+                u
+            }
+        };
+        force.add_acceleration(robot, u);
     });
 }
 

@@ -17,6 +17,15 @@ pub struct ObstacleIndex {
     bvh: Bvh,
 }
 
+impl swarmsim_api::ObstacleField for ObstacleIndex {
+    fn for_each_near(&self, point: DVec2, reach: f64, visit: &mut dyn FnMut(u32, DVec2, f64)) {
+        ObstacleIndex::for_each_near(self, point, reach, |i, o| {
+            let projection = o.project(point);
+            visit(i, projection.point, projection.signed_distance);
+        });
+    }
+}
+
 impl ObstacleIndex {
     /// Builds the index over `obstacles` (indices follow the slice order).
     pub fn new(obstacles: Vec<Obstacle>) -> Self {

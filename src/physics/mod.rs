@@ -5,5 +5,7 @@ mod physics_systems;
 mod physics_world;
 
 pub use collision_detector::CollisionDetector;
-pub use physics_systems::{StepEvents, apply_forces, detect_collisions, step_physics, write_back};
-pub use physics_world::{ColliderOwner, ContactSample, PhysicsParams, PhysicsWorld};
+pub use physics_systems::{
+    StepEvents, apply_forces, apply_payload_forces, detect_collisions, step_physics, write_back, write_back_payloads,
+};
+pub use physics_world::{ColliderOwner, ContactSample, PhysicsParams, PhysicsWorld, RobotBody};

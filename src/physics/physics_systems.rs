@@ -3,7 +3,9 @@
 use bevy_ecs::prelude::{MessageWriter, Query, Res, ResMut, Resource};
 use rapier2d_f64::prelude::CollisionEvent;
 use crate::sim::for_each_robot;
-use swarmsim_api::{CollisionKind, CollisionStarted, ForceAccumulator, Kinematics, Robot, SimClock};
+use swarmsim_api::{
+    CollisionKind, CollisionStarted, ForceAccumulator, Kinematics, Payload, PayloadForce, PayloadState, Robot, SimClock,
+};
 
 use super::collision_detector::CollisionDetector;
 use super::physics_world::{ColliderOwner, PhysicsWorld};
@@ -18,6 +20,20 @@ pub struct StepEvents(pub(crate) Vec<CollisionEvent>);
 pub fn apply_forces(mut physics: ResMut<PhysicsWorld>, robots: Query<(&Robot, &ForceAccumulator)>) {
     for (robot, force) in &robots {
         physics.set_robot_force(robot.id, force.force);
+    }
+}
+
+/// Hands every payload's external force and torque to the engine.
+pub fn apply_payload_forces(mut physics: ResMut<PhysicsWorld>, payloads: Query<(&Payload, &PayloadForce)>) {
+    for (payload, f) in &payloads {
+        physics.set_payload_force(payload.id, f.force, f.torque);
+    }
+}
+
+/// Copies payload poses and velocities back into the ECS.
+pub fn write_back_payloads(physics: Res<PhysicsWorld>, mut payloads: Query<(&Payload, &mut PayloadState)>) {
+    for (payload, mut state) in &mut payloads {
+        *state = physics.payload_state(payload.id);
     }
 }
 
@@ -65,7 +81,10 @@ pub fn detect_collisions(
         let (kind, robot, other) = match start.owners {
             (ColliderOwner::Robot(a), ColliderOwner::Robot(b)) => (CollisionKind::RobotRobot, a, b),
             (ColliderOwner::Robot(a), ColliderOwner::Obstacle(o)) => (CollisionKind::RobotObstacle, a, o),
-            (ColliderOwner::Obstacle(_), _) => continue,
+            (ColliderOwner::Robot(a), ColliderOwner::Payload(p)) => (CollisionKind::RobotPayload, a, p),
+            (ColliderOwner::Payload(p), ColliderOwner::Obstacle(o)) => (CollisionKind::PayloadObstacle, p, o),
+            // Obstacles never move, and payload-payload contacts are not a category yet.
+            _ => continue,
         };
         out.write(CollisionStarted {
             time,

@@ -6,35 +6,57 @@ use bevy_ecs::prelude::Resource;
 use glam::DVec2;
 use rapier2d_f64::prelude::*;
 
-use crate::geometry::{CircumscribedPolygon, Obstacle, Shape};
+use swarmsim_api::{JointKind, Payload, PayloadShape, PayloadState};
+
+use crate::geometry::{CircumscribedPolygon, Ellipse, Obstacle, Shape};
 
 /// What a collider's `user_data` says it belongs to.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub enum ColliderOwner {
     /// A robot, by id.
     Robot(u32),
+    /// A payload, by id.
+    Payload(u32),
     /// An obstacle, by index.
     Obstacle(u32),
 }
 
 impl ColliderOwner {
     const OBSTACLE_TAG: u128 = 1 << 64;
+    const PAYLOAD_TAG: u128 = 2 << 64;
 
     fn encode(self) -> u128 {
         match self {
             ColliderOwner::Robot(id) => id as u128,
+            ColliderOwner::Payload(id) => Self::PAYLOAD_TAG | id as u128,
             ColliderOwner::Obstacle(i) => Self::OBSTACLE_TAG | i as u128,
         }
     }
 
     fn decode(data: u128) -> Self {
-        if data & Self::OBSTACLE_TAG != 0 {
-            ColliderOwner::Obstacle(data as u32)
-        } else {
-            ColliderOwner::Robot(data as u32)
+        match data >> 64 {
+            1 => ColliderOwner::Obstacle(data as u32),
+            2 => ColliderOwner::Payload(data as u32),
+            _ => ColliderOwner::Robot(data as u32),
         }
     }
 }
+
+/// A robot body to create: initial state, and whether its rotation is locked.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RobotBody {
+    /// Initial position (m).
+    pub position: DVec2,
+    /// Initial velocity (m/s).
+    pub velocity: DVec2,
+    /// Robots are rotation-locked unless welded to a payload that turns.
+    pub rotation_locked: bool,
+}
+
+/// Collision groups: robots, obstacles, payloads.
+const ROBOTS: Group = Group::GROUP_1;
+const OBSTACLES: Group = Group::GROUP_2;
+const PAYLOADS: Group = Group::GROUP_3;
 
 /// How the engine is set up.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -106,13 +128,15 @@ pub struct PhysicsWorld {
     integration: IntegrationParameters,
     events: EventCollector,
     robot_bodies: Vec<RigidBodyHandle>,
+    payload_bodies: Vec<RigidBodyHandle>,
+    collider_tolerance: f64,
     max_collider_deviation: f64,
 }
 
 impl PhysicsWorld {
-    /// Builds fixed colliders for `obstacles` and dynamic bodies for robots at
-    /// `(position, velocity)`, ids following the slice order.
-    pub fn new(params: PhysicsParams, obstacles: &[Obstacle], robots: &[(DVec2, DVec2)]) -> Self {
+    /// Builds fixed colliders for `obstacles` and dynamic bodies for `robots`, ids
+    /// following the slice order.
+    pub fn new(params: PhysicsParams, obstacles: &[Obstacle], robots: &[RobotBody]) -> Self {
         let mut integration = IntegrationParameters {
             dt: params.dt,
             num_solver_iterations: params.substeps.max(1),
@@ -136,6 +160,8 @@ impl PhysicsWorld {
             integration,
             events: EventCollector::default(),
             robot_bodies: Vec::with_capacity(robots.len()),
+            payload_bodies: Vec::new(),
+            collider_tolerance: params.collider_tolerance,
             max_collider_deviation: 0.0,
         };
         for (i, obstacle) in obstacles.iter().enumerate() {
@@ -155,26 +181,28 @@ impl PhysicsWorld {
                     .friction_combine_rule(CoefficientCombineRule::Min)
                     .restitution_combine_rule(CoefficientCombineRule::Min)
                     .collision_groups(InteractionGroups::new(
-                        Group::GROUP_2,
-                        Group::GROUP_1,
+                        OBSTACLES,
+                        ROBOTS | PAYLOADS,
                         InteractionTestMode::And,
                     ))
                     .user_data(ColliderOwner::Obstacle(i as u32).encode()),
             );
         }
-        // Robots are in group 1; they meet obstacles (group 2) and, when robot contacts
-        // are on, each other.
+        // Robots meet obstacles and payloads and, when robot contacts are on, each other.
         let robot_filter = if params.robot_contacts {
-            Group::GROUP_1 | Group::GROUP_2
+            ROBOTS | OBSTACLES | PAYLOADS
         } else {
-            Group::GROUP_2
+            OBSTACLES | PAYLOADS
         };
-        for (id, &(position, velocity)) in robots.iter().enumerate() {
+        for (id, robot) in robots.iter().enumerate() {
+            let mut builder = RigidBodyBuilder::dynamic()
+                .translation(robot.position)
+                .linvel(robot.velocity);
+            if robot.rotation_locked {
+                builder = builder.lock_rotations();
+            }
             let body = world.bodies.insert(
-                RigidBodyBuilder::dynamic()
-                    .translation(position)
-                    .linvel(velocity)
-                    .lock_rotations()
+                builder
                     .can_sleep(false)
                     .gravity_scale(0.0)
                     .linear_damping(0.0)
@@ -188,11 +216,7 @@ impl PhysicsWorld {
                     .restitution(0.0)
                     .friction_combine_rule(CoefficientCombineRule::Min)
                     .restitution_combine_rule(CoefficientCombineRule::Min)
-                    .collision_groups(InteractionGroups::new(
-                        Group::GROUP_1,
-                        robot_filter,
-                        InteractionTestMode::And,
-                    ))
+                    .collision_groups(InteractionGroups::new(ROBOTS, robot_filter, InteractionTestMode::And))
                     .active_events(ActiveEvents::COLLISION_EVENTS)
                     .user_data(ColliderOwner::Robot(id as u32).encode()),
                 body,
@@ -201,6 +225,93 @@ impl PhysicsWorld {
             world.robot_bodies.push(body);
         }
         world
+    }
+
+    /// Creates the engine body of `payload` at `state`, and its joints to robots.
+    ///
+    /// Payload ids must arrive in order 0, 1, 2, ...; jointed pairs do not collide.
+    pub fn add_payload(&mut self, payload: &Payload, state: &PayloadState) {
+        assert_eq!(payload.id as usize, self.payload_bodies.len(), "payload ids must be dense");
+        let body = self.bodies.insert(
+            RigidBodyBuilder::dynamic()
+                .translation(state.position)
+                .rotation(state.angle)
+                .linvel(state.velocity)
+                .angvel(state.angular_velocity)
+                .can_sleep(false)
+                .gravity_scale(0.0)
+                .linear_damping(0.0)
+                .angular_damping(0.0),
+        );
+        let builder = match payload.shape {
+            PayloadShape::Disk { radius } => ColliderBuilder::ball(radius),
+            PayloadShape::Rectangle { half_extents } => ColliderBuilder::cuboid(half_extents.x, half_extents.y),
+            PayloadShape::Ellipse { semi_axes } => {
+                let local = Obstacle::new(Shape::Ellipse(Ellipse { semi_axes }), DVec2::ZERO, 0.0);
+                let polygon = CircumscribedPolygon::around(&local, self.collider_tolerance);
+                self.max_collider_deviation = self.max_collider_deviation.max(polygon.deviation);
+                ColliderBuilder::convex_polyline(polygon.vertices).expect("a circumscribed polygon is convex")
+            }
+        };
+        self.colliders.insert_with_parent(
+            builder
+                .mass(payload.mass)
+                .friction(0.0)
+                .restitution(0.0)
+                .friction_combine_rule(CoefficientCombineRule::Min)
+                .restitution_combine_rule(CoefficientCombineRule::Min)
+                .collision_groups(InteractionGroups::new(
+                    PAYLOADS,
+                    ROBOTS | OBSTACLES | PAYLOADS,
+                    InteractionTestMode::And,
+                ))
+                .active_events(ActiveEvents::COLLISION_EVENTS)
+                .user_data(ColliderOwner::Payload(payload.id).encode()),
+            body,
+            &mut self.bodies,
+        );
+        for joint in &payload.joints {
+            let robot = self.robot_bodies[joint.robot as usize];
+            let robot_angle = self.bodies[robot].rotation().angle();
+            match joint.kind {
+                JointKind::Fixed => {
+                    // Keep the relative rotation the two bodies start with.
+                    let fixed = FixedJointBuilder::new()
+                        .local_frame1(Pose::new(joint.anchor, 0.0))
+                        .local_frame2(Pose::new(DVec2::ZERO, state.angle - robot_angle))
+                        .contacts_enabled(false);
+                    self.impulse_joints.insert(body, robot, fixed, true);
+                }
+                JointKind::Revolute => {
+                    let revolute = RevoluteJointBuilder::new()
+                        .local_anchor1(joint.anchor)
+                        .local_anchor2(DVec2::ZERO)
+                        .contacts_enabled(false);
+                    self.impulse_joints.insert(body, robot, revolute, true);
+                }
+            }
+        }
+        self.payload_bodies.push(body);
+    }
+
+    /// Replaces the external force and torque on payload `id` for the next step.
+    pub fn set_payload_force(&mut self, id: u32, force: DVec2, torque: f64) {
+        let body = &mut self.bodies[self.payload_bodies[id as usize]];
+        body.reset_forces(false);
+        body.reset_torques(false);
+        body.add_force(force, false);
+        body.add_torque(torque, false);
+    }
+
+    /// Pose and velocity of payload `id`.
+    pub fn payload_state(&self, id: u32) -> PayloadState {
+        let body = &self.bodies[self.payload_bodies[id as usize]];
+        PayloadState {
+            position: body.translation(),
+            angle: body.rotation().angle(),
+            velocity: body.linvel(),
+            angular_velocity: body.angvel(),
+        }
     }
 
     /// The largest distance between a curved obstacle and its contact polygon (m).

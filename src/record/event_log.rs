@@ -29,6 +29,10 @@ pub struct EventLog {
     pub robot_obstacle: u64,
     /// Robot-robot collisions so far.
     pub robot_robot: u64,
+    /// Payload-obstacle collisions so far.
+    pub payload_obstacle: u64,
+    /// Robot-payload collisions so far.
+    pub robot_payload: u64,
 }
 
 impl EventLog {
@@ -62,6 +66,8 @@ pub fn record_events(
         match m.kind {
             CollisionKind::RobotObstacle => log.robot_obstacle += 1,
             CollisionKind::RobotRobot => log.robot_robot += 1,
+            CollisionKind::PayloadObstacle => log.payload_obstacle += 1,
+            CollisionKind::RobotPayload => log.robot_payload += 1,
         }
         if let Some(writer) = &mut log.writer {
             let row = EventRow {

@@ -9,6 +9,12 @@ pub struct CollisionCounts {
     pub robot_obstacle: u64,
     /// Robot-robot collisions (each pair once).
     pub robot_robot: u64,
+    /// Payload-obstacle collisions (engine contacts only; absent without payloads).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub payload_obstacle: Option<u64>,
+    /// Collisions of robots with payloads they are not jointed to (absent without payloads).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub robot_payload: Option<u64>,
 }
 
 /// A robot that stopped making progress without converging.

@@ -6,17 +6,17 @@ use std::time::Instant;
 use bevy_ecs::message::{MessageRegistry, message_update_system};
 use bevy_ecs::prelude::*;
 use bevy_ecs::schedule::{ScheduleLabel, SingleThreadedExecutor};
-use glam::DVec2;
 use swarmsim_api::{
-    CollisionStarted, ContactThresholds, DesiredVelocity, ForceAccumulator, Kinematics, NeighborGrid, Percept, Plugin,
-    PluginContext, Robot, ScenarioInfo, SimClock, StepSystems, SummaryExtras,
+    CollisionStarted, ContactThresholds, DesiredVelocity, ForceAccumulator, Kinematics, NeighborGrid, Obstacles,
+    Payload, PayloadForce, PayloadState, Percept, Plugin, PluginContext, Robot, ScenarioInfo, SimClock, StepSystems,
+    SummaryExtras,
 };
 
 use crate::control::{ActuatorLimits, PaperControl, PaperController, accumulate_paper_control, saturate_forces};
 use crate::geometry::ObstacleIndex;
 use crate::physics::{
-    CollisionDetector, PhysicsParams, PhysicsWorld, StepEvents, apply_forces, detect_collisions, step_physics,
-    write_back,
+    CollisionDetector, PhysicsParams, PhysicsWorld, RobotBody, StepEvents, apply_forces, apply_payload_forces,
+    detect_collisions, step_physics, write_back, write_back_payloads,
 };
 use crate::record::{
     CollisionCounts, EventLog, GapMonitor, RunFailure, RunSummary, TrajectoryWriter, TrapDetector, TrappedReport,
@@ -56,10 +56,36 @@ pub struct Simulation {
     seed: u64,
     force_law: String,
     wall_time_s: f64,
+    has_payloads: bool,
 }
 
 fn not_final(clock: Res<SimClock>) -> bool {
     !clock.final_observation
+}
+
+/// The linked plugin called `name`, or an error naming the scenario key.
+fn find_plugin<'p>(plugins: &'p [Box<dyn Plugin>], name: &str, scenario: &Scenario) -> Result<&'p dyn Plugin, SimError> {
+    plugins.iter().find(|p| p.name() == name).map(|p| &**p).ok_or_else(|| {
+        let known: Vec<&str> = plugins.iter().map(|p| p.name()).collect();
+        let key = format!("plugins.{name}");
+        SimError::Scenario(Box::new(
+            ScenarioError::new(&scenario.path, key.clone(), format!("unknown plugin; available: {}", known.join(", ")))
+                .with_value(name)
+                .at(crate::scenario::locate_key(&scenario.source, &key)),
+        ))
+    })
+}
+
+/// A plugin's configuration error as a scenario error at `plugins.<name>.<key>`.
+fn plugin_error(scenario: &Scenario, name: &str, e: swarmsim_api::PluginConfigError) -> SimError {
+    let key = if e.key.is_empty() {
+        format!("plugins.{name}")
+    } else {
+        format!("plugins.{name}.{}", e.key)
+    };
+    SimError::Scenario(Box::new(
+        ScenarioError::new(&scenario.path, key.clone(), e.message).at(crate::scenario::locate_key(&scenario.source, &key)),
+    ))
 }
 
 impl Simulation {
@@ -79,7 +105,68 @@ impl Simulation {
             record_every: sim.record_every,
             final_observation: false,
         });
-        let robots: Vec<(DVec2, DVec2)> = scenario.robots.iter().map(|r| (r.position, r.velocity)).collect();
+        let c = scenario.controller;
+        // Sliding along a contact polygon changes the exact gap by up to the polygon's
+        // deviation; a collision ends only beyond it.
+        let thresholds = ContactThresholds::new(sim.collider_tolerance);
+        let info = ScenarioInfo {
+            name: scenario.file.name.clone(),
+            dt: scenario.dt,
+            seed: scenario.seed,
+            robots: scenario.robots.len(),
+            desired_velocity: c.v_des,
+            k: c.k,
+            k_r: c.k_r,
+            robot_radius: scenario.robot_radius,
+            sensing_range: scenario.sensing_range,
+            robot_mass: scenario.robot_mass,
+            potential: scenario.potential_field(),
+            contact_thresholds: thresholds,
+        };
+        let index = ObstacleIndex::new(scenario.obstacles.clone());
+        let mut robots: Vec<RobotBody> = scenario
+            .robots
+            .iter()
+            .map(|r| RobotBody {
+                position: r.position,
+                velocity: r.velocity,
+                rotation_locked: true,
+            })
+            .collect();
+        let mut plugin_robots: Vec<(String, Vec<u32>)> = Vec::new();
+        for (name, config) in &scenario.file.plugins {
+            let plugin = find_plugin(plugins, name, scenario)?;
+            let extra = plugin
+                .extra_robots(config, &info)
+                .map_err(|e| plugin_error(scenario, name, e))?;
+            let mut ids = Vec::with_capacity(extra.len());
+            for spawn in extra {
+                let id = robots.len() as u32;
+                let mut clash = None;
+                index.for_each_near(spawn.position, scenario.robot_radius, |j, o| {
+                    if clash.is_none() && o.project(spawn.position).signed_distance - scenario.robot_radius <= 0.0 {
+                        clash = Some(j);
+                    }
+                });
+                if let Some(j) = clash {
+                    return Err(plugin_error(
+                        scenario,
+                        name,
+                        swarmsim_api::PluginConfigError::new(
+                            "",
+                            format!("robot {id} it places at {:?} starts inside or touching obstacle {j}", spawn.position),
+                        ),
+                    ));
+                }
+                robots.push(RobotBody {
+                    position: spawn.position,
+                    velocity: spawn.velocity,
+                    rotation_locked: spawn.rotation_locked,
+                });
+                ids.push(id);
+            }
+            plugin_robots.push((name.clone(), ids));
+        }
         let physics = PhysicsWorld::new(
             PhysicsParams {
                 dt: scenario.dt,
@@ -93,17 +180,14 @@ impl Simulation {
             &robots,
         );
         world.insert_resource(physics);
-        world.insert_resource(ObstacleIndex::new(scenario.obstacles.clone()));
-        // Sliding along a contact polygon changes the exact gap by up to the polygon's
-        // deviation; a collision ends only beyond it.
-        let thresholds = ContactThresholds::new(sim.collider_tolerance);
+        world.insert_resource(Obstacles(std::sync::Arc::new(ObstacleIndex::new(scenario.obstacles.clone()))));
+        world.insert_resource(index);
         world.insert_resource(SensingConfig {
             radius: scenario.robot_radius,
             sensing_range: scenario.sensing_range,
             avoid_robots: scenario.controller.avoid_robots,
             thresholds,
         });
-        let c = scenario.controller;
         world.insert_resource(PaperControl {
             controller: PaperController {
                 k: c.k,
@@ -128,7 +212,7 @@ impl Simulation {
             scenario.trap_speed(),
         ));
         MessageRegistry::register_message::<CollisionStarted>(&mut world);
-        for (id, r) in scenario.robots.iter().enumerate() {
+        for (id, r) in robots.iter().enumerate() {
             world.spawn((
                 Robot {
                     id: id as u32,
@@ -183,12 +267,16 @@ impl Simulation {
         );
         step.add_systems(accumulate_paper_control.in_set(StepSystems::Control));
         step.add_systems(
-            (saturate_forces, record_trajectory, apply_forces.run_if(not_final))
+            (
+                saturate_forces,
+                record_trajectory,
+                (apply_forces, apply_payload_forces).run_if(not_final),
+            )
                 .chain()
                 .in_set(StepSystems::Actuate),
         );
         step.add_systems(step_physics.in_set(StepSystems::Physics));
-        step.add_systems(write_back.in_set(StepSystems::Writeback));
+        step.add_systems((write_back, write_back_payloads).in_set(StepSystems::Writeback));
         step.add_systems(detect_collisions.in_set(StepSystems::Events));
         step.add_systems(record_events.in_set(StepSystems::Record));
         if options.time_stages {
@@ -207,48 +295,33 @@ impl Simulation {
         let mut finish = Schedule::new(FinishSchedule);
         finish.set_executor(SingleThreadedExecutor::new());
 
-        let info = ScenarioInfo {
-            name: scenario.file.name.clone(),
-            dt: scenario.dt,
-            seed: scenario.seed,
-            robots: scenario.robots.len(),
-            desired_velocity: c.v_des,
-            k: c.k,
-            k_r: c.k_r,
-            robot_radius: scenario.robot_radius,
-            sensing_range: scenario.sensing_range,
-        };
-        for (name, config) in &scenario.file.plugins {
-            let plugin = plugins.iter().find(|p| p.name() == name).ok_or_else(|| {
-                let known: Vec<&str> = plugins.iter().map(|p| p.name()).collect();
-                SimError::Scenario(Box::new(
-                    ScenarioError::new(
-                        &scenario.path,
-                        format!("plugins.{name}"),
-                        format!("unknown plugin; available: {}", known.join(", ")),
-                    )
-                    .with_value(name)
-                    .at(crate::scenario::locate_key(&scenario.source, &format!("plugins.{name}"))),
-                ))
-            })?;
+        for ((name, config), (_, own_robots)) in scenario.file.plugins.iter().zip(plugin_robots) {
+            let plugin = find_plugin(plugins, name, scenario)?;
             let mut ctx = PluginContext {
+                own_robots,
                 world: &mut world,
                 step: &mut step,
                 finish: &mut finish,
                 scenario: &info,
                 output_dir: options.output_dir.as_deref(),
             };
-            plugin.build(config.clone(), &mut ctx).map_err(|e| {
-                let key = if e.key.is_empty() {
-                    format!("plugins.{name}")
-                } else {
-                    format!("plugins.{name}.{}", e.key)
-                };
-                SimError::Scenario(Box::new(
-                    ScenarioError::new(&scenario.path, key.clone(), e.message)
-                        .at(crate::scenario::locate_key(&scenario.source, &key)),
-                ))
-            })?;
+            plugin
+                .build(config.clone(), &mut ctx)
+                .map_err(|e| plugin_error(scenario, name, e))?;
+        }
+        // Payloads the plugins spawned become engine bodies, in id order.
+        let mut payloads: Vec<(Entity, Payload, PayloadState)> = world
+            .query::<(Entity, &Payload, &PayloadState)>()
+            .iter(&world)
+            .map(|(e, p, s)| (e, p.clone(), *s))
+            .collect();
+        payloads.sort_by_key(|(_, p, _)| p.id);
+        let has_payloads = !payloads.is_empty();
+        for (entity, payload, state) in &payloads {
+            world.resource_mut::<PhysicsWorld>().add_payload(payload, state);
+            if world.get::<PayloadForce>(*entity).is_none() {
+                world.entity_mut(*entity).insert(PayloadForce::default());
+            }
         }
 
         Ok(Self {
@@ -261,6 +334,7 @@ impl Simulation {
             seed: scenario.seed,
             force_law: c.force_law.name().to_string(),
             wall_time_s: 0.0,
+            has_payloads,
         })
     }
 
@@ -380,6 +454,8 @@ impl Simulation {
             collisions: CollisionCounts {
                 robot_obstacle: log.robot_obstacle,
                 robot_robot: log.robot_robot,
+                payload_obstacle: self.has_payloads.then_some(log.payload_obstacle),
+                robot_payload: self.has_payloads.then_some(log.robot_payload),
             },
             analytic_collisions: analytic,
             min_gap: min_gap.is_finite().then_some(min_gap),

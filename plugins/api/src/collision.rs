@@ -38,6 +38,10 @@ pub enum CollisionKind {
     RobotObstacle,
     /// Two robots touched; `other` is the second robot's id.
     RobotRobot,
+    /// A payload touched an obstacle; `robot` is the payload id, `other` the obstacle.
+    PayloadObstacle,
+    /// A robot touched a payload it is not jointed to; `other` is the payload id.
+    RobotPayload,
 }
 
 impl CollisionKind {
@@ -46,6 +50,8 @@ impl CollisionKind {
         match self {
             CollisionKind::RobotObstacle => "robot_obstacle",
             CollisionKind::RobotRobot => "robot_robot",
+            CollisionKind::PayloadObstacle => "payload_obstacle",
+            CollisionKind::RobotPayload => "robot_payload",
         }
     }
 }

@@ -107,3 +107,22 @@ impl ForceAccumulator {
         self.force += robot.mass * acceleration;
     }
 }
+
+/// Which of the paper's terms the core applies to a robot. Robots without this component
+/// get both; a plugin that replaces the law for its robots inserts it.
+#[derive(Component, Clone, Copy, Debug, PartialEq, Eq)]
+pub struct PaperTerms {
+    /// `-k (v - v_des)`.
+    pub regulation: bool,
+    /// `-k_R phi'(delta*) e_d*` for the closest sensed contact.
+    pub repulsion: bool,
+}
+
+impl Default for PaperTerms {
+    fn default() -> Self {
+        Self {
+            regulation: true,
+            repulsion: true,
+        }
+    }
+}

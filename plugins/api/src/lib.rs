@@ -8,6 +8,8 @@
 mod collision;
 mod components;
 mod neighbor_grid;
+mod obstacle_field;
+mod payload;
 mod plugin;
 mod potential_field;
 mod sim_clock;
@@ -15,11 +17,13 @@ mod step_systems;
 
 pub use collision::{CollisionKind, CollisionStarted, ContactThresholds};
 pub use components::{
-    ContactSource, DesiredVelocity, ForceAccumulator, Kinematics, Percept, Robot, SensedContact,
+    ContactSource, DesiredVelocity, ForceAccumulator, Kinematics, PaperTerms, Percept, Robot, SensedContact,
 };
 pub use glam::DVec2;
 pub use neighbor_grid::NeighborGrid;
-pub use plugin::{Plugin, PluginConfigError, PluginContext, ScenarioInfo, SummaryExtras};
+pub use obstacle_field::{ObstacleField, Obstacles};
+pub use payload::{JointKind, Payload, PayloadForce, PayloadJoint, PayloadShape, PayloadState};
+pub use plugin::{Plugin, PluginConfigError, PluginContext, RobotSpawn, ScenarioInfo, SummaryExtras};
 pub use potential_field::{ForceLaw, PotentialField};
 pub use sim_clock::SimClock;
 pub use step_systems::StepSystems;

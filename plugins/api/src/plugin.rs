@@ -26,10 +26,30 @@ pub struct ScenarioInfo {
     pub robot_radius: f64,
     /// Default sensing range (m).
     pub sensing_range: f64,
+    /// Robot mass (kg).
+    pub robot_mass: f64,
+    /// The scenario's potential field (`p`, `delta_c`, force law).
+    pub potential: crate::PotentialField,
+    /// Contact thresholds of the run.
+    pub contact_thresholds: crate::ContactThresholds,
+}
+
+/// A robot a plugin adds to the scenario, created by the core like every other robot.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RobotSpawn {
+    /// Initial position (m).
+    pub position: DVec2,
+    /// Initial velocity (m/s).
+    pub velocity: DVec2,
+    /// Rotation locked (the default for robots); unlock it for robots welded to a
+    /// payload that turns.
+    pub rotation_locked: bool,
 }
 
 /// Everything a plugin touches while it installs itself.
 pub struct PluginContext<'a> {
+    /// Ids of the robots this plugin asked for in [`Plugin::extra_robots`], in order.
+    pub own_robots: Vec<u32>,
     /// The world; the robots are already spawned.
     pub world: &'a mut World,
     /// The step schedule: add systems only into [`crate::StepSystems`] sets.
@@ -70,6 +90,16 @@ pub trait Plugin: Send + Sync {
     fn summary(&self) -> &'static str;
     /// A complete example `[plugins.<name>]` table, valid TOML.
     fn example_config(&self) -> &'static str;
+    /// Robots the plugin needs beyond the scenario's, created before [`Plugin::build`];
+    /// their ids follow the scenario's robots and arrive in [`PluginContext::own_robots`].
+    fn extra_robots(
+        &self,
+        _config: &toml::Value,
+        _scenario: &ScenarioInfo,
+    ) -> Result<Vec<RobotSpawn>, PluginConfigError> {
+        Ok(Vec::new())
+    }
+
     /// Parses `config` (unknown keys are errors) and installs the plugin.
     fn build(&self, config: toml::Value, ctx: &mut PluginContext<'_>) -> Result<(), PluginConfigError>;
 }
