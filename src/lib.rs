@@ -10,6 +10,7 @@ pub mod record;
 pub mod scenario;
 pub mod sensing;
 pub mod sim;
+pub mod theory;
 
 /// A random stream named `stream`, seeded from the scenario `seed`.
 ///

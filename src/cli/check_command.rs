@@ -1,13 +1,224 @@
 //! `swarmsim check`: the paper's guarantees evaluated for a scenario.
 
+use std::fmt::Write as _;
+
+use crate::scenario::{ScenarioOverrides, load_scenario};
+use crate::theory::CheckReport;
+
 /// Arguments of `swarmsim check`.
 #[derive(clap::Args, Debug, Clone)]
 pub struct CheckArgs {
     /// The scenario file.
     pub scenario: std::path::PathBuf,
+    /// Print the report as JSON (stable keys) instead of a table.
+    #[arg(long)]
+    pub json: bool,
+    /// Entry speed for the head-on clearance (m/s) [default: the largest initial robot
+    /// speed in the scenario, or |v_des| if larger].
+    #[arg(long, value_name = "SPEED")]
+    pub v0: Option<f64>,
+    /// Exit non-zero when any precondition of the guarantees fails.
+    #[arg(long)]
+    pub strict: bool,
 }
 
 /// Runs `swarmsim check`.
-pub fn check_command(_args: &CheckArgs) -> Result<(), String> {
-    Err("`swarmsim check` is not available in this build yet".to_string())
+pub fn check_command(args: &CheckArgs) -> Result<(), String> {
+    if let Some(v0) = args.v0
+        && !(v0.is_finite() && v0 >= 0.0)
+    {
+        return Err(format!(
+            "--v0 must be a finite speed of at least 0, got {v0}"
+        ));
+    }
+    let scenario =
+        load_scenario(&args.scenario, ScenarioOverrides::default()).map_err(|e| e.to_string())?;
+    let report = CheckReport::for_scenario(&scenario, args.v0);
+    if args.json {
+        let json = serde_json::to_string_pretty(&report).map_err(|e| e.to_string())?;
+        println!("{json}");
+    } else {
+        print!("{}", check_table(&report));
+    }
+    if args.strict && !report.preconditions_failed.is_empty() {
+        return Err(format!(
+            "--strict: preconditions failed: {}",
+            report.preconditions_failed.join(", ")
+        ));
+    }
+    Ok(())
+}
+
+fn meters(value: Option<f64>) -> String {
+    value.map_or("none".to_string(), |v| format!("{v:.6} m"))
+}
+
+fn bound(value: Option<f64>) -> String {
+    value.map_or("no bound".to_string(), |v| format!("{v:.6}"))
+}
+
+fn yes_no(ok: bool) -> &'static str {
+    if ok { "yes" } else { "NO" }
+}
+
+/// The human-readable table: one row per quantity, naming the equation it comes from.
+pub fn check_table(report: &CheckReport) -> String {
+    let mut rows: Vec<(String, String, String)> = Vec::new();
+    let mut row =
+        |name: &str, value: String, source: &str| rows.push((name.into(), value, source.into()));
+    row(
+        "delta_e",
+        meters(Some(report.delta_e)),
+        "Eq. (5) corrected: k|v_des| = -k_R phi'(delta_e) (ERRATA 2)",
+    );
+    row(
+        "delta_e as printed",
+        meters(Some(report.delta_e_as_printed_eq5)),
+        "Eq. (5) as printed (dc missing from the ratio)",
+    );
+    let pair = report
+        .min_obstacle_gap_pair
+        .map_or(String::new(), |[a, b]| format!(", obstacles {a}-{b}"));
+    row(
+        "min obstacle gap",
+        meters(report.min_obstacle_gap),
+        &format!(
+            "Assumption 2.4 (tolerance {:e} m{pair})",
+            report.gap_tolerance
+        ),
+    );
+    row(
+        "Assumption 2.4 holds",
+        yes_no(report.assumption_2_4).into(),
+        &format!("min obstacle gap > 2r = {} m", 2.0 * report.robot_radius),
+    );
+    row(
+        "p max (theorem)",
+        bound(report.p_max_theorem),
+        &format!(
+            "Eq. (49) at delta_s = r = {} m, {} law",
+            report.delta_s_theorem, report.force_law
+        ),
+    );
+    row(
+        "p below theorem bound",
+        yes_no(report.p_ok_theorem).into(),
+        &format!("p = {}", report.p),
+    );
+    row(
+        "p max (geometric)",
+        bound(report.p_max_geometric),
+        &format!(
+            "Eq. (49) at delta_s = g/2 - r = {} (ERRATA 3)",
+            meters(report.delta_s_geometric)
+        ),
+    );
+    row(
+        "p below geometric bound",
+        yes_no(report.p_ok).into(),
+        &format!(
+            "p = {}, {} pair(s) sensed together",
+            report.p,
+            report.obstacle_pairs.len()
+        ),
+    );
+    row(
+        "head-on v0",
+        format!("{:.6} m/s", report.headon_v0),
+        "entry speed at the sensing boundary",
+    );
+    row(
+        "head-on min gap",
+        if report.headon_collides {
+            "COLLIDES".into()
+        } else {
+            meters(Some(report.headon_min_gap))
+        },
+        &format!(
+            "Eq. (26) integrated, Dormand-Prince, error ~{:.1e} m (ERRATA 4)",
+            report.headon_error_estimate
+        ),
+    );
+    row(
+        "max repulsive force",
+        report
+            .max_repulsive_force
+            .map_or("unbounded".into(), |f| format!("{f:.6} N")),
+        "Eq. (39): m k_R |phi'(head-on min gap)|",
+    );
+    if let Some(s) = report.stiffness {
+        row(
+            "local period",
+            format!("{:.6} s", s.period),
+            &format!(
+                "2 pi / sqrt(k_R phi''), dt = {} s is {:.4} of it",
+                report.dt, s.dt_fraction
+            ),
+        );
+    }
+
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        "swarmsim check: {} ({} law; k = {}, k_R = {}, p = {}, dc = {} m, r = {} m, |v_des| = {} m/s)",
+        report.scenario,
+        report.force_law,
+        report.k,
+        report.k_r,
+        report.p,
+        report.sensing_range,
+        report.robot_radius,
+        report.v_des
+    );
+    let widths = rows
+        .iter()
+        .fold((8, 5), |(a, b), r| (a.max(r.0.len()), b.max(r.1.len())));
+    let _ = writeln!(
+        out,
+        "{:<w0$}  {:<w1$}  from",
+        "quantity",
+        "value",
+        w0 = widths.0,
+        w1 = widths.1
+    );
+    for (name, value, source) in &rows {
+        let _ = writeln!(
+            out,
+            "{name:<w0$}  {value:<w1$}  {source}",
+            w0 = widths.0,
+            w1 = widths.1
+        );
+    }
+    if !report.obstacle_pairs.is_empty() {
+        let _ = writeln!(out, "\nobstacle pairs sensed together (gap <= 2 (r + dc)):");
+        for b in &report.obstacle_pairs {
+            let _ = writeln!(
+                out,
+                "  {}-{}: g = {:.6} m ({:?}), delta_s = {:.6} m, p max = {}, p ok: {}",
+                b.a,
+                b.b,
+                b.gap,
+                b.method,
+                b.delta_s,
+                bound(b.p_max),
+                yes_no(b.p_ok)
+            );
+        }
+    }
+    if report.warnings.is_empty() {
+        let _ = writeln!(out, "\nno warnings");
+    } else {
+        let _ = writeln!(out, "\nwarnings:");
+        for w in &report.warnings {
+            let _ = writeln!(out, "  - {}", w.message);
+        }
+    }
+    if !report.preconditions_failed.is_empty() {
+        let _ = writeln!(
+            out,
+            "preconditions failed: {}",
+            report.preconditions_failed.join(", ")
+        );
+    }
+    out
 }

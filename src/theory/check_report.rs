@@ -1,0 +1,266 @@
+//! The report of `swarmsim check`: every guarantee's precondition evaluated for one
+//! scenario, under the keys the JSON output promises.
+
+use serde::Serialize;
+
+use crate::geometry::ObstacleIndex;
+use crate::scenario::Scenario;
+
+use super::check_warning::{CheckWarning, WarningKind};
+use super::equilibrium::EquilibriumGap;
+use super::headon_clearance::{HeadOnClearance, headon_clearance};
+use super::no_trap_bound::{geometric_delta_s, largest_admissible_p, theorem_delta_s};
+use super::obstacle_gaps::{GAP_TOLERANCE, GapMethod, closest_pair, gaps_within};
+use super::shape_regularity::shape_warnings;
+use super::stopping_distance::stopping_warnings;
+use super::theory_params::TheoryParams;
+use super::time_step_stiffness::LocalStiffness;
+
+/// Theorem 5.1 for one pair of obstacles that a robot can sense at the same time.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct PairBound {
+    /// First obstacle (scenario order).
+    pub a: u32,
+    /// Second obstacle.
+    pub b: u32,
+    /// Boundary-to-boundary gap `g` (m).
+    pub gap: f64,
+    /// How `gap` was computed.
+    pub method: GapMethod,
+    /// `g/2 - r`, the smallest gap of a point equidistant from both (m).
+    pub delta_s: f64,
+    /// The largest `p` satisfying Eq. (49) at `delta_s`; null means no bound.
+    pub p_max: Option<f64>,
+    /// The scenario's `p` is below `p_max`.
+    pub p_ok: bool,
+}
+
+/// Everything `swarmsim check` reports. Keys listed in the issue are stable.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct CheckReport {
+    /// Scenario name.
+    pub scenario: String,
+    /// `gradient` or `as-printed`.
+    pub force_law: String,
+    /// Velocity gain `k` (1/s).
+    pub k: f64,
+    /// Repulsion gain `k_R`.
+    pub k_r: f64,
+    /// Shape parameter `p`.
+    pub p: f64,
+    /// Sensing range `delta_c` (m).
+    pub sensing_range: f64,
+    /// Robot radius `r` (m).
+    pub robot_radius: f64,
+    /// `|v_des|` (m/s).
+    pub v_des: f64,
+    /// Time step of the scenario (s).
+    pub dt: f64,
+    /// Eq. (5) corrected: `k |v_des| = -k_R phi'(delta_e)` under the scenario's law (m).
+    pub delta_e: f64,
+    /// Eq. (5) exactly as printed (m).
+    pub delta_e_as_printed_eq5: f64,
+    /// Smallest boundary-to-boundary gap between two obstacles (m); null with fewer
+    /// than two obstacles.
+    pub min_obstacle_gap: Option<f64>,
+    /// The two obstacles at `min_obstacle_gap`.
+    pub min_obstacle_gap_pair: Option<[u32; 2]>,
+    /// Accuracy of gaps that are not closed form (m).
+    pub gap_tolerance: f64,
+    /// Assumption 2.4: `min_obstacle_gap > 2r` (true when there is no pair).
+    pub assumption_2_4: bool,
+    /// `delta_s = r`, where the paper's proof evaluates Eq. (49) (m).
+    pub delta_s_theorem: f64,
+    /// The largest `p` satisfying Eq. (49) at `delta_s = r`, with the scenario's law.
+    pub p_max_theorem: Option<f64>,
+    /// The scenario's `p` is below `p_max_theorem`.
+    pub p_ok_theorem: bool,
+    /// The smallest `g/2 - r` over the pairs in `obstacle_pairs` (m).
+    pub delta_s_geometric: Option<f64>,
+    /// The largest `p` satisfying Eq. (49) at every pair's `g/2 - r` (ERRATA item 3);
+    /// null when no two obstacles can be sensed at once.
+    pub p_max_geometric: Option<f64>,
+    /// The scenario's `p` satisfies the geometry-aware bound of every pair.
+    pub p_ok: bool,
+    /// Every pair of obstacles closer than `2 (r + dc)`, so both can be sensed at once.
+    pub obstacle_pairs: Vec<PairBound>,
+    /// Entry speed used for the head-on clearance (m/s).
+    pub headon_v0: f64,
+    /// Smallest gap on the head-on line, Eq. (26) integrated (m); 0 on collision.
+    pub headon_min_gap: f64,
+    /// The head-on robot reaches the obstacle.
+    pub headon_collides: bool,
+    /// Estimated error of `headon_min_gap` (m).
+    pub headon_error_estimate: f64,
+    /// Details of the head-on integration.
+    pub headon: HeadOnClearance,
+    /// Eq. (39): the largest repulsive force, `m k_R |phi'(headon_min_gap)|` (N); null
+    /// when the head-on robot collides (no bound).
+    pub max_repulsive_force: Option<f64>,
+    /// The same per unit mass, the repulsive term of the control input (m/s^2).
+    pub max_repulsive_acceleration: Option<f64>,
+    /// Local stiffness at the head-on clearance; null on collision.
+    pub stiffness: Option<LocalStiffness>,
+    /// Keys of the preconditions that fail; `--strict` exits non-zero unless empty.
+    pub preconditions_failed: Vec<&'static str>,
+    /// Everything worth a look.
+    pub warnings: Vec<CheckWarning>,
+}
+
+impl CheckReport {
+    /// Evaluates `scenario`, with head-on entry speed `v0` or, by default, the largest
+    /// of every robot's initial speed and `|v_des|`.
+    ///
+    /// Velocity regulation never drives a robot faster than the larger of its initial
+    /// speed and `|v_des|` before it senses an obstacle, so the default is the fastest
+    /// entry any robot of the scenario can make.
+    pub fn for_scenario(scenario: &Scenario, v0: Option<f64>) -> Self {
+        let params = TheoryParams::of(scenario);
+        let r = params.radius;
+        let dc = params.sensing_range();
+        let p = params.p();
+        let mut warnings = Vec::new();
+        for (i, o) in scenario.obstacles.iter().enumerate() {
+            warnings.extend(shape_warnings(i, o, r));
+        }
+
+        let equilibrium = EquilibriumGap::of(&params);
+
+        let index = ObstacleIndex::new(scenario.obstacles.clone());
+        let closest = closest_pair(&index, 2.0 * (r + dc));
+        let assumption_2_4 = closest.is_none_or(|c| c.gap > 2.0 * r);
+        if let Some(c) = closest
+            && !assumption_2_4
+        {
+            warnings.push(CheckWarning::new(
+                WarningKind::Assumption24,
+                format!(
+                    "obstacles {} and {} are {:.6} m apart, not more than the robot's diameter {} m (Assumption 2.4)",
+                    c.a,
+                    c.b,
+                    c.gap,
+                    2.0 * r
+                ),
+            ));
+        }
+
+        let delta_s_theorem = theorem_delta_s(&params);
+        let p_max_theorem = largest_admissible_p(&params, delta_s_theorem);
+        let p_ok_theorem = p_max_theorem.is_none_or(|max| p < max);
+        let obstacle_pairs: Vec<PairBound> = gaps_within(&index, 2.0 * (r + dc))
+            .into_iter()
+            .map(|g| {
+                let delta_s = geometric_delta_s(&params, g.gap);
+                let p_max = largest_admissible_p(&params, delta_s);
+                PairBound {
+                    a: g.a,
+                    b: g.b,
+                    gap: g.gap,
+                    method: g.method,
+                    delta_s,
+                    p_max,
+                    p_ok: p_max.is_none_or(|max| p < max),
+                }
+            })
+            .collect();
+        let delta_s_geometric = obstacle_pairs
+            .iter()
+            .map(|b| b.delta_s)
+            .min_by(f64::total_cmp);
+        let p_max_geometric = obstacle_pairs
+            .iter()
+            .filter_map(|b| b.p_max)
+            .min_by(f64::total_cmp);
+        let p_ok = obstacle_pairs.iter().all(|b| b.p_ok);
+        for b in obstacle_pairs.iter().filter(|b| !b.p_ok) {
+            warnings.push(CheckWarning::new(
+                WarningKind::NoTrapBound,
+                format!(
+                    "p = {p} is not below {:.4}, the largest p for which Eq. (49) holds between obstacles {} and {} (g = {:.4} m, delta_s = g/2 - r = {:.4} m): a robot may stop for good in front of their gap",
+                    b.p_max.unwrap_or(0.0),
+                    b.a,
+                    b.b,
+                    b.gap,
+                    b.delta_s
+                ),
+            ));
+        }
+
+        let speed_max = scenario
+            .robots
+            .iter()
+            .map(|robot| robot.velocity.length())
+            .fold(params.speed, f64::max);
+        let headon_v0 = v0.unwrap_or(speed_max);
+        let headon = headon_clearance(&params, headon_v0);
+        let max_repulsion = (!headon.collides).then(|| params.repulsion(headon.min_gap));
+        let mass = scenario.robot_mass;
+        warnings.extend(stopping_warnings(
+            &headon,
+            dc,
+            mass,
+            max_repulsion,
+            scenario.controller.max_force,
+        ));
+        let stiffness =
+            (!headon.collides).then(|| LocalStiffness::at(&params, headon.min_gap, scenario.dt));
+        if let Some(w) = stiffness.and_then(|s| s.warning(scenario.dt)) {
+            warnings.push(w);
+        }
+        if scenario.controller.avoid_robots && scenario.robots.len() > 1 {
+            warnings.push(CheckWarning::new(
+                WarningKind::RobotsAsObstacles,
+                "robots sense each other as disk obstacles; those obstacles move, which the single-robot analysis of Sections 4 and 5 does not cover",
+            ));
+        }
+
+        let has = |kind: WarningKind| warnings.iter().any(|w| w.kind == kind);
+        let mut preconditions_failed = Vec::new();
+        for (failed, key) in [
+            (has(WarningKind::NotStrictlyConvex), "strictly_convex"),
+            (!assumption_2_4, "assumption_2_4"),
+            (!p_ok, "p_ok"),
+            (has(WarningKind::StoppingDistance), "stopping_distance"),
+            (has(WarningKind::ForceSaturation), "max_repulsive_force"),
+        ] {
+            if failed {
+                preconditions_failed.push(key);
+            }
+        }
+
+        Self {
+            scenario: scenario.file.name.clone(),
+            force_law: params.field.law.name().to_string(),
+            k: params.k,
+            k_r: params.k_r,
+            p,
+            sensing_range: dc,
+            robot_radius: r,
+            v_des: params.speed,
+            dt: scenario.dt,
+            delta_e: equilibrium.delta_e,
+            delta_e_as_printed_eq5: equilibrium.delta_e_as_printed_eq5,
+            min_obstacle_gap: closest.map(|c| c.gap),
+            min_obstacle_gap_pair: closest.map(|c| [c.a, c.b]),
+            gap_tolerance: GAP_TOLERANCE,
+            assumption_2_4,
+            delta_s_theorem,
+            p_max_theorem,
+            p_ok_theorem,
+            delta_s_geometric,
+            p_max_geometric,
+            p_ok,
+            obstacle_pairs,
+            headon_v0,
+            headon_min_gap: headon.min_gap,
+            headon_collides: headon.collides,
+            headon_error_estimate: headon.error_estimate,
+            headon,
+            max_repulsive_force: max_repulsion.map(|a| mass * a),
+            max_repulsive_acceleration: max_repulsion,
+            stiffness,
+            preconditions_failed,
+            warnings,
+        }
+    }
+}

@@ -1,0 +1,33 @@
+//! The paper's guarantees made executable: equilibrium gap, Assumption 2.4, the no-trap
+//! bound on `p`, the head-on clearance and the force bound, with corrected formulas.
+
+mod check_report;
+mod check_warning;
+mod dormand_prince;
+mod equilibrium;
+mod headon_clearance;
+mod no_trap_bound;
+mod obstacle_gaps;
+mod shape_regularity;
+mod stopping_distance;
+mod theory_params;
+mod time_step_stiffness;
+
+pub use check_report::{CheckReport, PairBound};
+pub use check_warning::{CheckWarning, WarningKind};
+pub use dormand_prince::{Event, Stop, Tolerances, integrate_until};
+pub use equilibrium::EquilibriumGap;
+pub use headon_clearance::{
+    HEADON_CHECK_TOLERANCE, HEADON_TOLERANCE, HeadOnClearance, headon_clearance,
+};
+pub use no_trap_bound::{
+    geometric_delta_s, largest_admissible_p, no_trap_condition_holds, theorem_delta_s,
+};
+pub use obstacle_gaps::{
+    ANGLE_TOLERANCE, BOUNDARY_SAMPLES, GAP_TOLERANCE, GapMethod, ObstacleGap, boundary_gap,
+    closest_pair, gaps_within, obstacle_gap,
+};
+pub use shape_regularity::{FLATNESS_TOLERANCE, flat_length, shape_warnings};
+pub use stopping_distance::stopping_warnings;
+pub use theory_params::TheoryParams;
+pub use time_step_stiffness::{LocalStiffness, MAX_STEP_FRACTION_OF_PERIOD};

@@ -1,0 +1,57 @@
+//! The parameters every theoretical quantity depends on, taken from a scenario.
+
+use swarmsim_api::PotentialField;
+
+use crate::scenario::Scenario;
+
+/// The controller gains, the field and the robot's size: all that Sections 4 and 5 use.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TheoryParams {
+    /// Velocity gain `k` (1/s).
+    pub k: f64,
+    /// Repulsion gain `k_R`.
+    pub k_r: f64,
+    /// The potential field, with the scenario's force law.
+    pub field: PotentialField,
+    /// Desired speed `|v_des|` (m/s).
+    pub speed: f64,
+    /// Robot radius `r` (m).
+    pub radius: f64,
+}
+
+impl TheoryParams {
+    /// The parameters of `scenario`.
+    pub fn of(scenario: &Scenario) -> Self {
+        let c = scenario.controller;
+        Self {
+            k: c.k,
+            k_r: c.k_r,
+            field: scenario.potential_field(),
+            speed: c.v_des.length(),
+            radius: scenario.robot_radius,
+        }
+    }
+
+    /// Sensing range `delta_c` (m).
+    pub fn sensing_range(&self) -> f64 {
+        self.field.sensing_range
+    }
+
+    /// Shape parameter `p`.
+    pub fn p(&self) -> f64 {
+        self.field.p
+    }
+
+    /// The same parameters with shape parameter `p` in place of the scenario's.
+    pub fn with_p(&self, p: f64) -> Self {
+        Self {
+            field: PotentialField::new(p, self.field.sensing_range, self.field.law),
+            ..*self
+        }
+    }
+
+    /// The magnitude of the repulsive acceleration at gap `delta`: `-k_R phi'(delta)`.
+    pub fn repulsion(&self, delta: f64) -> f64 {
+        -self.k_r * self.field.slope(delta)
+    }
+}
