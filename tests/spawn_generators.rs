@@ -5,7 +5,7 @@ use std::path::Path;
 
 use glam::DVec2;
 use swarmsim::scenario::{
-    Scenario, ScenarioError, ScenarioOverrides, TOUCHING_TOLERANCE, parse_scenario,
+    Scenario, ScenarioError, ScenarioOverrides, parse_scenario,
 };
 
 /// Everything but the spawn groups: obstacles placed inside the spawn regions used below,
@@ -109,7 +109,7 @@ fn assert_clear_of_obstacles(scenario: &Scenario) {
         for (j, o) in scenario.obstacles.iter().enumerate() {
             let gap = o.project(r.position).signed_distance - scenario.robot_radius;
             assert!(
-                gap > TOUCHING_TOLERANCE,
+                gap > swarmsim_api::ContactThresholds::TOUCH,
                 "robot {i} has gap {gap} to obstacle {j}"
             );
         }

@@ -109,7 +109,6 @@ fn printed_law_at_half_a_metre_per_second_reaches_the_obstacle() {
 }
 
 #[test]
-#[ignore = "the collision detector misses contacts the solver resolves speculatively: rapier stops the robot at a gap of 5e-7 m, above the 1e-9 m touch threshold (see the issue 3 report)"]
 fn printed_law_collision_is_reported_in_the_summary() {
     let (_, summary) = common::run(&common::parse(&head_on_text(0.5, "as-printed")));
     assert!(

@@ -31,9 +31,13 @@ pub struct CollisionStart {
 ///
 /// rapier raises `Started` as soon as two colliders come within the prediction distance
 /// (0.02 m by default); that is a near-miss, not a collision. A collision starts when a
-/// tracked pair's deepest manifold point reaches distance <= 0 (within
-/// [`ContactThresholds::TOUCH`]) and lasts until the pair separates by more than the
-/// release distance.
+/// tracked pair touches: its deepest manifold point reaches distance <= 0 (within
+/// [`ContactThresholds::TOUCH`]), or the solver applies a normal impulse. The second
+/// case is rapier's speculative contact: it stops a body that would penetrate within the
+/// step a hair short of the surface (5e-7 m seen for a 0.5 m/s impact), so the
+/// distance alone never reaches zero, yet the contact force is real; a near-miss gets
+/// no impulse. The collision lasts until the pair separates by more than the release
+/// distance with no impulse.
 #[derive(Resource)]
 pub struct CollisionDetector {
     thresholds: ContactThresholds,
@@ -75,13 +79,16 @@ impl CollisionDetector {
         for (owners, pair) in &mut self.near {
             let contact = physics.deepest_contact(pair.a, pair.b);
             let distance = contact.map_or(f64::INFINITY, |c| -c.depth);
-            if !pair.touching && distance <= ContactThresholds::TOUCH {
+            let pushed = contact.is_some_and(|c| c.impulse > 0.0);
+            if !pair.touching && (distance <= ContactThresholds::TOUCH || pushed) {
                 pair.touching = true;
+                let mut contact = contact.expect("a finite distance comes from a contact");
+                contact.depth = contact.depth.max(0.0);
                 started.push(CollisionStart {
                     owners: *owners,
-                    contact: contact.expect("a finite distance comes from a contact"),
+                    contact,
                 });
-            } else if pair.touching && distance > self.thresholds.release {
+            } else if pair.touching && distance > self.thresholds.release && !pushed {
                 pair.touching = false;
             }
         }

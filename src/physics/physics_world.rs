@@ -103,13 +103,16 @@ impl EventHandler for EventCollector {
     fn handle_soft_body_tear_event(&self, _soft_bodies: &SoftBodySet, _event: &SoftBodyTearEvent) {}
 }
 
-/// A contact found in a manifold: the world point and the penetration depth.
+/// A contact found in a manifold: the world point, the penetration depth, and whether
+/// the solver pushed.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ContactSample {
     /// World contact point on the first collider (m).
     pub point: DVec2,
     /// Penetration depth, `-dist` of the deepest manifold point (m); `>= 0` is contact.
     pub depth: f64,
+    /// Largest normal impulse the solver applied at any manifold point this step (N s).
+    pub impulse: f64,
 }
 
 /// All rapier state of a simulation.
@@ -170,8 +173,7 @@ impl PhysicsWorld {
                 _ => {
                     let polygon = CircumscribedPolygon::around(obstacle, params.collider_tolerance);
                     world.max_collider_deviation = world.max_collider_deviation.max(polygon.deviation);
-                    ColliderBuilder::convex_polyline(polygon.vertices)
-                        .expect("a circumscribed polygon is convex")
+                    convex_collider(polygon.vertices)
                 }
             };
             world.colliders.insert(
@@ -250,7 +252,7 @@ impl PhysicsWorld {
                 let local = Obstacle::new(Shape::Ellipse(Ellipse { semi_axes }), DVec2::ZERO, 0.0);
                 let polygon = CircumscribedPolygon::around(&local, self.collider_tolerance);
                 self.max_collider_deviation = self.max_collider_deviation.max(polygon.deviation);
-                ColliderBuilder::convex_polyline(polygon.vertices).expect("a circumscribed polygon is convex")
+                convex_collider(polygon.vertices)
             }
         };
         self.colliders.insert_with_parent(
@@ -363,17 +365,29 @@ impl PhysicsWorld {
         let pair = self.narrow_phase.contact_pair(a, b)?;
         let first = &self.colliders[pair.collider1];
         let mut best: Option<ContactSample> = None;
+        let mut impulse: f64 = 0.0;
         for manifold in pair.manifolds() {
             for point in &manifold.points {
+                impulse = impulse.max(point.data.impulse);
                 let depth = -point.dist;
                 if best.is_none_or(|b| depth > b.depth) {
                     best = Some(ContactSample {
                         point: first.position() * point.local_p1,
                         depth,
+                        impulse: 0.0,
                     });
                 }
             }
         }
-        best
+        best.map(|b| ContactSample { impulse, ..b })
     }
+}
+
+/// A collider for a convex polygon. For exponents near 1 a superellipse's tangent
+/// polygon has nearly coincident vertices, which the ordered-polyline constructor
+/// rejects; the hull of the same points is the same polygon.
+fn convex_collider(vertices: Vec<DVec2>) -> ColliderBuilder {
+    ColliderBuilder::convex_hull(&vertices)
+        .or_else(|| ColliderBuilder::convex_polyline(vertices))
+        .expect("the tangent polygon of a strictly convex shape has a non-degenerate hull")
 }

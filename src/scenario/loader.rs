@@ -4,6 +4,7 @@ use std::ops::Range;
 use std::path::Path;
 
 use glam::DVec2;
+use swarmsim_api::ContactThresholds;
 
 use crate::geometry::{
     Circle, CircumscribedPolygon, Ellipse, Obstacle, ObstacleIndex, Shape, Superellipse,
@@ -101,9 +102,6 @@ fn field_named_in(message: &str) -> Option<&str> {
 /// `duration`.
 const MAX_STEPS: f64 = 1e12;
 
-/// A robot closer than this to an obstacle's contact shape or to another robot counts as
-/// touching it (m): exact zero gaps do not survive rounding, so "touching" needs a margin.
-pub const TOUCHING_TOLERANCE: f64 = 1e-9;
 
 struct Checker<'a> {
     path: &'a Path,
@@ -286,7 +284,7 @@ impl Checker<'_> {
             let placed = spawn_group(
                 group,
                 radius,
-                max_deviation.max(tolerance) + TOUCHING_TOLERANCE,
+                max_deviation.max(tolerance) + ContactThresholds::TOUCH,
                 &index,
                 &robots,
                 &mut rng,
@@ -387,7 +385,7 @@ impl Checker<'_> {
             return Err(self.error(&key("count"), 0, "must be at least 1"));
         }
         let spacing = self.positive(&key("min_spacing"), group.min_spacing)?;
-        if spacing <= 2.0 * radius + TOUCHING_TOLERANCE {
+        if spacing <= 2.0 * radius + ContactThresholds::TOUCH {
             return Err(self.error(
                 &key("min_spacing"),
                 spacing,
@@ -484,12 +482,12 @@ impl Checker<'_> {
             }
         };
         let position = |r: &RobotInit| format!("[{}, {}]", r.position.x, r.position.y);
-        let reach = radius + deviations.iter().copied().fold(0.0, f64::max) + TOUCHING_TOLERANCE;
+        let reach = radius + deviations.iter().copied().fold(0.0, f64::max) + ContactThresholds::TOUCH;
         for (i, r) in robots.iter().enumerate() {
             let mut clash: Option<(u32, f64)> = None;
             obstacles.for_each_near(r.position, reach, |j, o| {
                 let gap = o.project(r.position).signed_distance - radius;
-                if clash.is_none() && gap <= deviations[j as usize] + TOUCHING_TOLERANCE {
+                if clash.is_none() && gap <= deviations[j as usize] + ContactThresholds::TOUCH {
                     clash = Some((j, gap));
                 }
             });
@@ -500,13 +498,14 @@ impl Checker<'_> {
                     &key,
                     position(r),
                     &format!(
-                        "{who} starts {how} obstacle {j} (obstacles[{j}]): its gap is {gap:.3e} m and must exceed {:.3e} m (the contact polygon's deviation from the true shape, plus {TOUCHING_TOLERANCE:e} m)",
-                        deviations[j as usize] + TOUCHING_TOLERANCE
+                        "{who} starts {how} obstacle {j} (obstacles[{j}]): its gap is {gap:.3e} m and must exceed {:.3e} m (the contact polygon's deviation from the true shape, plus {:e} m)",
+                        deviations[j as usize] + ContactThresholds::TOUCH,
+                        ContactThresholds::TOUCH
                     ),
                 ));
             }
         }
-        let contact = 2.0 * radius + TOUCHING_TOLERANCE;
+        let contact = 2.0 * radius + ContactThresholds::TOUCH;
         let mut grid = swarmsim_api::NeighborGrid::default();
         grid.rebuild(contact, robots.iter().map(|r| (r.position, r.velocity)));
         for (i, r) in robots.iter().enumerate() {

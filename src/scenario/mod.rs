@@ -9,7 +9,7 @@ mod spawn;
 mod validated_scenario;
 
 pub use key_locator::locate as locate_key;
-pub use loader::{ScenarioOverrides, TOUCHING_TOLERANCE, load_scenario, parse_scenario};
+pub use loader::{ScenarioOverrides, load_scenario, parse_scenario};
 pub use scenario_error::ScenarioError;
 pub use schema::{
     ControllerSection, ObstacleEntry, ObstacleFields, OutputSection, RobotDefaults, RobotEntry,
