@@ -247,18 +247,9 @@ impl Simulation {
 
         let mut step = Schedule::new(StepSchedule);
         step.set_executor(SingleThreadedExecutor::new());
-        step.configure_sets(
-            (
-                StepSystems::Sense,
-                StepSystems::Control,
-                StepSystems::Actuate,
-                StepSystems::Physics,
-                StepSystems::Writeback,
-                StepSystems::Events,
-                StepSystems::Record,
-            )
-                .chain(),
-        );
+        for pair in StepSystems::IN_ORDER.windows(2) {
+            step.configure_sets(pair[0].before(pair[1]));
+        }
         step.configure_sets((StepSystems::Physics, StepSystems::Writeback, StepSystems::Events).run_if(not_final));
         step.add_systems(
             (message_update_system, rebuild_neighbor_grid, sense, monitor_gaps, snapshot_for_traps)
@@ -280,7 +271,7 @@ impl Simulation {
         step.add_systems(detect_collisions.in_set(StepSystems::Events));
         step.add_systems(record_events.in_set(StepSystems::Record));
         if options.time_stages {
-            let stages = StageTimer::STAGES;
+            let stages = StepSystems::IN_ORDER;
             step.add_systems((|w: &mut World| mark_stage_boundary(w, 0)).before(stages[0]));
             for i in 1..stages.len() {
                 step.add_systems(

@@ -9,23 +9,12 @@ use swarmsim_api::StepSystems;
 #[derive(Resource, Debug, Default, Clone)]
 pub struct StageTimer {
     last: Option<Instant>,
-    /// Total time per stage, in [`StageTimer::STAGES`] order.
-    pub totals: [Duration; 7],
+    /// Total time per stage, in [`StepSystems::IN_ORDER`] order.
+    pub totals: [Duration; StepSystems::IN_ORDER.len()],
 }
 
 impl StageTimer {
-    /// The stages, in run order.
-    pub const STAGES: [StepSystems; 7] = [
-        StepSystems::Sense,
-        StepSystems::Control,
-        StepSystems::Actuate,
-        StepSystems::Physics,
-        StepSystems::Writeback,
-        StepSystems::Events,
-        StepSystems::Record,
-    ];
-
-    /// The lower-case stage names, in the same order.
+    /// The lower-case stage names, in [`StepSystems::IN_ORDER`] order.
     pub const NAMES: [&'static str; 7] = ["sense", "control", "actuate", "physics", "writeback", "events", "record"];
 }
 

@@ -24,3 +24,16 @@ pub enum StepSystems {
     /// Output rows, metrics and stop conditions.
     Record,
 }
+
+impl StepSystems {
+    /// Every stage, in run order.
+    pub const IN_ORDER: [StepSystems; 7] = [
+        StepSystems::Sense,
+        StepSystems::Control,
+        StepSystems::Actuate,
+        StepSystems::Physics,
+        StepSystems::Writeback,
+        StepSystems::Events,
+        StepSystems::Record,
+    ];
+}
