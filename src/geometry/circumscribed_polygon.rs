@@ -22,13 +22,19 @@ impl CircumscribedPolygon {
     pub const MIN_VERTICES: usize = 16;
     /// Refinement stops here even if the tolerance is not met.
     pub const MAX_VERTICES: usize = 4096;
+    /// How far every edge is moved out from its tangent line (m). Tangent points and
+    /// vertices are rounded, so an exact tangent polygon can cut into the shape by an
+    /// ulp or so; a nanometre covers the rounding of coordinates up to 1e5 m and is
+    /// included in the reported deviation.
+    pub const ROUNDING_MARGIN: f64 = 1e-9;
 
     /// The coarsest polygon, doubling the vertex count from [`Self::MIN_VERTICES`],
     /// whose deviation from `obstacle` is at most `tolerance`.
     ///
-    /// Edges lie on tangent lines at evenly spaced outward-normal angles. The distance
-    /// from a point to a convex set is convex along a segment, so the largest deviation of
-    /// the polygon is at a vertex, where the exact projection measures it.
+    /// Edges lie on tangent lines at evenly spaced outward-normal angles, moved out by
+    /// [`Self::ROUNDING_MARGIN`]. The distance from a point to a convex set is convex
+    /// along a segment, so the largest deviation of the polygon is at a vertex, where the
+    /// exact projection measures it.
     pub fn around(obstacle: &Obstacle, tolerance: f64) -> Self {
         let mut count = Self::MIN_VERTICES;
         loop {
@@ -48,7 +54,7 @@ impl CircumscribedPolygon {
                 let beta = step * i as f64;
                 let normal = DVec2::from_angle(beta);
                 let point = obstacle.point_with_normal(beta);
-                (normal, normal.dot(point))
+                (normal, normal.dot(point) + Self::ROUNDING_MARGIN)
             })
             .collect();
         let vertices: Vec<DVec2> = (0..count)

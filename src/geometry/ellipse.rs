@@ -1,4 +1,5 @@
-//! Ellipse obstacles: the closest boundary point by Eberly's robust bisection.
+//! Ellipse obstacles: the closest boundary point by Eberly's reduction to one monotone
+//! root, found by Newton's method.
 
 use glam::DVec2;
 
@@ -15,8 +16,8 @@ impl Ellipse {
     /// The boundary point closest to `q` (local frame).
     ///
     /// The method is D. Eberly's, "Distance from a point to an ellipse": reflect into the
-    /// first quadrant, then bisect the one root of a monotone function. It has no
-    /// starting guess to get wrong and works inside, outside and on the axes.
+    /// first quadrant, then find the one root of a monotone convex function, where
+    /// Newton's method cannot go astray. It works inside, outside and on the axes.
     pub fn closest_point(&self, q: DVec2) -> BoundaryPoint {
         let (a, b) = (self.semi_axes.x, self.semi_axes.y);
         let y = q.abs();
@@ -66,8 +67,10 @@ fn first_quadrant(e0: f64, e1: f64, y0: f64, y1: f64) -> (f64, f64, bool) {
                 return (y0, y1, false);
             }
             let r0 = (e0 / e1) * (e0 / e1);
-            let sbar = root(r0, z0, z1, g);
-            (r0 * y0 / (sbar + r0), y1 / (sbar + 1.0), inside)
+            // r0 - 1 without cancellation, for near-circles.
+            let shift = (e0 - e1) * (e0 + e1) / (e1 * e1);
+            let t = root(r0 * z0, shift, z1, g);
+            (r0 * y0 / (t + shift), y1 / t, inside)
         } else {
             (0.0, e1, inside)
         }
@@ -83,28 +86,53 @@ fn first_quadrant(e0: f64, e1: f64, y0: f64, y1: f64) -> (f64, f64, bool) {
     }
 }
 
-/// The unique root `s` of `(r0 z0/(s + r0))^2 + (z1/(s + 1))^2 - 1` by bisection.
-fn root(r0: f64, z0: f64, z1: f64, g: f64) -> f64 {
-    let n0 = r0 * z0;
-    let mut s0 = z1 - 1.0;
-    let mut s1 = if g < 0.0 { 0.0 } else { n0.hypot(z1) - 1.0 };
-    let mut s = 0.0;
-    // Bisection halves the bracket each pass; 1100 passes exhaust every f64 bracket.
-    for _ in 0..1100 {
-        s = 0.5 * (s0 + s1);
-        if s == s0 || s == s1 {
-            break;
-        }
-        let ratio0 = n0 / (s + r0);
-        let ratio1 = z1 / (s + 1.0);
-        let gs = ratio0 * ratio0 + ratio1 * ratio1 - 1.0;
-        if gs > 0.0 {
-            s0 = s;
-        } else if gs < 0.0 {
-            s1 = s;
-        } else {
-            break;
-        }
+/// The unique root `t` of `F(t) = (r0 z0/(t + shift))^2 + (z1/t)^2 - 1`, where
+/// `shift = r0 - 1 >= 0`.
+///
+/// This is Eberly's function of `s = t - 1`, moved so the unknown is its distance from
+/// the pole: near the major axis the root is of the order of `z1`, which `s` near -1
+/// could not hold to more than a few digits, and the point's `x1 = y1/t` would be off
+/// the boundary.
+///
+/// Eberly bisects `[z1, t1]`; Newton's method is much faster and just as safe here: `F`
+/// is decreasing and convex on `t > 0`, so a Newton step from any point lands at or left
+/// of the root, and from the left the iterates rise monotonically to it. One step from
+/// the right end of the bracket gives a start far closer than its left end.
+fn root(n0: f64, shift: f64, z1: f64, g: f64) -> f64 {
+    let f_and_slope = |t: f64| {
+        let ratio0 = n0 / (t + shift);
+        let ratio1 = z1 / t;
+        let f = ratio0 * ratio0 + ratio1 * ratio1 - 1.0;
+        let slope = -2.0 * (ratio0 * ratio0 / (t + shift) + ratio1 * ratio1 / t);
+        (f, slope)
+    };
+    let t0 = z1;
+    let t1 = if g < 0.0 { 1.0 } else { n0.hypot(z1) };
+    let (f1, slope1) = f_and_slope(t1);
+    if f1 == 0.0 {
+        return t1;
     }
-    s
+    let mut t = (t1 - f1 / slope1).max(t0);
+    // Quadratic convergence: a few passes from this start; the cap only guards the
+    // monotone phase far from the root, where each step still grows `t` by half.
+    for _ in 0..200 {
+        let (f, slope) = f_and_slope(t);
+        let step = -f / slope;
+        if step.is_nan() || step <= 0.0 {
+            // At the root to rounding (or just past it, which convexity rules out
+            // except by rounding).
+            break;
+        }
+        let next = t + step;
+        if next == t || step <= NEWTON_STEP_TOLERANCE * t {
+            t = next;
+            break;
+        }
+        t = next;
+    }
+    t
 }
+
+/// Relative step at which Newton stops; the next error is then of the order of its
+/// square.
+const NEWTON_STEP_TOLERANCE: f64 = 1e-10;

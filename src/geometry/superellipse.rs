@@ -1,12 +1,9 @@
-//! Superellipse obstacles `|x/a|^n + |y/b|^n = 1`, n > 1: closest point by bracketed
-//! root finding on the outward-normal angle.
-
-use std::f64::consts::FRAC_PI_2;
+//! Superellipse obstacles `|x/a|^n + |y/b|^n = 1`, n > 1: closest point by safeguarded
+//! Newton iteration on a graph parametrisation of each half of the first-quadrant arc.
 
 use glam::DVec2;
 
 use super::boundary_point::BoundaryPoint;
-use super::bracketed_root::bracketed_root;
 
 /// An axis-aligned superellipse centred at the local origin.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -17,36 +14,47 @@ pub struct Superellipse {
     pub exponent: f64,
 }
 
-/// Samples of the normal angle used to bracket every critical point for a query point
-/// inside the shape, where the distance can have several local minima.
-const INTERIOR_SAMPLES: usize = 256;
+/// Samples per half-arc used to bracket every critical point for a query point inside
+/// the shape, where the distance can have several local minima.
+const INTERIOR_SAMPLES: usize = 128;
 
-/// Width (rad) of the normal-angle bracket at which root finding stops; the boundary
-/// point then moves by at most this times the largest radius of curvature.
-const ROOT_TOLERANCE: f64 = 1e-14;
+/// Newton stops once its next step is below this (in the half-arc parameter, which
+/// spans at most `[0, 1]`) and takes it. Convergence is quadratic there, so the error
+/// left is of the order of the step squared; where it is not (a double root), the step
+/// still bounds the error.
+const STEP_TOLERANCE: f64 = 1e-9;
+
+/// Iteration cap of the safeguarded Newton method; bisection alone needs about 30
+/// passes to reach [`STEP_TOLERANCE`], so the cap only guards against a NaN.
+const MAX_ITERATIONS: usize = 100;
 
 impl Superellipse {
     /// The boundary point closest to `q` (local frame).
     ///
-    /// The boundary is parametrised by the angle `beta` of its outward normal. For `q` in
-    /// the first quadrant the closest point lies on the first-quadrant arc (the shape is
-    /// symmetric about both axes), where `g(beta) = (q - P(beta)) x n(beta)` vanishes
-    /// exactly at the critical points of the distance. `g(0) <= 0 <= g(pi/2)`.
+    /// For `q` in the first quadrant the closest point lies on the first-quadrant arc
+    /// (the shape is symmetric about both axes). That arc is split where `|x/a| = |y/b|`
+    /// into two halves, each the graph of a function of one normalised coordinate: near
+    /// the x axis `x/a = (1 - (y/b)^n)^(1/n)` with `|d(x/a)/d(y/b)| <= 1`, and the same with
+    /// the axes swapped near the y axis. A parameter that moves the point at a bounded
+    /// rate resolves the flat sides of a boxy shape (`n > 2`), where the outward-normal
+    /// angle hardly changes over a long stretch of boundary. For `n < 2` the parameter is
+    /// `(y/b)^(n-1)` instead, which tracks the normal near the sharply curved axis ends.
     ///
-    /// Outside the shape `g` has exactly one root: every exterior point lies on the
-    /// outward normal ray of exactly one boundary point, and the inward rays of the
-    /// first-quadrant arc only reach points inside the shape. So bisection on the
-    /// bracket `[0, pi/2]` cannot pick a wrong root. Inside, all sign changes on a fine
-    /// grid are refined and the nearest wins.
+    /// The critical points of the distance are the roots of `(q - P) . P'`. Outside
+    /// the shape there is exactly one on the first-quadrant arc: every exterior point lies
+    /// on the outward normal ray of exactly one boundary point, and the inward normal rays
+    /// of that arc reach no exterior point of the first quadrant (the level function grows
+    /// with `|x|` and `|y|`). The sign at the split point picks the half, and safeguarded
+    /// Newton finds the root. Inside, all sign changes on a grid are refined and the
+    /// nearest wins.
     pub fn closest_point(&self, q: DVec2) -> BoundaryPoint {
         let y = q.abs();
         let inside = self.level(y) < 1.0;
-        let beta = if inside {
-            self.nearest_interior_root(y)
+        let p = if inside {
+            self.nearest_interior_point(y)
         } else {
-            self.refine_root(y, 0.0, FRAC_PI_2)
+            self.nearest_exterior_point(y)
         };
-        let p = self.point_with_normal(beta);
         BoundaryPoint {
             point: DVec2::new(p.x.copysign(q.x), p.y.copysign(q.y)),
             inside,
@@ -94,39 +102,296 @@ impl Superellipse {
         DVec2::new(a * big_a / norm, b * big_b / norm)
     }
 
-    /// `g(beta)`: positive when `q` lies counter-clockwise of the normal line at `P(beta)`.
-    fn normal_offset(&self, y: DVec2, beta: f64) -> f64 {
-        let (s, c) = beta.sin_cos();
-        let p = self.first_quadrant_point(c, s);
-        (y.x - p.x) * s - (y.y - p.y) * c
+    /// The two halves of the first-quadrant arc, for a first-quadrant query `y`: the one
+    /// next to the x axis, then the one next to the y axis.
+    fn halves(&self, y: DVec2) -> [HalfArc; 2] {
+        let (a, b) = (self.semi_axes.x, self.semi_axes.y);
+        let exponent = Exponent::new(self.exponent);
+        [
+            HalfArc::new(a, b, y, exponent, false),
+            HalfArc::new(b, a, y, exponent, true),
+        ]
     }
 
-    /// The root of `g` on `[lo, hi]`, where `g` changes sign.
-    fn refine_root(&self, y: DVec2, lo: f64, hi: f64) -> f64 {
-        let g = |beta: f64| self.normal_offset(y, beta);
-        bracketed_root(g, lo, hi, g(lo), g(hi), ROOT_TOLERANCE)
+    fn nearest_exterior_point(&self, y: DVec2) -> DVec2 {
+        let [near_x, near_y] = self.halves(y);
+        // At the split point both halves have slope -1, so this is the sign of the
+        // near-x half's residual there; the near-y half's is its negative.
+        let at_split = near_x.residual_at_split();
+        if at_split == 0.0 {
+            return near_x.point(near_x.u_split);
+        }
+        let arc = if at_split < 0.0 { near_x } else { near_y };
+        if arc.axis_residual() == 0.0 {
+            return arc.point(0.0);
+        }
+        let u = arc.root(0.0, arc.u_split, false, arc.radial_guess());
+        arc.point(u)
     }
 
-    fn nearest_interior_root(&self, y: DVec2) -> f64 {
-        let mut best = (f64::INFINITY, 0.0);
-        let mut consider = |beta: f64| {
-            let d = (self.point_with_normal(beta) - y).length_squared();
+    fn nearest_interior_point(&self, y: DVec2) -> DVec2 {
+        let mut best = (f64::INFINITY, DVec2::ZERO);
+        let mut consider = |p: DVec2| {
+            let d = (p - y).length_squared();
             if d < best.0 {
-                best = (d, beta);
+                best = (d, p);
             }
         };
-        consider(0.0);
-        consider(FRAC_PI_2);
-        let step = FRAC_PI_2 / INTERIOR_SAMPLES as f64;
-        let mut prev = self.normal_offset(y, 0.0);
-        for i in 1..=INTERIOR_SAMPLES {
-            let beta = step * i as f64;
-            let g = self.normal_offset(y, beta);
-            if (prev < 0.0) != (g < 0.0) {
-                consider(self.refine_root(y, beta - step, beta));
+        for arc in self.halves(y) {
+            consider(arc.point(0.0));
+            let step = arc.u_split / INTERIOR_SAMPLES as f64;
+            // On the axis (`f(0) = 0`) the axis point is critical by symmetry; the slope
+            // there tells whether the distance first falls, so that a minimum follows
+            // before the next sign change.
+            let (f_axis, slope_axis) = arc.residual(0.0);
+            let mut prev = (0.0, if f_axis == 0.0 { slope_axis } else { f_axis });
+            for i in 1..=INTERIOR_SAMPLES {
+                // The last sample is the split point itself, exactly.
+                let u = if i == INTERIOR_SAMPLES {
+                    arc.u_split
+                } else {
+                    step * i as f64
+                };
+                let f = arc.residual(u).0;
+                if f == 0.0 {
+                    consider(arc.point(u));
+                } else if prev.1 != 0.0 && (prev.1 < 0.0) != (f < 0.0) {
+                    let root = arc.root(prev.0, u, prev.1 < 0.0, 0.5 * (prev.0 + u));
+                    consider(arc.point(root));
+                }
+                prev = (u, f);
             }
-            prev = g;
         }
         best.1
+    }
+}
+
+/// Powers with the exponent `n`, with fast paths for the exponents scenario files
+/// usually give (integers, and `n = 2, 4` for roots), where `powf` would dominate.
+#[derive(Clone, Copy, Debug)]
+struct Exponent {
+    n: f64,
+    /// `n - 1`.
+    p: f64,
+    inv_n: f64,
+    inv_p: f64,
+    /// `n - 1` when it is a small integer.
+    integer_p: Option<i32>,
+}
+
+impl Exponent {
+    fn new(n: f64) -> Self {
+        let p = n - 1.0;
+        let integer_p = (p.fract() == 0.0 && p <= 16.0).then_some(p as i32);
+        Self {
+            n,
+            p,
+            inv_n: 1.0 / n,
+            inv_p: 1.0 / p,
+            integer_p,
+        }
+    }
+
+    /// `y^(n-1)` for `y >= 0`.
+    fn pow_p(&self, y: f64) -> f64 {
+        match self.integer_p {
+            Some(k) => y.powi(k),
+            None => (self.p * y.ln()).exp(),
+        }
+    }
+
+    /// `x^(1/n)` for `x >= 0`.
+    fn root_n(&self, x: f64) -> f64 {
+        if self.n == 2.0 {
+            x.sqrt()
+        } else if self.n == 4.0 {
+            x.sqrt().sqrt()
+        } else {
+            (x.ln() * self.inv_n).exp()
+        }
+    }
+
+    /// `u^(1/(n-1))` for `u >= 0`.
+    fn root_p(&self, u: f64) -> f64 {
+        (u.ln() * self.inv_p).exp()
+    }
+}
+
+/// One half of the first-quadrant arc, written as if it were the half next to the x
+/// axis: `X = (1 - Y^n)^(1/n)` for `0 <= Y <= 2^(-1/n)`, with `X = x/a`, `Y = y/b`. The
+/// half next to the y axis is the same with `a, b` and the query's coordinates swapped.
+#[derive(Clone, Copy, Debug)]
+struct HalfArc {
+    a: f64,
+    b: f64,
+    qx: f64,
+    qy: f64,
+    exponent: Exponent,
+    /// The parameter is `u = Y^(n-1)` (for `n < 2`) rather than `u = Y`.
+    slope_parameter: bool,
+    /// Built with the axes swapped: the half next to the y axis.
+    swapped: bool,
+    /// `2^(-1/n)`: `X` and `Y` at the split point.
+    split: f64,
+    /// The parameter at the split point.
+    u_split: f64,
+}
+
+/// A point of a [`HalfArc`] and the powers its residual needs.
+#[derive(Clone, Copy, Debug)]
+struct ArcPoint {
+    /// `X = x/a`.
+    big_x: f64,
+    /// `Y = y/b`.
+    big_y: f64,
+    /// `Y^(n-1)`.
+    y_p: f64,
+}
+
+impl HalfArc {
+    fn new(a: f64, b: f64, q: DVec2, exponent: Exponent, swapped: bool) -> Self {
+        let slope_parameter = exponent.n < 2.0;
+        let split = (-exponent.inv_n).exp2();
+        let (qx, qy) = if swapped { (q.y, q.x) } else { (q.x, q.y) };
+        Self {
+            a,
+            b,
+            qx,
+            qy,
+            exponent,
+            slope_parameter,
+            swapped,
+            split,
+            u_split: if slope_parameter {
+                (-exponent.p * exponent.inv_n).exp2()
+            } else {
+                split
+            },
+        }
+    }
+
+    fn at(&self, u: f64) -> ArcPoint {
+        let (big_y, y_p) = if self.slope_parameter {
+            (self.exponent.root_p(u), u)
+        } else {
+            (u, self.exponent.pow_p(u))
+        };
+        let big_x = self.exponent.root_n((1.0 - big_y * y_p).max(0.0));
+        ArcPoint { big_x, big_y, y_p }
+    }
+
+    /// The point at parameter `u`, in the unswapped first-quadrant frame.
+    fn point(&self, u: f64) -> DVec2 {
+        let at = self.at(u);
+        let (x, y) = (self.a * at.big_x, self.b * at.big_y);
+        if self.swapped {
+            DVec2::new(y, x)
+        } else {
+            DVec2::new(x, y)
+        }
+    }
+
+    /// `f(u) = (q - P) . dP/dY` and `df/du`. `f` is positive where moving away from
+    /// the axis brings `P` closer to `q`.
+    fn residual(&self, u: f64) -> (f64, f64) {
+        let ArcPoint { big_x, big_y, y_p } = self.at(u);
+        let (a, b, p) = (self.a, self.b, self.exponent.p);
+        // X^n = 1 - Y^n, so X^(n-1) and X^(1-2n) need no further powers.
+        let x_n = 1.0 - big_y * y_p;
+        let inv_x_n = 1.0 / x_n;
+        let dx = -y_p * big_x * inv_x_n;
+        let rx = self.qx - a * big_x;
+        let ry = self.qy - b * big_y;
+        let f = rx * a * dx + ry * b;
+        // X'' = -(n-1) Y^(n-2) X^(1-2n); with dY/du folded in, it stays finite at Y = 0.
+        let x_1_2n = big_x * inv_x_n * inv_x_n;
+        let (dy_du, ddx_dy_du) = if self.slope_parameter {
+            let dy_du = if u > 0.0 { big_y / (p * u) } else { 0.0 };
+            (dy_du, -x_1_2n)
+        } else {
+            let y_pm1 = if big_y > 0.0 {
+                y_p / big_y
+            } else if p == 1.0 {
+                1.0
+            } else {
+                0.0
+            };
+            (1.0, -p * y_pm1 * x_1_2n)
+        };
+        let df = -(a * a * dx * dx + b * b) * dy_du + rx * a * ddx_dy_du;
+        (f, df)
+    }
+
+    /// `f` at the axis end `Y = 0`, where `dP/dY = (0, b)`.
+    fn axis_residual(&self) -> f64 {
+        self.qy * self.b
+    }
+
+    /// The sign of `f` at the split point, where `dP/dY = (-a, b)`.
+    fn residual_at_split(&self) -> f64 {
+        let m = self.split;
+        (self.qy - self.b * m) * self.b - (self.qx - self.a * m) * self.a
+    }
+
+    /// The parameter of the boundary point on the ray from the centre through `q`,
+    /// clamped to this half: a start within the bracket that is close for points near
+    /// the boundary.
+    fn radial_guess(&self) -> f64 {
+        // On the ray Y/X = r, and X^n + Y^n = 1 gives Y = r / (1 + r^n)^(1/n).
+        let r = ((self.qy / self.b) / (self.qx / self.a)).min(1.0);
+        let r_n = r * self.exponent.pow_p(r);
+        let big_y = r / self.exponent.root_n(1.0 + r_n);
+        if self.slope_parameter {
+            self.exponent.pow_p(big_y)
+        } else {
+            big_y
+        }
+    }
+
+    /// A root of `f` in `[lo, hi]`, where `f` changes sign (`rising` when `f(lo) < 0`),
+    /// from `start`.
+    ///
+    /// Newton's method with a bracket (as in Numerical Recipes' `rtsafe`): a step that
+    /// would leave the bracket, or fails to halve the step before last, is replaced by
+    /// bisection, so it converges whatever the shape of `f`.
+    fn root(&self, mut lo: f64, mut hi: f64, rising: bool, start: f64) -> f64 {
+        let mut u = if start > lo && start < hi {
+            start
+        } else {
+            0.5 * (lo + hi)
+        };
+        let mut step_before = hi - lo;
+        let mut step = step_before;
+        for _ in 0..MAX_ITERATIONS {
+            let (f, df) = self.residual(u);
+            if f == 0.0 {
+                return u;
+            }
+            if (f < 0.0) == rising {
+                lo = u;
+            } else {
+                hi = u;
+            }
+            let newton = u - f / df;
+            if (f / df).abs() < STEP_TOLERANCE {
+                // Within tolerance of `u`, which is in the bracket; the clamp keeps it
+                // there when `df` is tiny and of the wrong sign.
+                return newton.clamp(lo, hi);
+            }
+            let in_bracket = newton > lo && newton < hi;
+            if !in_bracket || (2.0 * f).abs() > (step_before * df).abs() {
+                step_before = step;
+                step = 0.5 * (hi - lo);
+                u = lo + step;
+            } else {
+                step_before = step;
+                step = f / df;
+                u = newton;
+            }
+            if step.abs() < STEP_TOLERANCE {
+                break;
+            }
+        }
+        u
     }
 }
