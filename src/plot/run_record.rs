@@ -1,0 +1,113 @@
+//! A run directory read back: scenario, trajectory, collisions and the summary's traps.
+
+use std::path::{Path, PathBuf};
+
+use serde::Deserialize;
+
+use crate::scenario::{Scenario, ScenarioOverrides, parse_scenario};
+
+use super::collision_events::{CollisionEvent, read_collision_events};
+use super::plot_error::PlotError;
+use super::trajectory_table::TrajectoryTable;
+
+/// A robot the summary reports as trapped.
+#[derive(Clone, Copy, Debug, PartialEq, Deserialize)]
+pub struct TrappedMark {
+    /// Robot id.
+    pub robot: u32,
+    /// Final position x (m).
+    pub x: f64,
+    /// Final position y (m).
+    pub y: f64,
+}
+
+/// The parts of `summary.json` the figures use.
+#[derive(Clone, Debug, PartialEq, Deserialize)]
+pub struct SummaryExcerpt {
+    /// Scenario name.
+    pub scenario: String,
+    /// Seed the run used (it may differ from the file's after `--seed`).
+    pub seed: u64,
+    /// Simulated time (s).
+    pub sim_time: f64,
+    /// Trapped robots.
+    pub trapped: TrappedExcerpt,
+}
+
+/// `summary.trapped`, reduced to the robots.
+#[derive(Clone, Debug, PartialEq, Deserialize)]
+pub struct TrappedExcerpt {
+    /// Each trapped robot.
+    pub robots: Vec<TrappedMark>,
+}
+
+/// Everything a figure or a replay needs from one run directory.
+#[derive(Clone, Debug)]
+pub struct RunRecord {
+    /// The run directory.
+    pub dir: PathBuf,
+    /// The scenario as run: the copy in the directory, with the run's seed and duration.
+    pub scenario: Scenario,
+    /// The summary excerpt.
+    pub summary: SummaryExcerpt,
+    /// The trajectory; `None` when the run was made with `output.trajectory = false`.
+    pub trajectory: Option<TrajectoryTable>,
+    /// Collisions, in time order.
+    pub collisions: Vec<CollisionEvent>,
+}
+
+impl RunRecord {
+    /// Reads `dir`, which `swarmsim run` wrote.
+    pub fn load(dir: &Path) -> Result<Self, PlotError> {
+        let read = |name: &str| {
+            let path = dir.join(name);
+            std::fs::read_to_string(&path)
+                .map(|text| (path.clone(), text))
+                .map_err(|e| PlotError::Read {
+                    path,
+                    message: e.to_string(),
+                })
+        };
+        let (summary_path, summary_text) = read("summary.json")?;
+        let summary: SummaryExcerpt =
+            serde_json::from_str(&summary_text).map_err(|e| PlotError::Format {
+                path: summary_path,
+                line: e.line() as u64,
+                message: e.to_string(),
+            })?;
+        let (scenario_path, scenario_text) = read("scenario.toml")?;
+        let overrides = ScenarioOverrides {
+            duration: Some(summary.sim_time),
+            seed: Some(summary.seed),
+        };
+        let scenario = parse_scenario(&scenario_path, scenario_text, overrides).map_err(|e| {
+            PlotError::Format {
+                path: scenario_path.clone(),
+                line: e.location.map_or(0, |(line, _)| line as u64),
+                message: e.to_string(),
+            }
+        })?;
+        let trajectory_path = dir.join("trajectory.csv");
+        let trajectory = if trajectory_path.exists() {
+            Some(TrajectoryTable::read(
+                &trajectory_path,
+                scenario.robots.len(),
+            )?)
+        } else {
+            None
+        };
+        let collisions = read_collision_events(&dir.join("events.csv"))?;
+        Ok(Self {
+            dir: dir.to_path_buf(),
+            scenario,
+            summary,
+            trajectory,
+            collisions,
+        })
+    }
+
+    /// Number of robots.
+    pub fn robots(&self) -> usize {
+        self.scenario.robots.len()
+    }
+}

@@ -1,0 +1,254 @@
+//! `trajectory.csv` read back into frames: every robot's state at every recorded time.
+
+use std::path::Path;
+
+use super::plot_error::PlotError;
+
+/// One robot at one recorded time. Stored in `f32`: a 1,000-robot run with thousands of
+/// frames must fit in memory, and single precision is far finer than a pixel or a
+/// quantised replay position.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RobotSample {
+    /// Position x (m).
+    pub x: f32,
+    /// Position y (m).
+    pub y: f32,
+    /// Velocity x (m/s).
+    pub vx: f32,
+    /// Velocity y (m/s).
+    pub vy: f32,
+    /// Gap to the closest sensed obstacle (m); NaN when nothing is sensed.
+    pub gap: f32,
+    /// Index of that obstacle; `None` when nothing is sensed.
+    pub obstacle: Option<u32>,
+}
+
+impl RobotSample {
+    /// A robot with no row at this time (it never happens with files the simulator
+    /// writes, but a hand-edited file must not shift the other robots).
+    const ABSENT: RobotSample = RobotSample {
+        x: f32::NAN,
+        y: f32::NAN,
+        vx: f32::NAN,
+        vy: f32::NAN,
+        gap: f32::NAN,
+        obstacle: None,
+    };
+
+    /// `true` when the row existed.
+    pub fn is_present(&self) -> bool {
+        !self.x.is_nan()
+    }
+}
+
+/// All recorded frames, robots in id order within each frame.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TrajectoryTable {
+    /// Recorded times (s), increasing.
+    pub times: Vec<f64>,
+    /// Number of robots per frame.
+    pub robots: usize,
+    /// `samples[frame * robots + robot]`.
+    pub samples: Vec<RobotSample>,
+}
+
+/// Column positions in the header.
+struct Columns {
+    t: usize,
+    robot: usize,
+    x: usize,
+    y: usize,
+    vx: usize,
+    vy: usize,
+    gap: usize,
+    obstacle: usize,
+}
+
+impl TrajectoryTable {
+    /// Reads `path`, which holds rows for robots `0..robots`.
+    pub fn read(path: &Path, robots: usize) -> Result<Self, PlotError> {
+        let read_error = |message: String| PlotError::Read {
+            path: path.to_path_buf(),
+            message,
+        };
+        let mut reader = csv::ReaderBuilder::new()
+            .has_headers(true)
+            .from_path(path)
+            .map_err(|e| read_error(e.to_string()))?;
+        let header = reader
+            .byte_headers()
+            .map_err(|e| read_error(e.to_string()))?
+            .clone();
+        let column = |name: &str| {
+            header
+                .iter()
+                .position(|h| h == name.as_bytes())
+                .ok_or_else(|| PlotError::Format {
+                    path: path.to_path_buf(),
+                    line: 1,
+                    message: format!("no `{name}` column"),
+                })
+        };
+        let columns = Columns {
+            t: column("t")?,
+            robot: column("robot")?,
+            x: column("x")?,
+            y: column("y")?,
+            vx: column("vx")?,
+            vy: column("vy")?,
+            gap: column("gap")?,
+            obstacle: column("obstacle")?,
+        };
+        let mut table = TrajectoryTable {
+            times: Vec::new(),
+            robots,
+            samples: Vec::new(),
+        };
+        let mut record = csv::ByteRecord::new();
+        let mut line = 1u64;
+        loop {
+            match reader.read_byte_record(&mut record) {
+                Ok(false) => break,
+                Ok(true) => {}
+                Err(e) => return Err(read_error(e.to_string())),
+            }
+            line += 1;
+            let format_error = |message: String| PlotError::Format {
+                path: path.to_path_buf(),
+                line,
+                message,
+            };
+            let t = number(&record, columns.t).map_err(&format_error)?;
+            let robot = number(&record, columns.robot).map_err(&format_error)? as usize;
+            if robot >= robots {
+                return Err(format_error(format!(
+                    "robot {robot}, but the scenario has {robots} robots"
+                )));
+            }
+            if table.times.last() != Some(&t) {
+                if table.times.last().is_some_and(|&last| t < last) {
+                    return Err(format_error(format!("time {t} goes backwards")));
+                }
+                table.times.push(t);
+                table
+                    .samples
+                    .resize(table.times.len() * robots, RobotSample::ABSENT);
+            }
+            let frame = table.times.len() - 1;
+            table.samples[frame * robots + robot] = RobotSample {
+                x: number(&record, columns.x).map_err(&format_error)? as f32,
+                y: number(&record, columns.y).map_err(&format_error)? as f32,
+                vx: number(&record, columns.vx).map_err(&format_error)? as f32,
+                vy: number(&record, columns.vy).map_err(&format_error)? as f32,
+                gap: optional_number(&record, columns.gap)
+                    .map_err(&format_error)?
+                    .map_or(f32::NAN, |g| g as f32),
+                obstacle: optional_number(&record, columns.obstacle)
+                    .map_err(&format_error)?
+                    .map(|o| o as u32),
+            };
+        }
+        Ok(table)
+    }
+
+    /// Number of recorded frames.
+    pub fn frames(&self) -> usize {
+        self.times.len()
+    }
+
+    /// Robot `robot` at frame `frame`.
+    pub fn sample(&self, frame: usize, robot: usize) -> &RobotSample {
+        &self.samples[frame * self.robots + robot]
+    }
+
+    /// All robots at frame `frame`.
+    pub fn frame(&self, frame: usize) -> &[RobotSample] {
+        &self.samples[frame * self.robots..(frame + 1) * self.robots]
+    }
+
+    /// Robot `robot` over time: `(t, sample)` for every frame where it has a row.
+    pub fn robot_series(&self, robot: usize) -> impl Iterator<Item = (f64, &RobotSample)> + '_ {
+        self.times
+            .iter()
+            .enumerate()
+            .map(move |(frame, &t)| (t, self.sample(frame, robot)))
+            .filter(|(_, s)| s.is_present())
+    }
+
+    /// The frame whose time is closest to `t` (the earlier one on a tie).
+    pub fn frame_at(&self, t: f64) -> usize {
+        let after = self.times.partition_point(|&ft| ft < t);
+        if after == 0 {
+            return 0;
+        }
+        let before = after - 1;
+        match self.times.get(after) {
+            Some(&next) if next - t < t - self.times[before] => after,
+            _ => before,
+        }
+    }
+}
+
+fn field(record: &csv::ByteRecord, index: usize) -> Result<&str, String> {
+    let bytes = record
+        .get(index)
+        .ok_or_else(|| format!("only {} fields", record.len()))?;
+    std::str::from_utf8(bytes).map_err(|_| format!("field {} is not UTF-8", index + 1))
+}
+
+fn number(record: &csv::ByteRecord, index: usize) -> Result<f64, String> {
+    let text = field(record, index)?;
+    text.trim()
+        .parse()
+        .map_err(|_| format!("field {} is `{text}`, not a number", index + 1))
+}
+
+fn optional_number(record: &csv::ByteRecord, index: usize) -> Result<Option<f64>, String> {
+    let text = field(record, index)?.trim();
+    if text.is_empty() {
+        Ok(None)
+    } else {
+        number(record, index).map(Some)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn frame_at_picks_the_nearest_frame_and_the_earlier_on_a_tie() {
+        let table = TrajectoryTable {
+            times: vec![0.0, 1.0, 2.0],
+            robots: 0,
+            samples: Vec::new(),
+        };
+        let frames: Vec<usize> = [-5.0, 0.4, 0.5, 0.6, 1.9, 7.0]
+            .iter()
+            .map(|&t| table.frame_at(t))
+            .collect();
+        assert_eq!(frames, vec![0, 0, 0, 1, 2, 2]);
+    }
+
+    #[test]
+    fn rows_are_grouped_into_frames_with_empty_gaps_as_nan() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("trajectory.csv");
+        std::fs::write(
+            &path,
+            "t,robot,x,y,vx,vy,ux,uy,gap,obstacle\n\
+             0.0,0,1,2,0.1,0,0,0,,\n0.0,1,3,4,0,0,0,0,0.25,2\n\
+             0.1,0,1.1,2,0.1,0,0,0,,\n0.1,1,3,4,0,0,0,0,0.2,2\n",
+        )
+        .unwrap();
+        let table = TrajectoryTable::read(&path, 2).unwrap();
+        assert_eq!(table.times, vec![0.0, 0.1]);
+        assert!(table.sample(0, 0).gap.is_nan() && table.sample(0, 0).obstacle.is_none());
+        assert_eq!(table.sample(1, 1).obstacle, Some(2));
+        assert_eq!(table.sample(1, 0).x, 1.1);
+        assert!(
+            TrajectoryTable::read(&path, 1).is_err(),
+            "robot 1 is beyond a one-robot run"
+        );
+    }
+}

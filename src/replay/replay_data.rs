@@ -1,0 +1,172 @@
+//! What a replay embeds: a small JSON description of the run, and the robots' positions
+//! and speed errors as quantised binary arrays.
+
+use glam::DVec2;
+use serde::Serialize;
+
+use crate::plot::{CollisionEventKind, RunRecord, TrajectoryTable, WorldBox, obstacle_outline};
+
+/// Most robot-frames embedded; longer runs keep every `stride`-th frame so the page
+/// stays a few tens of megabytes (5 bytes per robot-frame before base64).
+pub const MAX_EMBEDDED_SAMPLES: usize = 4_000_000;
+
+/// Quantised coordinate of a robot that has no row in a frame.
+pub const ABSENT_POSITION: u16 = u16::MAX;
+
+/// Obstacle outlines have chords of at most this fraction of the world box's larger
+/// side: below a pixel even when zoomed in several times.
+const OUTLINE_RESOLUTION: f64 = 1.0 / 5000.0;
+
+/// The run described in JSON for the viewer.
+#[derive(Serialize, Debug, Clone, PartialEq)]
+pub struct ReplayMeta {
+    /// Scenario name.
+    pub scenario: String,
+    /// Number of robots.
+    pub robots: usize,
+    /// Number of embedded frames.
+    pub frames: usize,
+    /// Recorded frames per embedded frame.
+    pub stride: usize,
+    /// Time of each embedded frame (s).
+    pub times: Vec<f64>,
+    /// Robot radius (m).
+    pub radius: f64,
+    /// Sensing range `delta_c` (m), measured from the robot's rim.
+    pub sensing_range: f64,
+    /// Desired velocity (m/s).
+    pub v_des: [f64; 2],
+    /// Speed error (m/s) shown with the last colour; larger errors saturate.
+    pub speed_error_cap: f64,
+    /// `[min_x, min_y, max_x, max_y]` (m): the quantisation box of positions.
+    pub bounds: [f64; 4],
+    /// Obstacle outlines, each `[x0, y0, x1, y1, ...]` (m), closed.
+    pub obstacles: Vec<Vec<f64>>,
+    /// Collisions `[t, kind, x, y]`, kind 0 robot-obstacle and 1 robot-robot, in time order.
+    pub collisions: Vec<[f64; 4]>,
+    /// Trapped robots `[id, x, y]`.
+    pub trapped: Vec<[f64; 3]>,
+}
+
+/// Everything a replay page embeds.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ReplayData {
+    /// The description.
+    pub meta: ReplayMeta,
+    /// Little-endian `u16` pairs `(x, y)` per robot per frame, `0..=65534` across
+    /// `meta.bounds`, [`ABSENT_POSITION`] for a missing row.
+    pub positions: Vec<u8>,
+    /// `|v - v_des|` per robot per frame, `0..=255` across `[0, speed_error_cap]`.
+    pub speed_errors: Vec<u8>,
+}
+
+impl ReplayData {
+    /// Packs `record`, whose trajectory is `table`.
+    pub fn pack(record: &RunRecord, table: &TrajectoryTable) -> Self {
+        let scenario = &record.scenario;
+        let robots = table.robots;
+        let stride = (table.frames() * robots)
+            .div_ceil(MAX_EMBEDDED_SAMPLES)
+            .max(1);
+        let frames: Vec<usize> = (0..table.frames()).step_by(stride).collect();
+        let v_des = scenario.controller.v_des;
+        let world = world_box(record, table);
+        let extent = (world.max - world.min).max(DVec2::splat(1e-9));
+        let error =
+            |s: &crate::plot::RobotSample| (DVec2::new(s.vx as f64, s.vy as f64) - v_des).length();
+        let cap = if v_des.length() > 0.0 {
+            v_des.length()
+        } else {
+            table
+                .samples
+                .iter()
+                .filter(|s| s.is_present())
+                .map(error)
+                .fold(0.0, f64::max)
+                .max(1e-3)
+        };
+        let mut positions = Vec::with_capacity(frames.len() * robots * 4);
+        let mut speed_errors = Vec::with_capacity(frames.len() * robots);
+        for &frame in &frames {
+            for s in table.frame(frame) {
+                let (qx, qy, qe) = if s.is_present() {
+                    let u = (DVec2::new(s.x as f64, s.y as f64) - world.min) / extent;
+                    let quantise = |v: f64| (v.clamp(0.0, 1.0) * 65534.0).round() as u16;
+                    let e = ((error(s) / cap).clamp(0.0, 1.0) * 255.0).round() as u8;
+                    (quantise(u.x), quantise(u.y), e)
+                } else {
+                    (ABSENT_POSITION, ABSENT_POSITION, 0)
+                };
+                positions.extend_from_slice(&qx.to_le_bytes());
+                positions.extend_from_slice(&qy.to_le_bytes());
+                speed_errors.push(qe);
+            }
+        }
+        let chord = OUTLINE_RESOLUTION * extent.max_element();
+        let round = |v: f64| (v * 1e5).round() / 1e5;
+        let meta = ReplayMeta {
+            scenario: record.summary.scenario.clone(),
+            robots,
+            frames: frames.len(),
+            stride,
+            times: frames.iter().map(|&f| table.times[f]).collect(),
+            radius: scenario.robot_radius,
+            sensing_range: scenario.sensing_range,
+            v_des: [v_des.x, v_des.y],
+            speed_error_cap: cap,
+            bounds: [world.min.x, world.min.y, world.max.x, world.max.y],
+            obstacles: scenario
+                .obstacles
+                .iter()
+                .map(|o| {
+                    obstacle_outline(o, chord)
+                        .into_iter()
+                        .flat_map(|p| [round(p.x), round(p.y)])
+                        .collect()
+                })
+                .collect(),
+            collisions: record
+                .collisions
+                .iter()
+                .map(|c| {
+                    let kind = match c.kind {
+                        CollisionEventKind::RobotObstacle => 0.0,
+                        CollisionEventKind::RobotRobot => 1.0,
+                    };
+                    [c.t, kind, round(c.x), round(c.y)]
+                })
+                .collect(),
+            trapped: record
+                .summary
+                .trapped
+                .robots
+                .iter()
+                .map(|t| [t.robot as f64, t.x, t.y])
+                .collect(),
+        };
+        Self {
+            meta,
+            positions,
+            speed_errors,
+        }
+    }
+}
+
+/// Every recorded position and every obstacle, with room for the sensing circles.
+fn world_box(record: &RunRecord, table: &TrajectoryTable) -> WorldBox {
+    let positions = table
+        .samples
+        .iter()
+        .filter(|s| s.is_present())
+        .map(|s| DVec2::new(s.x as f64, s.y as f64));
+    let obstacles = record.scenario.obstacles.iter().flat_map(|o| {
+        let h = o.aabb_half_extents();
+        [o.center - h, o.center + h]
+    });
+    WorldBox::around(positions.chain(obstacles))
+        .unwrap_or(WorldBox {
+            min: DVec2::splat(-1.0),
+            max: DVec2::splat(1.0),
+        })
+        .grown(record.scenario.robot_radius + record.scenario.sensing_range)
+}
