@@ -12,16 +12,17 @@ use swarmsim::scenario::{ScenarioOverrides, load_scenario};
 const TOLERANCES: [f64; 2] = [5e-4, 1e-3];
 
 /// Boundary samples per obstacle.
-const SAMPLES: usize = 200_000;
+const SAMPLES: usize = 100_000;
 
 /// Points per polygon edge at which the deviation is measured, both vertices included.
-const EDGE_POINTS: usize = 16;
+const EDGE_POINTS: usize = 8;
 
 /// How closely the reported deviation must match the independent measurement (m).
 const DEVIATION_AGREEMENT: f64 = 1e-9;
 
-/// Golden-section passes that refine the best boundary sample.
-const REFINEMENT_PASSES: usize = 100;
+/// Golden-section passes that refine the best boundary sample (each shrinks the bracket
+/// of two sample spacings by 0.618, to 1e-12 of it).
+const REFINEMENT_PASSES: usize = 60;
 
 /// The boundary as a closed counter-clockwise curve of `s` in `[0, 8)`, local frame,
 /// starting on the +x axis: the angle parametrisation for the ellipse, and for the

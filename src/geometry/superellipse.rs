@@ -49,11 +49,15 @@ impl Superellipse {
     /// nearest wins.
     pub fn closest_point(&self, q: DVec2) -> BoundaryPoint {
         let y = q.abs();
-        let inside = self.level(y) < 1.0;
+        let exponent = Exponent::new(self.exponent);
+        let z = y / self.semi_axes;
+        let norm = exponent.norm(z);
+        let inside = norm < 1.0;
         let p = if inside {
-            self.nearest_interior_point(y)
+            self.nearest_interior_point(y, exponent)
         } else {
-            self.nearest_exterior_point(y)
+            // The boundary point on the ray through q, in normalised coordinates.
+            self.nearest_exterior_point(y, exponent, z / norm)
         };
         BoundaryPoint {
             point: DVec2::new(p.x.copysign(q.x), p.y.copysign(q.y)),
@@ -69,7 +73,9 @@ impl Superellipse {
 
     /// `true` when `q` lies strictly inside.
     pub fn contains(&self, q: DVec2) -> bool {
-        self.level(q) < 1.0
+        // The same arithmetic as `closest_point`, so both agree on points within rounding
+        // of the boundary.
+        Exponent::new(self.exponent).norm((q / self.semi_axes).abs()) < 1.0
     }
 
     /// The boundary point whose outward normal has angle `beta`, for any `beta`.
@@ -104,32 +110,35 @@ impl Superellipse {
 
     /// The two halves of the first-quadrant arc, for a first-quadrant query `y`: the one
     /// next to the x axis, then the one next to the y axis.
-    fn halves(&self, y: DVec2) -> [HalfArc; 2] {
+    fn halves(&self, y: DVec2, exponent: Exponent) -> [HalfArc; 2] {
         let (a, b) = (self.semi_axes.x, self.semi_axes.y);
-        let exponent = Exponent::new(self.exponent);
         [
             HalfArc::new(a, b, y, exponent, false),
             HalfArc::new(b, a, y, exponent, true),
         ]
     }
 
-    fn nearest_exterior_point(&self, y: DVec2) -> DVec2 {
-        let [near_x, near_y] = self.halves(y);
+    fn nearest_exterior_point(&self, y: DVec2, exponent: Exponent, radial: DVec2) -> DVec2 {
+        let [near_x, near_y] = self.halves(y, exponent);
         // At the split point both halves have slope -1, so this is the sign of the
         // near-x half's residual there; the near-y half's is its negative.
         let at_split = near_x.residual_at_split();
         if at_split == 0.0 {
             return near_x.point(near_x.u_split);
         }
-        let arc = if at_split < 0.0 { near_x } else { near_y };
+        let (arc, radial_y) = if at_split < 0.0 {
+            (near_x, radial.y)
+        } else {
+            (near_y, radial.x)
+        };
         if arc.axis_residual() == 0.0 {
             return arc.point(0.0);
         }
-        let u = arc.root(0.0, arc.u_split, false, arc.radial_guess());
-        arc.point(u)
+        let start = arc.parameter_of(radial_y.min(arc.exponent.split));
+        arc.frame_point(arc.root(0.0, arc.u_split, false, start))
     }
 
-    fn nearest_interior_point(&self, y: DVec2) -> DVec2 {
+    fn nearest_interior_point(&self, y: DVec2, exponent: Exponent) -> DVec2 {
         let mut best = (f64::INFINITY, DVec2::ZERO);
         let mut consider = |p: DVec2| {
             let d = (p - y).length_squared();
@@ -137,14 +146,14 @@ impl Superellipse {
                 best = (d, p);
             }
         };
-        for arc in self.halves(y) {
+        for arc in self.halves(y, exponent) {
             consider(arc.point(0.0));
             let step = arc.u_split / INTERIOR_SAMPLES as f64;
             // On the axis (`f(0) = 0`) the axis point is critical by symmetry; the slope
             // there tells whether the distance first falls, so that a minimum follows
             // before the next sign change.
-            let (f_axis, slope_axis) = arc.residual(0.0);
-            let mut prev = (0.0, if f_axis == 0.0 { slope_axis } else { f_axis });
+            let axis = arc.residual(0.0);
+            let mut prev = (0.0, if axis.f == 0.0 { axis.df } else { axis.f });
             for i in 1..=INTERIOR_SAMPLES {
                 // The last sample is the split point itself, exactly.
                 let u = if i == INTERIOR_SAMPLES {
@@ -152,12 +161,12 @@ impl Superellipse {
                 } else {
                     step * i as f64
                 };
-                let f = arc.residual(u).0;
+                let f = arc.residual(u).f;
                 if f == 0.0 {
                     consider(arc.point(u));
                 } else if prev.1 != 0.0 && (prev.1 < 0.0) != (f < 0.0) {
                     let root = arc.root(prev.0, u, prev.1 < 0.0, 0.5 * (prev.0 + u));
-                    consider(arc.point(root));
+                    consider(arc.frame_point(root));
                 }
                 prev = (u, f);
             }
@@ -167,7 +176,8 @@ impl Superellipse {
 }
 
 /// Powers with the exponent `n`, with fast paths for the exponents scenario files
-/// usually give (integers, and `n = 2, 4` for roots), where `powf` would dominate.
+/// usually give (integers, `n = 2, 4` for roots, `1/(n-1)` an integer as for
+/// `n = 1.5`), where `exp` and `ln` would dominate.
 #[derive(Clone, Copy, Debug)]
 struct Exponent {
     n: f64,
@@ -177,19 +187,41 @@ struct Exponent {
     inv_p: f64,
     /// `n - 1` when it is a small integer.
     integer_p: Option<i32>,
+    /// `1/(n - 1)` when it is a small integer.
+    integer_inv_p: Option<i32>,
+    /// `2^(-1/n)`: `X = Y` where the first-quadrant arc is split.
+    split: f64,
+    /// `split^(n-1)`.
+    split_p: f64,
 }
 
 impl Exponent {
     fn new(n: f64) -> Self {
         let p = n - 1.0;
-        let integer_p = (p.fract() == 0.0 && p <= 16.0).then_some(p as i32);
+        let inv_n = 1.0 / n;
+        let inv_p = 1.0 / p;
+        let small_integer = |x: f64| (x.fract() == 0.0 && x <= 16.0).then_some(x as i32);
         Self {
             n,
             p,
-            inv_n: 1.0 / n,
-            inv_p: 1.0 / p,
-            integer_p,
+            inv_n,
+            inv_p,
+            integer_p: small_integer(p),
+            integer_inv_p: small_integer(inv_p),
+            split: (-inv_n).exp2(),
+            split_p: (-p * inv_n).exp2(),
         }
+    }
+
+    /// `(z.x^n + z.y^n)^(1/n)` for `z >= 0`: the level function's n-th root.
+    fn norm(&self, z: DVec2) -> f64 {
+        // Factored by the larger coordinate, so the powers cannot overflow.
+        let big = z.max_element();
+        if big == 0.0 {
+            return 0.0;
+        }
+        let ratio = z.min_element() / big;
+        big * self.root_n(1.0 + ratio * self.pow_p(ratio))
     }
 
     /// `y^(n-1)` for `y >= 0`.
@@ -213,7 +245,10 @@ impl Exponent {
 
     /// `u^(1/(n-1))` for `u >= 0`.
     fn root_p(&self, u: f64) -> f64 {
-        (u.ln() * self.inv_p).exp()
+        match self.integer_inv_p {
+            Some(k) => u.powi(k),
+            None => (u.ln() * self.inv_p).exp(),
+        }
     }
 }
 
@@ -231,8 +266,6 @@ struct HalfArc {
     slope_parameter: bool,
     /// Built with the axes swapped: the half next to the y axis.
     swapped: bool,
-    /// `2^(-1/n)`: `X` and `Y` at the split point.
-    split: f64,
     /// The parameter at the split point.
     u_split: f64,
 }
@@ -248,10 +281,24 @@ struct ArcPoint {
     y_p: f64,
 }
 
+/// The residual of a [`HalfArc`] at one parameter, with what a last small step needs.
+#[derive(Clone, Copy, Debug)]
+struct Residual {
+    /// `f(u)`.
+    f: f64,
+    /// `df/du`.
+    df: f64,
+    /// The point at `u`.
+    at: ArcPoint,
+    /// `dY/du`.
+    dy_du: f64,
+    /// `dX/dY`.
+    dx_dy: f64,
+}
+
 impl HalfArc {
     fn new(a: f64, b: f64, q: DVec2, exponent: Exponent, swapped: bool) -> Self {
         let slope_parameter = exponent.n < 2.0;
-        let split = (-exponent.inv_n).exp2();
         let (qx, qy) = if swapped { (q.y, q.x) } else { (q.x, q.y) };
         Self {
             a,
@@ -261,12 +308,20 @@ impl HalfArc {
             exponent,
             slope_parameter,
             swapped,
-            split,
             u_split: if slope_parameter {
-                (-exponent.p * exponent.inv_n).exp2()
+                exponent.split_p
             } else {
-                split
+                exponent.split
             },
+        }
+    }
+
+    /// The parameter of the point with `Y = big_y`.
+    fn parameter_of(&self, big_y: f64) -> f64 {
+        if self.slope_parameter {
+            self.exponent.pow_p(big_y)
+        } else {
+            big_y
         }
     }
 
@@ -282,7 +337,11 @@ impl HalfArc {
 
     /// The point at parameter `u`, in the unswapped first-quadrant frame.
     fn point(&self, u: f64) -> DVec2 {
-        let at = self.at(u);
+        self.frame_point(self.at(u))
+    }
+
+    /// The point `at` in the unswapped first-quadrant frame.
+    fn frame_point(&self, at: ArcPoint) -> DVec2 {
         let (x, y) = (self.a * at.big_x, self.b * at.big_y);
         if self.swapped {
             DVec2::new(y, x)
@@ -293,7 +352,7 @@ impl HalfArc {
 
     /// `f(u) = (q - P) . dP/dY` and `df/du`. `f` is positive where moving away from
     /// the axis brings `P` closer to `q`.
-    fn residual(&self, u: f64) -> (f64, f64) {
+    fn residual(&self, u: f64) -> Residual {
         let ArcPoint { big_x, big_y, y_p } = self.at(u);
         let (a, b, p) = (self.a, self.b, self.exponent.p);
         // X^n = 1 - Y^n, so X^(n-1) and X^(1-2n) need no further powers.
@@ -319,7 +378,13 @@ impl HalfArc {
             (1.0, -p * y_pm1 * x_1_2n)
         };
         let df = -(a * a * dx * dx + b * b) * dy_du + rx * a * ddx_dy_du;
-        (f, df)
+        Residual {
+            f,
+            df,
+            at: ArcPoint { big_x, big_y, y_p },
+            dy_du,
+            dx_dy: dx,
+        }
     }
 
     /// `f` at the axis end `Y = 0`, where `dP/dY = (0, b)`.
@@ -329,23 +394,8 @@ impl HalfArc {
 
     /// The sign of `f` at the split point, where `dP/dY = (-a, b)`.
     fn residual_at_split(&self) -> f64 {
-        let m = self.split;
+        let m = self.exponent.split;
         (self.qy - self.b * m) * self.b - (self.qx - self.a * m) * self.a
-    }
-
-    /// The parameter of the boundary point on the ray from the centre through `q`,
-    /// clamped to this half: a start within the bracket that is close for points near
-    /// the boundary.
-    fn radial_guess(&self) -> f64 {
-        // On the ray Y/X = r, and X^n + Y^n = 1 gives Y = r / (1 + r^n)^(1/n).
-        let r = ((self.qy / self.b) / (self.qx / self.a)).min(1.0);
-        let r_n = r * self.exponent.pow_p(r);
-        let big_y = r / self.exponent.root_n(1.0 + r_n);
-        if self.slope_parameter {
-            self.exponent.pow_p(big_y)
-        } else {
-            big_y
-        }
     }
 
     /// A root of `f` in `[lo, hi]`, where `f` changes sign (`rising` when `f(lo) < 0`),
@@ -354,7 +404,7 @@ impl HalfArc {
     /// Newton's method with a bracket (as in Numerical Recipes' `rtsafe`): a step that
     /// would leave the bracket, or fails to halve the step before last, is replaced by
     /// bisection, so it converges whatever the shape of `f`.
-    fn root(&self, mut lo: f64, mut hi: f64, rising: bool, start: f64) -> f64 {
+    fn root(&self, mut lo: f64, mut hi: f64, rising: bool, start: f64) -> ArcPoint {
         let mut u = if start > lo && start < hi {
             start
         } else {
@@ -363,9 +413,15 @@ impl HalfArc {
         let mut step_before = hi - lo;
         let mut step = step_before;
         for _ in 0..MAX_ITERATIONS {
-            let (f, df) = self.residual(u);
+            let Residual {
+                f,
+                df,
+                at,
+                dy_du,
+                dx_dy,
+            } = self.residual(u);
             if f == 0.0 {
-                return u;
+                return at;
             }
             if (f < 0.0) == rising {
                 lo = u;
@@ -375,8 +431,14 @@ impl HalfArc {
             let newton = u - f / df;
             if (f / df).abs() < STEP_TOLERANCE {
                 // Within tolerance of `u`, which is in the bracket; the clamp keeps it
-                // there when `df` is tiny and of the wrong sign.
-                return newton.clamp(lo, hi);
+                // there when `df` is tiny and of the wrong sign. So small a step moves
+                // the point to first order, off the curve by its square: rounding.
+                let dy = dy_du * (newton.clamp(lo, hi) - u);
+                return ArcPoint {
+                    big_x: at.big_x + dx_dy * dy,
+                    big_y: at.big_y + dy,
+                    y_p: at.y_p,
+                };
             }
             let in_bracket = newton > lo && newton < hi;
             if !in_bracket || (2.0 * f).abs() > (step_before * df).abs() {
@@ -392,6 +454,6 @@ impl HalfArc {
                 break;
             }
         }
-        u
+        self.at(u)
     }
 }
