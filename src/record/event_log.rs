@@ -39,7 +39,11 @@ impl EventLog {
     /// Creates `dir/events.csv` with its header.
     pub fn create(dir: &Path) -> std::io::Result<Self> {
         let file = File::create(dir.join("events.csv"))?;
-        let mut writer = csv::Writer::from_writer(BufWriter::new(file));
+        // The header is written explicitly so it is there even when no collision happens;
+        // serialize must then not write it again.
+        let mut writer = csv::WriterBuilder::new()
+            .has_headers(false)
+            .from_writer(BufWriter::new(file));
         writer.write_record(["t", "kind", "robot", "other", "x", "y", "depth"])?;
         Ok(Self {
             writer: Some(writer),
