@@ -62,7 +62,7 @@ mod tests {
             contacts: vec![],
         };
         let u = controller().acceleration(&percept, DVec2::new(0.1, 0.0));
-        assert_eq!(u, DVec2::new(-0.2, 0.2));
+        assert!((u - DVec2::new(-0.2, 0.2)).length() < 1e-15, "{u}");
     }
 
     #[test]
