@@ -1,0 +1,24 @@
+//! The `Control`-stage system that adds the flocking terms to every robot's force.
+
+use bevy_ecs::prelude::{Query, Res, Resource};
+use swarmsim_api::{ForceAccumulator, Robot};
+
+use crate::flocking_law::FlockingLaw;
+use crate::per_robot::for_each_robot;
+use crate::range_bearing_sensor::NeighborPercept;
+
+/// The flocking law every robot runs.
+#[derive(Resource, Clone, Copy, Debug, PartialEq)]
+pub struct FlockingControl(pub FlockingLaw);
+
+/// Adds `m u_alpha` (lattice plus consensus, from this step's neighbour measurements)
+/// to each robot's accumulator, beside the core's velocity regulation and obstacle term.
+pub fn accumulate_flocking(
+    control: Res<FlockingControl>,
+    mut robots: Query<(&Robot, &NeighborPercept, &mut ForceAccumulator)>,
+) {
+    let law = control.0;
+    for_each_robot!(robots, |(robot, percept, mut force)| {
+        force.add_acceleration(robot, law.acceleration(&percept.neighbors));
+    });
+}

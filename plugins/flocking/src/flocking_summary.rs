@@ -1,0 +1,78 @@
+//! The finish-schedule system that puts a `flocking` object into `summary.json`.
+
+use bevy_ecs::prelude::{Res, ResMut, Resource};
+use serde_json::{Value, json};
+use swarmsim_api::SummaryExtras;
+
+use crate::config::FlockingConfig;
+use crate::metrics_history::FlockMetricsHistory;
+use crate::metrics_writer::MetricsWriter;
+
+/// The configuration the run used, echoed into the summary.
+#[derive(Resource, Clone, Copy, Debug, PartialEq)]
+pub struct SummaryConfig(pub FlockingConfig);
+
+/// The section name in `summary.json`.
+pub const SUMMARY_SECTION: &str = "flocking";
+
+/// Flushes `metrics.csv` and writes the `flocking` summary section: the final value of
+/// every metric at the top level, extremes over the run under `over_run`, and the
+/// configuration under `config`.
+pub fn write_flocking_summary(
+    config: Res<SummaryConfig>,
+    history: Res<FlockMetricsHistory>,
+    writer: Option<ResMut<MetricsWriter>>,
+    mut extras: ResMut<SummaryExtras>,
+) {
+    let mut section = match history.last() {
+        Some(last) => serde_json::to_value(last).expect("metrics serialize"),
+        None => json!({}),
+    };
+    let c = config.0;
+    let mean_degree_over_run = if history.rows.is_empty() {
+        None
+    } else {
+        Some(
+            history.rows.iter().map(|(_, m)| m.mean_degree).sum::<f64>()
+                / history.rows.len() as f64,
+        )
+    };
+    let object = section.as_object_mut().expect("metrics are an object");
+    object.insert("time".into(), json!(history.rows.last().map(|r| r.0)));
+    object.insert(
+        "over_run".into(),
+        json!({
+            "min_inter_robot_gap": history.min_inter_robot_gap,
+            "max_components": history.max_components(),
+            "min_order_after_start": history.rows.iter().skip(1).map(|(_, m)| m.order).reduce(f64::min),
+            "mean_degree": mean_degree_over_run,
+            "recorded_rows": history.rows.len(),
+        }),
+    );
+    object.insert(
+        "config".into(),
+        json!({
+            "spacing": c.spacing,
+            "range": c.range,
+            "epsilon": c.epsilon,
+            "a": c.a,
+            "b": c.b,
+            "h": c.h,
+            "c1": c.c1,
+            "c2": c.c2,
+            "control": c.control,
+            "noise": {
+                "range_sd": c.noise.range_sd,
+                "bearing_sd_deg": c.noise.bearing_sd.to_degrees(),
+                "velocity_sd": c.noise.velocity_sd,
+            },
+        }),
+    );
+    if let Some(mut writer) = writer
+        && let Err(e) = writer.finish()
+    {
+        eprintln!("flocking: {e}");
+        object.insert("metrics_csv_error".into(), Value::String(e));
+    }
+    extras.0.insert(SUMMARY_SECTION.to_string(), section);
+}
