@@ -22,9 +22,20 @@ impl SimClock {
         self.step as f64 * self.dt
     }
 
+    /// [`SimClock::time`] rounded for output (see [`step_time`]).
+    pub fn output_time(&self) -> f64 {
+        step_time(self.step, self.dt)
+    }
+
     /// `true` when the state at the start of this step is a recorded one; the final state
     /// is always recorded.
     pub fn is_record_step(&self) -> bool {
         self.final_observation || (self.record_every > 0 && self.step.is_multiple_of(self.record_every))
     }
+}
+
+/// The time of step `step`, rounded to 1 ns so that output reads `0.3`, not
+/// `0.30000000000000004`.
+pub fn step_time(step: u64, dt: f64) -> f64 {
+    (step as f64 * dt * 1e9).round() / 1e9
 }

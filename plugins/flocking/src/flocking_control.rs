@@ -4,7 +4,7 @@ use bevy_ecs::prelude::{Query, Res, Resource};
 use swarmsim_api::{ForceAccumulator, Robot};
 
 use crate::flocking_law::FlockingLaw;
-use crate::per_robot::for_each_robot;
+use swarmsim_api::for_each_robot;
 use crate::range_bearing_sensor::NeighborPercept;
 
 /// The flocking law every robot runs.

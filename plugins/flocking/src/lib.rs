@@ -18,7 +18,6 @@ mod metrics_history;
 mod metrics_writer;
 mod neighbor_graph;
 mod noise_stream;
-mod per_robot;
 mod range_bearing_sensor;
 mod sigma_norm;
 

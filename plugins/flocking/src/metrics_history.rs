@@ -78,7 +78,7 @@ pub fn record_flock_metrics(
         metrics.min_inter_robot_gap,
     );
     // Times print as `0.3`, not `0.30000000000000004`, as in trajectory.csv.
-    let t = (clock.time() * 1e9).round() / 1e9;
+    let t = clock.output_time();
     history.rows.push((t, metrics));
     if let Some(mut writer) = writer {
         writer.write(t, &metrics);

@@ -9,7 +9,7 @@ use rand_distr::StandardNormal;
 use swarmsim_api::{NeighborGrid, Robot};
 
 use crate::config::NoiseConfig;
-use crate::per_robot::for_each_robot;
+use swarmsim_api::for_each_robot;
 
 /// One neighbour as robot `i` measures it.
 #[derive(Clone, Copy, Debug, PartialEq)]

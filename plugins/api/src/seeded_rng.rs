@@ -1,0 +1,19 @@
+//! Named random streams seeded from the scenario seed.
+
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+
+/// The random stream `stream`, seeded from the scenario `seed`.
+///
+/// Each consumer draws from its own named stream, so adding randomness in one place never
+/// shifts the numbers another place sees. The name is hashed (FNV-1a) and mixed with the
+/// seed; `ChaCha8Rng::set_stream` on the result gives independent sub-streams (for
+/// example one per robot, so draws do not depend on visiting order or thread).
+pub fn seeded_rng(seed: u64, stream: &str) -> ChaCha8Rng {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for b in stream.bytes() {
+        h ^= b as u64;
+        h = h.wrapping_mul(0x0100_0000_01b3);
+    }
+    ChaCha8Rng::seed_from_u64(seed ^ h.rotate_left(17))
+}
