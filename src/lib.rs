@@ -14,17 +14,4 @@ pub mod sensing;
 pub mod sim;
 pub mod theory;
 
-/// A random stream named `stream`, seeded from the scenario `seed`.
-///
-/// Each consumer draws from its own named stream, so adding randomness in one place never
-/// shifts the numbers another place sees.
-pub fn seeded_rng(seed: u64, stream: &str) -> rand_chacha::ChaCha8Rng {
-    use rand::SeedableRng;
-    // FNV-1a of the stream name, mixed with the seed.
-    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
-    for b in stream.bytes() {
-        h ^= b as u64;
-        h = h.wrapping_mul(0x0100_0000_01b3);
-    }
-    rand_chacha::ChaCha8Rng::seed_from_u64(seed ^ h.rotate_left(17))
-}
+pub use swarmsim_api::seeded_rng;

@@ -6,6 +6,7 @@ use std::path::Path;
 
 use bevy_ecs::prelude::{Query, Res, ResMut, Resource};
 use serde::Serialize;
+pub use swarmsim_api::step_time;
 use swarmsim_api::{ContactSource, ForceAccumulator, Kinematics, Percept, Robot, SimClock};
 
 use super::run_failure::RunFailure;
@@ -57,11 +58,6 @@ impl TrajectoryWriter {
     pub fn flush(&mut self) -> std::io::Result<()> {
         self.writer.flush()
     }
-}
-
-/// Rounds a step time so `t` prints as `0.3`, not `0.30000000000000004`.
-pub fn step_time(step: u64, dt: f64) -> f64 {
-    (step as f64 * dt * 1e9).round() / 1e9
 }
 
 /// Writes the rows of a record step. Runs at the end of `Actuate`, when the state, the
