@@ -8,6 +8,7 @@ pub mod physics;
 pub mod plot;
 pub mod plugin_registry;
 pub mod record;
+pub mod reference;
 pub mod replay;
 pub mod scenario;
 pub mod sensing;

@@ -1,14 +1,314 @@
 //! `swarmsim bench`: throughput of the full pipeline and of the reference integrator.
 
+use std::time::{Duration, Instant};
+
+use serde::Serialize;
+
+use crate::plugin_registry::available_plugins;
+use crate::reference::ReferenceIntegrator;
+use crate::scenario::{BenchDensity, BenchScenarioParams, Scenario};
+use crate::sim::{Simulation, SimulationOptions, StageTimer, init_thread_pool};
+
 /// Arguments of `swarmsim bench`.
 #[derive(clap::Args, Debug, Clone)]
 pub struct BenchArgs {
     /// Robots.
     #[arg(long, default_value_t = 10_000)]
     pub robots: usize,
+    /// Obstacles [default: one per 11.56 m² of robot area, about 0.087 per robot when sparse].
+    #[arg(long)]
+    pub obstacles: Option<usize>,
+    /// Robot packing: `sparse` (about 1 m apart) or `dense` (about 0.5 m apart).
+    #[arg(long, value_enum, default_value_t = BenchDensity::Sparse)]
+    pub density: BenchDensity,
+    /// Worker threads [default: all cores].
+    #[arg(long)]
+    pub threads: Option<usize>,
+    /// Timed steps per run.
+    #[arg(long, default_value_t = 200)]
+    pub steps: u64,
+    /// Untimed steps before the timed ones (the engine builds its contact pairs on the first).
+    #[arg(long, default_value_t = 5)]
+    pub warmup: u64,
+    /// Runs of each integrator; the report gives medians.
+    #[arg(long, default_value_t = 3)]
+    pub runs: usize,
+    /// Print the report as JSON.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// Wall time per robot-step of each stage (µs), keyed by stage name.
+#[derive(Serialize, Clone, Copy, Debug, Default, PartialEq)]
+pub struct StageSplit {
+    /// Sensing, the neighbour grid and exact-gap monitoring.
+    pub sense: f64,
+    /// The controller.
+    pub control: f64,
+    /// Saturation, trajectory rows and handing forces to the engine.
+    pub actuate: f64,
+    /// The engine step.
+    pub physics: f64,
+    /// Engine state back into the ECS.
+    pub writeback: f64,
+    /// Contact events into collisions.
+    pub events: f64,
+    /// Event rows and counts.
+    pub record: f64,
+}
+
+impl StageSplit {
+    fn from_totals(totals: &[Duration; 7], robot_steps: f64) -> Self {
+        let us = |i: usize| totals[i].as_secs_f64() * 1e6 / robot_steps;
+        Self {
+            sense: us(0),
+            control: us(1),
+            actuate: us(2),
+            physics: us(3),
+            writeback: us(4),
+            events: us(5),
+            record: us(6),
+        }
+    }
+
+    fn values(&self) -> [f64; 7] {
+        [
+            self.sense,
+            self.control,
+            self.actuate,
+            self.physics,
+            self.writeback,
+            self.events,
+            self.record,
+        ]
+    }
+
+    fn from_values(v: [f64; 7]) -> Self {
+        Self {
+            sense: v[0],
+            control: v[1],
+            actuate: v[2],
+            physics: v[3],
+            writeback: v[4],
+            events: v[5],
+            record: v[6],
+        }
+    }
+}
+
+/// The report of `swarmsim bench`; the field names are the stable JSON keys.
+#[derive(Serialize, Clone, Debug, PartialEq)]
+pub struct BenchReport {
+    /// Robots.
+    pub robots: usize,
+    /// Obstacles.
+    pub obstacles: usize,
+    /// Worker threads.
+    pub threads: usize,
+    /// Timed steps per run.
+    pub steps: u64,
+    /// Time step (s).
+    pub dt: f64,
+    /// Robot packing.
+    pub density: BenchDensity,
+    /// Runs of each integrator.
+    pub runs: usize,
+    /// Untimed steps before the timed ones, per run.
+    pub warmup_steps: u64,
+    /// Full pipeline: robots x steps / wall seconds, median over runs.
+    pub robot_steps_per_s: f64,
+    /// Reference integrator, median over runs.
+    pub reference_robot_steps_per_s: f64,
+    /// Full-pipeline wall time over reference wall time for the same work (the reference
+    /// is the limit, so this is at least about 1).
+    pub ratio_to_reference: f64,
+    /// Simulated seconds per wall second of the full pipeline.
+    pub real_time_factor: f64,
+    /// Peak resident set size of the whole process (MiB, `VmHWM`).
+    pub peak_rss_mb: f64,
+    /// Full pipeline µs per robot-step by stage, median over runs per stage.
+    pub stages_us_per_robot_step: StageSplit,
+    /// Full pipeline robot-steps/s of every run.
+    pub runs_robot_steps_per_s: Vec<f64>,
+    /// Reference robot-steps/s of every run.
+    pub runs_reference_robot_steps_per_s: Vec<f64>,
+    /// Seconds spent generating and validating the scenario.
+    pub scenario_setup_s: f64,
+}
+
+fn median(values: &[f64]) -> f64 {
+    let mut sorted = values.to_vec();
+    sorted.sort_by(f64::total_cmp);
+    match sorted.len() {
+        0 => 0.0,
+        n if n % 2 == 1 => sorted[n / 2],
+        n => 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]),
+    }
+}
+
+/// Peak resident set size of this process in MiB, from `/proc/self/status` (0 where the
+/// file does not exist).
+pub fn peak_rss_mb() -> f64 {
+    let status = std::fs::read_to_string("/proc/self/status").unwrap_or_default();
+    status
+        .lines()
+        .find_map(|line| line.strip_prefix("VmHWM:"))
+        .and_then(|rest| {
+            rest.trim()
+                .trim_end_matches("kB")
+                .trim()
+                .parse::<f64>()
+                .ok()
+        })
+        .map_or(0.0, |kib| kib / 1024.0)
+}
+
+/// One timed run of the full pipeline: robot-steps/s and the stage split.
+fn run_pipeline(scenario: &Scenario, warmup: u64, steps: u64) -> Result<(f64, StageSplit), String> {
+    let mut sim = Simulation::new(
+        scenario,
+        &available_plugins(),
+        SimulationOptions {
+            output_dir: None,
+            time_stages: true,
+        },
+    )
+    .map_err(|e| e.to_string())?;
+    for _ in 0..warmup {
+        sim.step().map_err(|e| e.to_string())?;
+    }
+    let before = sim.stage_timer().totals;
+    let start = Instant::now();
+    for _ in 0..steps {
+        sim.step().map_err(|e| e.to_string())?;
+    }
+    let wall = start.elapsed().as_secs_f64();
+    let after: &StageTimer = sim.stage_timer();
+    let mut totals = [Duration::ZERO; 7];
+    for (i, total) in totals.iter_mut().enumerate() {
+        *total = after.totals[i] - before[i];
+    }
+    let robot_steps = (scenario.robots.len() as u64 * steps) as f64;
+    Ok((
+        robot_steps / wall,
+        StageSplit::from_totals(&totals, robot_steps),
+    ))
+}
+
+/// One timed run of the reference integrator: robot-steps/s.
+fn run_reference(scenario: &Scenario, warmup: u64, steps: u64) -> f64 {
+    let mut reference = ReferenceIntegrator::new(scenario);
+    for _ in 0..warmup {
+        reference.step();
+    }
+    let start = Instant::now();
+    for _ in 0..steps {
+        reference.step();
+    }
+    let wall = start.elapsed().as_secs_f64();
+    (scenario.robots.len() as u64 * steps) as f64 / wall
+}
+
+/// Builds the scenario, runs both integrators `args.runs` times, and returns the medians.
+pub fn bench(args: &BenchArgs) -> Result<BenchReport, String> {
+    if args.robots == 0 || args.steps == 0 || args.runs == 0 {
+        return Err("--robots, --steps and --runs must be at least 1".to_string());
+    }
+    let threads = init_thread_pool(args.threads);
+    let params = BenchScenarioParams {
+        robots: args.robots,
+        obstacles: args.obstacles,
+        density: args.density,
+        steps: args.warmup + args.steps,
+    };
+    let setup = Instant::now();
+    let scenario = params
+        .scenario()
+        .map_err(|e| format!("cannot generate the bench scenario: {e}"))?;
+    let scenario_setup_s = setup.elapsed().as_secs_f64();
+    let mut full = Vec::with_capacity(args.runs);
+    let mut reference = Vec::with_capacity(args.runs);
+    let mut splits = Vec::with_capacity(args.runs);
+    for _ in 0..args.runs {
+        let (rate, split) = run_pipeline(&scenario, args.warmup, args.steps)?;
+        full.push(rate);
+        splits.push(split.values());
+        reference.push(run_reference(&scenario, args.warmup, args.steps));
+    }
+    let stage = |i: usize| median(&splits.iter().map(|s| s[i]).collect::<Vec<_>>());
+    let robot_steps_per_s = median(&full);
+    let reference_robot_steps_per_s = median(&reference);
+    Ok(BenchReport {
+        robots: scenario.robots.len(),
+        obstacles: scenario.obstacles.len(),
+        threads,
+        steps: args.steps,
+        dt: scenario.dt,
+        density: args.density,
+        runs: args.runs,
+        warmup_steps: args.warmup,
+        robot_steps_per_s,
+        reference_robot_steps_per_s,
+        ratio_to_reference: reference_robot_steps_per_s / robot_steps_per_s,
+        real_time_factor: robot_steps_per_s / scenario.robots.len() as f64 * scenario.dt,
+        peak_rss_mb: peak_rss_mb(),
+        stages_us_per_robot_step: StageSplit::from_values(std::array::from_fn(stage)),
+        runs_robot_steps_per_s: full,
+        runs_reference_robot_steps_per_s: reference,
+        scenario_setup_s,
+    })
+}
+
+/// The report as a human-readable table.
+pub fn bench_table(report: &BenchReport) -> String {
+    let mut text = format!(
+        "swarmsim bench: {} robots, {} obstacles ({}), {} threads, dt = {} s, {} timed steps after {} warm-up, median of {} runs\n\n",
+        report.robots,
+        report.obstacles,
+        report.density.name(),
+        report.threads,
+        report.dt,
+        report.steps,
+        report.warmup_steps,
+        report.runs
+    );
+    text += &format!(
+        "{:<22} {:>14}\n{:<22} {:>14}\n{:<22} {:>14}\n{:<22} {:>14}\n{:<22} {:>14}\n\n",
+        "full pipeline",
+        format!("{:.3e} robot-steps/s", report.robot_steps_per_s),
+        "reference",
+        format!("{:.3e} robot-steps/s", report.reference_robot_steps_per_s),
+        "time ratio to ref.",
+        format!("{:.2}x", report.ratio_to_reference),
+        "real-time factor",
+        format!("{:.2}x", report.real_time_factor),
+        "peak RSS",
+        format!("{:.0} MiB", report.peak_rss_mb),
+    );
+    text += "stage       µs per robot-step   share\n";
+    let values = report.stages_us_per_robot_step.values();
+    let total: f64 = values.iter().sum();
+    for (name, value) in StageTimer::NAMES.iter().zip(values) {
+        let share = if total > 0.0 {
+            100.0 * value / total
+        } else {
+            0.0
+        };
+        text += &format!("{name:<11} {value:>18.4} {share:>6.1}%\n");
+    }
+    text + &format!("{:<11} {total:>18.4}\n", "total")
 }
 
 /// Runs `swarmsim bench`.
-pub fn bench_command(_args: &BenchArgs) -> Result<(), String> {
-    Err("`swarmsim bench` is not available in this build yet".to_string())
+pub fn bench_command(args: &BenchArgs) -> Result<(), String> {
+    let report = bench(args)?;
+    if args.json {
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&report).map_err(|e| e.to_string())?
+        );
+    } else {
+        print!("{}", bench_table(&report));
+    }
+    Ok(())
 }

@@ -57,7 +57,20 @@ impl CollisionDetector {
 
     /// Applies this step's events, then returns the collisions that started, in owner
     /// order (deterministic).
-    pub fn update(&mut self, physics: &PhysicsWorld, events: &[CollisionEvent]) -> Vec<CollisionStart> {
+    pub fn update(
+        &mut self,
+        physics: &PhysicsWorld,
+        events: &[CollisionEvent],
+    ) -> Vec<CollisionStart> {
+        // A robot leaves the engine only far from every collider, so its pairs are long
+        // over; their handles are gone with its body.
+        let released = physics.released_robots();
+        if !released.is_empty() {
+            self.near.retain(|(a, b), _| {
+                let gone = |o: &ColliderOwner| matches!(o, ColliderOwner::Robot(id) if released.binary_search(id).is_ok());
+                !gone(a) && !gone(b)
+            });
+        }
         for event in events {
             let (a, b) = (event.collider1(), event.collider2());
             let (Some(oa), Some(ob)) = (physics.owner(a), physics.owner(b)) else {

@@ -2,10 +2,13 @@
 
 use bevy_ecs::prelude::{MessageWriter, Query, Res, ResMut, Resource};
 use rapier2d_f64::prelude::CollisionEvent;
-use crate::sim::for_each_robot;
 use swarmsim_api::{
-    CollisionKind, CollisionStarted, ForceAccumulator, Kinematics, Payload, PayloadForce, PayloadState, Robot, SimClock,
+    CollisionKind, CollisionStarted, ForceAccumulator, Kinematics, NeighborGrid, Payload,
+    PayloadForce, PayloadState, Robot, SimClock,
 };
+
+use crate::sensing::NearestGaps;
+use crate::sim::for_each_robot;
 
 use super::collision_detector::CollisionDetector;
 use super::physics_world::{ColliderOwner, PhysicsWorld};
@@ -15,31 +18,54 @@ use crate::record::RunFailure;
 #[derive(Resource, Default)]
 pub struct StepEvents(pub(crate) Vec<CollisionEvent>);
 
-/// Hands every robot's saturated force to the engine (reset, then add, since rapier keeps
-/// forces until reset).
-pub fn apply_forces(mut physics: ResMut<PhysicsWorld>, robots: Query<(&Robot, &ForceAccumulator)>) {
-    for (robot, force) in &robots {
-        physics.set_robot_force(robot.id, force.force);
+/// Hands every robot's saturated force, and the gaps it sensed, to the physics stage; a
+/// non-finite force stops the run.
+pub fn apply_forces(
+    mut physics: ResMut<PhysicsWorld>,
+    clock: Res<SimClock>,
+    mut failure: ResMut<RunFailure>,
+    robots: Query<(&Robot, &ForceAccumulator, &NearestGaps)>,
+) {
+    for (robot, force, nearest) in &robots {
+        physics.set_robot_input(robot.id, force.force, nearest.obstacle, nearest.robot);
+    }
+    if let Some((robot, force, _)) = robots.iter().find(|(_, f, _)| !f.force.is_finite()) {
+        failure.fail(format!(
+            "robot {} has a non-finite force {:?} at t = {} s; the run is stopped",
+            robot.id,
+            force.force,
+            clock.time()
+        ));
     }
 }
 
 /// Hands every payload's external force and torque to the engine.
-pub fn apply_payload_forces(mut physics: ResMut<PhysicsWorld>, payloads: Query<(&Payload, &PayloadForce)>) {
+pub fn apply_payload_forces(
+    mut physics: ResMut<PhysicsWorld>,
+    payloads: Query<(&Payload, &PayloadForce)>,
+) {
     for (payload, f) in &payloads {
         physics.set_payload_force(payload.id, f.force, f.torque);
     }
 }
 
 /// Copies payload poses and velocities back into the ECS.
-pub fn write_back_payloads(physics: Res<PhysicsWorld>, mut payloads: Query<(&Payload, &mut PayloadState)>) {
+pub fn write_back_payloads(
+    physics: Res<PhysicsWorld>,
+    mut payloads: Query<(&Payload, &mut PayloadState)>,
+) {
     for (payload, mut state) in &mut payloads {
         *state = physics.payload_state(payload.id);
     }
 }
 
-/// Steps the engine.
-pub fn step_physics(mut physics: ResMut<PhysicsWorld>, mut events: ResMut<StepEvents>) {
-    events.0 = physics.step();
+/// Steps the robots: the engine for those near a contact, free motion for the rest.
+pub fn step_physics(
+    mut physics: ResMut<PhysicsWorld>,
+    grid: Res<NeighborGrid>,
+    mut events: ResMut<StepEvents>,
+) {
+    events.0 = physics.step(&grid);
 }
 
 /// Copies positions and velocities back into the ECS; a non-finite state stops the run.
@@ -55,7 +81,10 @@ pub fn write_back(
         k.position = position;
         k.velocity = velocity;
     });
-    if let Some((robot, k)) = robots.iter().find(|(_, k)| !(k.position.is_finite() && k.velocity.is_finite())) {
+    if let Some((robot, k)) = robots
+        .iter()
+        .find(|(_, k)| !(k.position.is_finite() && k.velocity.is_finite()))
+    {
         failure.fail(format!(
             "robot {} has a non-finite state after t = {} s (position {:?}, velocity {:?}); the run is stopped",
             robot.id,
@@ -80,9 +109,15 @@ pub fn detect_collisions(
     for start in detector.update(&physics, &events.0) {
         let (kind, robot, other) = match start.owners {
             (ColliderOwner::Robot(a), ColliderOwner::Robot(b)) => (CollisionKind::RobotRobot, a, b),
-            (ColliderOwner::Robot(a), ColliderOwner::Obstacle(o)) => (CollisionKind::RobotObstacle, a, o),
-            (ColliderOwner::Robot(a), ColliderOwner::Payload(p)) => (CollisionKind::RobotPayload, a, p),
-            (ColliderOwner::Payload(p), ColliderOwner::Obstacle(o)) => (CollisionKind::PayloadObstacle, p, o),
+            (ColliderOwner::Robot(a), ColliderOwner::Obstacle(o)) => {
+                (CollisionKind::RobotObstacle, a, o)
+            }
+            (ColliderOwner::Robot(a), ColliderOwner::Payload(p)) => {
+                (CollisionKind::RobotPayload, a, p)
+            }
+            (ColliderOwner::Payload(p), ColliderOwner::Obstacle(o)) => {
+                (CollisionKind::PayloadObstacle, p, o)
+            }
             // Obstacles never move, and payload-payload contacts are not a category yet.
             _ => continue,
         };

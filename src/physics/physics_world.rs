@@ -6,9 +6,11 @@ use bevy_ecs::prelude::Resource;
 use glam::DVec2;
 use rapier2d_f64::prelude::*;
 
-use swarmsim_api::{JointKind, Payload, PayloadShape, PayloadState};
+use swarmsim_api::{JointKind, NeighborGrid, Payload, PayloadShape, PayloadState};
 
+use super::engine_membership::{EngineMembership, ProximityCoverage, RobotState};
 use crate::geometry::{CircumscribedPolygon, Ellipse, Obstacle, Shape};
+use crate::sim::map_chunks;
 
 /// What a collider's `user_data` says it belongs to.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
@@ -73,6 +75,11 @@ pub struct PhysicsParams {
     pub robot_contacts: bool,
     /// Largest allowed distance of a contact polygon from its curved obstacle (m).
     pub collider_tolerance: f64,
+    /// What sensing measures each step, which decides the robots the engine must step.
+    pub coverage: ProximityCoverage,
+    /// Keep every robot in the engine all the time instead of only those near a contact
+    /// (the same trajectories, slower; for checks and comparisons).
+    pub every_robot_in_engine: bool,
 }
 
 /// Collision events collected during a step (the handler must be `Sync`).
@@ -115,7 +122,12 @@ pub struct ContactSample {
     pub impulse: f64,
 }
 
-/// All rapier state of a simulation.
+/// All rapier state of a simulation, and the state of every robot.
+///
+/// The engine holds bodies only for robots a contact could reach this step (see
+/// [`EngineMembership`]); every other robot moves as the free body it is, by the engine's
+/// own arithmetic, without the engine's per-body cost. With payloads, or when asked, every
+/// robot stays in the engine.
 #[derive(Resource)]
 pub struct PhysicsWorld {
     bodies: RigidBodySet,
@@ -130,15 +142,33 @@ pub struct PhysicsWorld {
     pipeline: PhysicsPipeline,
     integration: IntegrationParameters,
     events: EventCollector,
-    robot_bodies: Vec<RigidBodyHandle>,
+    robots: Vec<RobotState>,
+    robot_bodies: Vec<Option<RigidBodyHandle>>,
+    /// Robots with an engine body, in id order.
+    engine_robots: Vec<u32>,
+    /// Robots whose engine body was removed at the start of the last step.
+    released: Vec<u32>,
+    membership: EngineMembership,
+    every_robot_in_engine: bool,
+    robot_radius: f64,
+    robot_mass: f64,
+    robot_filter: Group,
     payload_bodies: Vec<RigidBodyHandle>,
     collider_tolerance: f64,
     max_collider_deviation: f64,
 }
 
+/// What one chunk of the membership pass found: robots to move into the engine and
+/// robots to take out, by id.
+#[derive(Default)]
+struct MembershipChanges {
+    enter: Vec<u32>,
+    leave: Vec<u32>,
+}
+
 impl PhysicsWorld {
-    /// Builds fixed colliders for `obstacles` and dynamic bodies for `robots`, ids
-    /// following the slice order.
+    /// Builds fixed colliders for `obstacles` and the state of `robots`, ids following the
+    /// slice order.
     pub fn new(params: PhysicsParams, obstacles: &[Obstacle], robots: &[RobotBody]) -> Self {
         let mut integration = IntegrationParameters {
             dt: params.dt,
@@ -149,6 +179,12 @@ impl PhysicsWorld {
             ..IntegrationParameters::default()
         };
         integration.normalized_max_linear_velocity = Real::MAX;
+        // Robots meet obstacles and payloads and, when robot contacts are on, each other.
+        let robot_filter = if params.robot_contacts {
+            ROBOTS | OBSTACLES | PAYLOADS
+        } else {
+            OBSTACLES | PAYLOADS
+        };
         let mut world = Self {
             bodies: RigidBodySet::new(),
             colliders: ColliderSet::new(),
@@ -162,7 +198,36 @@ impl PhysicsWorld {
             pipeline: PhysicsPipeline::new(),
             integration,
             events: EventCollector::default(),
-            robot_bodies: Vec::with_capacity(robots.len()),
+            robots: robots
+                .iter()
+                .map(|r| RobotState {
+                    position: r.position,
+                    velocity: r.velocity,
+                    force: DVec2::ZERO,
+                    nearest_obstacle: f64::NEG_INFINITY,
+                    nearest_robot: f64::NEG_INFINITY,
+                    idle_steps: 0,
+                    in_engine: false,
+                    rotation_locked: r.rotation_locked,
+                })
+                .collect(),
+            robot_bodies: vec![None; robots.len()],
+            engine_robots: Vec::new(),
+            released: Vec::new(),
+            membership: EngineMembership {
+                prediction: integration.prediction_distance(),
+                collider_deviation: 0.0,
+                robot_radius: params.robot_radius,
+                robot_contacts: params.robot_contacts,
+                coverage: params.coverage,
+                dt: params.dt,
+                substeps: params.substeps.max(1),
+                inverse_mass: robot_inverse_mass(params.robot_radius, params.robot_mass),
+            },
+            every_robot_in_engine: false,
+            robot_radius: params.robot_radius,
+            robot_mass: params.robot_mass,
+            robot_filter,
             payload_bodies: Vec::new(),
             collider_tolerance: params.collider_tolerance,
             max_collider_deviation: 0.0,
@@ -172,7 +237,8 @@ impl PhysicsWorld {
                 Shape::Circle(c) => ColliderBuilder::ball(c.radius).translation(obstacle.center),
                 _ => {
                     let polygon = CircumscribedPolygon::around(obstacle, params.collider_tolerance);
-                    world.max_collider_deviation = world.max_collider_deviation.max(polygon.deviation);
+                    world.max_collider_deviation =
+                        world.max_collider_deviation.max(polygon.deviation);
                     convex_collider(polygon.vertices)
                 }
             };
@@ -190,50 +256,105 @@ impl PhysicsWorld {
                     .user_data(ColliderOwner::Obstacle(i as u32).encode()),
             );
         }
-        // Robots meet obstacles and payloads and, when robot contacts are on, each other.
-        let robot_filter = if params.robot_contacts {
-            ROBOTS | OBSTACLES | PAYLOADS
+        world.membership.collider_deviation = world.max_collider_deviation;
+        for id in 0..robots.len() as u32 {
+            world.insert_robot_body(id);
+        }
+        if params.every_robot_in_engine {
+            world.every_robot_in_engine = true;
+            world.engine_robots = (0..robots.len() as u32).collect();
         } else {
-            OBSTACLES | PAYLOADS
-        };
-        for (id, robot) in robots.iter().enumerate() {
-            let mut builder = RigidBodyBuilder::dynamic()
-                .translation(robot.position)
-                .linvel(robot.velocity);
-            if robot.rotation_locked {
-                builder = builder.lock_rotations();
+            for id in 0..robots.len() as u32 {
+                world.remove_robot_body(id);
             }
-            let body = world.bodies.insert(
-                builder
-                    .can_sleep(false)
-                    .gravity_scale(0.0)
-                    .linear_damping(0.0)
-                    .angular_damping(0.0)
-                    .user_data(id as u128),
-            );
-            world.colliders.insert_with_parent(
-                ColliderBuilder::ball(params.robot_radius)
-                    .mass(params.robot_mass)
-                    .friction(0.0)
-                    .restitution(0.0)
-                    .friction_combine_rule(CoefficientCombineRule::Min)
-                    .restitution_combine_rule(CoefficientCombineRule::Min)
-                    .collision_groups(InteractionGroups::new(ROBOTS, robot_filter, InteractionTestMode::And))
-                    .active_events(ActiveEvents::COLLISION_EVENTS)
-                    .user_data(ColliderOwner::Robot(id as u32).encode()),
-                body,
-                &mut world.bodies,
-            );
-            world.robot_bodies.push(body);
         }
         world
+    }
+
+    /// From now on every robot has an engine body, all the time.
+    pub fn keep_every_robot_in_engine(&mut self) {
+        if self.every_robot_in_engine {
+            return;
+        }
+        self.every_robot_in_engine = true;
+        for id in 0..self.robots.len() as u32 {
+            if !self.robots[id as usize].in_engine {
+                self.engage(id);
+            }
+        }
+        self.engine_robots = (0..self.robots.len() as u32).collect();
+    }
+
+    /// Enables the engine body of robot `id` at its current state.
+    fn engage(&mut self, id: u32) {
+        let state = self.robots[id as usize];
+        let body =
+            &mut self.bodies[self.robot_bodies[id as usize].expect("every robot has a body")];
+        body.set_translation(state.position, false);
+        body.set_linvel(state.velocity, false);
+        body.set_enabled(true);
+        self.robots[id as usize].in_engine = true;
+        self.robots[id as usize].idle_steps = 0;
+    }
+
+    /// Creates the engine body of robot `id` at its current state.
+    fn insert_robot_body(&mut self, id: u32) {
+        let state = self.robots[id as usize];
+        let mut builder = RigidBodyBuilder::dynamic()
+            .translation(state.position)
+            .linvel(state.velocity);
+        if state.rotation_locked {
+            builder = builder.lock_rotations();
+        }
+        let body = self.bodies.insert(
+            builder
+                .can_sleep(false)
+                .gravity_scale(0.0)
+                .linear_damping(0.0)
+                .angular_damping(0.0)
+                .user_data(id as u128),
+        );
+        self.colliders.insert_with_parent(
+            ColliderBuilder::ball(self.robot_radius)
+                .mass(self.robot_mass)
+                .friction(0.0)
+                .restitution(0.0)
+                .friction_combine_rule(CoefficientCombineRule::Min)
+                .restitution_combine_rule(CoefficientCombineRule::Min)
+                .collision_groups(InteractionGroups::new(
+                    ROBOTS,
+                    self.robot_filter,
+                    InteractionTestMode::And,
+                ))
+                .active_events(ActiveEvents::COLLISION_EVENTS)
+                .user_data(ColliderOwner::Robot(id).encode()),
+            body,
+            &mut self.bodies,
+        );
+        self.robot_bodies[id as usize] = Some(body);
+        self.robots[id as usize].in_engine = true;
+        self.robots[id as usize].idle_steps = 0;
+    }
+
+    /// Disables the engine body of robot `id`; its state stays as the engine left it.
+    fn remove_robot_body(&mut self, id: u32) {
+        let body =
+            &mut self.bodies[self.robot_bodies[id as usize].expect("every robot has a body")];
+        body.set_enabled(false);
+        self.robots[id as usize].in_engine = false;
     }
 
     /// Creates the engine body of `payload` at `state`, and its joints to robots.
     ///
     /// Payload ids must arrive in order 0, 1, 2, ...; jointed pairs do not collide.
     pub fn add_payload(&mut self, payload: &Payload, state: &PayloadState) {
-        assert_eq!(payload.id as usize, self.payload_bodies.len(), "payload ids must be dense");
+        assert_eq!(
+            payload.id as usize,
+            self.payload_bodies.len(),
+            "payload ids must be dense"
+        );
+        // Payloads touch and carry robots anywhere: every robot stays in the engine.
+        self.keep_every_robot_in_engine();
         let body = self.bodies.insert(
             RigidBodyBuilder::dynamic()
                 .translation(state.position)
@@ -247,7 +368,9 @@ impl PhysicsWorld {
         );
         let builder = match payload.shape {
             PayloadShape::Disk { radius } => ColliderBuilder::ball(radius),
-            PayloadShape::Rectangle { half_extents } => ColliderBuilder::cuboid(half_extents.x, half_extents.y),
+            PayloadShape::Rectangle { half_extents } => {
+                ColliderBuilder::cuboid(half_extents.x, half_extents.y)
+            }
             PayloadShape::Ellipse { semi_axes } => {
                 let local = Obstacle::new(Shape::Ellipse(Ellipse { semi_axes }), DVec2::ZERO, 0.0);
                 let polygon = CircumscribedPolygon::around(&local, self.collider_tolerance);
@@ -273,7 +396,8 @@ impl PhysicsWorld {
             &mut self.bodies,
         );
         for joint in &payload.joints {
-            let robot = self.robot_bodies[joint.robot as usize];
+            let robot = self.robot_bodies[joint.robot as usize]
+                .expect("with payloads every robot has a body");
             let robot_angle = self.bodies[robot].rotation().angle();
             match joint.kind {
                 JointKind::Fixed => {
@@ -321,21 +445,55 @@ impl PhysicsWorld {
         self.max_collider_deviation
     }
 
-    /// Replaces the force on robot `id` by `force` (N) for the next step.
-    pub fn set_robot_force(&mut self, id: u32, force: DVec2) {
-        let body = &mut self.bodies[self.robot_bodies[id as usize]];
-        body.reset_forces(false);
-        body.add_force(force, false);
+    /// Sets the force on robot `id` (N) for the next step, and the smallest gaps sensing
+    /// found around it at the start of the step.
+    pub fn set_robot_input(
+        &mut self,
+        id: u32,
+        force: DVec2,
+        nearest_obstacle: f64,
+        nearest_robot: f64,
+    ) {
+        let state = &mut self.robots[id as usize];
+        state.force = force;
+        state.nearest_obstacle = nearest_obstacle;
+        state.nearest_robot = nearest_robot;
     }
 
     /// Position and velocity of robot `id`.
     pub fn robot_state(&self, id: u32) -> (DVec2, DVec2) {
-        let body = &self.bodies[self.robot_bodies[id as usize]];
-        (body.translation(), body.linvel())
+        let state = &self.robots[id as usize];
+        (state.position, state.velocity)
     }
 
-    /// Advances one step and returns the collision events it raised.
-    pub fn step(&mut self) -> Vec<CollisionEvent> {
+    /// Number of robots the engine held bodies for during the last step.
+    pub fn robots_in_engine(&self) -> usize {
+        self.engine_robots.len()
+    }
+
+    /// Robots whose engine body was removed at the start of the last step.
+    pub fn released_robots(&self) -> &[u32] {
+        &self.released
+    }
+
+    /// Advances one step and returns the collision events it raised. `grid` holds the
+    /// robots at the start of the step (for robots that are not sensed).
+    pub fn step(&mut self, grid: &NeighborGrid) -> Vec<CollisionEvent> {
+        self.released.clear();
+        if !self.every_robot_in_engine {
+            self.update_membership(grid);
+        }
+        for &id in &self.engine_robots {
+            let force = self.robots[id as usize].force;
+            let body = self.robot_bodies[id as usize].expect("an engine robot has a body");
+            let body = &mut self.bodies[body];
+            body.reset_forces(false);
+            body.add_force(force, false);
+        }
+        if self.engine_robots.is_empty() && self.payload_bodies.is_empty() {
+            // Nothing can move in the engine: fixed obstacles alone raise no events.
+            return Vec::new();
+        }
         self.pipeline.step(
             DVec2::ZERO,
             &self.integration,
@@ -351,12 +509,72 @@ impl PhysicsWorld {
             &(),
             &self.events,
         );
+        for &id in &self.engine_robots {
+            let body =
+                &self.bodies[self.robot_bodies[id as usize].expect("an engine robot has a body")];
+            let state = &mut self.robots[id as usize];
+            state.position = body.translation();
+            state.velocity = body.linvel();
+        }
         std::mem::take(&mut *self.events.0.lock().expect("event lock"))
+    }
+
+    /// Decides which robots the engine steps, moves free robots by one step, and moves
+    /// robots into and out of the engine.
+    fn update_membership(&mut self, grid: &NeighborGrid) {
+        let membership = self.membership;
+        let changes = map_chunks(&mut self.robots, |first, chunk| {
+            let mut changes = MembershipChanges::default();
+            for (offset, state) in chunk.iter_mut().enumerate() {
+                let id = (first + offset) as u32;
+                let needed = membership.needs_engine(id, state, grid);
+                match (state.in_engine, needed) {
+                    (false, false) => {
+                        (state.velocity, state.position) = membership.free_step(state);
+                    }
+                    (false, true) => changes.enter.push(id),
+                    (true, true) => state.idle_steps = 0,
+                    (true, false) => {
+                        state.idle_steps += 1;
+                        if state.idle_steps >= EngineMembership::RELEASE_AFTER_STEPS {
+                            changes.leave.push(id);
+                        }
+                    }
+                }
+            }
+            changes
+        });
+        let (mut entered, mut left) = (Vec::new(), Vec::new());
+        for c in changes {
+            entered.extend(c.enter);
+            left.extend(c.leave);
+        }
+        for &id in &left {
+            self.remove_robot_body(id);
+            let state = &mut self.robots[id as usize];
+            (state.velocity, state.position) = membership.free_step(state);
+        }
+        for &id in &entered {
+            self.engage(id);
+        }
+        if !left.is_empty() || !entered.is_empty() {
+            let kept = self
+                .engine_robots
+                .iter()
+                .copied()
+                .filter(|id| self.robots[*id as usize].in_engine);
+            let mut engine: Vec<u32> = kept.chain(entered).collect();
+            engine.sort_unstable();
+            self.engine_robots = engine;
+        }
+        self.released = left;
     }
 
     /// Who owns collider `handle`.
     pub fn owner(&self, handle: ColliderHandle) -> Option<ColliderOwner> {
-        self.colliders.get(handle).map(|c| ColliderOwner::decode(c.user_data))
+        self.colliders
+            .get(handle)
+            .map(|c| ColliderOwner::decode(c.user_data))
     }
 
     /// The deepest point of the current contact manifolds between two colliders, if the
@@ -381,6 +599,18 @@ impl PhysicsWorld {
         }
         best.map(|b| ContactSample { impulse, ..b })
     }
+}
+
+/// The inverse mass, per axis, the engine gives a robot body: measured on a probe body
+/// rather than computed, so free motion uses the engine's value to the last bit.
+fn robot_inverse_mass(radius: f64, mass: f64) -> DVec2 {
+    let mut bodies = RigidBodySet::new();
+    let mut colliders = ColliderSet::new();
+    let body = bodies.insert(RigidBodyBuilder::dynamic().lock_rotations());
+    colliders.insert_with_parent(ColliderBuilder::ball(radius).mass(mass), body, &mut bodies);
+    let body = &mut bodies[body];
+    body.recompute_mass_properties_from_colliders(&colliders);
+    body.mass_properties().effective_inv_mass
 }
 
 /// A collider for a convex polygon. For exponents near 1 a superellipse's tangent

@@ -1,18 +1,21 @@
 //! Scenario files: the TOML schema, validation with clear errors, and generators.
 
+mod bench_scenario;
 mod key_locator;
 mod loader;
+mod obstacle_field;
 mod pair_field;
 mod scenario_error;
 mod schema;
 mod spawn;
 mod validated_scenario;
 
+pub use bench_scenario::{BenchDensity, BenchScenarioParams};
 pub use key_locator::locate as locate_key;
 pub use loader::{ScenarioOverrides, load_scenario, parse_scenario};
 pub use scenario_error::ScenarioError;
 pub use schema::{
-    ControllerSection, ObstacleEntry, ObstacleFields, OutputSection, RobotDefaults, RobotEntry,
-    ScenarioFile, ShapeKind, SimulationSection, SpawnEntry, SpawnKind,
+    ControllerSection, ObstacleEntry, ObstacleFieldEntry, ObstacleFields, OutputSection,
+    RobotDefaults, RobotEntry, ScenarioFile, ShapeKind, SimulationSection, SpawnEntry, SpawnKind,
 };
 pub use validated_scenario::{ControllerParams, RobotInit, Scenario};

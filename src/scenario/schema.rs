@@ -36,6 +36,9 @@ pub struct ScenarioFile {
     /// Obstacles listed one by one; indices in output follow this order from 0.
     #[serde(default)]
     pub obstacles: Vec<ObstacleEntry>,
+    /// Generated obstacle fields; their obstacles follow the listed ones in index order.
+    #[serde(default)]
+    pub obstacle_field: Vec<ObstacleFieldEntry>,
     /// What the run writes.
     #[serde(default)]
     pub output: OutputSection,
@@ -223,7 +226,7 @@ pub enum ObstacleEntry {
 }
 
 /// The shape names of `[[obstacles]] shape`.
-#[derive(Clone, Copy, Debug, Deserialize, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, Deserialize, Serialize, PartialEq, Eq)]
 #[serde(rename_all = "lowercase")]
 pub enum ShapeKind {
     /// `circle`: `center`, `radius`.
@@ -342,6 +345,39 @@ impl<'de> Deserialize<'de> for ObstacleEntry {
     }
 }
 
+/// One `[[obstacle_field]]`: a Poisson-disk field of random circles, ellipses and
+/// superellipses, with a guaranteed smallest gap between obstacle boundaries.
+#[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct ObstacleFieldEntry {
+    /// Corner of the region of obstacle centres with the smallest coordinates (m).
+    #[serde(deserialize_with = "pair")]
+    pub min: [f64; 2],
+    /// Corner of the region with the largest coordinates (m).
+    #[serde(deserialize_with = "pair")]
+    pub max: [f64; 2],
+    /// Number of obstacles; give this or `density`.
+    #[serde(default)]
+    pub count: Option<usize>,
+    /// Obstacles per square metre of the region; give this or `count`.
+    #[serde(default)]
+    pub density: Option<f64>,
+    /// Smallest boundary-to-boundary gap to every obstacle placed before (m).
+    pub min_gap: f64,
+    /// The shapes drawn from, each equally likely; list one twice to weight it.
+    #[serde(default = "default_field_shapes")]
+    pub shapes: Vec<ShapeKind>,
+    /// Range of the circle radius and of the larger semi-axis of the other shapes (m).
+    #[serde(deserialize_with = "pair")]
+    pub size: [f64; 2],
+    /// Range of the ratio of the smaller to the larger semi-axis.
+    #[serde(default = "default_field_aspect", deserialize_with = "pair")]
+    pub aspect: [f64; 2],
+    /// Range of the superellipse exponent.
+    #[serde(default = "default_field_exponent", deserialize_with = "pair")]
+    pub exponent: [f64; 2],
+}
+
 /// `[output]`.
 #[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
 #[serde(deny_unknown_fields)]
@@ -357,6 +393,19 @@ impl Default for OutputSection {
     }
 }
 
+fn default_field_shapes() -> Vec<ShapeKind> {
+    vec![
+        ShapeKind::Circle,
+        ShapeKind::Ellipse,
+        ShapeKind::Superellipse,
+    ]
+}
+fn default_field_aspect() -> [f64; 2] {
+    [0.5, 1.0]
+}
+fn default_field_exponent() -> [f64; 2] {
+    [2.5, 5.0]
+}
 fn default_record_every() -> u64 {
     10
 }

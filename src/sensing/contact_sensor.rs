@@ -3,7 +3,7 @@
 use glam::DVec2;
 use swarmsim_api::{ContactSource, NeighborGrid, SensedContact};
 
-use crate::geometry::ObstacleIndex;
+use super::obstacle_grid::ObstacleGrid;
 
 /// One robot's sensing parameters.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -24,7 +24,7 @@ pub fn sense_contacts(
     id: u32,
     q: DVec2,
     params: SensorParams,
-    obstacles: &ObstacleIndex,
+    obstacles: &ObstacleGrid,
     robots: Option<&NeighborGrid>,
     out: &mut Vec<SensedContact>,
 ) {
@@ -39,7 +39,11 @@ pub fn sense_contacts(
         if gap <= sensing_range {
             let outward = q - projection.point;
             out.push(SensedContact {
-                collision_vector: if projection.signed_distance < 0.0 { -outward } else { outward },
+                collision_vector: if projection.signed_distance < 0.0 {
+                    -outward
+                } else {
+                    outward
+                },
                 gap,
                 source: ContactSource::Obstacle(index),
             });
@@ -55,7 +59,11 @@ pub fn sense_contacts(
             let centre = grid.position(other);
             let offset = q - centre;
             let distance = offset.length();
-            let direction = if distance > 0.0 { offset / distance } else { DVec2::X };
+            let direction = if distance > 0.0 {
+                offset / distance
+            } else {
+                DVec2::X
+            };
             out.push(SensedContact {
                 // Measured from the other rim, always pointing away from the other centre.
                 collision_vector: direction * (distance - radius).abs(),

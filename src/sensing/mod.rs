@@ -1,7 +1,11 @@
 //! Sensing: exact collision vectors to obstacles (and robots) within range.
 
 mod contact_sensor;
+mod nearest_gaps;
+mod obstacle_grid;
 mod sensing_systems;
 
 pub use contact_sensor::{SensorParams, sense_contacts};
+pub use nearest_gaps::NearestGaps;
+pub use obstacle_grid::ObstacleGrid;
 pub use sensing_systems::{SensingConfig, monitor_gaps, rebuild_neighbor_grid, sense};

@@ -1,12 +1,13 @@
 //! The systems of the `Sense` stage.
 
+use crate::sim::for_each_robot;
 use bevy_ecs::prelude::{Query, Res, ResMut, Resource};
 use glam::DVec2;
-use crate::sim::for_each_robot;
 use swarmsim_api::{ForceAccumulator, Kinematics, NeighborGrid, Percept, Robot};
 
 use super::contact_sensor::{SensorParams, sense_contacts};
-use crate::geometry::ObstacleIndex;
+use super::nearest_gaps::NearestGaps;
+use super::obstacle_grid::ObstacleGrid;
 use crate::record::GapMonitor;
 
 /// How robots sense.
@@ -44,13 +45,19 @@ pub fn rebuild_neighbor_grid(
     grid.rebuild(reach, states.into_iter());
 }
 
-/// Fills every robot's percept from exact geometry and clears its force accumulator
-/// (a new step begins).
+/// Fills every robot's percept from exact geometry, notes its nearest gaps, and clears its
+/// force accumulator (a new step begins).
 pub fn sense(
     config: Res<SensingConfig>,
-    obstacles: Res<ObstacleIndex>,
+    obstacles: Res<ObstacleGrid>,
     grid: Res<NeighborGrid>,
-    mut robots: Query<(&Robot, &Kinematics, &mut Percept, &mut ForceAccumulator)>,
+    mut robots: Query<(
+        &Robot,
+        &Kinematics,
+        &mut Percept,
+        &mut ForceAccumulator,
+        &mut NearestGaps,
+    )>,
 ) {
     let params = SensorParams {
         radius: config.radius,
@@ -58,10 +65,18 @@ pub fn sense(
     };
     let neighbors = config.avoid_robots.then_some(&*grid);
     let obstacles = &*obstacles;
-    for_each_robot!(robots, |(robot, k, mut percept, mut force)| {
+    for_each_robot!(robots, |(robot, k, mut percept, mut force, mut nearest)| {
         let percept = &mut *percept;
         percept.velocity = k.velocity;
-        sense_contacts(robot.id, k.position, params, obstacles, neighbors, &mut percept.contacts);
+        sense_contacts(
+            robot.id,
+            k.position,
+            params,
+            obstacles,
+            neighbors,
+            &mut percept.contacts,
+        );
+        *nearest = NearestGaps::of(&percept.contacts);
         force.force = DVec2::ZERO;
     });
 }
@@ -82,7 +97,10 @@ pub fn monitor_gaps(
         if check_overlaps {
             grid.for_each_within(k.position, 2.0 * radius + thresholds.release, |other| {
                 if other != robot.id {
-                    overlaps.push((other, (grid.position(other) - k.position).length() - 2.0 * radius));
+                    overlaps.push((
+                        other,
+                        (grid.position(other) - k.position).length() - 2.0 * radius,
+                    ));
                 }
             });
         }

@@ -6,8 +6,8 @@ mod simulation;
 mod stage_timer;
 mod thread_pool;
 
-pub use parallel::MIN_PARALLEL_ROBOTS;
 pub(crate) use parallel::for_each_robot;
+pub use parallel::{MIN_PARALLEL_ROBOTS, map_chunks};
 pub use sim_error::SimError;
 pub use simulation::{FinishSchedule, Simulation, SimulationOptions, StepSchedule};
 pub use stage_timer::StageTimer;

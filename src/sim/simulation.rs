@@ -7,23 +7,28 @@ use bevy_ecs::message::{MessageRegistry, message_update_system};
 use bevy_ecs::prelude::*;
 use bevy_ecs::schedule::{ScheduleLabel, SingleThreadedExecutor};
 use swarmsim_api::{
-    CollisionStarted, ContactThresholds, DesiredVelocity, ForceAccumulator, Kinematics, NeighborGrid, Obstacles,
-    Payload, PayloadForce, PayloadState, Percept, Plugin, PluginContext, Robot, ScenarioInfo, SimClock, StepSystems,
-    SummaryExtras,
+    CollisionStarted, ContactThresholds, DesiredVelocity, ForceAccumulator, Kinematics,
+    NeighborGrid, Obstacles, Payload, PayloadForce, PayloadState, Percept, Plugin, PluginContext,
+    Robot, ScenarioInfo, SimClock, StepSystems, SummaryExtras,
 };
 
-use crate::control::{ActuatorLimits, PaperControl, PaperController, accumulate_paper_control, saturate_forces};
+use crate::control::{
+    ActuatorLimits, PaperControl, PaperController, accumulate_paper_control, saturate_forces,
+};
 use crate::geometry::ObstacleIndex;
 use crate::physics::{
-    CollisionDetector, PhysicsParams, PhysicsWorld, RobotBody, StepEvents, apply_forces, apply_payload_forces,
-    detect_collisions, step_physics, write_back, write_back_payloads,
+    CollisionDetector, PhysicsParams, PhysicsWorld, ProximityCoverage, RobotBody, StepEvents,
+    apply_forces, apply_payload_forces, detect_collisions, step_physics, write_back,
+    write_back_payloads,
 };
 use crate::record::{
-    CollisionCounts, EventLog, GapMonitor, RunFailure, RunSummary, TrajectoryWriter, TrapDetector, TrappedReport,
-    TrappedRobot, record_events, record_trajectory, snapshot_for_traps,
+    CollisionCounts, EventLog, GapMonitor, RunFailure, RunSummary, TrajectoryWriter, TrapDetector,
+    TrappedReport, TrappedRobot, record_events, record_trajectory, snapshot_for_traps,
 };
 use crate::scenario::{Scenario, ScenarioError};
-use crate::sensing::{SensingConfig, monitor_gaps, rebuild_neighbor_grid, sense};
+use crate::sensing::{
+    NearestGaps, ObstacleGrid, SensingConfig, monitor_gaps, rebuild_neighbor_grid, sense,
+};
 
 use super::sim_error::SimError;
 use super::stage_timer::{StageTimer, mark_stage_boundary};
@@ -64,16 +69,28 @@ fn not_final(clock: Res<SimClock>) -> bool {
 }
 
 /// The linked plugin called `name`, or an error naming the scenario key.
-fn find_plugin<'p>(plugins: &'p [Box<dyn Plugin>], name: &str, scenario: &Scenario) -> Result<&'p dyn Plugin, SimError> {
-    plugins.iter().find(|p| p.name() == name).map(|p| &**p).ok_or_else(|| {
-        let known: Vec<&str> = plugins.iter().map(|p| p.name()).collect();
-        let key = format!("plugins.{name}");
-        SimError::Scenario(Box::new(
-            ScenarioError::new(&scenario.path, key.clone(), format!("unknown plugin; available: {}", known.join(", ")))
+fn find_plugin<'p>(
+    plugins: &'p [Box<dyn Plugin>],
+    name: &str,
+    scenario: &Scenario,
+) -> Result<&'p dyn Plugin, SimError> {
+    plugins
+        .iter()
+        .find(|p| p.name() == name)
+        .map(|p| &**p)
+        .ok_or_else(|| {
+            let known: Vec<&str> = plugins.iter().map(|p| p.name()).collect();
+            let key = format!("plugins.{name}");
+            SimError::Scenario(Box::new(
+                ScenarioError::new(
+                    &scenario.path,
+                    key.clone(),
+                    format!("unknown plugin; available: {}", known.join(", ")),
+                )
                 .with_value(name)
                 .at(crate::scenario::locate_key(&scenario.source, &key)),
-        ))
-    })
+            ))
+        })
 }
 
 /// A plugin's configuration error as a scenario error at `plugins.<name>.<key>`.
@@ -84,7 +101,8 @@ fn plugin_error(scenario: &Scenario, name: &str, e: swarmsim_api::PluginConfigEr
         format!("plugins.{name}.{}", e.key)
     };
     SimError::Scenario(Box::new(
-        ScenarioError::new(&scenario.path, key.clone(), e.message).at(crate::scenario::locate_key(&scenario.source, &key)),
+        ScenarioError::new(&scenario.path, key.clone(), e.message)
+            .at(crate::scenario::locate_key(&scenario.source, &key)),
     ))
 }
 
@@ -144,7 +162,9 @@ impl Simulation {
                 let id = robots.len() as u32;
                 let mut clash = None;
                 index.for_each_near(spawn.position, scenario.robot_radius, |j, o| {
-                    if clash.is_none() && o.project(spawn.position).signed_distance - scenario.robot_radius <= 0.0 {
+                    if clash.is_none()
+                        && o.project(spawn.position).signed_distance - scenario.robot_radius <= 0.0
+                    {
                         clash = Some(j);
                     }
                 });
@@ -154,7 +174,10 @@ impl Simulation {
                         name,
                         swarmsim_api::PluginConfigError::new(
                             "",
-                            format!("robot {id} it places at {:?} starts inside or touching obstacle {j}", spawn.position),
+                            format!(
+                                "robot {id} it places at {:?} starts inside or touching obstacle {j}",
+                                spawn.position
+                            ),
                         ),
                     ));
                 }
@@ -175,12 +198,23 @@ impl Simulation {
                 robot_mass: scenario.robot_mass,
                 robot_contacts: sim.robot_contacts,
                 collider_tolerance: sim.collider_tolerance,
+                coverage: ProximityCoverage {
+                    range: scenario.sensing_range,
+                    robots: scenario.controller.avoid_robots,
+                },
+                every_robot_in_engine: false,
             },
             &scenario.obstacles,
             &robots,
         );
         world.insert_resource(physics);
-        world.insert_resource(Obstacles(std::sync::Arc::new(ObstacleIndex::new(scenario.obstacles.clone()))));
+        world.insert_resource(Obstacles(std::sync::Arc::new(ObstacleIndex::new(
+            scenario.obstacles.clone(),
+        ))));
+        world.insert_resource(ObstacleGrid::new(
+            &index,
+            scenario.robot_radius + scenario.sensing_range,
+        ));
         world.insert_resource(index);
         world.insert_resource(SensingConfig {
             radius: scenario.robot_radius,
@@ -226,6 +260,7 @@ impl Simulation {
                 },
                 DesiredVelocity(c.v_des),
                 Percept::default(),
+                NearestGaps::default(),
                 ForceAccumulator::default(),
                 GapMonitor::default(),
             ));
@@ -250,9 +285,22 @@ impl Simulation {
         for pair in StepSystems::IN_ORDER.windows(2) {
             step.configure_sets(pair[0].before(pair[1]));
         }
-        step.configure_sets((StepSystems::Physics, StepSystems::Writeback, StepSystems::Events).run_if(not_final));
+        step.configure_sets(
+            (
+                StepSystems::Physics,
+                StepSystems::Writeback,
+                StepSystems::Events,
+            )
+                .run_if(not_final),
+        );
         step.add_systems(
-            (message_update_system, rebuild_neighbor_grid, sense, monitor_gaps, snapshot_for_traps)
+            (
+                message_update_system,
+                rebuild_neighbor_grid,
+                sense,
+                monitor_gaps,
+                snapshot_for_traps,
+            )
                 .chain()
                 .in_set(StepSystems::Sense),
         );
@@ -281,7 +329,9 @@ impl Simulation {
                 );
             }
             let last = stages.len();
-            step.add_systems((move |w: &mut World| mark_stage_boundary(w, last)).after(stages[last - 1]));
+            step.add_systems(
+                (move |w: &mut World| mark_stage_boundary(w, last)).after(stages[last - 1]),
+            );
         }
         let mut finish = Schedule::new(FinishSchedule);
         finish.set_executor(SingleThreadedExecutor::new());
@@ -309,7 +359,9 @@ impl Simulation {
         payloads.sort_by_key(|(_, p, _)| p.id);
         let has_payloads = !payloads.is_empty();
         for (entity, payload, state) in &payloads {
-            world.resource_mut::<PhysicsWorld>().add_payload(payload, state);
+            world
+                .resource_mut::<PhysicsWorld>()
+                .add_payload(payload, state);
             if world.get::<PayloadForce>(*entity).is_none() {
                 world.entity_mut(*entity).insert(PayloadForce::default());
             }
@@ -327,6 +379,16 @@ impl Simulation {
             wall_time_s: 0.0,
             has_payloads,
         })
+    }
+
+    /// Keeps every robot in the physics engine at every step, instead of only the robots a
+    /// contact could reach. Trajectories are the same (free motion is the engine's own
+    /// arithmetic); it is slower, and exists to check exactly that. Call before the first
+    /// step.
+    pub fn keep_every_robot_in_engine(&mut self) {
+        self.world
+            .resource_mut::<PhysicsWorld>()
+            .keep_every_robot_in_engine();
     }
 
     /// The world, for inspection.
@@ -460,7 +522,10 @@ impl Simulation {
             converged,
             final_velocity_error_max: error_max,
             switches,
-            max_collider_deviation: self.world.resource::<PhysicsWorld>().max_collider_deviation(),
+            max_collider_deviation: self
+                .world
+                .resource::<PhysicsWorld>()
+                .max_collider_deviation(),
             seed: self.seed,
             swarmsim_version: env!("CARGO_PKG_VERSION").to_string(),
             extras: self.world.resource::<SummaryExtras>().0.clone(),

@@ -15,7 +15,15 @@ pub struct StageTimer {
 
 impl StageTimer {
     /// The lower-case stage names, in [`StepSystems::IN_ORDER`] order.
-    pub const NAMES: [&'static str; 7] = ["sense", "control", "actuate", "physics", "writeback", "events", "record"];
+    pub const NAMES: [&'static str; 7] = [
+        "sense",
+        "control",
+        "actuate",
+        "physics",
+        "writeback",
+        "events",
+        "record",
+    ];
 }
 
 /// Marks boundary `i`: the end of stage `i - 1` and the start of stage `i`.
