@@ -1,6 +1,7 @@
 //! The systems of the `Actuate`, `Physics`, `Writeback` and `Events` stages.
 
 use bevy_ecs::prelude::{MessageWriter, Query, Res, ResMut, Resource};
+use glam::DVec2;
 use rapier2d_f64::prelude::CollisionEvent;
 use swarmsim_api::{
     CollisionKind, CollisionStarted, ForceAccumulator, Kinematics, NeighborGrid, Payload,
@@ -26,14 +27,16 @@ pub fn apply_forces(
     mut failure: ResMut<RunFailure>,
     robots: Query<(&Robot, &ForceAccumulator, &NearestGaps)>,
 ) {
+    let mut non_finite: Option<(u32, DVec2)> = None;
     for (robot, force, nearest) in &robots {
         physics.set_robot_input(robot.id, force.force, nearest.obstacle, nearest.robot);
+        if !force.force.is_finite() && non_finite.is_none_or(|(id, _)| robot.id < id) {
+            non_finite = Some((robot.id, force.force));
+        }
     }
-    if let Some((robot, force, _)) = robots.iter().find(|(_, f, _)| !f.force.is_finite()) {
+    if let Some((id, force)) = non_finite {
         failure.fail(format!(
-            "robot {} has a non-finite force {:?} at t = {} s; the run is stopped",
-            robot.id,
-            force.force,
+            "robot {id} has a non-finite force {force:?} at t = {} s; the run is stopped",
             clock.time()
         ));
     }

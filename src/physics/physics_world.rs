@@ -9,7 +9,7 @@ use rapier2d_f64::prelude::*;
 use swarmsim_api::{JointKind, NeighborGrid, Payload, PayloadShape, PayloadState};
 
 use super::engine_membership::{EngineMembership, ProximityCoverage, RobotState};
-use crate::geometry::{CircumscribedPolygon, Ellipse, Obstacle, Shape};
+use crate::geometry::{CircumscribedPolygon, Ellipse, Obstacle, ObstacleIndex, Shape};
 use crate::sim::map_chunks;
 
 /// What a collider's `user_data` says it belongs to.
@@ -75,6 +75,9 @@ pub struct PhysicsParams {
     pub robot_contacts: bool,
     /// Largest allowed distance of a contact polygon from its curved obstacle (m).
     pub collider_tolerance: f64,
+    /// The largest distance of any obstacle's contact polygon from its true shape, as
+    /// validated (m).
+    pub collider_deviation: f64,
     /// What sensing measures each step, which decides the robots the engine must step.
     pub coverage: ProximityCoverage,
     /// Keep every robot in the engine all the time instead of only those near a contact
@@ -154,6 +157,9 @@ pub struct PhysicsWorld {
     robot_mass: f64,
     robot_filter: Group,
     payload_bodies: Vec<RigidBodyHandle>,
+    obstacles: ObstacleIndex,
+    /// Each obstacle's collider, and whether it has its true contact shape yet.
+    obstacle_colliders: Vec<(ColliderHandle, bool)>,
     collider_tolerance: f64,
     max_collider_deviation: f64,
 }
@@ -216,7 +222,7 @@ impl PhysicsWorld {
             released: Vec::new(),
             membership: EngineMembership {
                 prediction: integration.prediction_distance(),
-                collider_deviation: 0.0,
+                collider_deviation: params.collider_deviation,
                 robot_radius: params.robot_radius,
                 robot_contacts: params.robot_contacts,
                 coverage: params.coverage,
@@ -229,20 +235,20 @@ impl PhysicsWorld {
             robot_mass: params.robot_mass,
             robot_filter,
             payload_bodies: Vec::new(),
+            obstacles: ObstacleIndex::new(obstacles.to_vec()),
+            obstacle_colliders: Vec::with_capacity(obstacles.len()),
             collider_tolerance: params.collider_tolerance,
-            max_collider_deviation: 0.0,
+            max_collider_deviation: params.collider_deviation,
         };
         for (i, obstacle) in obstacles.iter().enumerate() {
-            let builder = match obstacle.shape {
-                Shape::Circle(c) => ColliderBuilder::ball(c.radius).translation(obstacle.center),
-                _ => {
-                    let polygon = CircumscribedPolygon::around(obstacle, params.collider_tolerance);
-                    world.max_collider_deviation =
-                        world.max_collider_deviation.max(polygon.deviation);
-                    convex_collider(polygon.vertices)
-                }
+            // Curved obstacles get their contact polygon when a robot first comes near
+            // (until then a disabled stand-in keeps their place in the collider order); the
+            // polygons of a large field would otherwise dominate memory.
+            let (builder, ready) = match obstacle.shape {
+                Shape::Circle(c) => (ColliderBuilder::ball(c.radius).translation(obstacle.center), true),
+                _ => (ColliderBuilder::ball(obstacle.shape.bounding_radius()).enabled(false), false),
             };
-            world.colliders.insert(
+            let handle = world.colliders.insert(
                 builder
                     .friction(0.0)
                     .restitution(0.0)
@@ -255,8 +261,8 @@ impl PhysicsWorld {
                     ))
                     .user_data(ColliderOwner::Obstacle(i as u32).encode()),
             );
+            world.obstacle_colliders.push((handle, ready));
         }
-        world.membership.collider_deviation = world.max_collider_deviation;
         for id in 0..robots.len() as u32 {
             world.insert_robot_body(id);
         }
@@ -277,12 +283,53 @@ impl PhysicsWorld {
             return;
         }
         self.every_robot_in_engine = true;
+        for i in 0..self.obstacle_colliders.len() {
+            self.give_contact_shape(i);
+        }
         for id in 0..self.robots.len() as u32 {
             if !self.robots[id as usize].in_engine {
                 self.engage(id);
             }
         }
         self.engine_robots = (0..self.robots.len() as u32).collect();
+    }
+
+    /// Gives obstacle `i` its contact polygon, once.
+    fn give_contact_shape(&mut self, i: usize) {
+        let (handle, ready) = &mut self.obstacle_colliders[i];
+        if *ready {
+            return;
+        }
+        *ready = true;
+        let polygon = CircumscribedPolygon::around(&self.obstacles.obstacles()[i], self.collider_tolerance);
+        let collider = &mut self.colliders[*handle];
+        collider.set_shape(convex_shape(polygon.vertices));
+        collider.set_enabled(true);
+    }
+
+    /// Gives every obstacle a robot in the engine could touch this step its contact shape.
+    fn prepare_obstacles_near_engine_robots(&mut self) {
+        let mut wanted = Vec::new();
+        for &id in &self.engine_robots {
+            let state = &self.robots[id as usize];
+            let (velocity, _) = self.membership.free_step(state);
+            let motion = velocity.length().max(state.velocity.length()) * self.membership.dt;
+            // The obstacles' boxes hold their true shapes; polygons stand up to the
+            // deviation outside.
+            let reach = self.robot_radius
+                + self.membership.prediction
+                + self.max_collider_deviation
+                + motion
+                + EngineMembership::SAFETY_MARGIN;
+            self.obstacles.for_each_near(state.position, reach, |i, _| {
+                if !self.obstacle_colliders[i as usize].1 {
+                    wanted.push(i as usize);
+                }
+            });
+        }
+        for i in wanted {
+            self.give_contact_shape(i);
+        }
     }
 
     /// Enables the engine body of robot `id` at its current state.
@@ -490,6 +537,9 @@ impl PhysicsWorld {
             body.reset_forces(false);
             body.add_force(force, false);
         }
+        if !self.every_robot_in_engine {
+            self.prepare_obstacles_near_engine_robots();
+        }
         if self.engine_robots.is_empty() && self.payload_bodies.is_empty() {
             // Nothing can move in the engine: fixed obstacles alone raise no events.
             return Vec::new();
@@ -613,11 +663,16 @@ fn robot_inverse_mass(radius: f64, mass: f64) -> DVec2 {
     body.mass_properties().effective_inv_mass
 }
 
-/// A collider for a convex polygon. For exponents near 1 a superellipse's tangent
-/// polygon has nearly coincident vertices, which the ordered-polyline constructor
-/// rejects; the hull of the same points is the same polygon.
-fn convex_collider(vertices: Vec<DVec2>) -> ColliderBuilder {
-    ColliderBuilder::convex_hull(&vertices)
-        .or_else(|| ColliderBuilder::convex_polyline(vertices))
+/// The shape of a convex polygon. For exponents near 1 a superellipse's tangent polygon has
+/// nearly coincident vertices, which the ordered-polyline constructor rejects; the hull of
+/// the same points is the same polygon.
+fn convex_shape(vertices: Vec<DVec2>) -> SharedShape {
+    SharedShape::convex_hull(&vertices)
+        .or_else(|| SharedShape::convex_polyline(vertices))
         .expect("the tangent polygon of a strictly convex shape has a non-degenerate hull")
+}
+
+/// A collider for a convex polygon (see [`convex_shape`]).
+fn convex_collider(vertices: Vec<DVec2>) -> ColliderBuilder {
+    ColliderBuilder::new(convex_shape(vertices))
 }

@@ -373,6 +373,7 @@ impl Checker<'_> {
             robot_mass: mass,
             sensing_range,
             obstacles,
+            max_collider_deviation: max_deviation,
             controller,
             dt,
             steps,

@@ -56,8 +56,10 @@ pub struct Scenario {
     pub robot_mass: f64,
     /// Sensing range `delta_c` (m).
     pub sensing_range: f64,
-    /// Obstacles in file order.
+    /// Obstacles: the listed ones in file order, then every `[[obstacle_field]]`'s.
     pub obstacles: Vec<Obstacle>,
+    /// The largest distance of any obstacle's contact polygon from its true shape (m).
+    pub max_collider_deviation: f64,
     /// Controller parameters.
     pub controller: ControllerParams,
     /// Time step (s).

@@ -8,4 +8,4 @@ mod sensing_systems;
 pub use contact_sensor::{SensorParams, sense_contacts};
 pub use nearest_gaps::NearestGaps;
 pub use obstacle_grid::ObstacleGrid;
-pub use sensing_systems::{SensingConfig, monitor_gaps, rebuild_neighbor_grid, sense};
+pub use sensing_systems::{SensingConfig, rebuild_neighbor_grid, sense};

@@ -1,7 +1,7 @@
 //! The systems of the `Sense` stage.
 
 use crate::sim::for_each_robot;
-use bevy_ecs::prelude::{Query, Res, ResMut, Resource};
+use bevy_ecs::prelude::{Local, Query, Res, ResMut, Resource};
 use glam::DVec2;
 use swarmsim_api::{ForceAccumulator, Kinematics, NeighborGrid, Percept, Robot};
 
@@ -30,6 +30,7 @@ pub struct SensingConfig {
 pub fn rebuild_neighbor_grid(
     config: Res<SensingConfig>,
     mut grid: ResMut<NeighborGrid>,
+    mut states: Local<Vec<(DVec2, DVec2)>>,
     robots: Query<(&Robot, &Kinematics)>,
 ) {
     let own_reach = if config.avoid_robots {
@@ -38,15 +39,20 @@ pub fn rebuild_neighbor_grid(
         2.0 * config.radius
     };
     let reach = own_reach.max(grid.requested_reach());
-    let mut states = vec![(DVec2::ZERO, DVec2::ZERO); robots.iter().len()];
+    // Robots are listed by id; the query's order follows the ECS tables instead.
+    states.clear();
+    states.resize(robots.iter().len(), (DVec2::ZERO, DVec2::ZERO));
     for (robot, k) in &robots {
         states[robot.id as usize] = (k.position, k.velocity);
     }
-    grid.rebuild(reach, states.into_iter());
+    grid.rebuild(reach, states.iter().copied());
 }
 
-/// Fills every robot's percept from exact geometry, notes its nearest gaps, and clears its
-/// force accumulator (a new step begins).
+/// Fills every robot's percept from exact geometry, notes its nearest gaps, updates its
+/// exact-gap record, and clears its force accumulator (a new step begins).
+///
+/// The record is updated in the same pass as the percept it reads: one walk over the
+/// robots instead of two.
 pub fn sense(
     config: Res<SensingConfig>,
     obstacles: Res<ObstacleGrid>,
@@ -57,6 +63,7 @@ pub fn sense(
         &mut Percept,
         &mut ForceAccumulator,
         &mut NearestGaps,
+        &mut GapMonitor,
     )>,
 ) {
     let params = SensorParams {
@@ -65,7 +72,16 @@ pub fn sense(
     };
     let neighbors = config.avoid_robots.then_some(&*grid);
     let obstacles = &*obstacles;
-    for_each_robot!(robots, |(robot, k, mut percept, mut force, mut nearest)| {
+    let grid = &*grid;
+    let config = *config;
+    for_each_robot!(robots, |(
+        robot,
+        k,
+        mut percept,
+        mut force,
+        mut nearest,
+        mut monitor,
+    )| {
         let percept = &mut *percept;
         percept.velocity = k.velocity;
         sense_contacts(
@@ -78,32 +94,32 @@ pub fn sense(
         );
         *nearest = NearestGaps::of(&percept.contacts);
         force.force = DVec2::ZERO;
+        monitor_gaps(&config, grid, robot.id, k.position, percept, &mut monitor);
     });
 }
 
-/// Updates every robot's exact-gap record from its percept (and, when robots do not
-/// sense each other, from the neighbour grid).
-pub fn monitor_gaps(
-    config: Res<SensingConfig>,
-    grid: Res<NeighborGrid>,
-    mut robots: Query<(&Robot, &Kinematics, &Percept, &mut GapMonitor)>,
+/// Updates a robot's exact-gap record from its percept (and, when robots do not sense each
+/// other, from the neighbour grid).
+fn monitor_gaps(
+    config: &SensingConfig,
+    grid: &NeighborGrid,
+    id: u32,
+    position: DVec2,
+    percept: &Percept,
+    monitor: &mut GapMonitor,
 ) {
-    let grid = &*grid;
     let radius = config.radius;
-    let check_overlaps = !config.avoid_robots;
     let thresholds = config.thresholds;
-    for_each_robot!(robots, |(robot, k, percept, mut monitor)| {
-        let mut overlaps = Vec::new();
-        if check_overlaps {
-            grid.for_each_within(k.position, 2.0 * radius + thresholds.release, |other| {
-                if other != robot.id {
-                    overlaps.push((
-                        other,
-                        (grid.position(other) - k.position).length() - 2.0 * radius,
-                    ));
-                }
-            });
-        }
-        monitor.observe(robot.id, percept, &overlaps, thresholds);
-    });
+    let mut overlaps = Vec::new();
+    if !config.avoid_robots {
+        grid.for_each_within(position, 2.0 * radius + thresholds.release, |other| {
+            if other != id {
+                overlaps.push((
+                    other,
+                    (grid.position(other) - position).length() - 2.0 * radius,
+                ));
+            }
+        });
+    }
+    monitor.observe(id, percept, &overlaps, thresholds);
 }

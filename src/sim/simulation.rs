@@ -26,9 +26,7 @@ use crate::record::{
     TrappedReport, TrappedRobot, record_events, record_trajectory, snapshot_for_traps,
 };
 use crate::scenario::{Scenario, ScenarioError};
-use crate::sensing::{
-    NearestGaps, ObstacleGrid, SensingConfig, monitor_gaps, rebuild_neighbor_grid, sense,
-};
+use crate::sensing::{NearestGaps, ObstacleGrid, SensingConfig, rebuild_neighbor_grid, sense};
 
 use super::sim_error::SimError;
 use super::stage_timer::{StageTimer, mark_stage_boundary};
@@ -198,6 +196,7 @@ impl Simulation {
                 robot_mass: scenario.robot_mass,
                 robot_contacts: sim.robot_contacts,
                 collider_tolerance: sim.collider_tolerance,
+                collider_deviation: scenario.max_collider_deviation,
                 coverage: ProximityCoverage {
                     range: scenario.sensing_range,
                     robots: scenario.controller.avoid_robots,
@@ -298,7 +297,6 @@ impl Simulation {
                 message_update_system,
                 rebuild_neighbor_grid,
                 sense,
-                monitor_gaps,
                 snapshot_for_traps,
             )
                 .chain()

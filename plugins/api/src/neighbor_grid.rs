@@ -21,6 +21,8 @@ pub struct NeighborGrid {
     positions: Vec<DVec2>,
     velocities: Vec<DVec2>,
     cursor: Vec<u32>,
+    cells: Vec<(i64, i64)>,
+    buckets: Vec<u32>,
     requested_reach: f64,
 }
 
@@ -65,11 +67,14 @@ impl NeighborGrid {
         self.cell_size = cell_size;
         self.positions.clear();
         self.velocities.clear();
+        // Each robot's cell is computed once; the bucket pass and the placing pass reuse it.
+        self.cells.clear();
         let (mut lo, mut hi) = ((i64::MAX, i64::MAX), (i64::MIN, i64::MIN));
         for (p, v) in states {
             self.positions.push(p);
             self.velocities.push(v);
             let c = self.cell_of(p);
+            self.cells.push(c);
             lo = (lo.0.min(c.0), lo.1.min(c.1));
             hi = (hi.0.max(c.0), hi.1.max(c.1));
         }
@@ -95,8 +100,10 @@ impl NeighborGrid {
         };
         self.bucket_start.clear();
         self.bucket_start.resize(buckets + 1, 0);
+        self.buckets.clear();
         for i in 0..n {
-            let b = self.stored_bucket(self.positions[i]);
+            let b = self.bucket_of_cell(self.cells[i]);
+            self.buckets.push(b as u32);
             self.bucket_start[b + 1] += 1;
         }
         for b in 0..buckets {
@@ -107,9 +114,8 @@ impl NeighborGrid {
         self.cursor.clear();
         self.cursor.extend_from_slice(&self.bucket_start[..buckets]);
         for id in 0..n {
-            let p = self.positions[id];
-            let b = self.stored_bucket(p);
-            self.entries[self.cursor[b] as usize] = (p, id as u32);
+            let b = self.buckets[id] as usize;
+            self.entries[self.cursor[b] as usize] = (self.positions[id], id as u32);
             self.cursor[b] += 1;
         }
     }
@@ -137,7 +143,7 @@ impl NeighborGrid {
     /// Calls `visit(id)` once for every robot whose centre is within `radius` of `q`.
     /// The order depends only on the positions, so it is the same on every run.
     pub fn for_each_within(&self, q: DVec2, radius: f64, mut visit: impl FnMut(u32)) {
-        let rings = (radius / self.cell_size).ceil().max(1.0) as i64;
+        let rings = ceil_to_i64(radius / self.cell_size).max(1);
         let (cx, cy) = self.cell_of(q);
         let r2 = radius * radius;
         let mut scan = |range: std::ops::Range<usize>| {
@@ -186,13 +192,12 @@ impl NeighborGrid {
 
     fn cell_of(&self, p: DVec2) -> (i64, i64) {
         (
-            (p.x / self.cell_size).floor() as i64,
-            (p.y / self.cell_size).floor() as i64,
+            floor_to_i64(p.x / self.cell_size),
+            floor_to_i64(p.y / self.cell_size),
         )
     }
 
-    fn stored_bucket(&self, p: DVec2) -> usize {
-        let (x, y) = self.cell_of(p);
+    fn bucket_of_cell(&self, (x, y): (i64, i64)) -> usize {
         match self.layout {
             Layout::Dense {
                 min_x, min_y, nx, ..
@@ -201,6 +206,19 @@ impl NeighborGrid {
             Layout::Empty => unreachable!("no robots are stored in an empty grid"),
         }
     }
+}
+
+/// `floor(x) as i64` without the library call `f64::floor` is on baseline x86-64; the same
+/// value for every `x`, including NaN (0) and values beyond the `i64` range (saturated).
+fn floor_to_i64(x: f64) -> i64 {
+    let t = x as i64;
+    t.saturating_sub(i64::from(x < t as f64))
+}
+
+/// `ceil(x) as i64`, the same way.
+fn ceil_to_i64(x: f64) -> i64 {
+    let t = x as i64;
+    t.saturating_add(i64::from(x > t as f64))
 }
 
 fn hash_cell((x, y): (i64, i64)) -> usize {
