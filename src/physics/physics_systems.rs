@@ -1,5 +1,7 @@
 //! The systems of the `Actuate`, `Physics`, `Writeback` and `Events` stages.
 
+use std::sync::atomic::{AtomicBool, Ordering};
+
 use bevy_ecs::prelude::{MessageWriter, Query, Res, ResMut, Resource};
 use glam::DVec2;
 use rapier2d_f64::prelude::CollisionEvent;
@@ -79,11 +81,20 @@ pub fn write_back(
     mut robots: Query<(&Robot, &mut Kinematics)>,
 ) {
     let physics = &*physics;
+    // Checked in the parallel pass; only a failed check walks the robots again for the
+    // message.
+    let non_finite = AtomicBool::new(false);
     for_each_robot!(robots, |(robot, mut k)| {
         let (position, velocity) = physics.robot_state(robot.id);
         k.position = position;
         k.velocity = velocity;
+        if !(position.is_finite() && velocity.is_finite()) {
+            non_finite.store(true, Ordering::Relaxed);
+        }
     });
+    if !non_finite.into_inner() {
+        return;
+    }
     if let Some((robot, k)) = robots
         .iter()
         .find(|(_, k)| !(k.position.is_finite() && k.velocity.is_finite()))
