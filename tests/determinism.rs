@@ -53,3 +53,21 @@ fn swarm_output_is_byte_identical_across_runs_and_thread_counts() {
     // other throughout.
     check("scenarios/swarm/swarm_600_mixed_field.toml", "80");
 }
+
+#[test]
+fn robots_outside_the_engine_move_exactly_as_engine_bodies_would() {
+    // `engine_bodies = "all-robots"` keeps every robot a rapier body at every step; the
+    // default steps in the engine only the robots a contact could reach. The files must
+    // be byte-identical.
+    let dir = tempfile::tempdir().unwrap();
+    let source = std::fs::read_to_string(common::scenario_path("swarm/swarm_600_mixed_field.toml")).unwrap();
+    let all = source.replacen("[simulation]\n", "[simulation]\nengine_bodies = \"all-robots\"\n", 1);
+    assert_ne!(all, source);
+    let all_path = dir.path().join("all_robots.toml");
+    std::fs::write(&all_path, all).unwrap();
+    let default_out = dir.path().join("near-contacts");
+    let all_out = dir.path().join("all-robots");
+    run_to("scenarios/swarm/swarm_600_mixed_field.toml", &default_out, "2", "80");
+    run_to(all_path.to_str().unwrap(), &all_out, "2", "80");
+    assert_same_files(&default_out, &all_out);
+}

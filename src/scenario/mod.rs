@@ -15,7 +15,7 @@ pub use key_locator::locate as locate_key;
 pub use loader::{ScenarioOverrides, load_scenario, parse_scenario};
 pub use scenario_error::ScenarioError;
 pub use schema::{
-    ControllerSection, ObstacleEntry, ObstacleFieldEntry, ObstacleFields, OutputSection,
+    ControllerSection, EngineBodies, ObstacleEntry, ObstacleFieldEntry, ObstacleFields, OutputSection,
     RobotDefaults, RobotEntry, ScenarioFile, ShapeKind, SimulationSection, SpawnEntry, SpawnKind,
 };
 pub use validated_scenario::{ControllerParams, RobotInit, Scenario};

@@ -67,6 +67,9 @@ pub struct SimulationSection {
     /// Engine substeps per step; 1 (default) makes free motion exactly semi-implicit Euler.
     #[serde(default = "default_substeps")]
     pub substeps: usize,
+    /// Which robots hold an engine body: `near-contacts` (default) or `all-robots`.
+    #[serde(default)]
+    pub engine_bodies: EngineBodies,
     /// Whether robots collide physically with each other (contacts are always counted).
     #[serde(default = "default_true")]
     pub robot_contacts: bool,
@@ -77,6 +80,18 @@ pub struct SimulationSection {
     /// (m/s); default 1% of `|v_des|`.
     #[serde(default)]
     pub trap_speed: Option<f64>,
+}
+
+/// Which robots the physics engine steps as bodies.
+#[derive(Clone, Copy, Debug, Default, Deserialize, Serialize, PartialEq, Eq)]
+#[serde(rename_all = "kebab-case")]
+pub enum EngineBodies {
+    /// Robots a contact could reach this step; the others move by the engine's own
+    /// free-motion arithmetic, bit for bit, without its per-body cost.
+    #[default]
+    NearContacts,
+    /// Every robot, every step (slower; the same trajectories).
+    AllRobots,
 }
 
 /// `[robot]`: defaults for every robot (the paper's values when absent).
