@@ -13,7 +13,13 @@ macro_rules! for_each_robot {
         if $query.iter().len() < $crate::sim::MIN_PARALLEL_ROBOTS {
             $query.iter_mut().for_each($f);
         } else {
-            $query.par_iter_mut().for_each($f);
+            // A few batches per thread even out robots with more contacts than others.
+            $query
+                .par_iter_mut()
+                .batching_strategy(
+                    bevy_ecs::batching::BatchingStrategy::new().batches_per_thread(4),
+                )
+                .for_each($f);
         }
     }};
 }
