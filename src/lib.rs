@@ -1,9 +1,9 @@
 //! swarmsim: potential-field navigation of disk robots, on rapier physics in a bevy_ecs
 //! world, run from scenario files.
 
-pub mod geometry;
 pub mod cli;
 pub mod control;
+pub mod geometry;
 pub mod physics;
 pub mod plot;
 pub mod plugin_registry;

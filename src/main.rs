@@ -4,8 +4,8 @@ use std::process::ExitCode;
 
 use clap::Parser;
 use swarmsim::cli::{
-    Cli, Command, bench_command, check_command, human_summary, plot_command, plugins_command, replay_command,
-    run_command,
+    Cli, Command, bench_command, check_command, human_summary, plot_command, plugins_command,
+    replay_command, run_command,
 };
 
 fn main() -> ExitCode {

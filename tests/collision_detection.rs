@@ -7,9 +7,17 @@ use swarmsim::physics::CollisionDetector;
 use swarmsim_api::ContactThresholds;
 
 /// A robot that ignores obstacles (k_R tiny) moving at `v` from `start`.
-fn blind_robot(start: [f64; 2], v: [f64; 2], obstacle: &str, extra_robot: Option<([f64; 2], [f64; 2])>) -> String {
+fn blind_robot(
+    start: [f64; 2],
+    v: [f64; 2],
+    obstacle: &str,
+    extra_robot: Option<([f64; 2], [f64; 2])>,
+) -> String {
     let second = extra_robot.map_or(String::new(), |(p, v)| {
-        format!("[[robots]]\nposition = [{}, {}]\nvelocity = [{}, {}]\n", p[0], p[1], v[0], v[1])
+        format!(
+            "[[robots]]\nposition = [{}, {}]\nvelocity = [{}, {}]\n",
+            p[0], p[1], v[0], v[1]
+        )
     });
     format!(
         r#"
@@ -42,7 +50,11 @@ const CIRCLE: &str = "[[obstacles]]\nshape = \"circle\"\ncenter = [0.0, 0.0]\nra
 fn head_on_impact_is_one_engine_collision_and_one_analytic_collision() {
     let scenario = common::parse(&blind_robot([-3.0, 0.0], [0.3, 0.0], CIRCLE, None));
     let (_, summary) = common::run(&scenario);
-    assert_eq!(summary.collisions.robot_obstacle, 1, "{:?}", summary.collisions);
+    assert_eq!(
+        summary.collisions.robot_obstacle, 1,
+        "{:?}",
+        summary.collisions
+    );
     assert_eq!(summary.analytic_collisions.robot_obstacle, 1);
     // The engine stops the robot exactly on the surface (gap ~1e-16 m).
     assert!(summary.min_gap.unwrap() <= ContactThresholds::TOUCH);
@@ -64,7 +76,10 @@ fn near_miss_inside_the_prediction_distance_is_not_a_collision() {
     let scenario = common::parse(&blind_robot([-3.0, 1.11], [0.3, 0.0], CIRCLE, None));
     let (sim, summary) = common::run(&scenario);
     let detector = sim.world().resource::<CollisionDetector>();
-    assert!(detector.proximity_events() >= 1, "the engine must have seen the near pair");
+    assert!(
+        detector.proximity_events() >= 1,
+        "the engine must have seen the near pair"
+    );
     assert_eq!(summary.collisions.robot_obstacle, 0);
     assert_eq!(summary.analytic_collisions.robot_obstacle, 0);
     let gap = summary.min_gap.unwrap();
@@ -92,7 +107,11 @@ velocity = [0.5, 0.0]
 position = [0.3, 0.0]
 "#;
     let (_, summary) = common::run(&common::parse(text));
-    assert_eq!(summary.collisions.robot_robot, 1, "{:?}", summary.collisions);
+    assert_eq!(
+        summary.collisions.robot_robot, 1,
+        "{:?}",
+        summary.collisions
+    );
     assert_eq!(summary.analytic_collisions.robot_robot, 1);
     assert_eq!(summary.collisions.robot_obstacle, 0);
 }

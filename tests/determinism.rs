@@ -25,8 +25,16 @@ fn assert_same_files(a: &Path, b: &Path) {
     for file in ["trajectory.csv", "events.csv"] {
         let left = std::fs::read(a.join(file)).unwrap();
         let right = std::fs::read(b.join(file)).unwrap();
-        assert!(left.len() > 100 || file == "events.csv", "{file} is suspiciously short");
-        assert!(left == right, "{file} differs between {} and {}", a.display(), b.display());
+        assert!(
+            left.len() > 100 || file == "events.csv",
+            "{file} is suspiciously short"
+        );
+        assert!(
+            left == right,
+            "{file} differs between {} and {}",
+            a.display(),
+            b.display()
+        );
     }
 }
 
@@ -60,14 +68,24 @@ fn robots_outside_the_engine_move_exactly_as_engine_bodies_would() {
     // default steps in the engine only the robots a contact could reach. The files must
     // be byte-identical.
     let dir = tempfile::tempdir().unwrap();
-    let source = std::fs::read_to_string(common::scenario_path("swarm/swarm_600_mixed_field.toml")).unwrap();
-    let all = source.replacen("[simulation]\n", "[simulation]\nengine_bodies = \"all-robots\"\n", 1);
+    let source =
+        std::fs::read_to_string(common::scenario_path("swarm/swarm_600_mixed_field.toml")).unwrap();
+    let all = source.replacen(
+        "[simulation]\n",
+        "[simulation]\nengine_bodies = \"all-robots\"\n",
+        1,
+    );
     assert_ne!(all, source);
     let all_path = dir.path().join("all_robots.toml");
     std::fs::write(&all_path, all).unwrap();
     let default_out = dir.path().join("near-contacts");
     let all_out = dir.path().join("all-robots");
-    run_to("scenarios/swarm/swarm_600_mixed_field.toml", &default_out, "2", "80");
+    run_to(
+        "scenarios/swarm/swarm_600_mixed_field.toml",
+        &default_out,
+        "2",
+        "80",
+    );
     run_to(all_path.to_str().unwrap(), &all_out, "2", "80");
     assert_same_files(&default_out, &all_out);
 }

@@ -43,13 +43,24 @@ fn final_state(text: &str) -> (DVec2, DVec2, u64) {
     let scenario = common::parse(text);
     let (mut sim, summary) = common::run(&scenario);
     let world = sim.world_mut();
-    let k = *world.query::<&Kinematics>().single(world).expect("one robot");
+    let k = *world
+        .query::<&Kinematics>()
+        .single(world)
+        .expect("one robot");
     (k.position, k.velocity, summary.steps)
 }
 
 /// Exact solution of the scheme for `a = -k (v - v_des)`: per substep of `h = dt/n`,
 /// `v += h a(v_start)` with the force frozen over the step, then `x += h v`.
-fn discrete_solution(x0: DVec2, v0: DVec2, v_des: DVec2, k: f64, dt: f64, n: usize, steps: u64) -> (DVec2, DVec2) {
+fn discrete_solution(
+    x0: DVec2,
+    v0: DVec2,
+    v_des: DVec2,
+    k: f64,
+    dt: f64,
+    n: usize,
+    steps: u64,
+) -> (DVec2, DVec2) {
     // Velocity error e_m = v_m - v_des obeys e_{m+1} = (1 - k dt) e_m. Within a step the
     // position gains dt v_m + dt^2 a_m (n + 1) / (2 n) (the substeps see the same force).
     let c = 1.0 - k * dt;
@@ -94,7 +105,8 @@ fn robot_from_rest_matches_the_discrete_scheme_exactly() {
     for substeps in [1usize, 4] {
         for x0 in [DVec2::new(-9_500.25, 8_000.125), DVec2::new(3.0, -2.0)] {
             let (x, v, _) = final_state(&free_robot(x0, DVec2::ZERO, dt, substeps));
-            let (x_exact, v_exact) = discrete_solution(x0, DVec2::ZERO, v_des, 1.0, dt, substeps, STEPS);
+            let (x_exact, v_exact) =
+                discrete_solution(x0, DVec2::ZERO, v_des, 1.0, dt, substeps, STEPS);
             let travelled = (x_exact - x0).length();
             let error = (x - x_exact).length();
             assert!(

@@ -4,9 +4,7 @@
 use std::path::Path;
 
 use glam::DVec2;
-use swarmsim::scenario::{
-    Scenario, ScenarioError, ScenarioOverrides, parse_scenario,
-};
+use swarmsim::scenario::{Scenario, ScenarioError, ScenarioOverrides, parse_scenario};
 
 /// Everything but the spawn groups: obstacles placed inside the spawn regions used below,
 /// so that clearance is actually exercised.

@@ -9,6 +9,11 @@ pub fn plugins_command() {
         println!("no plugins are linked into this build");
     }
     for p in plugins {
-        println!("{}: {}\n\n{}\n", p.name(), p.summary(), p.example_config().trim_end());
+        println!(
+            "{}: {}\n\n{}\n",
+            p.name(),
+            p.summary(),
+            p.example_config().trim_end()
+        );
     }
 }

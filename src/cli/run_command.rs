@@ -64,7 +64,9 @@ pub fn run_command(args: &RunArgs) -> Result<(RunSummary, PathBuf), String> {
 
 /// The short human summary printed on stdout.
 pub fn human_summary(summary: &RunSummary, out: &std::path::Path) -> String {
-    let gap = summary.min_gap.map_or("none sensed".to_string(), |g| format!("{g:.4} m"));
+    let gap = summary
+        .min_gap
+        .map_or("none sensed".to_string(), |g| format!("{g:.4} m"));
     let mut text = format!(
         "{}: {} robots, {} obstacles, {} steps ({} s) in {:.2} s wall, {:.3e} robot-steps/s on {} threads\n\
          collisions: robot-obstacle {}, robot-robot {} (analytic: {}, {})\n\
@@ -94,7 +96,10 @@ pub fn human_summary(summary: &RunSummary, out: &std::path::Path) -> String {
         );
     }
     if summary.trapped.robots.len() > 10 {
-        text += &format!("  ... {} more in summary.json\n", summary.trapped.robots.len() - 10);
+        text += &format!(
+            "  ... {} more in summary.json\n",
+            summary.trapped.robots.len() - 10
+        );
     }
     text + &format!("output: {}\n", out.display())
 }

@@ -46,7 +46,10 @@ mod tests {
         let f = limits.apply(DVec2::new(3.0, 4.0), DVec2::ZERO, 1.0, 0.01);
         assert!((f.length() - 2.0).abs() < 1e-12);
         assert!((f.normalize() - DVec2::new(0.6, 0.8)).length() < 1e-12);
-        assert_eq!(limits.apply(DVec2::new(1.0, 0.0), DVec2::ZERO, 1.0, 0.01), DVec2::new(1.0, 0.0));
+        assert_eq!(
+            limits.apply(DVec2::new(1.0, 0.0), DVec2::ZERO, 1.0, 0.01),
+            DVec2::new(1.0, 0.0)
+        );
     }
 
     #[test]

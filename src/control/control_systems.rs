@@ -1,8 +1,10 @@
 //! The systems of the `Control` and `Actuate` stages that run the paper's law.
 
-use bevy_ecs::prelude::{Query, Res, Resource};
 use crate::sim::for_each_robot;
-use swarmsim_api::{DesiredVelocity, ForceAccumulator, Kinematics, PaperTerms, Percept, Robot, SimClock};
+use bevy_ecs::prelude::{Query, Res, Resource};
+use swarmsim_api::{
+    DesiredVelocity, ForceAccumulator, Kinematics, PaperTerms, Percept, Robot, SimClock,
+};
 
 use super::actuator_limits::ActuatorLimits;
 use super::paper_controller::PaperController;
@@ -20,7 +22,13 @@ pub struct PaperControl {
 /// robot's [`PaperTerms`] keeps, when it has one).
 pub fn accumulate_paper_control(
     control: Res<PaperControl>,
-    mut robots: Query<(&Robot, &Percept, &DesiredVelocity, &mut ForceAccumulator, Option<&PaperTerms>)>,
+    mut robots: Query<(
+        &Robot,
+        &Percept,
+        &DesiredVelocity,
+        &mut ForceAccumulator,
+        Option<&PaperTerms>,
+    )>,
 ) {
     let controller = control.controller;
     for_each_robot!(robots, |(robot, percept, v_des, mut force, terms)| {

@@ -245,8 +245,14 @@ impl PhysicsWorld {
             // (until then a disabled stand-in keeps their place in the collider order); the
             // polygons of a large field would otherwise dominate memory.
             let (builder, ready) = match obstacle.shape {
-                Shape::Circle(c) => (ColliderBuilder::ball(c.radius).translation(obstacle.center), true),
-                _ => (ColliderBuilder::ball(obstacle.shape.bounding_radius()).enabled(false), false),
+                Shape::Circle(c) => (
+                    ColliderBuilder::ball(c.radius).translation(obstacle.center),
+                    true,
+                ),
+                _ => (
+                    ColliderBuilder::ball(obstacle.shape.bounding_radius()).enabled(false),
+                    false,
+                ),
             };
             let handle = world.colliders.insert(
                 builder
@@ -301,7 +307,8 @@ impl PhysicsWorld {
             return;
         }
         *ready = true;
-        let polygon = CircumscribedPolygon::around(&self.obstacles.obstacles()[i], self.collider_tolerance);
+        let polygon =
+            CircumscribedPolygon::around(&self.obstacles.obstacles()[i], self.collider_tolerance);
         let collider = &mut self.colliders[*handle];
         collider.set_shape(convex_shape(polygon.vertices));
         collider.set_enabled(true);

@@ -49,7 +49,9 @@ impl GapMonitor {
     ) {
         for c in &percept.contacts {
             match c.source {
-                ContactSource::Obstacle(_) => self.min_obstacle_gap = self.min_obstacle_gap.min(c.gap),
+                ContactSource::Obstacle(_) => {
+                    self.min_obstacle_gap = self.min_obstacle_gap.min(c.gap)
+                }
                 ContactSource::Robot(_) => self.min_robot_gap = self.min_robot_gap.min(c.gap),
             }
         }
@@ -94,7 +96,9 @@ impl GapMonitor {
                 if !self.overlapping.contains(&source) {
                     match source {
                         ContactSource::Obstacle(_) => self.analytic_obstacle_collisions += 1,
-                        ContactSource::Robot(other) if other > id => self.analytic_robot_collisions += 1,
+                        ContactSource::Robot(other) if other > id => {
+                            self.analytic_robot_collisions += 1
+                        }
                         ContactSource::Robot(_) => {}
                     }
                     self.overlapping.push(source);

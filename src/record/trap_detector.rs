@@ -33,7 +33,9 @@ impl TrapDetector {
 
     /// Net displacement of robot `id` over the window, given its final position.
     pub fn displacement(&self, id: u32, final_position: DVec2) -> Option<f64> {
-        self.snapshot.get(id as usize).map(|p| (final_position - *p).length())
+        self.snapshot
+            .get(id as usize)
+            .map(|p| (final_position - *p).length())
     }
 }
 

@@ -15,7 +15,8 @@ pub use key_locator::locate as locate_key;
 pub use loader::{ScenarioOverrides, load_scenario, parse_scenario};
 pub use scenario_error::ScenarioError;
 pub use schema::{
-    ControllerSection, EngineBodies, ObstacleEntry, ObstacleFieldEntry, ObstacleFields, OutputSection,
-    RobotDefaults, RobotEntry, ScenarioFile, ShapeKind, SimulationSection, SpawnEntry, SpawnKind,
+    ControllerSection, EngineBodies, ObstacleEntry, ObstacleFieldEntry, ObstacleFields,
+    OutputSection, RobotDefaults, RobotEntry, ScenarioFile, ShapeKind, SimulationSection,
+    SpawnEntry, SpawnKind,
 };
 pub use validated_scenario::{ControllerParams, RobotInit, Scenario};

@@ -201,7 +201,8 @@ impl Simulation {
                     range: scenario.sensing_range,
                     robots: scenario.controller.avoid_robots,
                 },
-                every_robot_in_engine: sim.engine_bodies == crate::scenario::EngineBodies::AllRobots,
+                every_robot_in_engine: sim.engine_bodies
+                    == crate::scenario::EngineBodies::AllRobots,
             },
             &scenario.obstacles,
             &robots,

@@ -28,8 +28,12 @@ pub fn load(relative: &str) -> Scenario {
 
 /// Parses scenario text (for tests that build scenarios inline).
 pub fn parse(text: &str) -> Scenario {
-    parse_scenario(Path::new("inline.toml"), text.to_string(), ScenarioOverrides::default())
-        .unwrap_or_else(|e| panic!("{e}"))
+    parse_scenario(
+        Path::new("inline.toml"),
+        text.to_string(),
+        ScenarioOverrides::default(),
+    )
+    .unwrap_or_else(|e| panic!("{e}"))
 }
 
 /// Runs a scenario in memory, writing nothing.

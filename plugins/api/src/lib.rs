@@ -19,14 +19,17 @@ mod step_systems;
 
 pub use collision::{CollisionKind, CollisionStarted, ContactThresholds};
 pub use components::{
-    ContactSource, DesiredVelocity, ForceAccumulator, Kinematics, PaperTerms, Percept, Robot, SensedContact,
+    ContactSource, DesiredVelocity, ForceAccumulator, Kinematics, PaperTerms, Percept, Robot,
+    SensedContact,
 };
 pub use glam::DVec2;
 pub use neighbor_grid::NeighborGrid;
 pub use obstacle_field::{ObstacleField, Obstacles};
 pub use payload::{JointKind, Payload, PayloadForce, PayloadJoint, PayloadShape, PayloadState};
-pub use plugin::{Plugin, PluginConfigError, PluginContext, RobotSpawn, ScenarioInfo, SummaryExtras};
 pub use per_robot::MIN_PARALLEL_ROBOTS;
+pub use plugin::{
+    Plugin, PluginConfigError, PluginContext, RobotSpawn, ScenarioInfo, SummaryExtras,
+};
 pub use potential_field::{ForceLaw, PotentialField};
 pub use seeded_rng::seeded_rng;
 pub use sim_clock::{SimClock, step_time};

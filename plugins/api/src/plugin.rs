@@ -101,7 +101,11 @@ pub trait Plugin: Send + Sync {
     }
 
     /// Parses `config` (unknown keys are errors) and installs the plugin.
-    fn build(&self, config: toml::Value, ctx: &mut PluginContext<'_>) -> Result<(), PluginConfigError>;
+    fn build(
+        &self,
+        config: toml::Value,
+        ctx: &mut PluginContext<'_>,
+    ) -> Result<(), PluginConfigError>;
 }
 
 /// Sections plugins add to `summary.json`, keyed by section name.

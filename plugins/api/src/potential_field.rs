@@ -154,7 +154,10 @@ mod tests {
             for &gap in &[0.02, 0.1, 0.3, 0.49] {
                 let fd = finite_difference(|d| field.slope(d), gap);
                 let c = field.curvature(gap);
-                assert!((fd - c).abs() <= 1e-5 * c.abs().max(1.0), "{law:?} {gap}: {fd} vs {c}");
+                assert!(
+                    (fd - c).abs() <= 1e-5 * c.abs().max(1.0),
+                    "{law:?} {gap}: {fd} vs {c}"
+                );
             }
         }
     }

@@ -30,7 +30,8 @@ impl SimClock {
     /// `true` when the state at the start of this step is a recorded one; the final state
     /// is always recorded.
     pub fn is_record_step(&self) -> bool {
-        self.final_observation || (self.record_every > 0 && self.step.is_multiple_of(self.record_every))
+        self.final_observation
+            || (self.record_every > 0 && self.step.is_multiple_of(self.record_every))
     }
 }
 

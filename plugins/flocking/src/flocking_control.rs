@@ -4,8 +4,8 @@ use bevy_ecs::prelude::{Query, Res, Resource};
 use swarmsim_api::{ForceAccumulator, Robot};
 
 use crate::flocking_law::FlockingLaw;
-use swarmsim_api::for_each_robot;
 use crate::range_bearing_sensor::NeighborPercept;
+use swarmsim_api::for_each_robot;
 
 /// The flocking law every robot runs.
 #[derive(Resource, Clone, Copy, Debug, PartialEq)]
