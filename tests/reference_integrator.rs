@@ -23,6 +23,9 @@ dt = 0.01
 duration = 6.0
 seed = 5
 record_every = 50
+[robot]
+# Not 1 kg, so free motion must use the engine's own inverse mass to match it.
+mass = 1.3
 [controller]
 k = 1.0
 k_r = 0.05
