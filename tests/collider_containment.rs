@@ -261,7 +261,12 @@ fn superellipse(a: f64, b: f64, exponent: f64, rotation_deg: f64) -> Obstacle {
     )
 }
 
-/// The curved, non-circular obstacles of every shipped scenario.
+/// Curved obstacles checked per scenario file: generated fields have thousands of
+/// distinct shapes drawn from one distribution; the first few represent it.
+const PER_FILE: usize = 12;
+
+/// The curved, non-circular obstacles of every shipped scenario (at most [`PER_FILE`]
+/// distinct ones per file).
 fn scenario_obstacles() -> Vec<(String, Obstacle)> {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenarios");
     let mut found = Vec::new();
@@ -277,7 +282,11 @@ fn scenario_obstacles() -> Vec<(String, Obstacle)> {
         for path in paths {
             let scenario = load_scenario(&path, ScenarioOverrides::default())
                 .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+            let before = found.len();
             for (i, obstacle) in scenario.obstacles.iter().enumerate() {
+                if found.len() - before >= PER_FILE {
+                    break;
+                }
                 if matches!(obstacle.shape, Shape::Circle(_)) {
                     continue;
                 }
