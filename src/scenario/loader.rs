@@ -103,6 +103,33 @@ fn field_named_in(message: &str) -> Option<&str> {
 /// `duration`.
 const MAX_STEPS: f64 = 1e12;
 
+/// Each obstacle's contact-polygon deviation (0 for circles), computed on every core for
+/// large fields: building the polygons is most of the time it takes to load one.
+fn collider_deviations(obstacles: &[Obstacle], tolerance: f64) -> Vec<f64> {
+    let deviation = |o: &Obstacle| match o.shape {
+        Shape::Circle(_) => 0.0,
+        _ => CircumscribedPolygon::around(o, tolerance).deviation,
+    };
+    let threads = bevy_tasks::ComputeTaskPool::try_get()
+        .map(|pool| pool.thread_num())
+        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
+        .max(1);
+    if threads == 1 || obstacles.len() < 256 {
+        return obstacles.iter().map(deviation).collect();
+    }
+    let chunk = obstacles.len().div_ceil(threads);
+    std::thread::scope(|scope| {
+        let parts: Vec<_> = obstacles
+            .chunks(chunk)
+            .map(|part| scope.spawn(move || part.iter().map(deviation).collect::<Vec<f64>>()))
+            .collect();
+        parts
+            .into_iter()
+            .flat_map(|part| part.join().expect("a polygon computation panicked"))
+            .collect()
+    })
+}
+
 /// How messages name an obstacle: listed ones by their `[[obstacles]]` entry, generated
 /// ones by the `[[obstacle_field]]` that made them.
 struct ObstacleNames {
@@ -317,13 +344,7 @@ impl Checker<'_> {
             listed: listed_obstacles,
             field_counts: file.obstacle_field.iter().map(requested_count).collect(),
         };
-        let deviations: Vec<f64> = obstacles
-            .iter()
-            .map(|o| match o.shape {
-                Shape::Circle(_) => 0.0,
-                _ => CircumscribedPolygon::around(o, tolerance).deviation,
-            })
-            .collect();
+        let deviations = collider_deviations(&obstacles, tolerance);
         // Refinement stops at a vertex cap; a shape it cannot follow closely enough would
         // have a contact polygon further out than promised.
         if let Some((i, deviation)) = deviations.iter().enumerate().find(|(_, d)| **d > tolerance) {
