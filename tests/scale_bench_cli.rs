@@ -73,6 +73,7 @@ fn bench_json_has_the_stable_keys_and_consistent_numbers() {
         "{staged} of {per_robot_step}"
     );
     assert!(report["peak_rss_mb"].as_f64().unwrap() > 1.0);
+    assert!(report["engine_robots"].as_u64().unwrap() <= 1500);
 }
 
 #[test]

@@ -4,6 +4,7 @@ use std::time::{Duration, Instant};
 
 use serde::Serialize;
 
+use crate::physics::PhysicsWorld;
 use crate::plugin_registry::available_plugins;
 use crate::reference::ReferenceIntegrator;
 use crate::scenario::{BenchDensity, BenchScenarioParams, Scenario};
@@ -132,6 +133,9 @@ pub struct BenchReport {
     pub runs_robot_steps_per_s: Vec<f64>,
     /// Reference robot-steps/s of every run.
     pub runs_reference_robot_steps_per_s: Vec<f64>,
+    /// Robots the physics engine held bodies for in the last timed step (the others were
+    /// clear of every contact and moved freely).
+    pub engine_robots: usize,
     /// Seconds spent generating and validating the scenario.
     pub scenario_setup_s: f64,
 }
@@ -163,8 +167,13 @@ pub fn peak_rss_mb() -> f64 {
         .map_or(0.0, |kib| kib / 1024.0)
 }
 
-/// One timed run of the full pipeline: robot-steps/s and the stage split.
-fn run_pipeline(scenario: &Scenario, warmup: u64, steps: u64) -> Result<(f64, StageSplit), String> {
+/// One timed run of the full pipeline: robot-steps/s, the stage split, and how many robots
+/// the engine held bodies for in the last step.
+fn run_pipeline(
+    scenario: &Scenario,
+    warmup: u64,
+    steps: u64,
+) -> Result<(f64, StageSplit, usize), String> {
     let mut sim = Simulation::new(
         scenario,
         &available_plugins(),
@@ -189,9 +198,11 @@ fn run_pipeline(scenario: &Scenario, warmup: u64, steps: u64) -> Result<(f64, St
         *total = after.totals[i] - before[i];
     }
     let robot_steps = (scenario.robots.len() as u64 * steps) as f64;
+    let in_engine = sim.world().resource::<PhysicsWorld>().robots_in_engine();
     Ok((
         robot_steps / wall,
         StageSplit::from_totals(&totals, robot_steps),
+        in_engine,
     ))
 }
 
@@ -229,9 +240,11 @@ pub fn bench(args: &BenchArgs) -> Result<BenchReport, String> {
     let mut full = Vec::with_capacity(args.runs);
     let mut reference = Vec::with_capacity(args.runs);
     let mut splits = Vec::with_capacity(args.runs);
+    let mut engine_robots = 0;
     for _ in 0..args.runs {
-        let (rate, split) = run_pipeline(&scenario, args.warmup, args.steps)?;
+        let (rate, split, in_engine) = run_pipeline(&scenario, args.warmup, args.steps)?;
         full.push(rate);
+        engine_robots = in_engine;
         splits.push(split.values());
         reference.push(run_reference(&scenario, args.warmup, args.steps));
     }
@@ -255,6 +268,7 @@ pub fn bench(args: &BenchArgs) -> Result<BenchReport, String> {
         stages_us_per_robot_step: StageSplit::from_values(std::array::from_fn(stage)),
         runs_robot_steps_per_s: full,
         runs_reference_robot_steps_per_s: reference,
+        engine_robots,
         scenario_setup_s,
     })
 }
@@ -273,7 +287,7 @@ pub fn bench_table(report: &BenchReport) -> String {
         report.runs
     );
     text += &format!(
-        "{:<22} {:>14}\n{:<22} {:>14}\n{:<22} {:>14}\n{:<22} {:>14}\n{:<22} {:>14}\n\n",
+        "{:<22} {:>14}\n{:<22} {:>14}\n{:<22} {:>14}\n{:<22} {:>14}\n{:<22} {:>14}\n{:<22} {:>14}\n\n",
         "full pipeline",
         format!("{:.3e} robot-steps/s", report.robot_steps_per_s),
         "reference",
@@ -284,6 +298,8 @@ pub fn bench_table(report: &BenchReport) -> String {
         format!("{:.2}x", report.real_time_factor),
         "peak RSS",
         format!("{:.0} MiB", report.peak_rss_mb),
+        "robots in the engine",
+        format!("{} of {}", report.engine_robots, report.robots),
     );
     text += "stage       µs per robot-step   share\n";
     let values = report.stages_us_per_robot_step.values();
