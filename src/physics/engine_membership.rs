@@ -24,13 +24,14 @@ pub struct RobotState {
     pub rotation_locked: bool,
 }
 
-/// What the proximity gaps of [`RobotState`] are complete for.
+/// How far the proximity gaps of [`RobotState`] are complete: every obstacle, and every
+/// other robot, whose gap is at most the range counts in them.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ProximityCoverage {
-    /// Every obstacle (and sensed robot) with a gap up to this is in the gaps (m).
-    pub range: f64,
-    /// Whether robots are sensed, so that `nearest_robot` is meaningful.
-    pub robots: bool,
+    /// For obstacles (m).
+    pub obstacles: f64,
+    /// For other robots (m); 0 when robot gaps are not measured.
+    pub robots: f64,
 }
 
 /// The rule that sends a robot to the engine.
@@ -66,6 +67,12 @@ impl EngineMembership {
     /// Added to every bound: far above rounding, far below the sensing range (m).
     pub const SAFETY_MARGIN: f64 = 0.01;
 
+    /// The rim-to-rim distance within which another robot sends a robot to the engine
+    /// (m), for an engine with contact prediction distance `prediction`.
+    pub fn robot_reach(prediction: f64) -> f64 {
+        prediction + Self::SAFETY_MARGIN
+    }
+
     /// A robot leaves the engine after this many steps in a row without needing it, so one
     /// that hovers at the bound is not moved in and out every step.
     pub const RELEASE_AFTER_STEPS: u32 = 16;
@@ -98,7 +105,7 @@ impl EngineMembership {
         // Written as "is clearly beyond", so that a NaN anywhere sends the robot to the
         // engine too.
         let beyond = |gap: f64, bound: f64| gap > bound;
-        if !beyond(self.coverage.range, obstacle_bound)
+        if !beyond(self.coverage.obstacles, obstacle_bound)
             || !beyond(state.nearest_obstacle, obstacle_bound)
         {
             return true;
@@ -106,8 +113,8 @@ impl EngineMembership {
         if !self.robot_contacts {
             return false;
         }
-        let robot_bound = self.prediction + Self::SAFETY_MARGIN;
-        if self.coverage.robots && beyond(self.coverage.range, robot_bound) {
+        let robot_bound = Self::robot_reach(self.prediction);
+        if beyond(self.coverage.robots, robot_bound) {
             return !beyond(state.nearest_robot, robot_bound);
         }
         let mut near = false;

@@ -221,7 +221,7 @@ impl PhysicsWorld {
             engine_robots: Vec::new(),
             released: Vec::new(),
             membership: EngineMembership {
-                prediction: integration.prediction_distance(),
+                prediction: Self::contact_prediction(),
                 collider_deviation: params.collider_deviation,
                 robot_radius: params.robot_radius,
                 robot_contacts: params.robot_contacts,
@@ -281,6 +281,18 @@ impl PhysicsWorld {
             }
         }
         world
+    }
+
+    /// The engine's contact prediction distance (m): contacts exist only between colliders
+    /// closer than this at the start of a step.
+    pub fn contact_prediction() -> f64 {
+        IntegrationParameters::default().prediction_distance()
+    }
+
+    /// The rim-to-rim distance within which another robot's gap must be measured for the
+    /// engine membership rule (m).
+    pub fn robot_contact_reach() -> f64 {
+        EngineMembership::robot_reach(Self::contact_prediction())
     }
 
     /// From now on every robot has an engine body, all the time.

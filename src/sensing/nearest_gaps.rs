@@ -13,7 +13,8 @@ use swarmsim_api::{ContactSource, SensedContact};
 pub struct NearestGaps {
     /// Smallest gap to an obstacle (m).
     pub obstacle: f64,
-    /// Smallest rim-to-rim gap to another robot (m); only robots that are sensed count.
+    /// Smallest rim-to-rim gap to another robot (m): among the sensed ones, or, when
+    /// robots are not sensed, among those within the contact reach.
     pub robot: f64,
 }
 

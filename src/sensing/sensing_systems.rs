@@ -21,6 +21,9 @@ pub struct SensingConfig {
     pub avoid_robots: bool,
     /// When exact gaps count as touching, and when a touch is over.
     pub thresholds: swarmsim_api::ContactThresholds,
+    /// Rim-to-rim distance within which other robots' gaps are always measured, sensed or
+    /// not: the physics stage needs every robot a contact could reach (m).
+    pub contact_reach: f64,
 }
 
 /// Rebuilds the robot neighbour grid from the current state.
@@ -94,32 +97,64 @@ pub fn sense(
         );
         *nearest = NearestGaps::of(&percept.contacts);
         force.force = DVec2::ZERO;
-        monitor_gaps(&config, grid, robot.id, k.position, percept, &mut monitor);
+        monitor_gaps(
+            &config,
+            grid,
+            robot.id,
+            k.position,
+            percept,
+            &mut nearest,
+            &mut monitor,
+        );
     });
 }
 
-/// Updates a robot's exact-gap record from its percept (and, when robots do not sense each
-/// other, from the neighbour grid).
+/// Updates a robot's exact-gap record from its percept. When robots do not sense each
+/// other, the neighbour grid supplies the robot gaps instead: overlaps for the record, and
+/// the nearest robot within the contact reach for the physics stage.
 fn monitor_gaps(
     config: &SensingConfig,
     grid: &NeighborGrid,
     id: u32,
     position: DVec2,
     percept: &Percept,
+    nearest: &mut NearestGaps,
     monitor: &mut GapMonitor,
 ) {
     let radius = config.radius;
     let thresholds = config.thresholds;
-    let mut overlaps = Vec::new();
+    // Overlaps are rare and few: kept on the stack unless there are many.
+    let mut few = [(0u32, 0.0f64); 8];
+    let mut count = 0;
+    let mut many = Vec::new();
     if !config.avoid_robots {
-        grid.for_each_within(position, 2.0 * radius + thresholds.release, |other| {
-            if other != id {
-                overlaps.push((
-                    other,
-                    (grid.position(other) - position).length() - 2.0 * radius,
-                ));
+        let overlap = 2.0 * radius + thresholds.release;
+        let overlap2 = overlap * overlap;
+        let reach = overlap.max(2.0 * radius + config.contact_reach);
+        grid.for_each_within(position, reach, |other| {
+            if other == id {
+                return;
+            }
+            let offset = grid.position(other) - position;
+            let gap = offset.length() - 2.0 * radius;
+            nearest.robot = nearest.robot.min(gap);
+            if offset.length_squared() <= overlap2 {
+                if count < few.len() {
+                    few[count] = (other, gap);
+                    count += 1;
+                } else {
+                    if many.is_empty() {
+                        many.extend_from_slice(&few);
+                    }
+                    many.push((other, gap));
+                }
             }
         });
     }
-    monitor.observe(id, percept, &overlaps, thresholds);
+    let overlaps = if many.is_empty() {
+        &few[..count]
+    } else {
+        &many[..]
+    };
+    monitor.observe(id, percept, overlaps, thresholds);
 }

@@ -188,6 +188,8 @@ impl Simulation {
             }
             plugin_robots.push((name.clone(), ids));
         }
+        // Sensing measures every robot gap the engine membership rule needs.
+        let contact_reach = PhysicsWorld::robot_contact_reach();
         let physics = PhysicsWorld::new(
             PhysicsParams {
                 dt: scenario.dt,
@@ -198,8 +200,12 @@ impl Simulation {
                 collider_tolerance: sim.collider_tolerance,
                 collider_deviation: scenario.max_collider_deviation,
                 coverage: ProximityCoverage {
-                    range: scenario.sensing_range,
-                    robots: scenario.controller.avoid_robots,
+                    obstacles: scenario.sensing_range,
+                    robots: if scenario.controller.avoid_robots {
+                        scenario.sensing_range
+                    } else {
+                        contact_reach.max(thresholds.release)
+                    },
                 },
                 every_robot_in_engine: sim.engine_bodies
                     == crate::scenario::EngineBodies::AllRobots,
@@ -221,6 +227,7 @@ impl Simulation {
             sensing_range: scenario.sensing_range,
             avoid_robots: scenario.controller.avoid_robots,
             thresholds,
+            contact_reach,
         });
         world.insert_resource(PaperControl {
             controller: PaperController {
