@@ -36,10 +36,12 @@ pub fn rebuild_neighbor_grid(
     mut states: Local<Vec<(DVec2, DVec2)>>,
     robots: Query<(&Robot, &Kinematics)>,
 ) {
+    // Cells as wide as the widest query of this stage, so that each query reads the 3x3
+    // block of cells around the robot.
     let own_reach = if config.avoid_robots {
         2.0 * config.radius + config.sensing_range
     } else {
-        2.0 * config.radius
+        2.0 * config.radius + config.thresholds.release.max(config.contact_reach)
     };
     let reach = own_reach.max(grid.requested_reach());
     // Robots are listed by id; the query's order follows the ECS tables instead.
