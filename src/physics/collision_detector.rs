@@ -62,8 +62,8 @@ impl CollisionDetector {
         physics: &PhysicsWorld,
         events: &[CollisionEvent],
     ) -> Vec<CollisionStart> {
-        // A robot leaves the engine only far from every collider, so its pairs are long
-        // over; their handles are gone with its body.
+        // A robot leaves the engine only far from every collider, so its pairs are over;
+        // forget any still tracked, since the engine drops them with the disabled body.
         let released = physics.released_robots();
         if !released.is_empty() {
             self.near.retain(|(a, b), _| {

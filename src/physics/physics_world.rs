@@ -127,10 +127,12 @@ pub struct ContactSample {
 
 /// All rapier state of a simulation, and the state of every robot.
 ///
-/// The engine holds bodies only for robots a contact could reach this step (see
-/// [`EngineMembership`]); every other robot moves as the free body it is, by the engine's
-/// own arithmetic, without the engine's per-body cost. With payloads, or when asked, every
-/// robot stays in the engine.
+/// Every robot has an engine body, created in id order so that the engine orders contact
+/// pairs as it would with every body live, but only the bodies of robots a contact could
+/// reach this step are enabled (see [`EngineMembership`]); every other robot moves as the
+/// free body it is, by the engine's own arithmetic, without the engine's per-body cost.
+/// Curved obstacles get their contact polygons when a robot first comes near. With
+/// payloads, or when asked, every robot stays in the engine.
 #[derive(Resource)]
 pub struct PhysicsWorld {
     bodies: RigidBodySet,
@@ -146,10 +148,10 @@ pub struct PhysicsWorld {
     integration: IntegrationParameters,
     events: EventCollector,
     robots: Vec<RobotState>,
-    robot_bodies: Vec<Option<RigidBodyHandle>>,
-    /// Robots with an engine body, in id order.
+    robot_bodies: Vec<RigidBodyHandle>,
+    /// Robots whose engine body is enabled, in id order.
     engine_robots: Vec<u32>,
-    /// Robots whose engine body was removed at the start of the last step.
+    /// Robots whose engine body was disabled at the start of the last step.
     released: Vec<u32>,
     membership: EngineMembership,
     every_robot_in_engine: bool,
@@ -217,7 +219,7 @@ impl PhysicsWorld {
                     rotation_locked: r.rotation_locked,
                 })
                 .collect(),
-            robot_bodies: vec![None; robots.len()],
+            robot_bodies: Vec::with_capacity(robots.len()),
             engine_robots: Vec::new(),
             released: Vec::new(),
             membership: EngineMembership {
@@ -277,7 +279,7 @@ impl PhysicsWorld {
             world.engine_robots = (0..robots.len() as u32).collect();
         } else {
             for id in 0..robots.len() as u32 {
-                world.remove_robot_body(id);
+                world.disengage(id);
             }
         }
         world
@@ -354,8 +356,7 @@ impl PhysicsWorld {
     /// Enables the engine body of robot `id` at its current state.
     fn engage(&mut self, id: u32) {
         let state = self.robots[id as usize];
-        let body =
-            &mut self.bodies[self.robot_bodies[id as usize].expect("every robot has a body")];
+        let body = &mut self.bodies[self.robot_bodies[id as usize]];
         body.set_translation(state.position, false);
         body.set_linvel(state.velocity, false);
         body.set_enabled(true);
@@ -363,7 +364,7 @@ impl PhysicsWorld {
         self.robots[id as usize].idle_steps = 0;
     }
 
-    /// Creates the engine body of robot `id` at its current state.
+    /// Creates the engine body of robot `id` (the next id) at its current state, enabled.
     fn insert_robot_body(&mut self, id: u32) {
         let state = self.robots[id as usize];
         let mut builder = RigidBodyBuilder::dynamic()
@@ -397,15 +398,19 @@ impl PhysicsWorld {
             body,
             &mut self.bodies,
         );
-        self.robot_bodies[id as usize] = Some(body);
+        debug_assert_eq!(
+            self.robot_bodies.len(),
+            id as usize,
+            "robot bodies are created in id order"
+        );
+        self.robot_bodies.push(body);
         self.robots[id as usize].in_engine = true;
         self.robots[id as usize].idle_steps = 0;
     }
 
     /// Disables the engine body of robot `id`; its state stays as the engine left it.
-    fn remove_robot_body(&mut self, id: u32) {
-        let body =
-            &mut self.bodies[self.robot_bodies[id as usize].expect("every robot has a body")];
+    fn disengage(&mut self, id: u32) {
+        let body = &mut self.bodies[self.robot_bodies[id as usize]];
         body.set_enabled(false);
         self.robots[id as usize].in_engine = false;
     }
@@ -462,8 +467,7 @@ impl PhysicsWorld {
             &mut self.bodies,
         );
         for joint in &payload.joints {
-            let robot = self.robot_bodies[joint.robot as usize]
-                .expect("with payloads every robot has a body");
+            let robot = self.robot_bodies[joint.robot as usize];
             let robot_angle = self.bodies[robot].rotation().angle();
             match joint.kind {
                 JointKind::Fixed => {
@@ -537,7 +541,7 @@ impl PhysicsWorld {
         self.engine_robots.len()
     }
 
-    /// Robots whose engine body was removed at the start of the last step.
+    /// Robots whose engine body was disabled at the start of the last step, in id order.
     pub fn released_robots(&self) -> &[u32] {
         &self.released
     }
@@ -551,7 +555,7 @@ impl PhysicsWorld {
         }
         for &id in &self.engine_robots {
             let force = self.robots[id as usize].force;
-            let body = self.robot_bodies[id as usize].expect("an engine robot has a body");
+            let body = self.robot_bodies[id as usize];
             let body = &mut self.bodies[body];
             body.reset_forces(false);
             body.add_force(force, false);
@@ -579,8 +583,7 @@ impl PhysicsWorld {
             &self.events,
         );
         for &id in &self.engine_robots {
-            let body =
-                &self.bodies[self.robot_bodies[id as usize].expect("an engine robot has a body")];
+            let body = &self.bodies[self.robot_bodies[id as usize]];
             let state = &mut self.robots[id as usize];
             state.position = body.translation();
             state.velocity = body.linvel();
@@ -619,7 +622,7 @@ impl PhysicsWorld {
             left.extend(c.leave);
         }
         for &id in &left {
-            self.remove_robot_body(id);
+            self.disengage(id);
             let state = &mut self.robots[id as usize];
             (state.velocity, state.position) = membership.free_step(state);
         }
