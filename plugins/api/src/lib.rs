@@ -7,6 +7,7 @@
 
 mod collision;
 mod components;
+pub mod config_checks;
 mod neighbor_grid;
 mod obstacle_field;
 mod payload;

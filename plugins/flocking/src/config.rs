@@ -2,6 +2,7 @@
 
 use serde::Deserialize;
 use swarmsim_api::PluginConfigError;
+use swarmsim_api::config_checks::{non_negative, positive};
 
 /// Olfati-Saber's ratio of interaction range to spacing, `r = 1.2 d`.
 pub const RANGE_PER_SPACING: f64 = 1.2;
@@ -204,28 +205,6 @@ fn default_c2() -> f64 {
 }
 fn default_control() -> bool {
     true
-}
-
-fn positive(key: &str, value: f64) -> Result<f64, PluginConfigError> {
-    if value.is_finite() && value > 0.0 {
-        Ok(value)
-    } else {
-        Err(PluginConfigError::new(
-            key,
-            format!("{value} is not allowed: must be a finite number greater than zero"),
-        ))
-    }
-}
-
-fn non_negative(key: &str, value: f64) -> Result<f64, PluginConfigError> {
-    if value.is_finite() && value >= 0.0 {
-        Ok(value)
-    } else {
-        Err(PluginConfigError::new(
-            key,
-            format!("{value} is not allowed: must be a finite number, zero or more"),
-        ))
-    }
 }
 
 impl RawConfig {

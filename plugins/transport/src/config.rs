@@ -2,6 +2,7 @@
 
 use glam::DVec2;
 use serde::Deserialize;
+use swarmsim_api::config_checks::{non_negative, positive};
 use swarmsim_api::{JointKind, PayloadShape, PluginConfigError};
 
 use crate::key_check::{Expected, check_keys};
@@ -152,28 +153,6 @@ struct RawPayload {
 
 fn missing(key: &str, what: &str) -> PluginConfigError {
     PluginConfigError::new(key, format!("missing: {what} is required"))
-}
-
-fn positive(key: &str, value: f64) -> Result<f64, PluginConfigError> {
-    if value.is_finite() && value > 0.0 {
-        Ok(value)
-    } else {
-        Err(PluginConfigError::new(
-            key,
-            format!("{value} is not allowed: must be a finite number greater than zero"),
-        ))
-    }
-}
-
-fn non_negative(key: &str, value: f64) -> Result<f64, PluginConfigError> {
-    if value.is_finite() && value >= 0.0 {
-        Ok(value)
-    } else {
-        Err(PluginConfigError::new(
-            key,
-            format!("{value} is not allowed: must be a finite number, zero or more"),
-        ))
-    }
 }
 
 fn finite(key: &str, value: f64) -> Result<f64, PluginConfigError> {
