@@ -3,7 +3,7 @@
 //! `flocking` section in `summary.json`, and a bad `[plugins.flocking]` table is refused
 //! with an error naming the file, the key and the value.
 
-mod common;
+use crate::common;
 
 use std::path::Path;
 

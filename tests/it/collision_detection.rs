@@ -1,7 +1,7 @@
 //! Collisions are real contacts: engine manifolds at distance <= 0, cross-checked by
 //! exact geometry. Near-misses inside the engine's prediction distance do not count.
 
-mod common;
+use crate::common;
 
 use swarmsim::physics::CollisionDetector;
 use swarmsim_api::ContactThresholds;

@@ -2,7 +2,7 @@
 //! a run writes `payload.csv` and the `transport` summary section, and bad tables are
 //! rejected with the key and the value.
 
-mod common;
+use crate::common;
 
 use std::fs;
 

@@ -2,12 +2,11 @@
 //! stated sizes with real content, SVG works, swarms get densities, and collisions show
 //! in red.
 
-mod common;
-mod figure_checks;
+use crate::common;
 
 use std::path::{Path, PathBuf};
 
-use figure_checks::{pixels_near, png_stats};
+use crate::figure_checks::{pixels_near, png_stats};
 use swarmsim::plot::{
     COLLISION_RED, COLLISIONS_SIZE, DENSITY_SIZE, GAP_SIZE, OBSTACLE_FILL, REFERENCE,
     SECOND_REFERENCE, TRAJECTORY_SIZE, VELOCITY_SIZE, robot_colour,

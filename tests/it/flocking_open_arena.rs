@@ -3,7 +3,7 @@
 //! heading, in one connected group, without a single collision, with neighbours at the
 //! desired spacing, and with less velocity disagreement than they started with.
 
-mod common;
+use crate::common;
 
 use swarmsim_flocking::{FlockMetricsHistory, FlockingConfig};
 

@@ -8,7 +8,7 @@
 //! robot stops where `k |v_des| = k_R |phi'(delta(x))| cos(theta(x))`; the trapped robot
 //! must rest there.
 
-mod common;
+use crate::common;
 
 use swarmsim::theory::CheckReport;
 use swarmsim_api::Kinematics;

@@ -2,8 +2,6 @@
 //! seeded reproducibility, its place after the listed obstacles, and clear errors for
 //! fields that cannot be placed or are mis-specified.
 
-mod common;
-
 use std::path::Path;
 
 use glam::DVec2;

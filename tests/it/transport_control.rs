@@ -3,7 +3,7 @@
 //! one-sided attachments and for two payload masses, the robots are never told the
 //! mass or the drag, and anti-windup keeps a saturated PI convergent.
 
-mod common;
+use crate::common;
 
 use glam::DVec2;
 use serde_json::Value;

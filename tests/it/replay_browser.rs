@@ -2,15 +2,14 @@
 //! without errors and with robots on the canvas. Without Chromium the browser test is
 //! skipped with a visible message.
 
-mod common;
-mod figure_checks;
+use crate::common;
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
-use figure_checks::{pixels_near, png_stats};
+use crate::figure_checks::{pixels_near, png_stats};
 
 /// Browser window (px); the screenshot has this size.
 const WINDOW: (u32, u32) = (1280, 800);

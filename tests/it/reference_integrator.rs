@@ -5,7 +5,7 @@
 //! steps every robot. And with no contacts at all, the reference integrator (no engine,
 //! the same sensing and controller) must follow the pipeline's trajectories to rounding.
 
-mod common;
+use crate::common;
 
 use glam::DVec2;
 use swarmsim::plugin_registry::available_plugins;

@@ -3,7 +3,7 @@
 //! events.csv on one and on two threads. Robots sense each other, start fast, and collide
 //! with obstacles and each other, so robots keep moving into and out of the engine.
 
-mod common;
+use crate::common;
 
 use std::path::Path;
 

@@ -2,7 +2,7 @@
 //! named after the sensor and seeded from the scenario, so a noisy run repeats exactly,
 //! the noise changes the run, and another seed changes it again.
 
-mod common;
+use crate::common;
 
 use swarmsim_flocking::{FlockMetrics, FlockMetricsHistory};
 

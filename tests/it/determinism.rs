@@ -2,7 +2,7 @@
 //! events.csv; so do one and two threads (every parallel stage is per robot, with no
 //! cross-thread reduction, and the physics engine runs on one thread).
 
-mod common;
+use crate::common;
 
 use std::path::Path;
 

@@ -7,7 +7,7 @@
 //! `y = cy`: there the collision vector is `(x - cx, 0)` to the last bit, every force is
 //! along x, and the unstable equilibrium is reached although floating point is involved.
 
-mod common;
+use crate::common;
 
 use glam::DVec2;
 use swarmsim::scenario::Scenario;

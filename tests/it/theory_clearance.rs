@@ -7,7 +7,7 @@
 //! `dt = 0.01` s and 1.3e-4 m at `dt = 0.001` s. These runs use `dt = 0.001` so the
 //! 2e-3 m tolerance has a tenfold margin over the discretisation error.
 
-mod common;
+use crate::common;
 
 use serde_json::Value;
 

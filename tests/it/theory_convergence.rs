@@ -11,7 +11,7 @@
 //! `|H| <= phi''(delta) + |phi'(delta)| / (delta + r)` (the distance to a convex set has
 //! tangential curvature at most `1/|d|`) at the smallest gap the step can reach.
 
-mod common;
+use crate::common;
 
 use glam::DVec2;
 use swarmsim::geometry::Obstacle;

@@ -2,13 +2,11 @@
 //! each gets a clear error naming file, key, value and position, a non-zero exit, and
 //! leaves no output directory posing as a result.
 
-mod common;
-
 use std::collections::BTreeMap;
 use std::fs;
 use std::path::{Path, PathBuf};
 
-use common::swarmsim;
+use crate::common::swarmsim;
 use tempfile::TempDir;
 
 /// A valid, short scenario with one obstacle of each shape; tests edit one line of it.

@@ -1,9 +1,9 @@
 //! Collision-count regression for the shipped swarm scenario: the counts are pinned in
 //! tests/golden/swarm_600_mixed_field.json. A change in dynamics, sensing or contact
 //! detection that changes them fails here; if the change is intended, re-bless with
-//! `SWARMSIM_BLESS=1 cargo test --release --test swarm_golden` and commit the file.
+//! `SWARMSIM_BLESS=1 cargo test --release --test it swarm_golden` and commit the file.
 
-mod common;
+use crate::common;
 
 use serde_json::{Value, json};
 
@@ -36,13 +36,13 @@ fn swarm_collision_counts_match_the_golden_file() {
     let expected: Value =
         serde_json::from_str(&std::fs::read_to_string(&path).unwrap_or_else(|e| {
             panic!(
-                "{}: {e}; create it with SWARMSIM_BLESS=1 cargo test --release --test swarm_golden",
+                "{}: {e}; create it with SWARMSIM_BLESS=1 cargo test --release --test it swarm_golden",
                 path.display()
             )
         }))
         .unwrap();
     assert_eq!(
         actual, expected,
-        "swarm counts changed; if intended, re-bless with SWARMSIM_BLESS=1 cargo test --release --test swarm_golden"
+        "swarm counts changed; if intended, re-bless with SWARMSIM_BLESS=1 cargo test --release --test it swarm_golden"
     );
 }

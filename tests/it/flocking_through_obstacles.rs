@@ -4,10 +4,10 @@
 //! connected components at the end is pinned in
 //! tests/golden/flocking_through_obstacles.json; if a change to dynamics, sensing or the
 //! flocking law changes it on purpose, re-bless with
-//! `SWARMSIM_BLESS=1 cargo test --release --test flocking_through_obstacles` and commit
+//! `SWARMSIM_BLESS=1 cargo test --release --test it flocking_through_obstacles` and commit
 //! the file.
 
-mod common;
+use crate::common;
 
 use std::collections::BTreeSet;
 
@@ -100,7 +100,7 @@ fn flock_crosses_the_field_without_collisions_and_settles_at_v_des() {
         "components": last.components,
     });
     let path = common::repo_root().join("tests/golden/flocking_through_obstacles.json");
-    let bless = "SWARMSIM_BLESS=1 cargo test --release --test flocking_through_obstacles";
+    let bless = "SWARMSIM_BLESS=1 cargo test --release --test it flocking_through_obstacles";
     if std::env::var_os("SWARMSIM_BLESS").is_some() {
         std::fs::write(&path, serde_json::to_string_pretty(&actual).unwrap() + "\n").unwrap();
         return;

@@ -2,7 +2,7 @@
 //! split around a large obstacle (more than one connected component at some recorded
 //! step) and rejoin (one component at the end), without collisions.
 
-mod common;
+use crate::common;
 
 use swarmsim_flocking::FlockMetricsHistory;
 

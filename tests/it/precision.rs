@@ -6,7 +6,7 @@
 //! engine uses (semi-implicit Euler with `substeps` equal substeps per step) to the same
 //! relative tolerance.
 
-mod common;
+use crate::common;
 
 use glam::DVec2;
 use swarmsim_api::Kinematics;

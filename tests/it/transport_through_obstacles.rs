@@ -2,11 +2,11 @@
 //! (payload and robots) and minimum clearances are pinned in
 //! tests/golden/transport_through_obstacles.json. A change in the controller, the
 //! sensing or the engine that changes them fails here; if the change is intended,
-//! re-bless with `SWARMSIM_BLESS=1 cargo test --release --test transport_through_obstacles`
+//! re-bless with `SWARMSIM_BLESS=1 cargo test --release --test it transport_through_obstacles`
 //! and commit the file. A second test measures the sensing design: with each robot
 //! sensing only its own disk, the payload's nose hits the first obstacle.
 
-mod common;
+use crate::common;
 
 use serde_json::{Value, json};
 use swarmsim::plugin_registry::available_plugins;
@@ -14,7 +14,7 @@ use swarmsim::sim::{Simulation, SimulationOptions};
 use swarmsim_transport::{SensingCoverage, TransportControl};
 
 const SCENARIO: &str = "transport/through_obstacles.toml";
-const BLESS: &str = "SWARMSIM_BLESS=1 cargo test --release --test transport_through_obstacles";
+const BLESS: &str = "SWARMSIM_BLESS=1 cargo test --release --test it transport_through_obstacles";
 
 /// Runs the shipped scenario with each robot's sensor covering `coverage`.
 fn run_with(coverage: SensingCoverage) -> (Value, swarmsim::record::RunSummary) {

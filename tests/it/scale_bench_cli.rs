@@ -1,7 +1,7 @@
 //! `swarmsim bench --json`: the stable keys, the generated scenario's size, and a stage
 //! split that accounts for the work. No timing is asserted, only that times were measured.
 
-mod common;
+use crate::common;
 
 use serde_json::Value;
 

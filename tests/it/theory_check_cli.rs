@@ -1,7 +1,7 @@
 //! `swarmsim check` end to end: the stable JSON keys on every shipped paper scenario,
 //! the human table's equation references, `--strict`, and each kind of warning.
 
-mod common;
+use crate::common;
 
 use serde_json::Value;
 

@@ -1,7 +1,7 @@
 //! The paper's three scenarios (Figs. 8, 10, 12) run through the real simulator: no
 //! collision of either kind, no trapped robot, and convergence to v_des by the end.
 
-mod common;
+use crate::common;
 
 use swarmsim_api::{DesiredVelocity, Kinematics};
 
