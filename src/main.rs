@@ -4,19 +4,26 @@ use std::process::ExitCode;
 
 use clap::Parser;
 use swarmsim::cli::{
-    Cli, Command, bench_command, check_command, human_summary, plot_command, plugins_command,
-    replay_command, run_command,
+    Cli, Command, InterruptSignal, bench_command, check_command, human_summary, plot_command,
+    plugins_command, replay_command, run_command, write_stdout,
 };
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
     match cli.command {
         Command::Run(args) => match run_command(&args) {
-            Ok((summary, out)) => {
-                if !args.quiet {
-                    print!("{}", human_summary(&summary, &out));
+            Ok(outcome) => {
+                if !args.quiet
+                    && let Err(message) =
+                        write_stdout(&human_summary(&outcome.summary, &outcome.out))
+                {
+                    eprintln!("error: {message}");
+                    return ExitCode::FAILURE;
                 }
-                ExitCode::SUCCESS
+                match outcome.interrupted {
+                    Some(signal) => ExitCode::from(InterruptSignal::exit_code(signal)),
+                    None => ExitCode::SUCCESS,
+                }
             }
             Err(message) => {
                 eprintln!("error: {message}");
@@ -27,10 +34,7 @@ fn main() -> ExitCode {
         Command::Bench(args) => finish(bench_command(&args)),
         Command::Plot(args) => finish(plot_command(&args)),
         Command::Replay(args) => finish(replay_command(&args)),
-        Command::Plugins => {
-            plugins_command();
-            ExitCode::SUCCESS
-        }
+        Command::Plugins => finish(plugins_command()),
     }
 }
 

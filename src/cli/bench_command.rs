@@ -22,8 +22,9 @@ pub struct BenchArgs {
     /// Robot packing: `sparse` (about 1 m apart) or `dense` (about 0.5 m apart).
     #[arg(long, value_enum, default_value_t = BenchDensity::Sparse)]
     pub density: BenchDensity,
-    /// Worker threads [default: all cores].
-    #[arg(long)]
+    /// Worker threads, at least 1; more than the core count is capped at it, with a
+    /// warning [default: all cores].
+    #[arg(long, value_parser = super::threads_arg)]
     pub threads: Option<usize>,
     /// Timed steps per run.
     #[arg(long, default_value_t = 200)]
@@ -225,7 +226,11 @@ pub fn bench(args: &BenchArgs) -> Result<BenchReport, String> {
     if args.robots == 0 || args.steps == 0 || args.runs == 0 {
         return Err("--robots, --steps and --runs must be at least 1".to_string());
     }
-    let threads = init_thread_pool(args.threads);
+    let (requested, capped) = crate::sim::capped_threads(args.threads);
+    if let Some(warning) = capped {
+        eprintln!("warning: {warning}");
+    }
+    let threads = init_thread_pool(requested);
     let params = BenchScenarioParams {
         robots: args.robots,
         obstacles: args.obstacles,
@@ -319,12 +324,9 @@ pub fn bench_table(report: &BenchReport) -> String {
 pub fn bench_command(args: &BenchArgs) -> Result<(), String> {
     let report = bench(args)?;
     if args.json {
-        println!(
-            "{}",
-            serde_json::to_string_pretty(&report).map_err(|e| e.to_string())?
-        );
+        let json = serde_json::to_string_pretty(&report).map_err(|e| e.to_string())?;
+        super::write_stdout(&(json + "\n"))
     } else {
-        print!("{}", bench_table(&report));
+        super::write_stdout(&bench_table(&report))
     }
-    Ok(())
 }

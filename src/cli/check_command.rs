@@ -33,12 +33,19 @@ pub fn check_command(args: &CheckArgs) -> Result<(), String> {
     }
     let scenario =
         load_scenario(&args.scenario, ScenarioOverrides::default()).map_err(|e| e.to_string())?;
+    // The plugin tables are checked by building the world, exactly as `run` does.
+    crate::sim::Simulation::new(
+        &scenario,
+        &crate::plugin_registry::available_plugins(),
+        crate::sim::SimulationOptions::default(),
+    )
+    .map_err(|e| e.to_string())?;
     let report = CheckReport::for_scenario(&scenario, args.v0);
     if args.json {
         let json = serde_json::to_string_pretty(&report).map_err(|e| e.to_string())?;
-        println!("{json}");
+        super::write_stdout(&(json + "\n"))?;
     } else {
-        print!("{}", check_table(&report));
+        super::write_stdout(&check_table(&report))?;
     }
     if args.strict && !report.preconditions_failed.is_empty() {
         return Err(format!(

@@ -2,10 +2,12 @@
 
 mod bench_command;
 mod check_command;
+mod interrupt_signal;
 mod plot_command;
 mod plugins_command;
 mod replay_command;
 mod run_command;
+mod stdout_text;
 
 use std::path::PathBuf;
 
@@ -13,10 +15,12 @@ use clap::{Parser, Subcommand};
 
 pub use bench_command::{BenchArgs, bench_command};
 pub use check_command::{CheckArgs, check_command};
+pub use interrupt_signal::InterruptSignal;
 pub use plot_command::{PlotArgs, plot_command};
 pub use plugins_command::plugins_command;
 pub use replay_command::{ReplayArgs, replay_command};
-pub use run_command::{human_summary, run_command};
+pub use run_command::{RunOutcome, human_summary, run_command};
+pub use stdout_text::write_stdout;
 
 /// swarmsim: potential-field navigation of disk robots among strictly convex obstacles.
 #[derive(Parser, Debug)]
@@ -56,11 +60,12 @@ pub struct RunArgs {
     /// Replace the scenario's duration (s).
     #[arg(long)]
     pub duration: Option<f64>,
-    /// Replace the scenario's seed.
-    #[arg(long)]
+    /// Replace the scenario's seed (0 to 2^64 - 1).
+    #[arg(long, allow_negative_numbers = true, value_parser = seed_arg)]
     pub seed: Option<u64>,
-    /// Worker threads [default: all cores].
-    #[arg(long)]
+    /// Worker threads, at least 1; more than the core count is capped at it, with a
+    /// warning [default: all cores].
+    #[arg(long, value_parser = threads_arg)]
     pub threads: Option<usize>,
     /// No progress bar and no summary on stdout.
     #[arg(long)]
@@ -68,4 +73,28 @@ pub struct RunArgs {
     /// Overwrite a non-empty output directory.
     #[arg(long)]
     pub force: bool,
+}
+
+/// Parses `--seed`: a non-negative integer, with a message that says so for `-1`.
+pub fn seed_arg(text: &str) -> Result<u64, String> {
+    text.trim().parse().map_err(|_| {
+        format!(
+            "seeds are non-negative integers from 0 to {}; got `{text}`",
+            u64::MAX
+        )
+    })
+}
+
+/// Parses `--threads`: at least 1 (leaving the flag out means every core).
+pub fn threads_arg(text: &str) -> Result<usize, String> {
+    match text.trim().parse::<usize>() {
+        Ok(0) => Err(format!(
+            "must be at least 1; leave --threads out to use every core ({} here)",
+            crate::sim::core_count()
+        )),
+        Ok(n) => Ok(n),
+        Err(_) => Err(format!(
+            "`{text}` is not a thread count (a whole number, at least 1)"
+        )),
+    }
 }

@@ -39,11 +39,15 @@ pub fn plot_command(args: &PlotArgs) -> Result<(), String> {
         robots,
     };
     let outcome = write_figures(&record, &request).map_err(|e| e.to_string())?;
+    let mut text = String::new();
+    if let Some(label) = record.summary.interrupted_label() {
+        text += &format!("note: {} is {label}\n", args.run_dir.display());
+    }
     for file in &outcome.files {
-        println!("wrote {}", file.display());
+        text += &format!("wrote {}\n", file.display());
     }
     for note in &outcome.notes {
-        println!("note: {note}");
+        text += &format!("note: {note}\n");
     }
-    Ok(())
+    super::write_stdout(&text)
 }

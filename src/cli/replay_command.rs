@@ -47,10 +47,13 @@ pub fn replay_command(args: &ReplayArgs) -> Result<(), String> {
         1 => "1 robot".to_string(),
         n => format!("{n} robots"),
     };
-    println!(
-        "wrote {}: {robots}, {} frames{every}",
+    let interrupted = record
+        .summary
+        .interrupted_label()
+        .map_or(String::new(), |label| format!(" ({label})"));
+    super::write_stdout(&format!(
+        "wrote {}: {robots}, {} frames{every}{interrupted}\n",
         out.display(),
         data.meta.frames
-    );
-    Ok(())
+    ))
 }

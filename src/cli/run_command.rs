@@ -6,13 +6,31 @@ use std::path::PathBuf;
 use indicatif::{ProgressBar, ProgressStyle};
 
 use super::RunArgs;
+use super::interrupt_signal::InterruptSignal;
 use crate::plugin_registry::available_plugins;
-use crate::record::{RunDirectory, RunSummary};
+use crate::record::{RunDirectory, RunStatus, RunSummary};
 use crate::scenario::{ScenarioOverrides, load_scenario};
-use crate::sim::{Simulation, SimulationOptions, init_thread_pool};
+use crate::sim::{Simulation, SimulationOptions, capped_threads, init_thread_pool};
+use crate::theory::run_warnings;
+
+/// What a run produced.
+#[derive(Debug)]
+pub struct RunOutcome {
+    /// The summary, as written to `summary.json`.
+    pub summary: RunSummary,
+    /// Where the run directory ended up: the target, or `<target>.interrupted`.
+    pub out: PathBuf,
+    /// The signal that interrupted the run, if one did.
+    pub interrupted: Option<i32>,
+}
 
 /// Runs the scenario; errors are returned as text for `main` to print.
-pub fn run_command(args: &RunArgs) -> Result<(RunSummary, PathBuf), String> {
+///
+/// Warnings (those of `swarmsim check` that need no pair search, a capped thread count,
+/// stale staging directories) go to stderr as they are found.
+pub fn run_command(args: &RunArgs) -> Result<RunOutcome, String> {
+    let signal = InterruptSignal::install()
+        .map_err(|e| format!("cannot install the SIGINT/SIGTERM handlers: {e}"))?;
     let overrides = ScenarioOverrides {
         duration: args.duration,
         seed: args.seed,
@@ -22,8 +40,19 @@ pub fn run_command(args: &RunArgs) -> Result<(RunSummary, PathBuf), String> {
         .out
         .clone()
         .unwrap_or_else(|| PathBuf::from("runs").join(&scenario.file.name));
+    let (threads, capped) = capped_threads(args.threads);
+    if let Some(warning) = capped {
+        eprintln!("warning: {warning}");
+    }
     let directory = RunDirectory::create(&target, args.force).map_err(|e| e.to_string())?;
-    init_thread_pool(args.threads);
+    for note in directory.notes() {
+        eprintln!("note: {note}");
+    }
+    init_thread_pool(threads);
+    let warnings = run_warnings(&scenario);
+    for w in &warnings {
+        eprintln!("warning: {}", w.message);
+    }
     let plugins = available_plugins();
     let mut sim = Simulation::new(
         &scenario,
@@ -42,24 +71,48 @@ pub fn run_command(args: &RunArgs) -> Result<(RunSummary, PathBuf), String> {
         );
         bar
     });
-    let result = sim.run(|step| {
-        if let Some(bar) = &bar
-            && step % 64 == 0
-        {
-            bar.set_position(step);
-        }
-    });
+    let result = sim.run_until(
+        |step| {
+            if let Some(bar) = &bar
+                && step % 64 == 0
+            {
+                bar.set_position(step);
+            }
+        },
+        || signal.received().is_some(),
+    );
     if let Some(bar) = bar {
         bar.finish_and_clear();
     }
-    let summary = result.map_err(|e| e.to_string())?;
+    let mut summary = result.map_err(|e| e.to_string())?;
+    summary.warnings = warnings;
+    let interrupted = (summary.status == RunStatus::Interrupted)
+        .then(|| signal.received())
+        .flatten();
+    summary.interrupted_by = interrupted.map(|s| InterruptSignal::name(s).to_string());
     let json = serde_json::to_string_pretty(&summary).map_err(|e| e.to_string())?;
     std::fs::write(directory.path().join("summary.json"), json + "\n")
         .map_err(|e| format!("cannot write summary.json: {e}"))?;
-    let out = directory
-        .commit()
-        .map_err(|e| format!("cannot move the run into {}: {e}", target.display()))?;
-    Ok((summary, out))
+    let out = if interrupted.is_some() {
+        directory.commit_interrupted()
+    } else {
+        directory.commit()
+    }
+    .map_err(|e| e.to_string())?;
+    if let Some(s) = interrupted {
+        eprintln!(
+            "interrupted by {} at t = {} s of {} s; the partial run is in {}",
+            InterruptSignal::name(s),
+            summary.sim_time,
+            crate::record::step_time(sim.steps(), summary.dt),
+            out.display()
+        );
+    }
+    Ok(RunOutcome {
+        summary,
+        out,
+        interrupted,
+    })
 }
 
 /// The short human summary printed on stdout.
@@ -99,6 +152,13 @@ pub fn human_summary(summary: &RunSummary, out: &std::path::Path) -> String {
         text += &format!(
             "  ... {} more in summary.json\n",
             summary.trapped.robots.len() - 10
+        );
+    }
+    if summary.status == RunStatus::Interrupted {
+        text += &format!(
+            "status: interrupted by {} at t = {} s\n",
+            summary.interrupted_by.as_deref().unwrap_or("a signal"),
+            summary.sim_time
         );
     }
     text + &format!("output: {}\n", out.display())

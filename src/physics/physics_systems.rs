@@ -145,3 +145,9 @@ pub fn detect_collisions(
         });
     }
 }
+
+/// In the final observation, brings the engine's contacts up to the end state, so that
+/// `detect_collisions` sees a contact made during the last step.
+pub fn refresh_final_contacts(mut physics: ResMut<PhysicsWorld>, mut events: ResMut<StepEvents>) {
+    events.0 = physics.refresh_contacts();
+}

@@ -591,6 +591,41 @@ impl PhysicsWorld {
         std::mem::take(&mut *self.events.0.lock().expect("event lock"))
     }
 
+    /// Brings the contact manifolds up to the current poses without moving anything, and
+    /// returns the collision events that raised.
+    ///
+    /// A step's manifolds describe the state at its start, so a contact made during the
+    /// last step would otherwise never be seen; the final observation calls this once.
+    pub fn refresh_contacts(&mut self) -> Vec<CollisionEvent> {
+        if self.engine_robots.is_empty() && self.payload_bodies.is_empty() {
+            return Vec::new();
+        }
+        // Bodies moved by the integrator are not marked as changed; moving each away and
+        // back marks it, so its colliders' contacts are recomputed at the same pose.
+        let handles = self
+            .engine_robots
+            .iter()
+            .map(|&id| self.robot_bodies[id as usize])
+            .chain(self.payload_bodies.iter().copied());
+        for handle in handles {
+            let body = &mut self.bodies[handle];
+            let translation = body.translation();
+            body.set_translation(translation + DVec2::X, false);
+            body.set_translation(translation, false);
+        }
+        CollisionPipeline::new().step(
+            Self::contact_prediction(),
+            &mut self.islands,
+            &mut self.broad_phase,
+            &mut self.narrow_phase,
+            &mut self.bodies,
+            &mut self.colliders,
+            &(),
+            &self.events,
+        );
+        std::mem::take(&mut *self.events.0.lock().expect("event lock"))
+    }
+
     /// Decides which robots the engine steps, moves free robots by one step, and moves
     /// robots into and out of the engine.
     fn update_membership(&mut self, grid: &NeighborGrid) {

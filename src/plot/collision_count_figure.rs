@@ -59,7 +59,7 @@ impl Figure for CollisionCountFigure<'_> {
         );
         let body = draw_header(
             root,
-            &format!("{}: collisions over time", self.record.summary.scenario),
+            &format!("{}: collisions over time", self.record.summary.title()),
             &detail,
         )?;
         let top = (n_obstacle.max(n_robot) * 1.08).max(5.0);

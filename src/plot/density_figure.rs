@@ -143,7 +143,7 @@ impl Figure for DensityFigure<'_> {
         );
         let body = draw_header(
             root,
-            &format!("{}: density", self.record.summary.scenario),
+            &format!("{}: density", self.record.summary.title()),
             &detail,
         )?;
         let panels = body.split_evenly(self.layout(world, body.dim_in_pixel()));

@@ -58,7 +58,7 @@ impl Figure for GapFigure<'_> {
             root,
             &format!(
                 "{}: gap to the closest obstacle",
-                self.record.summary.scenario
+                self.record.summary.title()
             ),
             &detail,
         )?;

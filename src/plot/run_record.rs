@@ -6,7 +6,7 @@ use serde::Deserialize;
 
 use crate::scenario::{Scenario, ScenarioOverrides, parse_scenario};
 
-use super::collision_events::{CollisionEvent, read_collision_events};
+use super::collision_events::{CollisionEvent, CollisionEventKind, read_collision_events};
 use super::plot_error::PlotError;
 use super::trajectory_table::TrajectoryTable;
 
@@ -28,10 +28,37 @@ pub struct SummaryExcerpt {
     pub scenario: String,
     /// Seed the run used (it may differ from the file's after `--seed`).
     pub seed: u64,
-    /// Simulated time (s).
+    /// Simulated time (s): the time reached, for an interrupted run.
     pub sim_time: f64,
+    /// `completed` or `interrupted`; absent in runs written before statuses existed.
+    #[serde(default)]
+    pub status: Option<String>,
+    /// The signal that interrupted the run.
+    #[serde(default)]
+    pub interrupted_by: Option<String>,
     /// Trapped robots.
     pub trapped: TrappedExcerpt,
+}
+
+impl SummaryExcerpt {
+    /// `interrupted at t = ... s (SIGINT)` for an interrupted run, else `None`.
+    pub fn interrupted_label(&self) -> Option<String> {
+        (self.status.as_deref() == Some("interrupted")).then(|| {
+            format!(
+                "interrupted at t = {} s ({})",
+                self.sim_time,
+                self.interrupted_by.as_deref().unwrap_or("signal")
+            )
+        })
+    }
+
+    /// The scenario name as figure titles show it: marked when the run was interrupted.
+    pub fn title(&self) -> String {
+        match self.interrupted_label() {
+            Some(label) => format!("{} ({label})", self.scenario),
+            None => self.scenario.clone(),
+        }
+    }
 }
 
 /// `summary.trapped`, reduced to the robots.
@@ -96,7 +123,9 @@ impl RunRecord {
         } else {
             None
         };
-        let collisions = read_collision_events(&dir.join("events.csv"))?;
+        let events_path = dir.join("events.csv");
+        let collisions = read_collision_events(&events_path)?;
+        check_event_ids(&events_path, &collisions, &scenario)?;
         Ok(Self {
             dir: dir.to_path_buf(),
             scenario,
@@ -110,4 +139,51 @@ impl RunRecord {
     pub fn robots(&self) -> usize {
         self.scenario.robots.len()
     }
+}
+
+/// Every event must name robots (and obstacles) the run has, at a finite time and place:
+/// the simulator writes nothing else.
+fn check_event_ids(
+    path: &Path,
+    events: &[CollisionEvent],
+    scenario: &Scenario,
+) -> Result<(), PlotError> {
+    let robots = scenario.robots.len();
+    let obstacles = scenario.obstacles.len();
+    for (row, e) in events.iter().enumerate() {
+        let problem = if ![e.t, e.x, e.y, e.depth].iter().all(|v| v.is_finite()) {
+            Some(format!(
+                "t, x, y and depth must be finite numbers; got {}, {}, {}, {}",
+                e.t, e.x, e.y, e.depth
+            ))
+        } else if e.robot as usize >= robots {
+            Some(format!(
+                "robot {}, but the scenario has {robots} robots",
+                e.robot
+            ))
+        } else {
+            match e.kind {
+                CollisionEventKind::RobotRobot if e.other as usize >= robots => Some(format!(
+                    "other robot {}, but the scenario has {robots} robots",
+                    e.other
+                )),
+                CollisionEventKind::RobotObstacle if e.other as usize >= obstacles => {
+                    Some(format!(
+                        "obstacle {}, but the scenario has {obstacles} obstacles",
+                        e.other
+                    ))
+                }
+                _ => None,
+            }
+        };
+        if let Some(message) = problem {
+            return Err(PlotError::Format {
+                path: path.to_path_buf(),
+                // Rows follow the header; a repeated header would shift this by one.
+                line: row as u64 + 2,
+                message,
+            });
+        }
+    }
+    Ok(())
 }

@@ -67,7 +67,7 @@ impl Figure for TrajectoryFigure<'_> {
         );
         let body = draw_header(
             root,
-            &format!("{}: trajectories", record.summary.scenario),
+            &format!("{}: trajectories", record.summary.title()),
             &detail,
         )?;
         let (mut chart, metres_per_pixel) = build_world_chart(&body, self.world_box(), None)?;

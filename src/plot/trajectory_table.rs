@@ -118,8 +118,8 @@ impl TrajectoryTable {
                 line,
                 message,
             };
-            let t = number(&record, columns.t).map_err(&format_error)?;
-            let robot = number(&record, columns.robot).map_err(&format_error)? as usize;
+            let t = finite(&record, columns.t).map_err(&format_error)?;
+            let robot = robot_id(&record, columns.robot).map_err(&format_error)?;
             if robot >= robots {
                 return Err(format_error(format!(
                     "robot {robot}, but the scenario has {robots} robots"
@@ -136,16 +136,22 @@ impl TrajectoryTable {
             }
             let frame = table.times.len() - 1;
             table.samples[frame * robots + robot] = RobotSample {
-                x: number(&record, columns.x).map_err(&format_error)? as f32,
-                y: number(&record, columns.y).map_err(&format_error)? as f32,
-                vx: number(&record, columns.vx).map_err(&format_error)? as f32,
-                vy: number(&record, columns.vy).map_err(&format_error)? as f32,
+                x: finite(&record, columns.x).map_err(&format_error)? as f32,
+                y: finite(&record, columns.y).map_err(&format_error)? as f32,
+                vx: finite(&record, columns.vx).map_err(&format_error)? as f32,
+                vy: finite(&record, columns.vy).map_err(&format_error)? as f32,
                 gap: optional_number(&record, columns.gap)
                     .map_err(&format_error)?
                     .map_or(f32::NAN, |g| g as f32),
-                obstacle: optional_number(&record, columns.obstacle)
+                obstacle: if field(&record, columns.obstacle)
                     .map_err(&format_error)?
-                    .map(|o| o as u32),
+                    .trim()
+                    .is_empty()
+                {
+                    None
+                } else {
+                    Some(robot_id(&record, columns.obstacle).map_err(&format_error)? as u32)
+                },
             };
         }
         Ok(table)
@@ -203,12 +209,36 @@ fn number(record: &csv::ByteRecord, index: usize) -> Result<f64, String> {
         .map_err(|_| format!("field {} is `{text}`, not a number", index + 1))
 }
 
+/// A number that must be finite: the simulator never writes NaN or infinity.
+fn finite(record: &csv::ByteRecord, index: usize) -> Result<f64, String> {
+    let value = number(record, index)?;
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        Err(format!(
+            "field {} is `{value}`, not a finite number",
+            index + 1
+        ))
+    }
+}
+
+/// A robot id or obstacle index: a whole number from 0.
+fn robot_id(record: &csv::ByteRecord, index: usize) -> Result<usize, String> {
+    let text = field(record, index)?.trim();
+    text.parse::<u32>().map(|v| v as usize).map_err(|_| {
+        format!(
+            "field {} is `{text}`, not an id (a whole number from 0)",
+            index + 1
+        )
+    })
+}
+
 fn optional_number(record: &csv::ByteRecord, index: usize) -> Result<Option<f64>, String> {
     let text = field(record, index)?.trim();
     if text.is_empty() {
         Ok(None)
     } else {
-        number(record, index).map(Some)
+        finite(record, index).map(Some)
     }
 }
 

@@ -61,7 +61,7 @@ impl Figure for VelocityFigure<'_> {
         );
         let body = draw_header(
             root,
-            &format!("{}: velocity", self.record.summary.scenario),
+            &format!("{}: velocity", self.record.summary.title()),
             &detail,
         )?;
         let panels = body.split_evenly((2, 1));

@@ -12,6 +12,6 @@ pub use event_log::{EventLog, record_events};
 pub use gap_monitor::GapMonitor;
 pub use run_directory::{RunDirectory, RunDirectoryError};
 pub use run_failure::RunFailure;
-pub use run_summary::{CollisionCounts, RunSummary, TrappedReport, TrappedRobot};
+pub use run_summary::{CollisionCounts, RunStatus, RunSummary, TrappedReport, TrappedRobot};
 pub use trajectory_writer::{TrajectoryRow, TrajectoryWriter, record_trajectory, step_time};
 pub use trap_detector::{TrapDetector, snapshot_for_traps};

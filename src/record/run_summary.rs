@@ -43,11 +43,29 @@ pub struct TrappedReport {
     pub robots: Vec<TrappedRobot>,
 }
 
+/// How a run ended.
+#[derive(Serialize, Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum RunStatus {
+    /// Every step ran.
+    #[default]
+    Completed,
+    /// A signal stopped the run at a step boundary; `sim_time` is the time reached.
+    Interrupted,
+}
+
 /// Everything `summary.json` holds.
 #[derive(Serialize, Clone, Debug, PartialEq)]
 pub struct RunSummary {
     /// Scenario name.
     pub scenario: String,
+    /// `completed`, or `interrupted` when a signal stopped the run early.
+    pub status: RunStatus,
+    /// The signal that interrupted the run (`SIGINT`, `SIGTERM`); absent otherwise.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub interrupted_by: Option<String>,
+    /// The scenario's warnings, as `swarmsim check` gives them (run-time subset).
+    pub warnings: Vec<crate::theory::CheckWarning>,
     /// Number of robots.
     pub robots: usize,
     /// Number of obstacles.

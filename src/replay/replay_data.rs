@@ -105,7 +105,7 @@ impl ReplayData {
         let chord = OUTLINE_RESOLUTION * extent.max_element();
         let round = |v: f64| (v * 1e5).round() / 1e5;
         let meta = ReplayMeta {
-            scenario: record.summary.scenario.clone(),
+            scenario: record.summary.title(),
             robots,
             frames: frames.len(),
             stride,

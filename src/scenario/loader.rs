@@ -11,6 +11,11 @@ use crate::geometry::{
 };
 
 use super::key_locator::{key_at, line_column, locate, written_value};
+use super::numeric_limits::{
+    BYTES_PER_OBSTACLE, BYTES_PER_ROBOT, MAX_COORDINATE, MAX_LENGTH, MAX_SCENARIO_BYTES, MAX_SPEED,
+    ROUNDING_REJECT_FRACTION, human_bytes, machine_memory, memory_estimate, rounding_fraction,
+    rounding_step,
+};
 use super::obstacle_field::{generate_obstacle_fields, requested_count};
 use super::scenario_error::ScenarioError;
 use super::schema::{ObstacleEntry, ObstacleFieldEntry, ScenarioFile, SpawnEntry, SpawnKind};
@@ -27,9 +32,48 @@ pub struct ScenarioOverrides {
 }
 
 /// Reads and validates the scenario at `path`.
+///
+/// Files larger than [`MAX_SCENARIO_BYTES`] are refused without being read whole, so a
+/// device such as `/dev/zero` cannot exhaust memory.
 pub fn load_scenario(path: &Path, overrides: ScenarioOverrides) -> Result<Scenario, ScenarioError> {
-    let source = std::fs::read_to_string(path)
-        .map_err(|e| ScenarioError::new(path, "", format!("cannot read the scenario file: {e}")))?;
+    use std::io::Read;
+    let cannot_read = |e: std::io::Error| {
+        ScenarioError::new(path, "", format!("cannot read the scenario file: {e}"))
+    };
+    let too_large = || {
+        ScenarioError::new(
+            path,
+            "",
+            format!(
+                "the scenario file is larger than {}; scenario files are limited to that size",
+                human_bytes(MAX_SCENARIO_BYTES)
+            ),
+        )
+    };
+    let file = std::fs::File::open(path).map_err(cannot_read)?;
+    if file
+        .metadata()
+        .is_ok_and(|m| m.is_file() && m.len() > MAX_SCENARIO_BYTES)
+    {
+        return Err(too_large());
+    }
+    let mut bytes = Vec::new();
+    file.take(MAX_SCENARIO_BYTES + 1)
+        .read_to_end(&mut bytes)
+        .map_err(cannot_read)?;
+    if bytes.len() as u64 > MAX_SCENARIO_BYTES {
+        return Err(too_large());
+    }
+    let source = String::from_utf8(bytes).map_err(|e| {
+        ScenarioError::new(
+            path,
+            "",
+            format!(
+                "the scenario file is not UTF-8 text (invalid byte at offset {})",
+                e.utf8_error().valid_up_to()
+            ),
+        )
+    })?;
     parse_scenario(path, source, overrides)
 }
 
@@ -240,6 +284,68 @@ impl Checker<'_> {
         }
     }
 
+    /// `value` if it is at most `max`, else an error about `key` saying `rule`.
+    fn at_most(&self, key: &str, value: f64, max: f64, rule: &str) -> Result<f64, ScenarioError> {
+        if value <= max {
+            Ok(value)
+        } else {
+            Err(self.error(key, value, rule))
+        }
+    }
+
+    /// A length: finite, greater than zero, at most [`MAX_LENGTH`].
+    fn length(&self, key: &str, value: f64) -> Result<f64, ScenarioError> {
+        let value = self.positive(key, value)?;
+        self.at_most(
+            key,
+            value,
+            MAX_LENGTH,
+            &format!("is too large: lengths are limited to {MAX_LENGTH:e} m"),
+        )
+    }
+
+    /// A position: two finite coordinates of magnitude at most [`MAX_COORDINATE`].
+    fn point(&self, key: &str, value: [f64; 2]) -> Result<DVec2, ScenarioError> {
+        let point = self.vector(key, value)?;
+        if point.abs().max_element() <= MAX_COORDINATE {
+            Ok(point)
+        } else {
+            Err(self.error(
+                key,
+                format!("{value:?}"),
+                &format!(
+                    "is too far from the origin: coordinates are limited to ±{MAX_COORDINATE:e} m"
+                ),
+            ))
+        }
+    }
+
+    /// A velocity: finite components and a magnitude of at most [`MAX_SPEED`] (so its
+    /// square never overflows).
+    fn velocity(&self, key: &str, value: [f64; 2]) -> Result<DVec2, ScenarioError> {
+        let v = self.vector(key, value)?;
+        if v.abs().max_element() <= MAX_SPEED && v.length() <= MAX_SPEED {
+            Ok(v)
+        } else {
+            Err(self.error(
+                key,
+                format!("{value:?}"),
+                &format!("is too fast: speeds are limited to {MAX_SPEED:e} m/s"),
+            ))
+        }
+    }
+
+    /// A speed: finite, zero or more, at most [`MAX_SPEED`].
+    fn speed(&self, key: &str, value: f64) -> Result<f64, ScenarioError> {
+        let value = self.non_negative(key, value)?;
+        self.at_most(
+            key,
+            value,
+            MAX_SPEED,
+            &format!("is too fast: speeds are limited to {MAX_SPEED:e} m/s"),
+        )
+    }
+
     fn resolve(&self, file: ScenarioFile, source: String) -> Result<Scenario, ScenarioError> {
         self.name(&file.name)?;
         let sim = &file.simulation;
@@ -267,6 +373,13 @@ impl Checker<'_> {
         if let Some(s) = sim.trap_speed {
             self.positive("simulation.trap_speed", s)?;
         }
+        if dt > duration {
+            return Err(self.error(
+                "simulation.dt",
+                dt,
+                &format!("is longer than the whole run (`simulation.duration` = {duration} s): the run would have no step"),
+            ));
+        }
         let steps = (duration / dt).round();
         if steps < 1.0 {
             return Err(self.error(
@@ -284,16 +397,16 @@ impl Checker<'_> {
         }
         let steps = steps as u64;
 
-        let radius = self.positive("robot.radius", file.robot.radius)?;
+        let radius = self.length("robot.radius", file.robot.radius)?;
         let mass = self.positive("robot.mass", file.robot.mass)?;
-        let sensing_range = self.positive("robot.sensing_range", file.robot.sensing_range)?;
+        let sensing_range = self.length("robot.sensing_range", file.robot.sensing_range)?;
 
         let c = &file.controller;
         let controller = ControllerParams {
             k: self.positive("controller.k", c.k)?,
             k_r: self.positive("controller.k_r", c.k_r)?,
             p: self.positive("controller.p", c.p)?,
-            v_des: self.vector("controller.v_des", c.v_des)?,
+            v_des: self.velocity("controller.v_des", c.v_des)?,
             force_law: c.force_law,
             avoid_robots: c.avoid_robots,
             max_force: c
@@ -302,7 +415,10 @@ impl Checker<'_> {
                 .transpose()?,
             max_speed: c
                 .max_speed
-                .map(|s| self.positive("controller.max_speed", s))
+                .map(|s| {
+                    self.positive("controller.max_speed", s)
+                        .and_then(|s| self.speed("controller.max_speed", s))
+                })
                 .transpose()?,
         };
 
@@ -315,13 +431,17 @@ impl Checker<'_> {
         let mut robots = Vec::new();
         for (i, r) in file.robots.iter().enumerate() {
             robots.push(RobotInit {
-                position: self.vector(&format!("robots[{i}].position"), r.position)?,
-                velocity: self.vector(&format!("robots[{i}].velocity"), r.velocity)?,
+                position: self.point(&format!("robots[{i}].position"), r.position)?,
+                velocity: self.velocity(&format!("robots[{i}].velocity"), r.velocity)?,
             });
         }
         for (i, field) in file.obstacle_field.iter().enumerate() {
             self.obstacle_field_entry(i, field)?;
         }
+        for (i, group) in file.spawn.iter().enumerate() {
+            self.spawn_entry(i, group, radius)?;
+        }
+        self.memory_fits(&file, robots.len(), obstacles.len())?;
         let listed_obstacles = obstacles.len();
         let mut field_rng = crate::seeded_rng(sim.seed, "obstacle_field");
         let generated = generate_obstacle_fields(
@@ -347,7 +467,12 @@ impl Checker<'_> {
         let deviations = collider_deviations(&obstacles, tolerance);
         // Refinement stops at a vertex cap; a shape it cannot follow closely enough would
         // have a contact polygon further out than promised.
-        if let Some((i, deviation)) = deviations.iter().enumerate().find(|(_, d)| **d > tolerance) {
+        // Written so that a NaN deviation (a shape too large for f64) fails it too.
+        if let Some((i, deviation)) = deviations
+            .iter()
+            .enumerate()
+            .find(|(_, d)| !(d.is_finite() && **d <= tolerance))
+        {
             return Err(self.error(
                 &names.key(i),
                 "…",
@@ -364,7 +489,6 @@ impl Checker<'_> {
         let mut groups = Vec::with_capacity(file.spawn.len());
         let mut rng = crate::seeded_rng(sim.seed, "spawn");
         for (i, group) in file.spawn.iter().enumerate() {
-            self.spawn_entry(i, group, radius)?;
             let placed = spawn_group(
                 group,
                 radius,
@@ -385,6 +509,7 @@ impl Checker<'_> {
             robots.extend(placed);
         }
         self.check_clearances(&robots, radius, &index, &deviations, &groups, &names)?;
+        self.check_resolution(&robots, &obstacles, controller.v_des, dt, &groups, &names)?;
 
         Ok(Scenario {
             path: self.path.to_path_buf(),
@@ -408,9 +533,9 @@ impl Checker<'_> {
         Ok(match *entry {
             ObstacleEntry::Circle { center, radius } => Obstacle::new(
                 Shape::Circle(Circle {
-                    radius: self.positive(&key("radius"), radius)?,
+                    radius: self.length(&key("radius"), radius)?,
                 }),
-                self.vector(&key("center"), center)?,
+                self.point(&key("center"), center)?,
                 0.0,
             ),
             ObstacleEntry::Ellipse {
@@ -421,7 +546,7 @@ impl Checker<'_> {
                 Shape::Ellipse(Ellipse {
                     semi_axes: self.semi_axes(&key("semi_axes"), semi_axes)?,
                 }),
-                self.vector(&key("center"), center)?,
+                self.point(&key("center"), center)?,
                 self.finite(&key("rotation_deg"), rotation_deg)?
                     .to_radians(),
             ),
@@ -443,7 +568,7 @@ impl Checker<'_> {
                         semi_axes: self.semi_axes(&key("semi_axes"), semi_axes)?,
                         exponent,
                     }),
-                    self.vector(&key("center"), center)?,
+                    self.point(&key("center"), center)?,
                     self.finite(&key("rotation_deg"), rotation_deg)?
                         .to_radians(),
                 )
@@ -452,8 +577,17 @@ impl Checker<'_> {
     }
 
     fn semi_axes(&self, key: &str, value: [f64; 2]) -> Result<DVec2, ScenarioError> {
-        if value.iter().all(|v| v.is_finite() && *v > 0.0) {
+        if value
+            .iter()
+            .all(|v| v.is_finite() && *v > 0.0 && *v <= MAX_LENGTH)
+        {
             Ok(DVec2::from(value))
+        } else if value.iter().all(|v| v.is_finite() && *v > 0.0) {
+            Err(self.error(
+                key,
+                format!("{value:?}"),
+                &format!("is too large: lengths are limited to {MAX_LENGTH:e} m"),
+            ))
         } else {
             Err(self.error(
                 key,
@@ -470,8 +604,8 @@ impl Checker<'_> {
         field: &ObstacleFieldEntry,
     ) -> Result<(), ScenarioError> {
         let key = |name: &str| format!("obstacle_field[{i}].{name}");
-        let min = self.vector(&key("min"), field.min)?;
-        let max = self.vector(&key("max"), field.max)?;
+        let min = self.point(&key("min"), field.min)?;
+        let max = self.point(&key("max"), field.max)?;
         if max.x < min.x || max.y < min.y {
             return Err(self.error(
                 &key("max"),
@@ -511,7 +645,7 @@ impl Checker<'_> {
             }
             (Some(_), None) => {}
         }
-        self.positive(&key("min_gap"), field.min_gap)?;
+        self.length(&key("min_gap"), field.min_gap)?;
         if field.shapes.is_empty() {
             return Err(self.error(&key("shapes"), "[]", "must list at least one shape"));
         }
@@ -529,8 +663,8 @@ impl Checker<'_> {
         range(
             "size",
             field.size,
-            &|v| v.is_finite() && v > 0.0,
-            "both finite and greater than zero",
+            &|v| v.is_finite() && v > 0.0 && v <= MAX_LENGTH,
+            &format!("both finite, greater than zero and at most {MAX_LENGTH:e} m"),
         )?;
         range(
             "aspect",
@@ -553,7 +687,7 @@ impl Checker<'_> {
         if group.count == 0 {
             return Err(self.error(&key("count"), 0, "must be at least 1"));
         }
-        let spacing = self.positive(&key("min_spacing"), group.min_spacing)?;
+        let spacing = self.length(&key("min_spacing"), group.min_spacing)?;
         if spacing <= 2.0 * radius + ContactThresholds::TOUCH {
             return Err(self.error(
                 &key("min_spacing"),
@@ -564,9 +698,12 @@ impl Checker<'_> {
                 ),
             ));
         }
-        self.vector(&key("velocity"), group.velocity)?;
-        self.non_negative(&key("random_speed"), group.random_speed)?;
+        self.velocity(&key("velocity"), group.velocity)?;
+        self.speed(&key("random_speed"), group.random_speed)?;
         self.non_negative(&key("jitter"), group.jitter)?;
+        if group.jitter > 0.0 {
+            self.length(&key("jitter"), group.jitter)?;
+        }
         let (needs, unused): (&[&str], &[&str]) = match group.kind {
             SpawnKind::Grid => (&["min", "max"], &["center", "radius"]),
             SpawnKind::Random => (&["min", "max"], &["center", "radius", "jitter"]),
@@ -601,8 +738,8 @@ impl Checker<'_> {
             ));
         }
         if let (Some(min), Some(max)) = (group.min, group.max) {
-            let min = self.vector(&key("min"), min)?;
-            let max = self.vector(&key("max"), max)?;
+            let min = self.point(&key("min"), min)?;
+            let max = self.point(&key("max"), max)?;
             if max.x < min.x || max.y < min.y {
                 return Err(self.error(
                     &key("max"),
@@ -615,10 +752,128 @@ impl Checker<'_> {
             }
         }
         if let Some(center) = group.center {
-            self.vector(&key("center"), center)?;
+            self.point(&key("center"), center)?;
         }
         if let Some(r) = group.radius {
-            self.positive(&key("radius"), r)?;
+            self.length(&key("radius"), r)?;
+        }
+        Ok(())
+    }
+
+    /// Refuses, before anything is allocated, a scenario whose estimated memory exceeds
+    /// the machine's, blaming the largest generator.
+    fn memory_fits(
+        &self,
+        file: &ScenarioFile,
+        listed_robots: usize,
+        listed_obstacles: usize,
+    ) -> Result<(), ScenarioError> {
+        let Some(available) = machine_memory() else {
+            return Ok(());
+        };
+        let robots = file.spawn.iter().fold(listed_robots as u64, |n, g| {
+            n.saturating_add(g.count as u64)
+        });
+        let obstacles = file
+            .obstacle_field
+            .iter()
+            .fold(listed_obstacles as u64, |n, f| {
+                n.saturating_add(requested_count(f) as u64)
+            });
+        let needed = memory_estimate(robots, obstacles);
+        if needed <= available {
+            return Ok(());
+        }
+        let largest_spawn = file.spawn.iter().enumerate().max_by_key(|(_, g)| g.count);
+        let largest_field = file
+            .obstacle_field
+            .iter()
+            .enumerate()
+            .max_by_key(|(_, f)| requested_count(f));
+        let spawn_bytes = largest_spawn.map_or(0, |(_, g)| g.count as u64 * BYTES_PER_ROBOT);
+        let field_bytes =
+            largest_field.map_or(0, |(_, f)| requested_count(f) as u64 * BYTES_PER_OBSTACLE);
+        let (key, value) = match (largest_spawn, largest_field) {
+            (Some((i, g)), _) if spawn_bytes >= field_bytes => {
+                (format!("spawn[{i}].count"), g.count.to_string())
+            }
+            (_, Some((i, f))) => match f.count {
+                Some(count) => (format!("obstacle_field[{i}].count"), count.to_string()),
+                None => (
+                    format!("obstacle_field[{i}].density"),
+                    f.density.unwrap_or(0.0).to_string(),
+                ),
+            },
+            _ => ("robots".to_string(), listed_robots.to_string()),
+        };
+        Err(self.error(
+            &key,
+            value,
+            &format!(
+                "the run would need about {} of memory ({robots} robots at {}, {obstacles} obstacles at {} each), more than this machine's {}",
+                human_bytes(needed),
+                human_bytes(BYTES_PER_ROBOT),
+                human_bytes(BYTES_PER_OBSTACLE),
+                human_bytes(available)
+            ),
+        ))
+    }
+
+    /// Rejects positions so far from the origin that f64 cannot resolve one step of
+    /// motion there (see [`ROUNDING_REJECT_FRACTION`]).
+    fn check_resolution(
+        &self,
+        robots: &[RobotInit],
+        obstacles: &[Obstacle],
+        v_des: DVec2,
+        dt: f64,
+        groups: &[Range<usize>],
+        names: &ObstacleNames,
+    ) -> Result<(), ScenarioError> {
+        let speed = robots
+            .iter()
+            .map(|r| r.velocity.length())
+            .fold(v_des.length(), f64::max);
+        let step = speed * dt;
+        let listed = groups.first().map_or(robots.len(), |g| g.start);
+        let robot_key = |i: usize| {
+            if i < listed {
+                format!("robots[{i}].position")
+            } else {
+                let g = groups.iter().position(|g| g.contains(&i)).unwrap_or(0);
+                format!("spawn[{g}]")
+            }
+        };
+        let farthest_robot = robots
+            .iter()
+            .enumerate()
+            .map(|(i, r)| (robot_key(i), r.position))
+            .max_by(|a, b| a.1.abs().max_element().total_cmp(&b.1.abs().max_element()));
+        let farthest_obstacle = obstacles
+            .iter()
+            .enumerate()
+            .map(|(i, o)| {
+                let key = match names.field_of(i) {
+                    Some(_) => names.key(i),
+                    None => format!("obstacles[{i}].center"),
+                };
+                (key, o.center)
+            })
+            .max_by(|a, b| a.1.abs().max_element().total_cmp(&b.1.abs().max_element()));
+        for (key, at) in farthest_robot.into_iter().chain(farthest_obstacle) {
+            let coordinate = at.abs().max_element();
+            if let Some(fraction) = rounding_fraction(coordinate, step)
+                && fraction > ROUNDING_REJECT_FRACTION
+            {
+                return Err(self.error(
+                    &key,
+                    format!("[{}, {}]", at.x, at.y),
+                    &format!(
+                        "is too far from the origin for f64: positions near {coordinate:e} m are resolved only to {:.3e} m, which is {fraction:.3e} of one step's travel |v| dt = {step:.3e} m (at most {ROUNDING_REJECT_FRACTION} is allowed); move the scenario nearer the origin",
+                        rounding_step(coordinate)
+                    ),
+                ));
+            }
         }
         Ok(())
     }

@@ -3,6 +3,7 @@
 mod bench_scenario;
 mod key_locator;
 mod loader;
+pub mod numeric_limits;
 mod obstacle_field;
 mod pair_field;
 mod scenario_error;

@@ -10,6 +10,7 @@ use swarmsim_api::NeighborGrid;
 
 use crate::geometry::{Circle, Ellipse, Obstacle, ObstacleIndex, Shape, Superellipse};
 
+use super::numeric_limits::{MAX_PLACEMENT_ATTEMPTS, packing_bound};
 use super::schema::{ObstacleFieldEntry, ShapeKind};
 use super::validated_scenario::RobotInit;
 
@@ -150,7 +151,29 @@ pub fn generate_obstacle_fields(
     for (f, field) in fields.iter().enumerate() {
         let count = requested_count(field);
         let gap = field.min_gap;
-        let attempts = 200 * count + 1000;
+        let attempts = count
+            .saturating_mul(200)
+            .saturating_add(1000)
+            .min(MAX_PLACEMENT_ATTEMPTS);
+        // Bounding circles are at least `size[0]` in radius and keep `gap` apart: more
+        // than the densest packing of such disks can never be placed.
+        let size = DVec2::from(field.max) - DVec2::from(field.min);
+        let most = packing_bound(
+            size.x * size.y,
+            2.0 * (size.x + size.y),
+            2.0 * field.size[0] + gap,
+        )
+        .floor();
+        if count as f64 > most {
+            return Err((
+                f,
+                "count",
+                format!(
+                    "cannot place {count} obstacles {gap} m apart in this region [{}, {}] x [{}, {}] after 0 attempts: even the densest packing holds at most {most}",
+                    field.min[0], field.max[0], field.min[1], field.max[1]
+                ),
+            ));
+        }
         let mut made = 0;
         for _ in 0..attempts {
             if made == count {
@@ -178,7 +201,7 @@ pub fn generate_obstacle_fields(
                 f,
                 "count",
                 format!(
-                    "cannot place {count} obstacles {gap} m apart in [{}, {}] x [{}, {}]: placed {made} in {attempts} attempts",
+                    "cannot place {count} obstacles {gap} m apart in this region [{}, {}] x [{}, {}] after {attempts} attempts (placed {made})",
                     field.min[0], field.max[0], field.min[1], field.max[1]
                 ),
             ));

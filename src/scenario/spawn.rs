@@ -8,6 +8,7 @@ use rand_chacha::ChaCha8Rng;
 
 use crate::geometry::ObstacleIndex;
 
+use super::numeric_limits::{MAX_PLACEMENT_ATTEMPTS, packing_bound};
 use super::schema::{SpawnEntry, SpawnKind};
 use super::validated_scenario::RobotInit;
 
@@ -83,6 +84,29 @@ pub fn spawn_group(
         });
         clear && placed.clear_of(p, spacing)
     };
+    let (area, perimeter) = match group.kind {
+        SpawnKind::Grid | SpawnKind::Random => {
+            let (min, max) = rectangle(group)?;
+            let size = max - min;
+            (size.x * size.y, 2.0 * (size.x + size.y))
+        }
+        SpawnKind::Disk => {
+            let r = group.radius.unwrap_or(0.0);
+            (std::f64::consts::PI * r * r, std::f64::consts::TAU * r)
+        }
+    };
+    // More robots than the densest packing holds can never be placed; saying so at once
+    // saves drawing millions of candidates.
+    let most = packing_bound(area, perimeter, spacing).floor();
+    if group.count as f64 > most {
+        return Err((
+            "count",
+            format!(
+                "cannot place {} robots {spacing} m apart in this region after 0 attempts: even the densest packing holds at most {most}",
+                group.count
+            ),
+        ));
+    }
     let positions = match group.kind {
         SpawnKind::Grid => {
             let (min, max) = rectangle(group)?;
@@ -121,7 +145,11 @@ pub fn spawn_group(
                     ((p - center).length() <= r).then_some(p)
                 })
             };
-            let attempts = 200 * group.count + 1000;
+            let attempts = group
+                .count
+                .saturating_mul(200)
+                .saturating_add(1000)
+                .min(MAX_PLACEMENT_ATTEMPTS);
             let mut out = Vec::with_capacity(group.count);
             for _ in 0..attempts {
                 if out.len() == group.count {
@@ -138,7 +166,7 @@ pub fn spawn_group(
                 return Err((
                     "count",
                     format!(
-                        "cannot fit {} robots {} m apart in the region clear of obstacles: placed {} in {attempts} attempts",
+                        "cannot place {} robots {} m apart in this region clear of obstacles after {attempts} attempts (placed {})",
                         group.count,
                         spacing,
                         out.len()
@@ -198,7 +226,9 @@ fn grid_positions(
     if !spacing.is_finite() || spacing <= 0.0 {
         spacing = group.min_spacing;
     }
+    let mut tries = 0usize;
     loop {
+        tries += 1;
         let cols = (size.x / spacing).floor() as usize + 1;
         let rows = (size.y / spacing).floor() as usize + 1;
         if cols.saturating_mul(rows) >= count {
@@ -242,7 +272,7 @@ fn grid_positions(
             return Err((
                 "count",
                 format!(
-                    "cannot fit {count} robots on a grid with spacing >= {} in [{}, {}] x [{}, {}] clear of obstacles",
+                    "cannot place {count} robots on a grid with spacing >= {} in this region [{}, {}] x [{}, {}] clear of obstacles after {tries} attempts (one per grid spacing)",
                     group.min_spacing, min.x, max.x, min.y, max.y
                 ),
             ));

@@ -11,4 +11,4 @@ pub use parallel::{MIN_PARALLEL_ROBOTS, map_chunks};
 pub use sim_error::SimError;
 pub use simulation::{FinishSchedule, Simulation, SimulationOptions, StepSchedule};
 pub use stage_timer::StageTimer;
-pub use thread_pool::init_thread_pool;
+pub use thread_pool::{capped_threads, core_count, init_thread_pool};

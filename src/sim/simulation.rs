@@ -18,12 +18,13 @@ use crate::control::{
 use crate::geometry::ObstacleIndex;
 use crate::physics::{
     CollisionDetector, PhysicsParams, PhysicsWorld, ProximityCoverage, RobotBody, StepEvents,
-    apply_forces, apply_payload_forces, detect_collisions, step_physics, write_back,
-    write_back_payloads,
+    apply_forces, apply_payload_forces, detect_collisions, refresh_final_contacts, step_physics,
+    write_back, write_back_payloads,
 };
 use crate::record::{
-    CollisionCounts, EventLog, GapMonitor, RunFailure, RunSummary, TrajectoryWriter, TrapDetector,
-    TrappedReport, TrappedRobot, record_events, record_trajectory, snapshot_for_traps,
+    CollisionCounts, EventLog, GapMonitor, RunFailure, RunStatus, RunSummary, TrajectoryWriter,
+    TrapDetector, TrappedReport, TrappedRobot, record_events, record_trajectory,
+    snapshot_for_traps,
 };
 use crate::scenario::{Scenario, ScenarioError};
 use crate::sensing::{NearestGaps, ObstacleGrid, SensingConfig, rebuild_neighbor_grid, sense};
@@ -64,6 +65,10 @@ pub struct Simulation {
 
 fn not_final(clock: Res<SimClock>) -> bool {
     !clock.final_observation
+}
+
+fn is_final(clock: Res<SimClock>) -> bool {
+    clock.final_observation
 }
 
 /// The linked plugin called `name`, or an error naming the scenario key.
@@ -292,14 +297,7 @@ impl Simulation {
         for pair in StepSystems::IN_ORDER.windows(2) {
             step.configure_sets(pair[0].before(pair[1]));
         }
-        step.configure_sets(
-            (
-                StepSystems::Physics,
-                StepSystems::Writeback,
-                StepSystems::Events,
-            )
-                .run_if(not_final),
-        );
+        step.configure_sets((StepSystems::Physics, StepSystems::Writeback).run_if(not_final));
         step.add_systems(
             (
                 message_update_system,
@@ -322,7 +320,12 @@ impl Simulation {
         );
         step.add_systems(step_physics.in_set(StepSystems::Physics));
         step.add_systems((write_back, write_back_payloads).in_set(StepSystems::Writeback));
-        step.add_systems(detect_collisions.in_set(StepSystems::Events));
+        // The final observation sees the contacts the last step made.
+        step.add_systems(
+            (refresh_final_contacts.run_if(is_final), detect_collisions)
+                .chain()
+                .in_set(StepSystems::Events),
+        );
         step.add_systems(record_events.in_set(StepSystems::Record));
         if options.time_stages {
             let stages = StepSystems::IN_ORDER;
@@ -424,9 +427,25 @@ impl Simulation {
 
     /// Runs every step, then observes the final state and finishes output.
     /// `progress` is called with the number of completed steps.
-    pub fn run(&mut self, mut progress: impl FnMut(u64)) -> Result<RunSummary, SimError> {
+    pub fn run(&mut self, progress: impl FnMut(u64)) -> Result<RunSummary, SimError> {
+        self.run_until(progress, || false)
+    }
+
+    /// [`Self::run`], stopping early at a step boundary once `stop` returns `true`; the
+    /// final state is then observed and output finished as usual, and the summary says
+    /// `interrupted` with the time reached.
+    pub fn run_until(
+        &mut self,
+        mut progress: impl FnMut(u64),
+        stop: impl Fn() -> bool,
+    ) -> Result<RunSummary, SimError> {
         let start = Instant::now();
+        let mut status = RunStatus::Completed;
         while self.world.resource::<SimClock>().step < self.steps {
+            if stop() {
+                status = RunStatus::Interrupted;
+                break;
+            }
             self.step()?;
             progress(self.world.resource::<SimClock>().step);
         }
@@ -442,7 +461,10 @@ impl Simulation {
             w.flush().map_err(io)?;
         }
         self.world.resource_mut::<EventLog>().flush().map_err(io)?;
-        Ok(self.summary())
+        Ok(RunSummary {
+            status,
+            ..self.summary()
+        })
     }
 
     /// Per-stage timing, when the simulation was built with `time_stages`.
@@ -497,6 +519,9 @@ impl Simulation {
         let threads = bevy_tasks::ComputeTaskPool::try_get().map_or(1, |p| p.thread_num().max(1));
         RunSummary {
             scenario: self.scenario_name.clone(),
+            status: RunStatus::Completed,
+            interrupted_by: None,
+            warnings: Vec::new(),
             robots,
             obstacles: self.obstacle_count,
             steps,

@@ -11,6 +11,7 @@ use super::equilibrium::EquilibriumGap;
 use super::headon_clearance::{HeadOnClearance, headon_clearance};
 use super::no_trap_bound::{geometric_delta_s, largest_admissible_p, theorem_delta_s};
 use super::obstacle_gaps::{GAP_TOLERANCE, GapMethod, closest_pair, gaps_within};
+use super::run_warnings::{default_entry_speed, repulsion_floor_warning, rounding_warning};
 use super::shape_regularity::shape_warnings;
 use super::stopping_distance::stopping_warnings;
 use super::theory_params::TheoryParams;
@@ -186,12 +187,7 @@ impl CheckReport {
             ));
         }
 
-        let speed_max = scenario
-            .robots
-            .iter()
-            .map(|robot| robot.velocity.length())
-            .fold(params.speed, f64::max);
-        let headon_v0 = v0.unwrap_or(speed_max);
+        let headon_v0 = v0.unwrap_or(default_entry_speed(scenario, &params));
         let headon = headon_clearance(&params, headon_v0);
         let max_repulsion = (!headon.collides).then(|| params.repulsion(headon.min_gap));
         let mass = scenario.robot_mass;
@@ -207,6 +203,8 @@ impl CheckReport {
         if let Some(w) = stiffness.and_then(|s| s.warning(scenario.dt)) {
             warnings.push(w);
         }
+        warnings.extend(repulsion_floor_warning(&params, &headon));
+        warnings.extend(rounding_warning(scenario));
         if scenario.controller.avoid_robots && scenario.robots.len() > 1 {
             warnings.push(CheckWarning::new(
                 WarningKind::RobotsAsObstacles,
@@ -222,6 +220,9 @@ impl CheckReport {
             (!p_ok, "p_ok"),
             (has(WarningKind::StoppingDistance), "stopping_distance"),
             (has(WarningKind::ForceSaturation), "max_repulsive_force"),
+            (has(WarningKind::StiffTimeStep), "time_step"),
+            (has(WarningKind::FlooredRepulsion), "repulsion_floor"),
+            (has(WarningKind::PositionRounding), "position_resolution"),
         ] {
             if failed {
                 preconditions_failed.push(key);

@@ -25,6 +25,10 @@ pub enum WarningKind {
     NoTrapBound,
     /// Robots sense each other: moving obstacles, outside the theory.
     RobotsAsObstacles,
+    /// The gaps a robot reaches lie below the force law's gap floor (huge sensing range).
+    FlooredRepulsion,
+    /// Robots start where f64 resolves positions coarsely relative to one step.
+    PositionRounding,
 }
 
 /// A warning.

@@ -8,6 +8,7 @@ mod equilibrium;
 mod headon_clearance;
 mod no_trap_bound;
 mod obstacle_gaps;
+mod run_warnings;
 mod shape_regularity;
 mod stopping_distance;
 mod theory_params;
@@ -26,6 +27,9 @@ pub use no_trap_bound::{
 pub use obstacle_gaps::{
     ANGLE_TOLERANCE, BOUNDARY_SAMPLES, GAP_TOLERANCE, GapMethod, ObstacleGap, boundary_gap,
     closest_pair, gaps_within, obstacle_gap,
+};
+pub use run_warnings::{
+    default_entry_speed, repulsion_floor_warning, rounding_warning, run_warnings,
 };
 pub use shape_regularity::{FLATNESS_TOLERANCE, flat_length, shape_warnings};
 pub use stopping_distance::stopping_warnings;

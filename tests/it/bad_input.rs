@@ -599,7 +599,7 @@ fn spawn_that_cannot_fit() {
             "500",
             &position(&text, "count = 500", "500"),
         );
-        assert!(stderr.contains("cannot fit"), "{kind}: {stderr}");
+        assert!(stderr.contains("cannot place"), "{kind}: {stderr}");
     }
     let text = format!(
         "{BASE}\n[[spawn]]\nkind = \"disk\"\ncount = 200\ncenter = [-6.0, 0.0]\nradius = 1.0\nmin_spacing = 0.3\n"
@@ -609,7 +609,7 @@ fn spawn_that_cannot_fit() {
         "200",
         &position(&text, "count = 200", "200"),
     );
-    assert!(stderr.contains("cannot fit"), "disk: {stderr}");
+    assert!(stderr.contains("cannot place"), "disk: {stderr}");
 }
 
 #[test]

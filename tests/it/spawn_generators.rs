@@ -280,7 +280,7 @@ fn a_count_too_large_names_the_count() {
             .expect("the line")
             + 1;
         assert_eq!(error.location, Some((line, 9)), "{error}");
-        assert!(error.message.contains("cannot fit 5000"), "{error}");
+        assert!(error.message.contains("cannot place 5000"), "{error}");
         let shown = error.to_string();
         assert!(
             shown.starts_with(&format!(

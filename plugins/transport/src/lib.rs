@@ -30,8 +30,8 @@ use bevy_ecs::prelude::{Entity, IntoScheduleConfigs};
 use glam::DVec2;
 use swarmsim_api::{
     ContactThresholds, DesiredVelocity, JointKind, Kinematics, Obstacles, PaperTerms, Payload,
-    PayloadForce, PayloadJoint, PayloadState, Plugin, PluginConfigError, PluginContext, Robot,
-    RobotSpawn, ScenarioInfo, StepSystems,
+    PayloadForce, PayloadJoint, PayloadShape, PayloadState, Plugin, PluginConfigError,
+    PluginContext, Robot, RobotSpawn, ScenarioInfo, StepSystems,
 };
 
 pub use assembly_sensor::{AssemblyContact, SensedBody, SensingCoverage, sense_assembly};
@@ -67,11 +67,43 @@ impl TransportPlugin {
     }
 }
 
+/// Most rim samples a payload may have: sensing scans them every step, and their count
+/// grows with the payload's perimeter over the sample spacing.
+pub const MAX_RIM_SAMPLES: f64 = 100_000.0;
+
+/// Rejects a payload too large for its rim to be sampled at the sensing resolution.
+fn check_rim_size(
+    config: &TransportConfig,
+    scenario: &ScenarioInfo,
+) -> Result<(), PluginConfigError> {
+    let spacing = RIM_SPACING_PER_RANGE * scenario.sensing_range;
+    let shape = config.payload.shape;
+    let perimeter_bound = std::f64::consts::TAU * PayloadGeometry(shape).bounding_radius();
+    let samples = perimeter_bound / spacing;
+    // Written so that a NaN count fails too.
+    if samples <= MAX_RIM_SAMPLES {
+        return Ok(());
+    }
+    let key = match shape {
+        PayloadShape::Disk { .. } => "payload.radius",
+        PayloadShape::Rectangle { .. } => "payload.size",
+        PayloadShape::Ellipse { .. } => "payload.semi_axes",
+    };
+    Err(PluginConfigError::new(
+        key,
+        format!(
+            "the payload is too large: its rim, sampled every {spacing} m (1% of the sensing range), would need {samples:.3e} samples, more than the {MAX_RIM_SAMPLES} allowed (a bounding radius of at most {:.4} m here)",
+            MAX_RIM_SAMPLES * spacing / std::f64::consts::TAU
+        ),
+    ))
+}
+
 /// The attachment layout of a configuration in a scenario.
 fn layout(
     config: &TransportConfig,
     scenario: &ScenarioInfo,
 ) -> Result<AttachmentLayout, PluginConfigError> {
+    check_rim_size(config, scenario)?;
     AttachmentLayout::new(
         &PayloadGeometry(config.payload.shape),
         &config.payload.attach_angles,
