@@ -659,7 +659,8 @@ fn output_dir_under_a_regular_file() {
     ]);
     assert!(!ok);
     assert!(
-        stderr.contains(&out.display().to_string()) && stderr.contains("not writable"),
+        stderr.contains(&out.display().to_string())
+            && stderr.contains("is a file, not a directory"),
         "{stderr}"
     );
     assert_eq!(fs::read_to_string(&file).expect("read"), "not a directory");

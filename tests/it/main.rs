@@ -18,6 +18,7 @@ mod paper_scenarios;
 mod plot_outputs;
 mod precision;
 mod reference_integrator;
+mod reliability;
 mod replay_browser;
 mod scale_bench_cli;
 mod scale_determinism;

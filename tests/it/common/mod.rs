@@ -57,3 +57,18 @@ pub fn swarmsim(args: &[&str]) -> (bool, String, String) {
         String::from_utf8_lossy(&out.stderr).into_owned(),
     )
 }
+
+/// Runs the `swarmsim` binary with `args`; returns (exit code, stdout, stderr). The code
+/// is `None` when a signal ended the process.
+pub fn swarmsim_status(args: &[&str]) -> (Option<i32>, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_swarmsim"))
+        .args(args)
+        .current_dir(repo_root())
+        .output()
+        .expect("the swarmsim binary runs");
+    (
+        out.status.code(),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
