@@ -116,7 +116,7 @@ impl RunDirectory {
         };
         std::fs::create_dir_all(&parent).map_err(parent_unwritable)?;
         let lock = take_lock(target, &parent.join(format!(".{name}.lock")))
-            .map_err(|e| e.unwrap_or_else(|source| parent_unwritable(source)))?;
+            .map_err(|e| e.unwrap_or_else(&parent_unwritable))?;
         let unwritable = |source| RunDirectoryError::Unwritable {
             path: target.to_path_buf(),
             source,

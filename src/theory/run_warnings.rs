@@ -56,8 +56,8 @@ pub fn repulsion_floor_warning(
     } else {
         headon.min_gap.min(delta_e)
     };
-    // Written so that a NaN gap warns too.
-    (!(reached > floor)).then(|| {
+    // A NaN gap warns too.
+    (reached.is_nan() || reached <= floor).then(|| {
         CheckWarning::new(
             WarningKind::FlooredRepulsion,
             format!(
