@@ -623,7 +623,23 @@ impl PhysicsWorld {
             &(),
             &self.events,
         );
-        std::mem::take(&mut *self.events.0.lock().expect("event lock"))
+        let mut events = std::mem::take(&mut *self.events.0.lock().expect("event lock"));
+        // The collision pipeline does not see joints: drop the pairs a joint keeps from
+        // touching (a robot and the payload it holds), as the physics pipeline does.
+        events.retain(|e| !self.jointed_without_contacts(e.collider1(), e.collider2()));
+        events
+    }
+
+    /// Whether the bodies of two colliders are jointed with contacts disabled.
+    fn jointed_without_contacts(&self, a: ColliderHandle, b: ColliderHandle) -> bool {
+        let parent = |h: ColliderHandle| self.colliders.get(h).and_then(|c| c.parent());
+        let (Some(p), Some(q)) = (parent(a), parent(b)) else {
+            return false;
+        };
+        self.impulse_joints
+            .joints_between(p, q)
+            .chain(self.impulse_joints.joints_between(q, p))
+            .any(|(_, joint)| !joint.data.contacts_enabled())
     }
 
     /// Decides which robots the engine steps, moves free robots by one step, and moves
