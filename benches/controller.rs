@@ -28,7 +28,7 @@ fn controller(c: &mut Criterion) {
         sensing_range: scenario.sensing_range,
     };
     let obstacles = ObstacleGrid::new(
-        &ObstacleIndex::new(scenario.obstacles.clone()),
+        scenario.obstacles.clone(),
         params.radius + params.sensing_range,
     );
     let mut grid = NeighborGrid::default();

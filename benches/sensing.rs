@@ -28,8 +28,8 @@ fn sensing(c: &mut Criterion) {
         sensing_range: scenario.sensing_range,
     };
     let reach = params.radius + params.sensing_range;
-    let index = ObstacleIndex::new(scenario.obstacles.clone());
-    let obstacles = ObstacleGrid::new(&index, reach);
+    let index = scenario.obstacles.clone();
+    let obstacles = ObstacleGrid::new(index.clone(), reach);
     let states: Vec<_> = scenario
         .robots
         .iter()

@@ -8,7 +8,7 @@
 )]
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
-use swarmsim::plugin_registry::available_plugins;
+use swarmsim::default_plugins;
 use swarmsim::reference::ReferenceIntegrator;
 use swarmsim::scenario::{BenchDensity, BenchScenarioParams};
 use swarmsim::sim::{Simulation, SimulationOptions, init_thread_pool};
@@ -29,7 +29,7 @@ fn step(c: &mut Criterion) {
         group.throughput(Throughput::Elements(robots as u64));
         let mut sim = Simulation::new(
             &scenario,
-            &available_plugins(),
+            &default_plugins(),
             SimulationOptions::default(),
         )
         .expect("the bench scenario builds");

@@ -3,10 +3,10 @@
 
 pub mod cli;
 pub mod control;
+mod default_plugins;
 pub mod geometry;
 pub mod physics;
 pub mod plot;
-pub mod plugin_registry;
 pub mod record;
 pub mod reference;
 pub mod replay;
@@ -15,4 +15,5 @@ pub mod sensing;
 pub mod sim;
 pub mod theory;
 
+pub use default_plugins::default_plugins;
 pub use swarmsim_api::seeded_rng;

@@ -5,10 +5,9 @@ use std::time::{Duration, Instant};
 use serde::Serialize;
 
 use crate::physics::PhysicsWorld;
-use crate::plugin_registry::available_plugins;
 use crate::reference::ReferenceIntegrator;
 use crate::scenario::{BenchDensity, BenchScenarioParams, Scenario};
-use crate::sim::{Simulation, SimulationOptions, StageTimer, init_thread_pool};
+use crate::sim::{Simulation, SimulationOptions, StageTimer, StageTimingPlugin, init_thread_pool};
 
 /// Arguments of `swarmsim bench`.
 #[derive(clap::Args, Debug, Clone)]
@@ -174,25 +173,21 @@ fn run_pipeline(
     warmup: u64,
     steps: u64,
 ) -> Result<(f64, StageSplit, usize), String> {
-    let mut sim = Simulation::new(
-        scenario,
-        &available_plugins(),
-        SimulationOptions {
-            output_dir: None,
-            time_stages: true,
-        },
-    )
-    .map_err(|e| e.to_string())?;
+    let mut plugins = crate::default_plugins();
+    plugins.push(Box::new(StageTimingPlugin));
+    let mut sim = Simulation::new(scenario, &plugins, SimulationOptions { output_dir: None })
+        .map_err(|e| e.to_string())?;
     for _ in 0..warmup {
         sim.step().map_err(|e| e.to_string())?;
     }
-    let before = sim.stage_timer().totals;
+    let timer = |sim: &Simulation| sim.stage_timer().expect("timed").clone();
+    let before = timer(&sim).totals;
     let start = Instant::now();
     for _ in 0..steps {
         sim.step().map_err(|e| e.to_string())?;
     }
     let wall = start.elapsed().as_secs_f64();
-    let after: &StageTimer = sim.stage_timer();
+    let after: StageTimer = timer(&sim);
     let mut totals = [Duration::ZERO; 7];
     for (i, total) in totals.iter_mut().enumerate() {
         *total = after.totals[i] - before[i];

@@ -1,7 +1,8 @@
-//! The command line: `run`, `plugins`.
+//! The command line: `run`, `check`, `bench`, `plot`, `replay`, `plugins`.
 
 mod bench_command;
 mod check_command;
+mod entry_point;
 mod plot_command;
 mod plugins_command;
 mod replay_command;
@@ -13,6 +14,7 @@ use clap::{Parser, Subcommand};
 
 pub use bench_command::{BenchArgs, bench_command};
 pub use check_command::{CheckArgs, check_command};
+pub use entry_point::main_with;
 pub use plot_command::{PlotArgs, plot_command};
 pub use plugins_command::plugins_command;
 pub use replay_command::{ReplayArgs, replay_command};

@@ -4,15 +4,18 @@ use std::io::IsTerminal;
 use std::path::PathBuf;
 
 use indicatif::{ProgressBar, ProgressStyle};
+use swarmsim_api::Plugin;
 
 use super::RunArgs;
-use crate::plugin_registry::available_plugins;
 use crate::record::{RunDirectory, RunSummary};
 use crate::scenario::{ScenarioOverrides, load_scenario};
 use crate::sim::{Simulation, SimulationOptions, init_thread_pool};
 
-/// Runs the scenario; errors are returned as text for `main` to print.
-pub fn run_command(args: &RunArgs) -> Result<(RunSummary, PathBuf), String> {
+/// Runs the scenario with `plugins`; errors are returned as text for `main` to print.
+pub fn run_command(
+    args: &RunArgs,
+    plugins: &[Box<dyn Plugin>],
+) -> Result<(RunSummary, PathBuf), String> {
     let overrides = ScenarioOverrides {
         duration: args.duration,
         seed: args.seed,
@@ -21,16 +24,14 @@ pub fn run_command(args: &RunArgs) -> Result<(RunSummary, PathBuf), String> {
     let target = args
         .out
         .clone()
-        .unwrap_or_else(|| PathBuf::from("runs").join(&scenario.file.name));
+        .unwrap_or_else(|| PathBuf::from("runs").join(&scenario.name));
     let directory = RunDirectory::create(&target, args.force).map_err(|e| e.to_string())?;
     init_thread_pool(args.threads);
-    let plugins = available_plugins();
     let mut sim = Simulation::new(
         &scenario,
-        &plugins,
+        plugins,
         SimulationOptions {
             output_dir: Some(directory.path().to_path_buf()),
-            time_stages: false,
         },
     )
     .map_err(|e| e.to_string())?;

@@ -1,9 +1,9 @@
 //! The systems of the `Control` and `Actuate` stages that run the paper's law.
 
-use crate::sim::for_each_robot;
+use swarmsim_api::for_each_robot;
 use bevy_ecs::prelude::{Query, Res, Resource};
 use swarmsim_api::{
-    DesiredVelocity, ForceAccumulator, Kinematics, PaperTerms, Percept, Robot, SimClock,
+    DesiredVelocity, ForceAccumulator, Kinematics, PaperTerms, Percept, RobotModel, SimClock,
 };
 
 use super::actuator_limits::ActuatorLimits;
@@ -22,8 +22,8 @@ pub struct PaperControl {
 /// robot's [`PaperTerms`] keeps, when it has one).
 pub fn accumulate_paper_control(
     control: Res<PaperControl>,
+    model: Res<RobotModel>,
     mut robots: Query<(
-        &Robot,
         &Percept,
         &DesiredVelocity,
         &mut ForceAccumulator,
@@ -31,7 +31,8 @@ pub fn accumulate_paper_control(
     )>,
 ) {
     let controller = control.controller;
-    for_each_robot!(robots, |(robot, percept, v_des, mut force, terms)| {
+    let mass = model.mass;
+    for_each_robot!(robots, |(percept, v_des, mut force, terms)| {
         let u = match terms {
             None => controller.acceleration(percept, v_des.0),
             Some(t) => {
@@ -45,7 +46,7 @@ pub fn accumulate_paper_control(
                 u
             }
         };
-        force.add_acceleration(robot, u);
+        force.add_acceleration(mass, u);
     });
 }
 
@@ -53,14 +54,16 @@ pub fn accumulate_paper_control(
 pub fn saturate_forces(
     control: Res<PaperControl>,
     clock: Res<SimClock>,
-    mut robots: Query<(&Robot, &Kinematics, &mut ForceAccumulator)>,
+    model: Res<RobotModel>,
+    mut robots: Query<(&Kinematics, &mut ForceAccumulator)>,
 ) {
     let limits = control.limits;
     if limits.max_force.is_none() && limits.max_speed.is_none() {
         return;
     }
     let dt = clock.dt;
-    for_each_robot!(robots, |(robot, k, mut force)| {
-        force.force = limits.apply(force.force, k.velocity, robot.mass, dt);
+    let mass = model.mass;
+    for_each_robot!(robots, |(k, mut force)| {
+        force.force = limits.apply(force.force, k.velocity, mass, dt);
     });
 }

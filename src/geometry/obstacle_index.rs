@@ -17,6 +17,23 @@ pub struct ObstacleIndex {
     bvh: Bvh,
 }
 
+impl std::fmt::Debug for ObstacleIndex {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("ObstacleIndex")
+            .field("obstacles", &self.obstacles)
+            .finish_non_exhaustive()
+    }
+}
+
+/// The indexed obstacles read as a slice, in scenario order.
+impl std::ops::Deref for ObstacleIndex {
+    type Target = [Obstacle];
+
+    fn deref(&self) -> &[Obstacle] {
+        &self.obstacles
+    }
+}
+
 impl swarmsim_api::ObstacleField for ObstacleIndex {
     fn for_each_near(&self, point: DVec2, reach: f64, visit: &mut dyn FnMut(u32, DVec2, f64)) {
         ObstacleIndex::for_each_near(self, point, reach, |i, o| {

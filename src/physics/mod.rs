@@ -2,11 +2,13 @@
 
 mod collision_detector;
 mod engine_membership;
+mod physics_plugin;
 mod physics_systems;
 mod physics_world;
 
 pub use collision_detector::CollisionDetector;
 pub use engine_membership::{EngineMembership, ProximityCoverage, RobotState};
+pub use physics_plugin::PhysicsPlugin;
 pub use physics_systems::{
     StepEvents, apply_forces, apply_payload_forces, detect_collisions, step_physics, write_back,
     write_back_payloads,

@@ -11,11 +11,11 @@ use swarmsim_api::{
 };
 
 use crate::sensing::NearestGaps;
-use crate::sim::for_each_robot;
+use swarmsim_api::for_each_robot;
 
 use super::collision_detector::CollisionDetector;
 use super::physics_world::{ColliderOwner, PhysicsWorld};
-use crate::record::RunFailure;
+use swarmsim_api::RunFailure;
 
 /// The events of the last physics step, handed from `Physics` to `Events`.
 #[derive(Resource, Default)]

@@ -10,7 +10,7 @@ use swarmsim_api::{JointKind, NeighborGrid, Payload, PayloadShape, PayloadState}
 
 use super::engine_membership::{EngineMembership, ProximityCoverage, RobotState};
 use crate::geometry::{CircumscribedPolygon, Ellipse, Obstacle, ObstacleIndex, Shape};
-use crate::sim::map_chunks;
+use swarmsim_api::map_chunks;
 
 /// What a collider's `user_data` says it belongs to.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
@@ -159,7 +159,7 @@ pub struct PhysicsWorld {
     robot_mass: f64,
     robot_filter: Group,
     payload_bodies: Vec<RigidBodyHandle>,
-    obstacles: ObstacleIndex,
+    obstacles: std::sync::Arc<ObstacleIndex>,
     /// Each obstacle's collider, and whether it has its true contact shape yet.
     obstacle_colliders: Vec<(ColliderHandle, bool)>,
     collider_tolerance: f64,
@@ -175,9 +175,13 @@ struct MembershipChanges {
 }
 
 impl PhysicsWorld {
-    /// Builds fixed colliders for `obstacles` and the state of `robots`, ids following the
-    /// slice order.
-    pub fn new(params: PhysicsParams, obstacles: &[Obstacle], robots: &[RobotBody]) -> Self {
+    /// Builds fixed colliders for `obstacles` (the scenario's shared index) and the state
+    /// of `robots`, ids following the slice order.
+    pub fn new(
+        params: PhysicsParams,
+        obstacles: std::sync::Arc<ObstacleIndex>,
+        robots: &[RobotBody],
+    ) -> Self {
         let mut integration = IntegrationParameters {
             dt: params.dt,
             num_solver_iterations: params.substeps.max(1),
@@ -237,8 +241,8 @@ impl PhysicsWorld {
             robot_mass: params.robot_mass,
             robot_filter,
             payload_bodies: Vec::new(),
-            obstacles: ObstacleIndex::new(obstacles.to_vec()),
             obstacle_colliders: Vec::with_capacity(obstacles.len()),
+            obstacles: obstacles.clone(),
             collider_tolerance: params.collider_tolerance,
             max_collider_deviation: params.collider_deviation,
         };

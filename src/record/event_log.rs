@@ -8,7 +8,7 @@ use bevy_ecs::prelude::{MessageReader, ResMut, Resource};
 use serde::Serialize;
 use swarmsim_api::{CollisionKind, CollisionStarted};
 
-use super::run_failure::RunFailure;
+use swarmsim_api::RunFailure;
 
 #[derive(Serialize)]
 struct EventRow<'a> {

@@ -2,16 +2,16 @@
 
 mod event_log;
 mod gap_monitor;
+mod recording_plugin;
 mod run_directory;
-mod run_failure;
 mod run_summary;
 mod trajectory_writer;
 mod trap_detector;
 
 pub use event_log::{EventLog, record_events};
 pub use gap_monitor::GapMonitor;
+pub use recording_plugin::RecordingPlugin;
 pub use run_directory::{RunDirectory, RunDirectoryError};
-pub use run_failure::RunFailure;
 pub use run_summary::{CollisionCounts, RunSummary, TrappedReport, TrappedRobot};
 pub use trajectory_writer::{TrajectoryRow, TrajectoryWriter, record_trajectory, step_time};
 pub use trap_detector::{TrapDetector, snapshot_for_traps};

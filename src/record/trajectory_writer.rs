@@ -7,9 +7,11 @@ use std::path::Path;
 use bevy_ecs::prelude::{Query, Res, ResMut, Resource};
 use serde::Serialize;
 pub use swarmsim_api::step_time;
-use swarmsim_api::{ContactSource, ForceAccumulator, Kinematics, Percept, Robot, SimClock};
+use swarmsim_api::{
+    ContactSource, ForceAccumulator, Kinematics, Percept, Robot, RobotModel, SimClock,
+};
 
-use super::run_failure::RunFailure;
+use swarmsim_api::RunFailure;
 
 /// One row: the state at `t`, the control applied over `[t, t + dt]`, and the closest
 /// sensed obstacle at `t` (both empty when nothing is sensed).
@@ -66,6 +68,7 @@ pub fn record_trajectory(
     clock: Res<SimClock>,
     writer: Option<ResMut<TrajectoryWriter>>,
     mut failure: ResMut<RunFailure>,
+    model: Res<RobotModel>,
     robots: Query<(&Robot, &Kinematics, &Percept, &ForceAccumulator)>,
 ) {
     let Some(mut writer) = writer else { return };
@@ -78,7 +81,7 @@ pub fn record_trajectory(
     writer.rows.resize(robots.iter().len(), None);
     for (robot, k, percept, force) in &robots {
         let closest = percept.closest_obstacle();
-        let u = force.force / robot.mass;
+        let u = force.force / model.mass;
         writer.rows[robot.id as usize] = Some(TrajectoryRow {
             t,
             robot: robot.id,

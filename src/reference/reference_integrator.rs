@@ -6,10 +6,9 @@ use glam::DVec2;
 use swarmsim_api::{NeighborGrid, Percept};
 
 use crate::control::{ActuatorLimits, PaperController};
-use crate::geometry::ObstacleIndex;
 use crate::scenario::Scenario;
 use crate::sensing::{ObstacleGrid, SensorParams, sense_contacts};
-use crate::sim::MIN_PARALLEL_ROBOTS;
+use swarmsim_api::MIN_PARALLEL_ROBOTS;
 
 /// Robots stepped without contacts: exact sensing, the paper's law, actuator limits, then
 /// `v += dt F / m; x += dt v`, the engine's scheme for free motion with one substep.
@@ -89,7 +88,7 @@ impl ReferenceIntegrator {
                 max_speed: c.max_speed,
             },
             obstacles: ObstacleGrid::new(
-                &ObstacleIndex::new(scenario.obstacles.clone()),
+                scenario.obstacles.clone(),
                 scenario.robot_radius + scenario.sensing_range,
             ),
             grid: NeighborGrid::default(),

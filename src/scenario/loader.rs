@@ -15,7 +15,7 @@ use super::obstacle_field::{generate_obstacle_fields, requested_count};
 use super::scenario_error::ScenarioError;
 use super::schema::{ObstacleEntry, ObstacleFieldEntry, ScenarioFile, SpawnEntry, SpawnKind};
 use super::spawn::spawn_group;
-use super::validated_scenario::{ControllerParams, RobotInit, Scenario};
+use super::validated_scenario::{ControllerParams, RobotInit, Scenario, SimulationParams};
 
 /// Command-line values that replace the file's.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -359,7 +359,9 @@ impl Checker<'_> {
             ));
         }
 
-        let index = ObstacleIndex::new(obstacles.clone());
+        // The one index of the run: spawning, the clearance checks, sensing, physics and
+        // plugins all share it.
+        let index = std::sync::Arc::new(ObstacleIndex::new(obstacles));
         let max_deviation = deviations.iter().copied().fold(0.0, f64::max);
         let mut groups = Vec::with_capacity(file.spawn.len());
         let mut rng = crate::seeded_rng(sim.seed, "spawn");
@@ -393,13 +395,24 @@ impl Checker<'_> {
             robot_radius: radius,
             robot_mass: mass,
             sensing_range,
-            obstacles,
+            obstacles: index,
             max_collider_deviation: max_deviation,
             controller,
             dt,
             steps,
             seed: sim.seed,
-            file,
+            name: file.name,
+            simulation: SimulationParams {
+                record_every: sim.record_every,
+                substeps: sim.substeps,
+                collider_tolerance: tolerance,
+                engine_bodies: sim.engine_bodies,
+                robot_contacts: sim.robot_contacts,
+                trap_time: sim.trap_time,
+                trap_speed: sim.trap_speed.unwrap_or(0.01 * controller.v_des.length()),
+            },
+            write_trajectory: file.output.trajectory,
+            plugins: file.plugins,
         })
     }
 

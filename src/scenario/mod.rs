@@ -19,4 +19,4 @@ pub use schema::{
     OutputSection, RobotDefaults, RobotEntry, ScenarioFile, ShapeKind, SimulationSection,
     SpawnEntry, SpawnKind,
 };
-pub use validated_scenario::{ControllerParams, RobotInit, Scenario};
+pub use validated_scenario::{ControllerParams, RobotInit, Scenario, SimulationParams};

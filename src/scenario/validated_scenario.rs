@@ -1,13 +1,16 @@
 //! A validated scenario, resolved into robots, obstacles and parameters.
 
+use std::collections::BTreeMap;
 use std::path::PathBuf;
+use std::sync::Arc;
 
+use bevy_ecs::prelude::Resource;
 use glam::DVec2;
-use swarmsim_api::{ForceLaw, PotentialField};
+use swarmsim_api::{ContactThresholds, ForceLaw, PotentialField, RobotModel, ScenarioInfo};
 
-use crate::geometry::Obstacle;
+use crate::geometry::ObstacleIndex;
 
-use super::schema::ScenarioFile;
+use super::schema::EngineBodies;
 
 /// One robot's initial state and physical parameters.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -39,15 +42,39 @@ pub struct ControllerParams {
     pub max_speed: Option<f64>,
 }
 
-/// A scenario ready to run: every value checked, every generator expanded.
-#[derive(Clone, Debug)]
+/// The `[simulation]` values the stages use, checked and with defaults applied.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SimulationParams {
+    /// Steps between recorded trajectory rows.
+    pub record_every: u64,
+    /// Engine substeps per step.
+    pub substeps: usize,
+    /// Largest distance of a contact polygon from its true shape (m).
+    pub collider_tolerance: f64,
+    /// Which robots hold engine bodies while free.
+    pub engine_bodies: EngineBodies,
+    /// Robots collide with each other in the engine.
+    pub robot_contacts: bool,
+    /// The trap window (s).
+    pub trap_time: f64,
+    /// The trap speed threshold (m/s): 1% of `|v_des|` unless the file sets it.
+    pub trap_speed: f64,
+}
+
+/// A scenario ready to run: every value checked, every generator expanded, every default
+/// applied. Nothing reads the file's text or its parsed form after loading.
+///
+/// The simulation inserts it into the world as a resource, so every plugin (core stage
+/// or not) can read it while it installs itself.
+#[derive(Resource, Clone, Debug)]
 pub struct Scenario {
     /// The file it came from.
     pub path: PathBuf,
-    /// The file's text, copied into the run directory for provenance.
+    /// The file's text, copied into the run directory for provenance and used to locate
+    /// keys in error messages.
     pub source: String,
-    /// The parsed file.
-    pub file: ScenarioFile,
+    /// Scenario name.
+    pub name: String,
     /// Robots, spawn groups expanded, listed robots first; ids follow this order.
     pub robots: Vec<RobotInit>,
     /// Robot radius (m).
@@ -56,8 +83,9 @@ pub struct Scenario {
     pub robot_mass: f64,
     /// Sensing range `delta_c` (m).
     pub sensing_range: f64,
-    /// Obstacles: the listed ones in file order, then every `[[obstacle_field]]`'s.
-    pub obstacles: Vec<Obstacle>,
+    /// Obstacles: the listed ones in file order, then every `[[obstacle_field]]`'s,
+    /// indexed once and shared by every stage.
+    pub obstacles: Arc<ObstacleIndex>,
     /// The largest distance of any obstacle's contact polygon from its true shape (m).
     pub max_collider_deviation: f64,
     /// Controller parameters.
@@ -68,6 +96,12 @@ pub struct Scenario {
     pub steps: u64,
     /// Seed.
     pub seed: u64,
+    /// `[simulation]` parameters of the stages.
+    pub simulation: SimulationParams,
+    /// `[output] trajectory`: write `trajectory.csv`.
+    pub write_trajectory: bool,
+    /// Each `[plugins.<name>]` table, by name, for its plugin to parse.
+    pub plugins: BTreeMap<String, toml::Value>,
 }
 
 impl Scenario {
@@ -82,14 +116,46 @@ impl Scenario {
 
     /// The trap window (s).
     pub fn trap_time(&self) -> f64 {
-        self.file.simulation.trap_time
+        self.simulation.trap_time
     }
 
     /// The trap speed threshold (m/s).
     pub fn trap_speed(&self) -> f64 {
-        self.file
-            .simulation
-            .trap_speed
-            .unwrap_or(0.01 * self.controller.v_des.length())
+        self.simulation.trap_speed
+    }
+
+    /// When exact gaps count as touching, and when a touch is over: sliding along a
+    /// contact polygon changes the exact gap by up to the polygon's deviation, so a
+    /// collision ends only beyond it.
+    pub fn contact_thresholds(&self) -> ContactThresholds {
+        ContactThresholds::new(self.simulation.collider_tolerance)
+    }
+
+    /// The robot every robot is.
+    pub fn robot_model(&self) -> RobotModel {
+        RobotModel {
+            radius: self.robot_radius,
+            mass: self.robot_mass,
+            sensing_range: self.sensing_range,
+        }
+    }
+
+    /// What plugins are told about the scenario.
+    pub fn plugin_info(&self) -> ScenarioInfo {
+        let c = self.controller;
+        ScenarioInfo {
+            name: self.name.clone(),
+            dt: self.dt,
+            seed: self.seed,
+            robots: self.robots.len(),
+            desired_velocity: c.v_des,
+            k: c.k,
+            k_r: c.k_r,
+            robot_radius: self.robot_radius,
+            sensing_range: self.sensing_range,
+            robot_mass: self.robot_mass,
+            potential: self.potential_field(),
+            contact_thresholds: self.contact_thresholds(),
+        }
     }
 }

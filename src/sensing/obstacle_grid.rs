@@ -1,5 +1,7 @@
 //! A uniform grid of obstacle candidates for range queries of one fixed reach.
 
+use std::sync::Arc;
+
 use bevy_ecs::prelude::Resource;
 use glam::DVec2;
 
@@ -26,7 +28,7 @@ struct Bounds {
 /// be within it.
 #[derive(Resource)]
 pub struct ObstacleGrid {
-    obstacles: Vec<Obstacle>,
+    index: Arc<ObstacleIndex>,
     bounds: Vec<Bounds>,
     reach: f64,
     origin: DVec2,
@@ -49,10 +51,10 @@ impl ObstacleGrid {
     /// more candidates per query.
     const CELLS_PER_OBSTACLE: f64 = 64.0;
 
-    /// A grid over the obstacles of `index` for queries of reach up to `reach`.
-    pub fn new(index: &ObstacleIndex, reach: f64) -> Self {
-        let obstacles = index.obstacles().to_vec();
-        let bounds: Vec<Bounds> = obstacles
+    /// A grid over the obstacles of `index` (shared, not copied) for queries of reach up
+    /// to `reach`.
+    pub fn new(index: Arc<ObstacleIndex>, reach: f64) -> Self {
+        let bounds: Vec<Bounds> = index
             .iter()
             .map(|o| Bounds {
                 center: o.center,
@@ -62,7 +64,7 @@ impl ObstacleGrid {
             .collect();
         let reach = reach.max(0.0);
         let mut grid = Self {
-            obstacles,
+            index,
             bounds,
             reach,
             origin: DVec2::ZERO,
@@ -151,7 +153,7 @@ impl ObstacleGrid {
 
     /// The obstacles, in scenario order.
     pub fn obstacles(&self) -> &[Obstacle] {
-        &self.obstacles
+        self.index.obstacles()
     }
 
     /// Calls `visit(index, obstacle)` for every obstacle whose bounding box meets the
@@ -172,6 +174,7 @@ impl ObstacleGrid {
         // Both tests keep everything within rounding of the reach: they only drop
         // obstacles that cannot have a boundary point within it.
         let reach = reach * (1.0 + 1e-9) + 1e-12;
+        let obstacles = self.index.obstacles();
         for &i in &self.entries[self.cell_start[c] as usize..self.cell_start[c + 1] as usize] {
             let b = &self.bounds[i as usize];
             let d = (q - b.center).abs();
@@ -182,7 +185,7 @@ impl ObstacleGrid {
             if d.length_squared() > r * r {
                 continue;
             }
-            visit(i, &self.obstacles[i as usize]);
+            visit(i, &obstacles[i as usize]);
         }
     }
 }

@@ -1,6 +1,6 @@
 //! The systems of the `Sense` stage.
 
-use crate::sim::for_each_robot;
+use swarmsim_api::for_each_robot;
 use bevy_ecs::prelude::{Local, Query, Res, ResMut, Resource};
 use glam::DVec2;
 use swarmsim_api::{ForceAccumulator, Kinematics, NeighborGrid, Percept, Robot};

@@ -1,14 +1,14 @@
 //! The world, the step schedule and the run loop.
 
-mod parallel;
+mod plugin_list;
 mod sim_error;
 mod simulation;
 mod stage_timer;
+mod step_schedule;
 mod thread_pool;
 
-pub(crate) use parallel::for_each_robot;
-pub use parallel::{MIN_PARALLEL_ROBOTS, map_chunks};
 pub use sim_error::SimError;
-pub use simulation::{FinishSchedule, Simulation, SimulationOptions, StepSchedule};
-pub use stage_timer::StageTimer;
+pub use simulation::{Simulation, SimulationOptions};
+pub use stage_timer::{StageTimer, StageTimingPlugin};
+pub use step_schedule::{FinishSchedule, StepSchedule};
 pub use thread_pool::init_thread_pool;

@@ -3,49 +3,29 @@
 use std::path::PathBuf;
 use std::time::Instant;
 
-use bevy_ecs::message::{MessageRegistry, message_update_system};
+use bevy_ecs::message::MessageRegistry;
 use bevy_ecs::prelude::*;
-use bevy_ecs::schedule::{ScheduleLabel, SingleThreadedExecutor};
 use swarmsim_api::{
-    CollisionStarted, ContactThresholds, DesiredVelocity, ForceAccumulator, Kinematics,
-    NeighborGrid, Obstacles, Payload, PayloadForce, PayloadState, Percept, Plugin, PluginContext,
-    Robot, ScenarioInfo, SimClock, StepSystems, SummaryExtras,
+    CollisionStarted, DesiredVelocity, ForceAccumulator, Kinematics, Payload, PayloadForce,
+    PayloadState, Percept, Plugin, Robot, RobotSpawn, RunFailure, SimClock, SummaryExtras,
 };
 
-use crate::control::{
-    ActuatorLimits, PaperControl, PaperController, accumulate_paper_control, saturate_forces,
-};
-use crate::geometry::ObstacleIndex;
-use crate::physics::{
-    CollisionDetector, PhysicsParams, PhysicsWorld, ProximityCoverage, RobotBody, StepEvents,
-    apply_forces, apply_payload_forces, detect_collisions, step_physics, write_back,
-    write_back_payloads,
-};
+use crate::physics::PhysicsWorld;
 use crate::record::{
-    CollisionCounts, EventLog, GapMonitor, RunFailure, RunSummary, TrajectoryWriter, TrapDetector,
-    TrappedReport, TrappedRobot, record_events, record_trajectory, snapshot_for_traps,
+    CollisionCounts, EventLog, GapMonitor, RunSummary, TrapDetector, TrappedReport, TrappedRobot,
 };
-use crate::scenario::{Scenario, ScenarioError};
-use crate::sensing::{NearestGaps, ObstacleGrid, SensingConfig, rebuild_neighbor_grid, sense};
+use crate::scenario::Scenario;
 
+use super::plugin_list::PluginList;
 use super::sim_error::SimError;
-use super::stage_timer::{StageTimer, mark_stage_boundary};
-
-/// The step schedule.
-#[derive(ScheduleLabel, Debug, Clone, PartialEq, Eq, Hash)]
-pub struct StepSchedule;
-
-/// The schedule run once after the last step.
-#[derive(ScheduleLabel, Debug, Clone, PartialEq, Eq, Hash)]
-pub struct FinishSchedule;
+use super::stage_timer::StageTimer;
+use super::step_schedule::step_schedules;
 
 /// How to run.
 #[derive(Clone, Debug, Default)]
 pub struct SimulationOptions {
     /// Where to write files (the staging directory of a run); `None` writes nothing.
     pub output_dir: Option<PathBuf>,
-    /// Time every stage (adds two clock reads per stage per step).
-    pub time_stages: bool,
 }
 
 /// A ready-to-run simulation of one scenario.
@@ -62,50 +42,11 @@ pub struct Simulation {
     has_payloads: bool,
 }
 
-fn not_final(clock: Res<SimClock>) -> bool {
-    !clock.final_observation
-}
-
-/// The linked plugin called `name`, or an error naming the scenario key.
-fn find_plugin<'p>(
-    plugins: &'p [Box<dyn Plugin>],
-    name: &str,
-    scenario: &Scenario,
-) -> Result<&'p dyn Plugin, SimError> {
-    plugins
-        .iter()
-        .find(|p| p.name() == name)
-        .map(|p| &**p)
-        .ok_or_else(|| {
-            let known: Vec<&str> = plugins.iter().map(|p| p.name()).collect();
-            let key = format!("plugins.{name}");
-            SimError::Scenario(Box::new(
-                ScenarioError::new(
-                    &scenario.path,
-                    key.clone(),
-                    format!("unknown plugin; available: {}", known.join(", ")),
-                )
-                .with_value(name)
-                .at(crate::scenario::locate_key(&scenario.source, &key)),
-            ))
-        })
-}
-
-/// A plugin's configuration error as a scenario error at `plugins.<name>.<key>`.
-fn plugin_error(scenario: &Scenario, name: &str, e: swarmsim_api::PluginConfigError) -> SimError {
-    let key = if e.key.is_empty() {
-        format!("plugins.{name}")
-    } else {
-        format!("plugins.{name}.{}", e.key)
-    };
-    SimError::Scenario(Box::new(
-        ScenarioError::new(&scenario.path, key.clone(), e.message)
-            .at(crate::scenario::locate_key(&scenario.source, &key)),
-    ))
-}
-
 impl Simulation {
-    /// Builds the world for `scenario`, with the plugins its `[plugins]` table names.
+    /// Builds the world for `scenario` from `plugins`, in list order: every
+    /// [`Plugin::always_built`] one (the core stages of
+    /// [`default_plugins`](crate::default_plugins)) and those the scenario's `[plugins]`
+    /// table names.
     pub fn new(
         scenario: &Scenario,
         plugins: &[Box<dyn Plugin>],
@@ -113,275 +54,25 @@ impl Simulation {
     ) -> Result<Self, SimError> {
         // Tools that did not size the pool get one thread per core.
         super::thread_pool::init_thread_pool(None);
+        let plugins = PluginList::select(scenario, plugins)?;
+        let info = scenario.plugin_info();
+        let (robots, own) = plugins.robots(scenario, &info)?;
         let mut world = World::new();
-        let sim = &scenario.file.simulation;
-        world.insert_resource(SimClock {
-            step: 0,
-            dt: scenario.dt,
-            record_every: sim.record_every,
-            final_observation: false,
-        });
-        let c = scenario.controller;
-        // Sliding along a contact polygon changes the exact gap by up to the polygon's
-        // deviation; a collision ends only beyond it.
-        let thresholds = ContactThresholds::new(sim.collider_tolerance);
-        let info = ScenarioInfo {
-            name: scenario.file.name.clone(),
-            dt: scenario.dt,
-            seed: scenario.seed,
-            robots: scenario.robots.len(),
-            desired_velocity: c.v_des,
-            k: c.k,
-            k_r: c.k_r,
-            robot_radius: scenario.robot_radius,
-            sensing_range: scenario.sensing_range,
-            robot_mass: scenario.robot_mass,
-            potential: scenario.potential_field(),
-            contact_thresholds: thresholds,
-        };
-        let index = ObstacleIndex::new(scenario.obstacles.clone());
-        let mut robots: Vec<RobotBody> = scenario
-            .robots
-            .iter()
-            .map(|r| RobotBody {
-                position: r.position,
-                velocity: r.velocity,
-                rotation_locked: true,
-            })
-            .collect();
-        let mut plugin_robots: Vec<(String, Vec<u32>)> = Vec::new();
-        for (name, config) in &scenario.file.plugins {
-            let plugin = find_plugin(plugins, name, scenario)?;
-            let extra = plugin
-                .extra_robots(config, &info)
-                .map_err(|e| plugin_error(scenario, name, e))?;
-            let mut ids = Vec::with_capacity(extra.len());
-            for spawn in extra {
-                let id = robots.len() as u32;
-                let mut clash = None;
-                index.for_each_near(spawn.position, scenario.robot_radius, |j, o| {
-                    if clash.is_none()
-                        && o.project(spawn.position).signed_distance - scenario.robot_radius <= 0.0
-                    {
-                        clash = Some(j);
-                    }
-                });
-                if let Some(j) = clash {
-                    return Err(plugin_error(
-                        scenario,
-                        name,
-                        swarmsim_api::PluginConfigError::new(
-                            "",
-                            format!(
-                                "robot {id} it places at {:?} starts inside or touching obstacle {j}",
-                                spawn.position
-                            ),
-                        ),
-                    ));
-                }
-                robots.push(RobotBody {
-                    position: spawn.position,
-                    velocity: spawn.velocity,
-                    rotation_locked: spawn.rotation_locked,
-                });
-                ids.push(id);
-            }
-            plugin_robots.push((name.clone(), ids));
-        }
-        // Sensing measures every robot gap the engine membership rule needs.
-        let contact_reach = PhysicsWorld::robot_contact_reach();
-        let physics = PhysicsWorld::new(
-            PhysicsParams {
-                dt: scenario.dt,
-                substeps: sim.substeps,
-                robot_radius: scenario.robot_radius,
-                robot_mass: scenario.robot_mass,
-                robot_contacts: sim.robot_contacts,
-                collider_tolerance: sim.collider_tolerance,
-                collider_deviation: scenario.max_collider_deviation,
-                coverage: ProximityCoverage {
-                    obstacles: scenario.sensing_range,
-                    robots: if scenario.controller.avoid_robots {
-                        scenario.sensing_range
-                    } else {
-                        contact_reach.max(thresholds.release)
-                    },
-                },
-                every_robot_in_engine: sim.engine_bodies
-                    == crate::scenario::EngineBodies::AllRobots,
-            },
-            &scenario.obstacles,
-            &robots,
-        );
-        world.insert_resource(physics);
-        world.insert_resource(Obstacles(std::sync::Arc::new(ObstacleIndex::new(
-            scenario.obstacles.clone(),
-        ))));
-        world.insert_resource(ObstacleGrid::new(
-            &index,
-            scenario.robot_radius + scenario.sensing_range,
-        ));
-        world.insert_resource(index);
-        world.insert_resource(SensingConfig {
-            radius: scenario.robot_radius,
-            sensing_range: scenario.sensing_range,
-            avoid_robots: scenario.controller.avoid_robots,
-            thresholds,
-            contact_reach,
-        });
-        world.insert_resource(PaperControl {
-            controller: PaperController {
-                k: c.k,
-                k_r: c.k_r,
-                field: scenario.potential_field(),
-            },
-            limits: ActuatorLimits {
-                max_force: c.max_force,
-                max_speed: c.max_speed,
-            },
-        });
-        world.init_resource::<NeighborGrid>();
-        world.init_resource::<RunFailure>();
-        world.insert_resource(CollisionDetector::new(thresholds));
-        world.init_resource::<StepEvents>();
-        world.init_resource::<SummaryExtras>();
-        world.init_resource::<StageTimer>();
-        world.insert_resource(TrapDetector::new(
-            scenario.steps,
-            scenario.dt,
-            scenario.trap_time(),
-            scenario.trap_speed(),
-        ));
-        MessageRegistry::register_message::<CollisionStarted>(&mut world);
-        for (id, r) in robots.iter().enumerate() {
-            world.spawn((
-                Robot {
-                    id: id as u32,
-                    radius: scenario.robot_radius,
-                    mass: scenario.robot_mass,
-                    sensing_range: scenario.sensing_range,
-                },
-                Kinematics {
-                    position: r.position,
-                    velocity: r.velocity,
-                },
-                DesiredVelocity(c.v_des),
-                Percept::default(),
-                NearestGaps::default(),
-                ForceAccumulator::default(),
-                GapMonitor::default(),
-            ));
-        }
-
-        match &options.output_dir {
-            Some(dir) => {
-                let io = |e: std::io::Error| SimError::Output(format!("{}: {e}", dir.display()));
-                std::fs::write(dir.join("scenario.toml"), &scenario.source).map_err(io)?;
-                if scenario.file.output.trajectory {
-                    world.insert_resource(TrajectoryWriter::create(dir).map_err(io)?);
-                }
-                world.insert_resource(EventLog::create(dir).map_err(io)?);
-            }
-            None => {
-                world.init_resource::<EventLog>();
-            }
-        }
-
-        let mut step = Schedule::new(StepSchedule);
-        step.set_executor(SingleThreadedExecutor::new());
-        for pair in StepSystems::IN_ORDER.windows(2) {
-            step.configure_sets(pair[0].before(pair[1]));
-        }
-        step.configure_sets(
-            (
-                StepSystems::Physics,
-                StepSystems::Writeback,
-                StepSystems::Events,
-            )
-                .run_if(not_final),
-        );
-        step.add_systems(
-            (
-                message_update_system,
-                rebuild_neighbor_grid,
-                sense,
-                snapshot_for_traps,
-            )
-                .chain()
-                .in_set(StepSystems::Sense),
-        );
-        step.add_systems(accumulate_paper_control.in_set(StepSystems::Control));
-        step.add_systems(
-            (
-                saturate_forces,
-                record_trajectory,
-                (apply_forces, apply_payload_forces).run_if(not_final),
-            )
-                .chain()
-                .in_set(StepSystems::Actuate),
-        );
-        step.add_systems(step_physics.in_set(StepSystems::Physics));
-        step.add_systems((write_back, write_back_payloads).in_set(StepSystems::Writeback));
-        step.add_systems(detect_collisions.in_set(StepSystems::Events));
-        step.add_systems(record_events.in_set(StepSystems::Record));
-        if options.time_stages {
-            let stages = StepSystems::IN_ORDER;
-            step.add_systems((|w: &mut World| mark_stage_boundary(w, 0)).before(stages[0]));
-            for i in 1..stages.len() {
-                step.add_systems(
-                    (move |w: &mut World| mark_stage_boundary(w, i))
-                        .after(stages[i - 1])
-                        .before(stages[i]),
-                );
-            }
-            let last = stages.len();
-            step.add_systems(
-                (move |w: &mut World| mark_stage_boundary(w, last)).after(stages[last - 1]),
-            );
-        }
-        let mut finish = Schedule::new(FinishSchedule);
-        finish.set_executor(SingleThreadedExecutor::new());
-
-        for ((name, config), (_, own_robots)) in scenario.file.plugins.iter().zip(plugin_robots) {
-            let plugin = find_plugin(plugins, name, scenario)?;
-            let mut ctx = PluginContext {
-                own_robots,
-                world: &mut world,
-                step: &mut step,
-                finish: &mut finish,
-                scenario: &info,
-                output_dir: options.output_dir.as_deref(),
-            };
-            plugin
-                .build(config.clone(), &mut ctx)
-                .map_err(|e| plugin_error(scenario, name, e))?;
-        }
-        // Payloads the plugins spawned become engine bodies, in id order.
-        let mut payloads: Vec<(Entity, Payload, PayloadState)> = world
-            .query::<(Entity, &Payload, &PayloadState)>()
-            .iter(&world)
-            .map(|(e, p, s)| (e, p.clone(), *s))
-            .collect();
-        payloads.sort_by_key(|(_, p, _)| p.id);
-        let has_payloads = !payloads.is_empty();
-        for (entity, payload, state) in &payloads {
-            world
-                .resource_mut::<PhysicsWorld>()
-                .add_payload(payload, state);
-            if world.get::<PayloadForce>(*entity).is_none() {
-                world.entity_mut(*entity).insert(PayloadForce::default());
-            }
-        }
-
+        spawn_world(&mut world, scenario, &robots);
+        let (mut step, mut finish) = step_schedules();
+        let schedules = (&mut step, &mut finish);
+        let output_dir = options.output_dir.as_deref();
+        plugins.build(scenario, own, &robots, &info, &mut world, schedules, output_dir)?;
+        let has_payloads = register_payloads(&mut world);
         Ok(Self {
             world,
             step,
             finish,
             steps: scenario.steps,
-            scenario_name: scenario.file.name.clone(),
+            scenario_name: scenario.name.clone(),
             obstacle_count: scenario.obstacles.len(),
             seed: scenario.seed,
-            force_law: c.force_law.name().to_string(),
+            force_law: scenario.controller.force_law.name().to_string(),
             wall_time_s: 0.0,
             has_payloads,
         })
@@ -437,17 +128,16 @@ impl Simulation {
             return Err(SimError::Run(message));
         }
         self.finish.run(&mut self.world);
-        let io = |e: std::io::Error| SimError::Output(e.to_string());
-        if let Some(mut w) = self.world.get_resource_mut::<TrajectoryWriter>() {
-            w.flush().map_err(io)?;
+        if let Some(message) = self.world.resource::<RunFailure>().0.clone() {
+            return Err(SimError::Run(message));
         }
-        self.world.resource_mut::<EventLog>().flush().map_err(io)?;
         Ok(self.summary())
     }
 
-    /// Per-stage timing, when the simulation was built with `time_stages`.
-    pub fn stage_timer(&self) -> &StageTimer {
-        self.world.resource::<StageTimer>()
+    /// Per-stage timing, when the plugin list had a
+    /// [`StageTimingPlugin`](super::StageTimingPlugin).
+    pub fn stage_timer(&self) -> Option<&StageTimer> {
+        self.world.get_resource::<StageTimer>()
     }
 
     /// The summary of the state reached so far.
@@ -537,4 +227,54 @@ impl Simulation {
             extras: self.world.resource::<SummaryExtras>().0.clone(),
         }
     }
+}
+
+/// The world every plugin builds on: the clock, the robot model, the resolved scenario,
+/// the failure slot, the summary sections, the collision messages, and one entity per
+/// robot (in id order) with the components every stage shares.
+fn spawn_world(world: &mut World, scenario: &Scenario, robots: &[RobotSpawn]) {
+    world.insert_resource(SimClock {
+        step: 0,
+        dt: scenario.dt,
+        record_every: scenario.simulation.record_every,
+        final_observation: false,
+    });
+    world.insert_resource(scenario.robot_model());
+    world.insert_resource(scenario.clone());
+    world.init_resource::<RunFailure>();
+    world.init_resource::<SummaryExtras>();
+    MessageRegistry::register_message::<CollisionStarted>(world);
+    let v_des = scenario.controller.v_des;
+    world.spawn_batch(robots.iter().enumerate().map(|(id, r)| {
+        (
+            Robot { id: id as u32 },
+            Kinematics {
+                position: r.position,
+                velocity: r.velocity,
+            },
+            DesiredVelocity(v_des),
+            Percept::default(),
+            ForceAccumulator::default(),
+        )
+    }));
+}
+
+/// Makes the payloads the plugins spawned engine bodies, in id order; `true` if there
+/// are any.
+fn register_payloads(world: &mut World) -> bool {
+    let mut payloads: Vec<(Entity, Payload, PayloadState)> = world
+        .query::<(Entity, &Payload, &PayloadState)>()
+        .iter(world)
+        .map(|(e, p, s)| (e, p.clone(), *s))
+        .collect();
+    payloads.sort_by_key(|(_, p, _)| p.id);
+    for (entity, payload, state) in &payloads {
+        world
+            .resource_mut::<PhysicsWorld>()
+            .add_payload(payload, state);
+        if world.get::<PayloadForce>(*entity).is_none() {
+            world.entity_mut(*entity).insert(PayloadForce::default());
+        }
+    }
+    !payloads.is_empty()
 }

@@ -3,7 +3,6 @@
 
 use serde::Serialize;
 
-use crate::geometry::ObstacleIndex;
 use crate::scenario::Scenario;
 
 use super::check_warning::{CheckWarning, WarningKind};
@@ -126,8 +125,7 @@ impl CheckReport {
 
         let equilibrium = EquilibriumGap::of(&params);
 
-        let index = ObstacleIndex::new(scenario.obstacles.clone());
-        let closest = closest_pair(&index, 2.0 * (r + dc));
+        let closest = closest_pair(&scenario.obstacles, 2.0 * (r + dc));
         let assumption_2_4 = closest.is_none_or(|c| c.gap > 2.0 * r);
         if let Some(c) = closest
             && !assumption_2_4
@@ -147,7 +145,7 @@ impl CheckReport {
         let delta_s_theorem = theorem_delta_s(&params);
         let p_max_theorem = largest_admissible_p(&params, delta_s_theorem);
         let p_ok_theorem = p_max_theorem.is_none_or(|max| p < max);
-        let obstacle_pairs: Vec<PairBound> = gaps_within(&index, 2.0 * (r + dc))
+        let obstacle_pairs: Vec<PairBound> = gaps_within(&scenario.obstacles, 2.0 * (r + dc))
             .into_iter()
             .map(|g| {
                 let delta_s = geometric_delta_s(&params, g.gap);
@@ -229,7 +227,7 @@ impl CheckReport {
         }
 
         Self {
-            scenario: scenario.file.name.clone(),
+            scenario: scenario.name.clone(),
             force_law: params.field.law.name().to_string(),
             k: params.k,
             k_r: params.k_r,

@@ -16,7 +16,7 @@ fn open_arena_flock_aligns_stays_connected_and_keeps_its_spacing() {
         scenario.robots.len()
     );
     assert!(scenario.obstacles.is_empty());
-    let spacing = FlockingConfig::from_toml(scenario.file.plugins["flocking"].clone())
+    let spacing = FlockingConfig::from_toml(scenario.plugins["flocking"].clone())
         .expect("valid plugin table")
         .spacing;
     let (sim, summary) = common::run(&scenario);

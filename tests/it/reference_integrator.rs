@@ -8,7 +8,7 @@
 use crate::common;
 
 use glam::DVec2;
-use swarmsim::plugin_registry::available_plugins;
+use swarmsim::default_plugins;
 use swarmsim::reference::ReferenceIntegrator;
 use swarmsim::scenario::Scenario;
 use swarmsim::sim::{Simulation, SimulationOptions};
@@ -66,7 +66,7 @@ fn run_pipeline(
     every_robot_in_engine: bool,
 ) -> (Vec<(DVec2, DVec2)>, serde_json::Value) {
     let mut sim =
-        Simulation::new(scenario, &available_plugins(), SimulationOptions::default()).unwrap();
+        Simulation::new(scenario, &default_plugins(), SimulationOptions::default()).unwrap();
     if every_robot_in_engine {
         sim.keep_every_robot_in_engine();
     }
@@ -132,7 +132,7 @@ jitter = 0.05
 /// (every robot in the engine) after every step of `scenario`, with the pipeline's summary.
 fn largest_deviation(scenario: &Scenario) -> (f64, f64, swarmsim::record::RunSummary) {
     let mut sim =
-        Simulation::new(scenario, &available_plugins(), SimulationOptions::default()).unwrap();
+        Simulation::new(scenario, &default_plugins(), SimulationOptions::default()).unwrap();
     sim.keep_every_robot_in_engine();
     let mut reference = ReferenceIntegrator::new(scenario);
     let mut worst = (0.0f64, 0.0f64);

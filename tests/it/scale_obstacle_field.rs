@@ -100,7 +100,7 @@ fn field_places_the_count_inside_the_region_with_the_promised_gaps_and_sizes() {
     );
     // The smallest exact boundary gap over every pair, listed obstacle included.
     let closest =
-        closest_pair(&ObstacleIndex::new(scenario.obstacles.clone()), 0.45).expect("pairs");
+        closest_pair(&scenario.obstacles, 0.45).expect("pairs");
     assert!(
         closest.gap >= 0.45,
         "obstacles {} and {} are {} m apart",

@@ -15,7 +15,7 @@ use crate::common;
 
 use glam::DVec2;
 use swarmsim::geometry::Obstacle;
-use swarmsim::plugin_registry::available_plugins;
+use swarmsim::default_plugins;
 use swarmsim::scenario::Scenario;
 use swarmsim::sim::{Simulation, SimulationOptions};
 use swarmsim_api::{Kinematics, Percept};
@@ -67,7 +67,7 @@ struct Sample {
 }
 
 fn trajectory(scenario: &Scenario) -> Vec<Sample> {
-    let mut sim = Simulation::new(scenario, &available_plugins(), SimulationOptions::default())
+    let mut sim = Simulation::new(scenario, &default_plugins(), SimulationOptions::default())
         .expect("builds");
     let robot = &scenario.robots[0];
     let mut samples = vec![Sample {

@@ -102,7 +102,7 @@ fn one_centimetre_sideways_escapes_the_saddle_and_converges() {
         let scenario = head_on(GAIN_SETS[0], law, 0.01, 250.0);
         let mut sim = swarmsim::sim::Simulation::new(
             &scenario,
-            &swarmsim::plugin_registry::available_plugins(),
+            &swarmsim::default_plugins(),
             swarmsim::sim::SimulationOptions::default(),
         )
         .expect("builds");

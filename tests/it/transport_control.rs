@@ -7,7 +7,7 @@ use crate::common;
 
 use glam::DVec2;
 use serde_json::Value;
-use swarmsim::plugin_registry::available_plugins;
+use swarmsim::default_plugins;
 use swarmsim::scenario::Scenario;
 use swarmsim::sim::{Simulation, SimulationOptions};
 use swarmsim_api::Robot;
@@ -140,7 +140,7 @@ fn pi_reaches_v_des_for_symmetric_and_one_sided_attachments_and_two_masses() {
 #[test]
 fn the_robots_are_never_told_the_mass_or_the_drag() {
     let build = |scenario: &Scenario| {
-        Simulation::new(scenario, &available_plugins(), SimulationOptions::default())
+        Simulation::new(scenario, &default_plugins(), SimulationOptions::default())
             .unwrap_or_else(|e| panic!("{e}"))
     };
     let light = variant("transport/asymmetric.toml", &[]);
@@ -195,7 +195,7 @@ fn anti_windup_keeps_a_saturated_pi_convergent_and_the_integral_within_its_limit
     );
     let mut sim = Simulation::new(
         &scenario,
-        &available_plugins(),
+        &default_plugins(),
         SimulationOptions::default(),
     )
     .unwrap_or_else(|e| panic!("{e}"));

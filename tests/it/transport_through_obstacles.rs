@@ -9,7 +9,7 @@
 use crate::common;
 
 use serde_json::{Value, json};
-use swarmsim::plugin_registry::available_plugins;
+use swarmsim::default_plugins;
 use swarmsim::sim::{Simulation, SimulationOptions};
 use swarmsim_transport::{SensingCoverage, TransportControl};
 
@@ -21,7 +21,7 @@ fn run_with(coverage: SensingCoverage) -> (Value, swarmsim::record::RunSummary) 
     let scenario = common::load(SCENARIO);
     let mut sim = Simulation::new(
         &scenario,
-        &available_plugins(),
+        &default_plugins(),
         SimulationOptions::default(),
     )
     .unwrap_or_else(|e| panic!("{e}"));

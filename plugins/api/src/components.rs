@@ -4,16 +4,13 @@ use bevy_ecs::prelude::Component;
 use glam::DVec2;
 
 /// A disk robot. `id` is dense (0..N) and follows scenario order; output uses it.
+///
+/// Its radius, mass and sensing range are the run's [`RobotModel`](crate::RobotModel),
+/// the same for every robot.
 #[derive(Component, Clone, Copy, Debug, PartialEq)]
 pub struct Robot {
     /// Index of the robot in output files, from 0.
     pub id: u32,
-    /// Disk radius `r` (m).
-    pub radius: f64,
-    /// Mass `m` (kg).
-    pub mass: f64,
-    /// Sensing range `delta_c` (m): obstacles whose gap is at most this are sensed.
-    pub sensing_range: f64,
 }
 
 /// Position and velocity of a robot's centre, written back from the physics engine
@@ -102,9 +99,9 @@ impl ForceAccumulator {
         self.force += force;
     }
 
-    /// Adds an acceleration term `u`, applied as the force `m u`.
-    pub fn add_acceleration(&mut self, robot: &Robot, acceleration: DVec2) {
-        self.force += robot.mass * acceleration;
+    /// Adds an acceleration term `u` of a robot of mass `mass`, applied as the force `m u`.
+    pub fn add_acceleration(&mut self, mass: f64, acceleration: DVec2) {
+        self.force += mass * acceleration;
     }
 }
 

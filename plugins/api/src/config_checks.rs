@@ -25,3 +25,86 @@ pub fn non_negative(key: &str, value: f64) -> Result<f64, PluginConfigError> {
         ))
     }
 }
+
+/// The type a key's value must have.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Expected {
+    /// An integer or a float.
+    Number,
+    /// `true` or `false`.
+    Bool,
+    /// A string.
+    String,
+    /// Exactly two numbers `[x, y]`.
+    Pair,
+    /// An array of numbers.
+    NumberArray,
+    /// A table.
+    Table,
+}
+
+impl Expected {
+    fn describe(self) -> &'static str {
+        match self {
+            Expected::Number => "a number",
+            Expected::Bool => "true or false",
+            Expected::String => "a string",
+            Expected::Pair => "an array of two numbers [x, y]",
+            Expected::NumberArray => "an array of numbers",
+            Expected::Table => "a table",
+        }
+    }
+
+    fn accepts(self, value: &toml::Value) -> bool {
+        let number = |v: &toml::Value| v.is_float() || v.is_integer();
+        match self {
+            Expected::Number => number(value),
+            Expected::Bool => value.is_bool(),
+            Expected::String => value.is_str(),
+            Expected::Pair => value
+                .as_array()
+                .is_some_and(|a| a.len() == 2 && a.iter().all(number)),
+            Expected::NumberArray => value.as_array().is_some_and(|a| a.iter().all(number)),
+            Expected::Table => value.is_table(),
+        }
+    }
+}
+
+/// `value` as a table, or an error about `key` (empty for the plugin's own table).
+pub fn table<'v>(key: &str, value: &'v toml::Value) -> Result<&'v toml::Table, PluginConfigError> {
+    value
+        .as_table()
+        .ok_or_else(|| PluginConfigError::new(key, format!("must be a table, got {value}")))
+}
+
+/// Rejects unknown keys and wrongly typed values before serde sees the table, so that
+/// every error names its key (serde's messages name neither key nor position here);
+/// `prefix` is prepended to key names in errors (e.g. `"payload."`). The core reports
+/// the key as `plugins.<name>.<prefix><key>` at its file:line:column.
+pub fn check_keys(
+    prefix: &str,
+    table: &toml::Table,
+    known: &[(&str, Expected)],
+) -> Result<(), PluginConfigError> {
+    for (key, value) in table {
+        let Some(&(_, expected)) = known.iter().find(|(k, _)| k == key) else {
+            let names: Vec<String> = known
+                .iter()
+                .map(|(k, _)| format!("`{prefix}{k}`"))
+                .collect();
+            let message = if names.is_empty() {
+                "unknown key; this table takes no keys".to_string()
+            } else {
+                format!("unknown key; expected one of {}", names.join(", "))
+            };
+            return Err(PluginConfigError::new(format!("{prefix}{key}"), message));
+        };
+        if !expected.accepts(value) {
+            return Err(PluginConfigError::new(
+                format!("{prefix}{key}"),
+                format!("must be {}, got {value}", expected.describe()),
+            ));
+        }
+    }
+    Ok(())
+}

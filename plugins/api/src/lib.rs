@@ -8,12 +8,15 @@
 mod collision;
 mod components;
 pub mod config_checks;
+mod csv_output;
 mod neighbor_grid;
 mod obstacle_field;
 mod payload;
 mod per_robot;
 mod plugin;
 mod potential_field;
+mod robot_model;
+mod run_failure;
 mod seeded_rng;
 mod sim_clock;
 mod step_systems;
@@ -27,11 +30,15 @@ pub use glam::DVec2;
 pub use neighbor_grid::NeighborGrid;
 pub use obstacle_field::{ObstacleField, Obstacles};
 pub use payload::{JointKind, Payload, PayloadForce, PayloadJoint, PayloadShape, PayloadState};
-pub use per_robot::MIN_PARALLEL_ROBOTS;
+pub use csv_output::CsvOutput;
+pub use per_robot::{BATCHES_PER_THREAD, MIN_PARALLEL_ROBOTS, map_chunks, robot_batching};
 pub use plugin::{
-    Plugin, PluginConfigError, PluginContext, RobotSpawn, ScenarioInfo, SummaryExtras,
+    Plugin, PluginConfigError, PluginContext, PluginError, RobotSpawn, ScenarioInfo,
+    SummaryExtras,
 };
 pub use potential_field::{ForceLaw, PotentialField};
+pub use robot_model::RobotModel;
+pub use run_failure::RunFailure;
 pub use seeded_rng::seeded_rng;
-pub use sim_clock::{SimClock, step_time};
-pub use step_systems::StepSystems;
+pub use sim_clock::{SimClock, not_final_observation, step_time};
+pub use step_systems::{ActuateSystems, SenseSystems, StepSystems};

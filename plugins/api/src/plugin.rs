@@ -47,10 +47,20 @@ pub struct RobotSpawn {
 }
 
 /// Everything a plugin touches while it installs itself.
+///
+/// The core stages install themselves through this same context: whatever they do here,
+/// any plugin can do.
 pub struct PluginContext<'a> {
     /// Ids of the robots this plugin asked for in [`Plugin::extra_robots`], in order.
     pub own_robots: Vec<u32>,
-    /// The world; the robots are already spawned.
+    /// Every robot of the run at the start, in id order: the scenario's, then those every
+    /// plugin asked for.
+    pub robots: &'a [RobotSpawn],
+    /// The world; the robots are already spawned with [`crate::Robot`],
+    /// [`crate::Kinematics`], [`crate::DesiredVelocity`], [`crate::Percept`] and
+    /// [`crate::ForceAccumulator`]. It holds [`crate::SimClock`], [`crate::RobotModel`],
+    /// [`crate::RunFailure`], [`SummaryExtras`] and the core's resolved scenario, plus
+    /// whatever the plugins before this one installed.
     pub world: &'a mut World,
     /// The step schedule: add systems only into [`crate::StepSystems`] sets.
     pub step: &'a mut Schedule,
@@ -82,14 +92,35 @@ impl PluginConfigError {
     }
 }
 
+/// Why a plugin could not be installed.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum PluginError {
+    /// Its configuration is wrong; reported at `plugins.<name>.<key>` in the scenario.
+    #[error(transparent)]
+    Config(#[from] PluginConfigError),
+    /// An output file could not be created; the message names the path.
+    #[error("{0}")]
+    Output(String),
+}
+
 /// A plugin: a small description plus a `build` that adds systems into the shared sets.
+///
+/// A simulation is built from a list of plugins, in list order. The core stages
+/// (sensing, the paper's controller, physics, recording) are plugins of this trait too;
+/// they are [`Plugin::always_built`].
 pub trait Plugin: Send + Sync {
     /// The name under `[plugins.<name>]` in a scenario.
     fn name(&self) -> &'static str;
     /// One line for `swarmsim plugins`.
     fn summary(&self) -> &'static str;
-    /// A complete example `[plugins.<name>]` table, valid TOML.
+    /// A complete example `[plugins.<name>]` table, valid TOML (empty when the plugin
+    /// takes no configuration).
     fn example_config(&self) -> &'static str;
+    /// Built for every scenario, with its `[plugins.<name>]` table or an empty one (the
+    /// core stages); otherwise built only for scenarios that have the table.
+    fn always_built(&self) -> bool {
+        false
+    }
     /// Robots the plugin needs beyond the scenario's, created before [`Plugin::build`];
     /// their ids follow the scenario's robots and arrive in [`PluginContext::own_robots`].
     fn extra_robots(
@@ -100,12 +131,9 @@ pub trait Plugin: Send + Sync {
         Ok(Vec::new())
     }
 
-    /// Parses `config` (unknown keys are errors) and installs the plugin.
-    fn build(
-        &self,
-        config: toml::Value,
-        ctx: &mut PluginContext<'_>,
-    ) -> Result<(), PluginConfigError>;
+    /// Parses `config` (unknown keys are errors, see [`crate::config_checks`]) and
+    /// installs the plugin.
+    fn build(&self, config: toml::Value, ctx: &mut PluginContext<'_>) -> Result<(), PluginError>;
 }
 
 /// Sections plugins add to `summary.json`, keyed by section name.

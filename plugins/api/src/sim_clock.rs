@@ -40,3 +40,9 @@ impl SimClock {
 pub fn step_time(step: u64, dt: f64) -> f64 {
     (step as f64 * dt * 1e9).round() / 1e9
 }
+
+/// Run condition: `true` except on the final observation pass, so a system (or set)
+/// that advances the state is skipped there.
+pub fn not_final_observation(clock: bevy_ecs::prelude::Res<SimClock>) -> bool {
+    !clock.final_observation
+}

@@ -2,7 +2,7 @@
 
 use serde::Deserialize;
 use swarmsim_api::PluginConfigError;
-use swarmsim_api::config_checks::{non_negative, positive};
+use swarmsim_api::config_checks::{Expected, check_keys, non_negative, positive, table};
 
 /// Olfati-Saber's ratio of interaction range to spacing, `r = 1.2 d`.
 pub const RANGE_PER_SPACING: f64 = 1.2;
@@ -69,29 +69,16 @@ impl FlockingConfig {
     /// Reads and checks a `[plugins.flocking]` table. Errors name the offending key
     /// (relative to the table, e.g. `noise.range_sd`) and value.
     pub fn from_toml(value: toml::Value) -> Result<Self, PluginConfigError> {
-        let table = value
-            .as_table()
-            .ok_or_else(|| PluginConfigError::new("", format!("must be a table, got {value}")))?;
-        check_keys("", table, TOP_KEYS)?;
-        if let Some(noise) = table.get("noise") {
-            let noise = noise.as_table().ok_or_else(|| {
-                PluginConfigError::new("noise", format!("must be a table, got {noise}"))
-            })?;
-            check_keys("noise.", noise, NOISE_KEYS)?;
+        let top = table("", &value)?;
+        check_keys("", top, TOP_KEYS)?;
+        if let Some(noise) = top.get("noise") {
+            check_keys("noise.", table("noise", noise)?, NOISE_KEYS)?;
         }
         let raw: RawConfig = value
             .try_into()
             .map_err(|e: toml::de::Error| PluginConfigError::new("", e.message().to_string()))?;
         raw.validate()
     }
-}
-
-/// A key of the table and the type its value must have.
-#[derive(Clone, Copy)]
-enum Expected {
-    Number,
-    Bool,
-    Table,
 }
 
 const TOP_KEYS: &[(&str, Expected)] = &[
@@ -113,43 +100,6 @@ const NOISE_KEYS: &[(&str, Expected)] = &[
     ("velocity_sd", Expected::Number),
 ];
 
-/// Rejects unknown keys and wrongly typed values before serde sees the table, so that
-/// every error names its key (serde's messages name neither key nor position here).
-fn check_keys(
-    prefix: &str,
-    table: &toml::Table,
-    known: &[(&str, Expected)],
-) -> Result<(), PluginConfigError> {
-    for (key, value) in table {
-        let Some(&(_, expected)) = known.iter().find(|(k, _)| k == key) else {
-            let names: Vec<String> = known
-                .iter()
-                .map(|(k, _)| format!("`{prefix}{k}`"))
-                .collect();
-            return Err(PluginConfigError::new(
-                format!("{prefix}{key}"),
-                format!("unknown key; expected one of {}", names.join(", ")),
-            ));
-        };
-        let ok = match expected {
-            Expected::Number => value.is_float() || value.is_integer(),
-            Expected::Bool => value.is_bool(),
-            Expected::Table => value.is_table(),
-        };
-        if !ok {
-            let wanted = match expected {
-                Expected::Number => "a number",
-                Expected::Bool => "true or false",
-                Expected::Table => "a table",
-            };
-            return Err(PluginConfigError::new(
-                format!("{prefix}{key}"),
-                format!("must be {wanted}, got {value}"),
-            ));
-        }
-    }
-    Ok(())
-}
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]

@@ -1,7 +1,7 @@
 //! The `Control`-stage system that adds the flocking terms to every robot's force.
 
 use bevy_ecs::prelude::{Query, Res, Resource};
-use swarmsim_api::{ForceAccumulator, Robot};
+use swarmsim_api::{ForceAccumulator, RobotModel};
 
 use crate::flocking_law::FlockingLaw;
 use crate::range_bearing_sensor::NeighborPercept;
@@ -15,10 +15,12 @@ pub struct FlockingControl(pub FlockingLaw);
 /// to each robot's accumulator, beside the core's velocity regulation and obstacle term.
 pub fn accumulate_flocking(
     control: Res<FlockingControl>,
-    mut robots: Query<(&Robot, &NeighborPercept, &mut ForceAccumulator)>,
+    model: Res<RobotModel>,
+    mut robots: Query<(&NeighborPercept, &mut ForceAccumulator)>,
 ) {
     let law = control.0;
-    for_each_robot!(robots, |(robot, percept, mut force)| {
-        force.add_acceleration(robot, law.acceleration(&percept.neighbors));
+    let mass = model.mass;
+    for_each_robot!(robots, |(percept, mut force)| {
+        force.add_acceleration(mass, law.acceleration(&percept.neighbors));
     });
 }

@@ -1,8 +1,8 @@
 //! The finish-schedule system that puts a `flocking` object into `summary.json`.
 
 use bevy_ecs::prelude::{Res, ResMut, Resource};
-use serde_json::{Value, json};
-use swarmsim_api::SummaryExtras;
+use serde_json::json;
+use swarmsim_api::{RunFailure, SummaryExtras};
 
 use crate::config::FlockingConfig;
 use crate::metrics_history::FlockMetricsHistory;
@@ -22,6 +22,7 @@ pub fn write_flocking_summary(
     config: Res<SummaryConfig>,
     history: Res<FlockMetricsHistory>,
     writer: Option<ResMut<MetricsWriter>>,
+    mut failure: ResMut<RunFailure>,
     mut extras: ResMut<SummaryExtras>,
 ) {
     let mut section = match history.last() {
@@ -68,11 +69,8 @@ pub fn write_flocking_summary(
             },
         }),
     );
-    if let Some(mut writer) = writer
-        && let Err(e) = writer.finish()
-    {
-        eprintln!("flocking: {e}");
-        object.insert("metrics_csv_error".into(), Value::String(e));
+    if let Some(mut writer) = writer {
+        writer.flush(&mut failure);
     }
     extras.0.insert(SUMMARY_SECTION.to_string(), section);
 }

@@ -22,7 +22,10 @@ mod range_bearing_sensor;
 mod sigma_norm;
 
 use bevy_ecs::prelude::{Entity, IntoScheduleConfigs};
-use swarmsim_api::{NeighborGrid, Plugin, PluginConfigError, PluginContext, Robot, StepSystems};
+use swarmsim_api::{
+    NeighborGrid, Plugin, PluginConfigError, PluginContext, PluginError, Robot, RobotModel,
+    SenseSystems, StepSystems,
+};
 
 pub use action::{ActionFunction, sigma1};
 pub use bump::bump;
@@ -80,20 +83,21 @@ impl Plugin for FlockingPlugin {
         &self,
         config: toml::Value,
         ctx: &mut PluginContext<'_>,
-    ) -> Result<(), PluginConfigError> {
+    ) -> Result<(), PluginError> {
         let config = FlockingConfig::from_toml(config)?;
         let diameter = 2.0 * ctx.scenario.robot_radius;
         if config.spacing <= diameter {
-            return Err(PluginConfigError::new(
+            return Err(PluginError::Config(PluginConfigError::new(
                 "spacing",
                 format!(
                     "{} is not allowed: must be greater than the robot diameter 2r = {diameter}, \
                      or the lattice would rest with robots overlapping",
                     config.spacing
                 ),
-            ));
+            )));
         }
         let world = &mut *ctx.world;
+        let radius = world.resource::<RobotModel>().radius;
         world
             .resource_mut::<NeighborGrid>()
             .request_reach(config.range);
@@ -104,22 +108,14 @@ impl Plugin for FlockingPlugin {
             .collect();
         robots.sort_by_key(|(_, r)| r.id);
         world.insert_resource(MetricsSetup {
-            radii: robots.iter().map(|(_, r)| r.radius).collect(),
+            radii: vec![radius; robots.len()],
             spacing: config.spacing,
             range: config.range,
         });
         world.init_resource::<FlockMetricsHistory>();
         world.insert_resource(SummaryConfig(config));
         if let Some(dir) = ctx.output_dir {
-            let writer = MetricsWriter::create(dir).map_err(|e| {
-                PluginConfigError::new(
-                    "",
-                    format!(
-                        "cannot create {}: {e}",
-                        dir.join(MetricsWriter::FILE_NAME).display()
-                    ),
-                )
-            })?;
+            let writer = MetricsWriter::create(dir)?;
             world.insert_resource(writer);
         }
         if config.control {
@@ -141,11 +137,10 @@ impl Plugin for FlockingPlugin {
                     e.insert(SensorNoiseStream(stream));
                 }
             }
-            ctx.step.add_systems(
-                (sense_neighbors, accumulate_flocking)
-                    .chain()
-                    .in_set(StepSystems::Control),
-            );
+            ctx.step
+                .add_systems(sense_neighbors.in_set(SenseSystems::Measure));
+            ctx.step
+                .add_systems(accumulate_flocking.in_set(StepSystems::Control));
         }
         ctx.step
             .add_systems(record_flock_metrics.in_set(StepSystems::Record));

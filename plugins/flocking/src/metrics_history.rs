@@ -2,7 +2,7 @@
 //! `metrics.csv`.
 
 use bevy_ecs::prelude::{Query, Res, ResMut, Resource};
-use swarmsim_api::{NeighborGrid, Robot, SimClock};
+use swarmsim_api::{NeighborGrid, Robot, RunFailure, SimClock};
 
 use crate::metrics::FlockMetrics;
 use crate::metrics_writer::MetricsWriter;
@@ -57,6 +57,7 @@ pub fn record_flock_metrics(
     setup: Res<MetricsSetup>,
     mut history: ResMut<FlockMetricsHistory>,
     writer: Option<ResMut<MetricsWriter>>,
+    mut failure: ResMut<RunFailure>,
     percepts: Query<(&Robot, &NeighborPercept)>,
 ) {
     if !clock.is_record_step() {
@@ -81,7 +82,7 @@ pub fn record_flock_metrics(
     let t = clock.output_time();
     history.rows.push((t, metrics));
     if let Some(mut writer) = writer {
-        writer.write(t, &metrics);
+        writer.write(t, &metrics, &mut failure);
     }
 }
 

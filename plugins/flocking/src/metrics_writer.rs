@@ -1,11 +1,10 @@
 //! `metrics.csv`: the flock metrics, one row per recorded step.
 
-use std::fs::File;
-use std::io::BufWriter;
 use std::path::Path;
 
 use bevy_ecs::prelude::Resource;
 use serde::Serialize;
+use swarmsim_api::{CsvOutput, PluginError, RunFailure};
 
 use crate::metrics::FlockMetrics;
 
@@ -23,32 +22,21 @@ struct MetricsRow {
     velocity_mismatch: f64,
 }
 
-/// The open `metrics.csv`. A failed write stops further writes and is kept for the
-/// summary, since a plugin system cannot stop the run.
+/// The open `metrics.csv`; a failed write stops the run.
 #[derive(Resource)]
-pub struct MetricsWriter {
-    writer: csv::Writer<BufWriter<File>>,
-    error: Option<String>,
-}
+pub struct MetricsWriter(CsvOutput);
 
 impl MetricsWriter {
     /// The file name inside the run directory.
     pub const FILE_NAME: &'static str = "metrics.csv";
 
     /// Creates `dir/metrics.csv`.
-    pub fn create(dir: &Path) -> std::io::Result<Self> {
-        let file = File::create(dir.join(Self::FILE_NAME))?;
-        Ok(Self {
-            writer: csv::Writer::from_writer(BufWriter::new(file)),
-            error: None,
-        })
+    pub fn create(dir: &Path) -> Result<Self, PluginError> {
+        CsvOutput::create(dir, Self::FILE_NAME).map(Self)
     }
 
-    /// Appends the row of time `t` (skipped after a failed write).
-    pub fn write(&mut self, t: f64, m: &FlockMetrics) {
-        if self.error.is_some() {
-            return;
-        }
+    /// Appends the row of time `t`.
+    pub fn write(&mut self, t: f64, m: &FlockMetrics, failure: &mut RunFailure) {
         let row = MetricsRow {
             t,
             order: m.order,
@@ -60,18 +48,11 @@ impl MetricsWriter {
             deviation_energy: m.deviation_energy,
             velocity_mismatch: m.velocity_mismatch,
         };
-        if let Err(e) = self.writer.serialize(row) {
-            self.error = Some(format!("cannot write {}: {e}", Self::FILE_NAME));
-        }
+        self.0.write(row, failure);
     }
 
-    /// Flushes to disk; returns the first failure of the run, if any.
-    pub fn finish(&mut self) -> Result<(), String> {
-        if self.error.is_none()
-            && let Err(e) = self.writer.flush()
-        {
-            self.error = Some(format!("cannot write {}: {e}", Self::FILE_NAME));
-        }
-        self.error.clone().map_or(Ok(()), Err)
+    /// Flushes to disk.
+    pub fn flush(&mut self, failure: &mut RunFailure) {
+        self.0.flush(failure);
     }
 }

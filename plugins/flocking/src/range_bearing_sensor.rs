@@ -88,8 +88,8 @@ impl RangeBearingSensor {
 
 /// Fills every robot's [`NeighborPercept`] from the neighbour grid of this step.
 ///
-/// Runs first in `Control`: the grid is rebuilt inside `Sense` by a core system that
-/// plugins cannot order against, and everything in `Control` runs after all of `Sense`.
+/// Runs in `SenseSystems::Measure`, after the core has rebuilt the grid in
+/// `SenseSystems::Index`.
 pub fn sense_neighbors(
     sensor: Res<RangeBearingSensor>,
     grid: Res<NeighborGrid>,

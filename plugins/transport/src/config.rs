@@ -5,7 +5,7 @@ use serde::Deserialize;
 use swarmsim_api::config_checks::{non_negative, positive};
 use swarmsim_api::{JointKind, PayloadShape, PluginConfigError};
 
-use crate::key_check::{Expected, check_keys};
+use swarmsim_api::config_checks::{Expected, check_keys};
 
 /// Which velocity law the robots run.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -13,7 +13,6 @@ mod assembly_sensor;
 mod attachment_layout;
 mod clearance;
 mod config;
-mod key_check;
 mod measure_transport;
 mod payload_drag;
 mod payload_frame;
@@ -30,8 +29,8 @@ use bevy_ecs::prelude::{Entity, IntoScheduleConfigs};
 use glam::DVec2;
 use swarmsim_api::{
     ContactThresholds, DesiredVelocity, JointKind, Kinematics, Obstacles, PaperTerms, Payload,
-    PayloadForce, PayloadJoint, PayloadState, Plugin, PluginConfigError, PluginContext, Robot,
-    RobotSpawn, ScenarioInfo, StepSystems,
+    ActuateSystems, PayloadForce, PayloadJoint, PayloadState, Plugin, PluginConfigError,
+    PluginContext, PluginError, Robot, RobotModel, RobotSpawn, ScenarioInfo, StepSystems,
 };
 
 pub use assembly_sensor::{AssemblyContact, SensedBody, SensingCoverage, sense_assembly};
@@ -101,6 +100,7 @@ fn check_start(
             ),
         ));
     }
+    let radius = world.resource::<RobotModel>().radius;
     let own = &ctx.own_robots;
     for (robot, kinematics) in world.query::<(&Robot, &Kinematics)>().iter(world) {
         if own.contains(&robot.id) {
@@ -112,7 +112,7 @@ fn check_start(
             .iter()
             .map(|p| (*p - local).length())
             .fold(f64::INFINITY, f64::min)
-            - robot.radius;
+            - radius;
         if geometry.contains(local) || rim_gap <= 0.0 {
             return Err(PluginConfigError::new(
                 "payload.center",
@@ -184,7 +184,7 @@ impl Plugin for TransportPlugin {
         &self,
         config: toml::Value,
         ctx: &mut PluginContext<'_>,
-    ) -> Result<(), PluginConfigError> {
+    ) -> Result<(), PluginError> {
         let config = TransportConfig::from_toml(&config)?;
         let layout = layout(&config, ctx.scenario)?;
         assert_eq!(
@@ -279,22 +279,14 @@ impl Plugin for TransportPlugin {
         world.insert_resource(TransportMetrics::new(v_des));
         world.insert_resource(TransportSetup { config, v_des });
         if let Some(dir) = ctx.output_dir {
-            let writer = PayloadWriter::create(dir).map_err(|e| {
-                PluginConfigError::new(
-                    "",
-                    format!(
-                        "cannot create {}: {e}",
-                        dir.join(PayloadWriter::FILE_NAME).display()
-                    ),
-                )
-            })?;
+            let writer = PayloadWriter::create(dir)?;
             world.insert_resource(writer);
         }
         ctx.step.add_systems(
             (apply_payload_drag, control_transport_robots).in_set(StepSystems::Control),
         );
         ctx.step
-            .add_systems(measure_transport.in_set(StepSystems::Actuate));
+            .add_systems(measure_transport.in_set(ActuateSystems::Sample));
         ctx.step
             .add_systems(count_transport_collisions.in_set(StepSystems::Record));
         ctx.finish.add_systems(write_transport_summary);

@@ -2,7 +2,8 @@
 
 use bevy_ecs::prelude::{MessageReader, Query, Res, ResMut, Resource, With};
 use swarmsim_api::{
-    CollisionKind, CollisionStarted, Kinematics, Obstacles, PayloadState, Robot, SimClock,
+    CollisionKind, CollisionStarted, Kinematics, Obstacles, PayloadState, RobotModel, RunFailure,
+    SimClock,
 };
 
 use crate::clearance::{payload_clearance, robot_clearance};
@@ -38,9 +39,10 @@ pub fn measure_transport(
     obstacles: Res<Obstacles>,
     mut metrics: ResMut<TransportMetrics>,
     writer: Option<ResMut<PayloadWriter>>,
+    mut failure: ResMut<RunFailure>,
+    model: Res<RobotModel>,
     payload: Query<&PayloadState, With<TransportPayload>>,
     robots: Query<(
-        &Robot,
         &Kinematics,
         &TransportRobot,
         &PiIntegral,
@@ -57,9 +59,9 @@ pub fn measure_transport(
     let frame = PayloadFrame::of(state);
     let payload_gap = payload_clearance(field, &setup.geometry, &setup.rim, &frame, setup.reach);
     let mut robot_gap: Option<f64> = None;
-    for (robot, kinematics, own, integral, force) in &robots {
+    for (kinematics, own, integral, force) in &robots {
         metrics.observe_joint((kinematics.position - frame.to_world(own.anchor)).length());
-        if let Some(gap) = robot_clearance(field, kinematics.position, robot.radius, setup.reach) {
+        if let Some(gap) = robot_clearance(field, kinematics.position, model.radius, setup.reach) {
             robot_gap = Some(robot_gap.map_or(gap, |g| g.min(gap)));
         }
         if !clock.final_observation {
@@ -79,7 +81,9 @@ pub fn measure_transport(
             vy: state.velocity.y,
             omega: state.angular_velocity,
             speed_error: metrics.speed_error(state),
-        });
+        },
+            &mut failure,
+        );
     }
 }
 

@@ -1,11 +1,10 @@
 //! `payload.csv`: the payload's pose and velocity, one row per recorded step.
 
-use std::fs::File;
-use std::io::BufWriter;
 use std::path::Path;
 
 use bevy_ecs::prelude::Resource;
 use serde::Serialize;
+use swarmsim_api::{CsvOutput, PluginError, RunFailure};
 
 /// One row of `payload.csv`.
 #[derive(Serialize, Clone, Copy, Debug, PartialEq)]
@@ -28,44 +27,26 @@ pub struct PayloadRow {
     pub speed_error: f64,
 }
 
-/// The open `payload.csv`. A failed write stops further writes and is kept for the
-/// summary, since a plugin system cannot stop the run.
+/// The open `payload.csv`; a failed write stops the run.
 #[derive(Resource)]
-pub struct PayloadWriter {
-    writer: csv::Writer<BufWriter<File>>,
-    error: Option<String>,
-}
+pub struct PayloadWriter(CsvOutput);
 
 impl PayloadWriter {
     /// The file name inside the run directory.
     pub const FILE_NAME: &'static str = "payload.csv";
 
     /// Creates `dir/payload.csv`.
-    pub fn create(dir: &Path) -> std::io::Result<Self> {
-        let file = File::create(dir.join(Self::FILE_NAME))?;
-        Ok(Self {
-            writer: csv::Writer::from_writer(BufWriter::new(file)),
-            error: None,
-        })
+    pub fn create(dir: &Path) -> Result<Self, PluginError> {
+        CsvOutput::create(dir, Self::FILE_NAME).map(Self)
     }
 
-    /// Appends a row (skipped after a failed write).
-    pub fn write(&mut self, row: PayloadRow) {
-        if self.error.is_some() {
-            return;
-        }
-        if let Err(e) = self.writer.serialize(row) {
-            self.error = Some(format!("cannot write {}: {e}", Self::FILE_NAME));
-        }
+    /// Appends a row.
+    pub fn write(&mut self, row: PayloadRow, failure: &mut RunFailure) {
+        self.0.write(row, failure);
     }
 
-    /// Flushes to disk; returns the first failure of the run, if any.
-    pub fn finish(&mut self) -> Result<(), String> {
-        if self.error.is_none()
-            && let Err(e) = self.writer.flush()
-        {
-            self.error = Some(format!("cannot write {}: {e}", Self::FILE_NAME));
-        }
-        self.error.clone().map_or(Ok(()), Err)
+    /// Flushes to disk.
+    pub fn flush(&mut self, failure: &mut RunFailure) {
+        self.0.flush(failure);
     }
 }

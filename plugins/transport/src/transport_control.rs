@@ -3,7 +3,7 @@
 use bevy_ecs::prelude::{Query, Res, Resource, With};
 use glam::DVec2;
 use swarmsim_api::{
-    ForceAccumulator, Kinematics, Obstacles, PayloadState, PotentialField, Robot, SimClock,
+    ForceAccumulator, Kinematics, Obstacles, PayloadState, PotentialField, RobotModel, SimClock,
 };
 
 use crate::assembly_sensor::{SensedBody, SensingCoverage, sense_assembly};
@@ -44,9 +44,9 @@ pub fn control_transport_robots(
     clock: Res<SimClock>,
     control: Res<TransportControl>,
     obstacles: Res<Obstacles>,
+    model: Res<RobotModel>,
     payload: Query<&PayloadState, With<TransportPayload>>,
     mut robots: Query<(
-        &Robot,
         &Kinematics,
         &TransportRobot,
         &mut PiIntegral,
@@ -66,7 +66,7 @@ pub fn control_transport_robots(
     field.for_each_near(frame.position, reach, &mut |_, _, sd| {
         payload_near |= sd <= reach
     });
-    for (robot, kinematics, own, mut integral, mut record, mut accumulator) in &mut robots {
+    for (kinematics, own, mut integral, mut record, mut accumulator) in &mut robots {
         let error = kinematics.velocity - c.v_des;
         if !clock.final_observation {
             integral.0 = c.controller.integrate(integral.0, error, clock.dt);
@@ -78,12 +78,12 @@ pub fn control_transport_robots(
         };
         let body = SensedBody {
             centre: kinematics.position,
-            radius: robot.radius,
+            radius: model.radius,
             rim,
         };
-        let contact = sense_assembly(field, body, robot.sensing_range);
+        let contact = sense_assembly(field, body, model.sensing_range);
         let repulsion = contact.map_or(DVec2::ZERO, |contact| {
-            -robot.mass * c.k_r * c.field.slope(contact.gap) * contact.direction
+            -model.mass * c.k_r * c.field.slope(contact.gap) * contact.direction
         });
         let (applied, saturated) = saturate(regulation + repulsion, c.max_force);
         *record = TransportForce {

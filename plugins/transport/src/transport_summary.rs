@@ -3,7 +3,7 @@
 use bevy_ecs::prelude::{Query, Res, ResMut, Resource, With};
 use glam::DVec2;
 use serde_json::{Value, json};
-use swarmsim_api::{JointKind, PayloadShape, PayloadState, SummaryExtras};
+use swarmsim_api::{JointKind, PayloadShape, PayloadState, RunFailure, SummaryExtras};
 
 use crate::config::{ControllerKind, TransportConfig};
 use crate::measure_transport::MeasuredPayload;
@@ -66,6 +66,7 @@ pub fn write_transport_summary(
     measured: Res<MeasuredPayload>,
     metrics: Res<TransportMetrics>,
     writer: Option<ResMut<PayloadWriter>>,
+    mut failure: ResMut<RunFailure>,
     payload: Query<&PayloadState, With<TransportPayload>>,
     mut extras: ResMut<SummaryExtras>,
 ) {
@@ -73,7 +74,7 @@ pub fn write_transport_summary(
         return;
     };
     let m = &*metrics;
-    let mut section = json!({
+    let section = json!({
         "payload_velocity_error": m.speed_error(state),
         "payload_angular_speed": state.angular_velocity.abs(),
         "settling_time": m.settled_since,
@@ -101,14 +102,8 @@ pub fn write_transport_summary(
         "robots": measured.robots,
         "config": config_json(&setup),
     });
-    if let Some(mut writer) = writer
-        && let Err(e) = writer.finish()
-    {
-        eprintln!("transport: {e}");
-        section
-            .as_object_mut()
-            .expect("section is an object")
-            .insert("payload_csv_error".into(), Value::String(e));
+    if let Some(mut writer) = writer {
+        writer.flush(&mut failure);
     }
     extras.0.insert(SUMMARY_SECTION.to_string(), section);
 }

@@ -5,7 +5,7 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use swarmsim::plugin_registry::available_plugins;
+use swarmsim::default_plugins;
 use swarmsim::record::RunSummary;
 use swarmsim::scenario::{Scenario, ScenarioOverrides, load_scenario, parse_scenario};
 use swarmsim::sim::{Simulation, SimulationOptions};
@@ -38,7 +38,7 @@ pub fn parse(text: &str) -> Scenario {
 
 /// Runs a scenario in memory, writing nothing.
 pub fn run(scenario: &Scenario) -> (Simulation, RunSummary) {
-    let mut sim = Simulation::new(scenario, &available_plugins(), SimulationOptions::default())
+    let mut sim = Simulation::new(scenario, &default_plugins(), SimulationOptions::default())
         .unwrap_or_else(|e| panic!("{e}"));
     let summary = sim.run(|_| {}).unwrap_or_else(|e| panic!("{e}"));
     (sim, summary)

@@ -2,7 +2,9 @@
 
 use bevy_ecs::prelude::Resource;
 
-/// The first failure of the run, if any.
+/// The first failure of the run, if any. Any system (core or plugin) may record one; the
+/// run loop stops after the step that recorded it and reports the message, and the run
+/// directory is not committed.
 #[derive(Resource, Debug, Default, Clone, PartialEq)]
 pub struct RunFailure(pub Option<String>);
 
@@ -12,5 +14,10 @@ impl RunFailure {
         if self.0.is_none() {
             self.0 = Some(message.into());
         }
+    }
+
+    /// Whether a failure is recorded.
+    pub fn failed(&self) -> bool {
+        self.0.is_some()
     }
 }

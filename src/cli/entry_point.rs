@@ -1,0 +1,54 @@
+//! The `swarmsim` command as a function of its plugin list, for the shipped binary and for
+//! binaries that add plugins of their own.
+
+use std::process::ExitCode;
+
+use clap::Parser;
+use swarmsim_api::Plugin;
+
+use super::{
+    Cli, Command, bench_command, check_command, human_summary, plot_command, plugins_command,
+    replay_command, run_command,
+};
+
+/// Parses the command line and runs it with `plugins` (for example
+/// [`default_plugins`](crate::default_plugins) plus a crate's own); returns the exit code.
+///
+/// ```no_run
+/// fn main() -> std::process::ExitCode {
+///     swarmsim::cli::main_with(swarmsim::default_plugins())
+/// }
+/// ```
+pub fn main_with(plugins: Vec<Box<dyn Plugin>>) -> ExitCode {
+    let cli = Cli::parse();
+    match cli.command {
+        Command::Run(args) => match run_command(&args, &plugins) {
+            Ok((summary, out)) => {
+                if !args.quiet {
+                    print!("{}", human_summary(&summary, &out));
+                }
+                ExitCode::SUCCESS
+            }
+            Err(message) => finish(Err(message)),
+        },
+        Command::Check(args) => finish(check_command(&args)),
+        Command::Bench(args) => finish(bench_command(&args)),
+        Command::Plot(args) => finish(plot_command(&args)),
+        Command::Replay(args) => finish(replay_command(&args)),
+        Command::Plugins => {
+            plugins_command(&plugins);
+            ExitCode::SUCCESS
+        }
+    }
+}
+
+/// Prints an error and maps the outcome to the exit code.
+fn finish(result: Result<(), String>) -> ExitCode {
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(message) => {
+            eprintln!("error: {message}");
+            ExitCode::FAILURE
+        }
+    }
+}

@@ -1,0 +1,101 @@
+//! The physics stages' set-up: the engine world, force hand-over, the step, write-back
+//! and contact events.
+
+use bevy_ecs::prelude::IntoScheduleConfigs;
+use swarmsim_api::config_checks::{check_keys, table};
+use swarmsim_api::{
+    ActuateSystems, Plugin, PluginContext, PluginError, StepSystems, not_final_observation,
+};
+
+use super::collision_detector::CollisionDetector;
+use super::engine_membership::ProximityCoverage;
+use super::physics_systems::{
+    StepEvents, apply_forces, apply_payload_forces, detect_collisions, step_physics, write_back,
+    write_back_payloads,
+};
+use super::physics_world::{PhysicsParams, PhysicsWorld, RobotBody};
+use crate::scenario::{EngineBodies, Scenario};
+
+/// rapier: one body per robot (every robot the run starts with, plugins' included),
+/// fixed obstacle colliders, contacts as collisions.
+///
+/// Installs [`PhysicsWorld`], [`CollisionDetector`] and [`StepEvents`]; runs
+/// [`apply_forces`] and [`apply_payload_forces`] in [`ActuateSystems::Apply`],
+/// [`step_physics`] in [`StepSystems::Physics`], [`write_back`] and
+/// [`write_back_payloads`] in [`StepSystems::Writeback`] and [`detect_collisions`] in
+/// [`StepSystems::Events`]. Payloads plugins spawn become engine bodies once every plugin
+/// is built.
+#[derive(Debug, Default, Clone, Copy)]
+pub struct PhysicsPlugin;
+
+impl Plugin for PhysicsPlugin {
+    fn name(&self) -> &'static str {
+        "physics"
+    }
+
+    fn summary(&self) -> &'static str {
+        "rapier bodies, colliders and joints; the engine step; contacts as collision events (core stage, always built)"
+    }
+
+    fn example_config(&self) -> &'static str {
+        ""
+    }
+
+    fn always_built(&self) -> bool {
+        true
+    }
+
+    fn build(&self, config: toml::Value, ctx: &mut PluginContext<'_>) -> Result<(), PluginError> {
+        check_keys("", table("", &config)?, &[])?;
+        let scenario = ctx.world.resource::<Scenario>();
+        let sim = scenario.simulation;
+        let thresholds = scenario.contact_thresholds();
+        let robots: Vec<RobotBody> = ctx
+            .robots
+            .iter()
+            .map(|r| RobotBody {
+                position: r.position,
+                velocity: r.velocity,
+                rotation_locked: r.rotation_locked,
+            })
+            .collect();
+        let physics = PhysicsWorld::new(
+            PhysicsParams {
+                dt: scenario.dt,
+                substeps: sim.substeps,
+                robot_radius: scenario.robot_radius,
+                robot_mass: scenario.robot_mass,
+                robot_contacts: sim.robot_contacts,
+                collider_tolerance: sim.collider_tolerance,
+                collider_deviation: scenario.max_collider_deviation,
+                coverage: ProximityCoverage {
+                    obstacles: scenario.sensing_range,
+                    robots: if scenario.controller.avoid_robots {
+                        scenario.sensing_range
+                    } else {
+                        PhysicsWorld::robot_contact_reach().max(thresholds.release)
+                    },
+                },
+                every_robot_in_engine: sim.engine_bodies == EngineBodies::AllRobots,
+            },
+            scenario.obstacles.clone(),
+            &robots,
+        );
+        ctx.world.insert_resource(physics);
+        ctx.world
+            .insert_resource(CollisionDetector::new(thresholds));
+        ctx.world.init_resource::<StepEvents>();
+        ctx.step.add_systems(
+            (apply_forces, apply_payload_forces)
+                .run_if(not_final_observation)
+                .in_set(ActuateSystems::Apply),
+        );
+        ctx.step
+            .add_systems(step_physics.in_set(StepSystems::Physics));
+        ctx.step
+            .add_systems((write_back, write_back_payloads).in_set(StepSystems::Writeback));
+        ctx.step
+            .add_systems(detect_collisions.in_set(StepSystems::Events));
+        Ok(())
+    }
+}

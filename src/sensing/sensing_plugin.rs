@@ -1,0 +1,78 @@
+//! The Sense stage's set-up: the obstacle grid, the robot neighbour grid, the paper's
+//! contact sensor.
+
+use bevy_ecs::prelude::{Entity, IntoScheduleConfigs, With};
+use swarmsim_api::config_checks::{check_keys, table};
+use swarmsim_api::{
+    NeighborGrid, Obstacles, Plugin, PluginContext, PluginError, Robot, SenseSystems,
+};
+
+use super::nearest_gaps::NearestGaps;
+use super::obstacle_grid::ObstacleGrid;
+use super::sensing_systems::{SensingConfig, rebuild_neighbor_grid, sense};
+use crate::physics::PhysicsWorld;
+use crate::record::GapMonitor;
+use crate::scenario::Scenario;
+
+/// The paper's sensor: every robot's collision vectors to the obstacles (and, with
+/// `avoid_robots`, the robots) within its sensing range, from exact geometry.
+///
+/// Installs [`Obstacles`] (the scenario's shared obstacle index), [`ObstacleGrid`],
+/// [`NeighborGrid`] and [`SensingConfig`]; gives every robot [`NearestGaps`] and
+/// [`GapMonitor`]; runs [`rebuild_neighbor_grid`] in [`SenseSystems::Index`] and
+/// [`sense`] in [`SenseSystems::Measure`].
+#[derive(Debug, Default, Clone, Copy)]
+pub struct SensingPlugin;
+
+impl Plugin for SensingPlugin {
+    fn name(&self) -> &'static str {
+        "sensing"
+    }
+
+    fn summary(&self) -> &'static str {
+        "the paper's sensor: collision vectors within the sensing range, the neighbour grid (core stage, always built)"
+    }
+
+    fn example_config(&self) -> &'static str {
+        ""
+    }
+
+    fn always_built(&self) -> bool {
+        true
+    }
+
+    fn build(&self, config: toml::Value, ctx: &mut PluginContext<'_>) -> Result<(), PluginError> {
+        check_keys("", table("", &config)?, &[])?;
+        let world = &mut *ctx.world;
+        let scenario = world.resource::<Scenario>();
+        let index = scenario.obstacles.clone();
+        let sensing = SensingConfig {
+            radius: scenario.robot_radius,
+            sensing_range: scenario.sensing_range,
+            avoid_robots: scenario.controller.avoid_robots,
+            thresholds: scenario.contact_thresholds(),
+            // Sensing measures every robot gap the engine membership rule needs.
+            contact_reach: PhysicsWorld::robot_contact_reach(),
+        };
+        world.insert_resource(ObstacleGrid::new(
+            index.clone(),
+            sensing.radius + sensing.sensing_range,
+        ));
+        world.insert_resource(Obstacles(index));
+        world.insert_resource(sensing);
+        world.init_resource::<NeighborGrid>();
+        let robots: Vec<Entity> = world
+            .query_filtered::<Entity, With<Robot>>()
+            .iter(world)
+            .collect();
+        for entity in robots {
+            world
+                .entity_mut(entity)
+                .insert((NearestGaps::default(), GapMonitor::default()));
+        }
+        ctx.step
+            .add_systems(rebuild_neighbor_grid.in_set(SenseSystems::Index));
+        ctx.step.add_systems(sense.in_set(SenseSystems::Measure));
+        Ok(())
+    }
+}

@@ -1,0 +1,56 @@
+//! The empty step and finish schedules: the stages and sub-stages, in order, before any
+//! plugin adds its systems.
+
+use bevy_ecs::message::message_update_system;
+use bevy_ecs::prelude::*;
+use bevy_ecs::schedule::{ScheduleLabel, SingleThreadedExecutor};
+use swarmsim_api::{ActuateSystems, SenseSystems, StepSystems, not_final_observation};
+
+/// The step schedule.
+#[derive(ScheduleLabel, Debug, Clone, PartialEq, Eq, Hash)]
+pub struct StepSchedule;
+
+/// The schedule run once after the last step.
+#[derive(ScheduleLabel, Debug, Clone, PartialEq, Eq, Hash)]
+pub struct FinishSchedule;
+
+/// The step schedule's chained [`StepSystems`] with their sub-stages, and the finish
+/// schedule. Both run on one thread, so system order, and with it floating-point order,
+/// is fixed. Messages are updated first in `Sense`; the engine stages skip the final
+/// observation pass.
+pub(super) fn step_schedules() -> (Schedule, Schedule) {
+    let mut step = Schedule::new(StepSchedule);
+    step.set_executor(SingleThreadedExecutor::new());
+    chain(&mut step, &StepSystems::IN_ORDER);
+    for set in SenseSystems::IN_ORDER {
+        step.configure_sets(set.in_set(StepSystems::Sense));
+    }
+    chain(&mut step, &SenseSystems::IN_ORDER);
+    for set in ActuateSystems::IN_ORDER {
+        step.configure_sets(set.in_set(StepSystems::Actuate));
+    }
+    chain(&mut step, &ActuateSystems::IN_ORDER);
+    step.configure_sets(
+        (
+            StepSystems::Physics,
+            StepSystems::Writeback,
+            StepSystems::Events,
+        )
+            .run_if(not_final_observation),
+    );
+    step.add_systems(
+        message_update_system
+            .in_set(StepSystems::Sense)
+            .before(SenseSystems::Index),
+    );
+    let mut finish = Schedule::new(FinishSchedule);
+    finish.set_executor(SingleThreadedExecutor::new());
+    (step, finish)
+}
+
+/// Orders `sets` one after another.
+fn chain<S: SystemSet + Copy>(schedule: &mut Schedule, sets: &[S]) {
+    for pair in sets.windows(2) {
+        schedule.configure_sets(pair[0].before(pair[1]));
+    }
+}
