@@ -9,7 +9,6 @@
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use glam::DVec2;
 use swarmsim::control::{ActuatorLimits, PaperController};
-use swarmsim::geometry::ObstacleIndex;
 use swarmsim::scenario::{BenchDensity, BenchScenarioParams};
 use swarmsim::sensing::{ObstacleGrid, SensorParams, sense_contacts};
 use swarmsim_api::{NeighborGrid, Percept};

@@ -9,7 +9,6 @@
 use std::hint::black_box;
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
-use swarmsim::geometry::ObstacleIndex;
 use swarmsim::scenario::{BenchDensity, BenchScenarioParams};
 use swarmsim::sensing::{ObstacleGrid, SensorParams, sense_contacts};
 use swarmsim_api::{NeighborGrid, SensedContact};

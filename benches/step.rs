@@ -27,12 +27,8 @@ fn step(c: &mut Criterion) {
         .scenario()
         .expect("the bench scenario is valid");
         group.throughput(Throughput::Elements(robots as u64));
-        let mut sim = Simulation::new(
-            &scenario,
-            &default_plugins(),
-            SimulationOptions::default(),
-        )
-        .expect("the bench scenario builds");
+        let mut sim = Simulation::new(&scenario, &default_plugins(), SimulationOptions::default())
+            .expect("the bench scenario builds");
         group.bench_function(BenchmarkId::new("full_pipeline", robots), |b| {
             b.iter(|| sim.step().expect("a bench step succeeds"))
         });

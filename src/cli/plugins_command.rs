@@ -11,11 +11,19 @@ pub fn plugins_command(plugins: &[Box<dyn Plugin>]) {
     for p in plugins {
         let example = p.example_config().trim_end();
         if example.is_empty() {
-            println!("{}: {}
-", p.name(), p.summary());
+            println!(
+                "{}: {}
+",
+                p.name(),
+                p.summary()
+            );
         } else {
-            println!("{}: {}
-\n{example}\n", p.name(), p.summary());
+            println!(
+                "{}: {}
+\n{example}\n",
+                p.name(),
+                p.summary()
+            );
         }
     }
 }

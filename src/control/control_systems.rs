@@ -1,7 +1,7 @@
 //! The systems of the `Control` and `Actuate` stages that run the paper's law.
 
-use swarmsim_api::for_each_robot;
 use bevy_ecs::prelude::{Query, Res, Resource};
+use swarmsim_api::for_each_robot;
 use swarmsim_api::{
     DesiredVelocity, ForceAccumulator, Kinematics, PaperTerms, Percept, RobotModel, SimClock,
 };

@@ -54,7 +54,8 @@ impl Plugin for RecordingPlugin {
                     let writer = TrajectoryWriter::create(dir).map_err(io)?;
                     ctx.world.insert_resource(writer);
                 }
-                ctx.world.insert_resource(EventLog::create(dir).map_err(io)?);
+                ctx.world
+                    .insert_resource(EventLog::create(dir).map_err(io)?);
             }
             None => {
                 ctx.world.init_resource::<EventLog>();
@@ -65,7 +66,8 @@ impl Plugin for RecordingPlugin {
             .add_systems(snapshot_for_traps.in_set(SenseSystems::Measure));
         ctx.step
             .add_systems(record_trajectory.in_set(ActuateSystems::Sample));
-        ctx.step.add_systems(record_events.in_set(StepSystems::Record));
+        ctx.step
+            .add_systems(record_events.in_set(StepSystems::Record));
         ctx.finish.add_systems(flush_outputs);
         Ok(())
     }

@@ -1,8 +1,8 @@
 //! The systems of the `Sense` stage.
 
-use swarmsim_api::for_each_robot;
 use bevy_ecs::prelude::{Local, Query, Res, ResMut, Resource};
 use glam::DVec2;
+use swarmsim_api::for_each_robot;
 use swarmsim_api::{ForceAccumulator, Kinematics, NeighborGrid, Percept, Robot};
 
 use super::contact_sensor::{SensorParams, sense_contacts};

@@ -62,7 +62,9 @@ impl Simulation {
         let (mut step, mut finish) = step_schedules();
         let schedules = (&mut step, &mut finish);
         let output_dir = options.output_dir.as_deref();
-        plugins.build(scenario, own, &robots, &info, &mut world, schedules, output_dir)?;
+        plugins.build(
+            scenario, own, &robots, &info, &mut world, schedules, output_dir,
+        )?;
         let has_payloads = register_payloads(&mut world);
         Ok(Self {
             world,

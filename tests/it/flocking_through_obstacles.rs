@@ -12,7 +12,6 @@ use crate::common;
 use std::collections::BTreeSet;
 
 use serde_json::{Value, json};
-use swarmsim::scenario::ObstacleEntry;
 use swarmsim_api::{Kinematics, Robot};
 use swarmsim_flocking::FlockMetricsHistory;
 
@@ -28,16 +27,7 @@ fn flock_crosses_the_field_without_collisions_and_settles_at_v_des() {
         "{} robots",
         scenario.robots.len()
     );
-    let shapes: BTreeSet<&str> = scenario
-        .file
-        .obstacles
-        .iter()
-        .map(|o| match o {
-            ObstacleEntry::Circle { .. } => "circle",
-            ObstacleEntry::Ellipse { .. } => "ellipse",
-            ObstacleEntry::Superellipse { .. } => "superellipse",
-        })
-        .collect();
+    let shapes: BTreeSet<&str> = scenario.obstacles.iter().map(|o| o.shape.kind()).collect();
     assert_eq!(shapes.len(), 3, "a mixed field: {shapes:?}");
     // The field ends where the farthest obstacle's bounding box does; a robot is past it
     // once it can no longer sense any obstacle.

@@ -5,7 +5,7 @@
 use std::path::Path;
 
 use glam::DVec2;
-use swarmsim::geometry::{ObstacleIndex, Shape};
+use swarmsim::geometry::Shape;
 use swarmsim::scenario::{Scenario, ScenarioError, ScenarioOverrides, parse_scenario};
 use swarmsim::theory::closest_pair;
 
@@ -99,8 +99,7 @@ fn field_places_the_count_inside_the_region_with_the_promised_gaps_and_sizes() {
         "all three shapes drawn: {kinds:?}"
     );
     // The smallest exact boundary gap over every pair, listed obstacle included.
-    let closest =
-        closest_pair(&scenario.obstacles, 0.45).expect("pairs");
+    let closest = closest_pair(&scenario.obstacles, 0.45).expect("pairs");
     assert!(
         closest.gap >= 0.45,
         "obstacles {} and {} are {} m apart",
@@ -123,8 +122,8 @@ fn the_seed_decides_the_field() {
     let a = try_parse(&text, None).unwrap();
     let again = try_parse(&text, None).unwrap();
     let other = try_parse(&text, Some(4)).unwrap();
-    assert_eq!(a.obstacles, again.obstacles);
-    assert_ne!(a.obstacles, other.obstacles);
+    assert_eq!(a.obstacles.obstacles(), again.obstacles.obstacles());
+    assert_ne!(a.obstacles.obstacles(), other.obstacles.obstacles());
     // Spawn streams are separate: a field leaves the spawn draws alone.
     let spawn = "\n[[spawn]]\nkind = \"random\"\ncount = 20\nmin = [20.0, 20.0]\nmax = [30.0, 30.0]\nmin_spacing = 0.5\n";
     let with_field = parse(&format!("{HEAD}{FIELD}{spawn}"));
@@ -137,7 +136,7 @@ fn spawned_robots_keep_clear_of_the_generated_obstacles() {
     let spawn = "\n[[spawn]]\nkind = \"grid\"\ncount = 200\nmin = [-10.0, -10.0]\nmax = [10.0, 10.0]\nmin_spacing = 0.5\njitter = 0.05\n";
     let scenario = parse(&format!("{HEAD}{FIELD}{spawn}"));
     for r in &scenario.robots {
-        for o in &scenario.obstacles {
+        for o in scenario.obstacles.iter() {
             assert!(
                 o.project(r.position).signed_distance - 0.1 > 0.0,
                 "robot at {} inside {o:?}",

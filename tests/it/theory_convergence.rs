@@ -14,8 +14,8 @@
 use crate::common;
 
 use glam::DVec2;
-use swarmsim::geometry::Obstacle;
 use swarmsim::default_plugins;
+use swarmsim::geometry::Obstacle;
 use swarmsim::scenario::Scenario;
 use swarmsim::sim::{Simulation, SimulationOptions};
 use swarmsim_api::{Kinematics, Percept};

@@ -80,7 +80,7 @@ fn p_only_steady_state_matches_the_force_balance() {
         assert!(
             relative < 0.01,
             "{}: v = {v}, force balance gives {expected} ({relative:e} off)",
-            scenario.file.name
+            scenario.name
         );
         assert!(t["payload_angular_speed"].as_f64().unwrap() < 1e-6, "{t}");
         // The P law leaves the error the balance predicts: drag / (N kp + drag) of v_des.
@@ -193,12 +193,8 @@ fn anti_windup_keeps_a_saturated_pi_convergent_and_the_integral_within_its_limit
             ("duration = 60.0", "duration = 90.0"),
         ],
     );
-    let mut sim = Simulation::new(
-        &scenario,
-        &default_plugins(),
-        SimulationOptions::default(),
-    )
-    .unwrap_or_else(|e| panic!("{e}"));
+    let mut sim = Simulation::new(&scenario, &default_plugins(), SimulationOptions::default())
+        .unwrap_or_else(|e| panic!("{e}"));
     let mut peak_integral: f64 = 0.0;
     let mut saturated_first_step = false;
     for step in 0..sim.steps() {

@@ -19,12 +19,8 @@ const BLESS: &str = "SWARMSIM_BLESS=1 cargo test --release --test it transport_t
 /// Runs the shipped scenario with each robot's sensor covering `coverage`.
 fn run_with(coverage: SensingCoverage) -> (Value, swarmsim::record::RunSummary) {
     let scenario = common::load(SCENARIO);
-    let mut sim = Simulation::new(
-        &scenario,
-        &default_plugins(),
-        SimulationOptions::default(),
-    )
-    .unwrap_or_else(|e| panic!("{e}"));
+    let mut sim = Simulation::new(&scenario, &default_plugins(), SimulationOptions::default())
+        .unwrap_or_else(|e| panic!("{e}"));
     sim.world_mut().resource_mut::<TransportControl>().coverage = coverage;
     let summary = sim.run(|_| {}).unwrap_or_else(|e| panic!("{e}"));
     (summary.extras["transport"].clone(), summary)

@@ -26,15 +26,14 @@ pub use components::{
     ContactSource, DesiredVelocity, ForceAccumulator, Kinematics, PaperTerms, Percept, Robot,
     SensedContact,
 };
+pub use csv_output::CsvOutput;
 pub use glam::DVec2;
 pub use neighbor_grid::NeighborGrid;
 pub use obstacle_field::{ObstacleField, Obstacles};
 pub use payload::{JointKind, Payload, PayloadForce, PayloadJoint, PayloadShape, PayloadState};
-pub use csv_output::CsvOutput;
 pub use per_robot::{BATCHES_PER_THREAD, MIN_PARALLEL_ROBOTS, map_chunks, robot_batching};
 pub use plugin::{
-    Plugin, PluginConfigError, PluginContext, PluginError, RobotSpawn, ScenarioInfo,
-    SummaryExtras,
+    Plugin, PluginConfigError, PluginContext, PluginError, RobotSpawn, ScenarioInfo, SummaryExtras,
 };
 pub use potential_field::{ForceLaw, PotentialField};
 pub use robot_model::RobotModel;

@@ -100,7 +100,6 @@ const NOISE_KEYS: &[(&str, Expected)] = &[
     ("velocity_sd", Expected::Number),
 ];
 
-
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawConfig {

@@ -79,11 +79,7 @@ impl Plugin for FlockingPlugin {
         )
     }
 
-    fn build(
-        &self,
-        config: toml::Value,
-        ctx: &mut PluginContext<'_>,
-    ) -> Result<(), PluginError> {
+    fn build(&self, config: toml::Value, ctx: &mut PluginContext<'_>) -> Result<(), PluginError> {
         let config = FlockingConfig::from_toml(config)?;
         let diameter = 2.0 * ctx.scenario.robot_radius;
         if config.spacing <= diameter {

@@ -28,8 +28,8 @@ mod transport_summary;
 use bevy_ecs::prelude::{Entity, IntoScheduleConfigs};
 use glam::DVec2;
 use swarmsim_api::{
-    ContactThresholds, DesiredVelocity, JointKind, Kinematics, Obstacles, PaperTerms, Payload,
-    ActuateSystems, PayloadForce, PayloadJoint, PayloadState, Plugin, PluginConfigError,
+    ActuateSystems, ContactThresholds, DesiredVelocity, JointKind, Kinematics, Obstacles,
+    PaperTerms, Payload, PayloadForce, PayloadJoint, PayloadState, Plugin, PluginConfigError,
     PluginContext, PluginError, Robot, RobotModel, RobotSpawn, ScenarioInfo, StepSystems,
 };
 
@@ -180,11 +180,7 @@ impl Plugin for TransportPlugin {
             .collect())
     }
 
-    fn build(
-        &self,
-        config: toml::Value,
-        ctx: &mut PluginContext<'_>,
-    ) -> Result<(), PluginError> {
+    fn build(&self, config: toml::Value, ctx: &mut PluginContext<'_>) -> Result<(), PluginError> {
         let config = TransportConfig::from_toml(&config)?;
         let layout = layout(&config, ctx.scenario)?;
         assert_eq!(
@@ -275,6 +271,7 @@ impl Plugin for TransportPlugin {
             rim,
             robots: ctx.own_robots.clone(),
             reach: ctx.scenario.sensing_range,
+            robot_radius: ctx.scenario.robot_radius,
         });
         world.insert_resource(TransportMetrics::new(v_des));
         world.insert_resource(TransportSetup { config, v_des });

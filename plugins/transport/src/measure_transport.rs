@@ -2,8 +2,7 @@
 
 use bevy_ecs::prelude::{MessageReader, Query, Res, ResMut, Resource, With};
 use swarmsim_api::{
-    CollisionKind, CollisionStarted, Kinematics, Obstacles, PayloadState, RobotModel, RunFailure,
-    SimClock,
+    CollisionKind, CollisionStarted, Kinematics, Obstacles, PayloadState, RunFailure, SimClock,
 };
 
 use crate::clearance::{payload_clearance, robot_clearance};
@@ -28,6 +27,8 @@ pub struct MeasuredPayload {
     pub robots: Vec<u32>,
     /// Range within which clearances are recorded (m): the sensing range.
     pub reach: f64,
+    /// Robot radius (m).
+    pub robot_radius: f64,
 }
 
 /// Observes the state each step starts from (time `step * dt`, as `trajectory.csv`
@@ -38,16 +39,9 @@ pub fn measure_transport(
     setup: Res<MeasuredPayload>,
     obstacles: Res<Obstacles>,
     mut metrics: ResMut<TransportMetrics>,
-    writer: Option<ResMut<PayloadWriter>>,
-    mut failure: ResMut<RunFailure>,
-    model: Res<RobotModel>,
+    (writer, mut failure): (Option<ResMut<PayloadWriter>>, ResMut<RunFailure>),
     payload: Query<&PayloadState, With<TransportPayload>>,
-    robots: Query<(
-        &Kinematics,
-        &TransportRobot,
-        &PiIntegral,
-        &TransportForce,
-    )>,
+    robots: Query<(&Kinematics, &TransportRobot, &PiIntegral, &TransportForce)>,
 ) {
     let Ok(state) = payload.single() else {
         return;
@@ -61,7 +55,9 @@ pub fn measure_transport(
     let mut robot_gap: Option<f64> = None;
     for (kinematics, own, integral, force) in &robots {
         metrics.observe_joint((kinematics.position - frame.to_world(own.anchor)).length());
-        if let Some(gap) = robot_clearance(field, kinematics.position, model.radius, setup.reach) {
+        if let Some(gap) =
+            robot_clearance(field, kinematics.position, setup.robot_radius, setup.reach)
+        {
             robot_gap = Some(robot_gap.map_or(gap, |g| g.min(gap)));
         }
         if !clock.final_observation {
@@ -72,16 +68,17 @@ pub fn measure_transport(
     if let Some(mut writer) = writer
         && clock.is_record_step()
     {
-        writer.write(PayloadRow {
-            t,
-            x: state.position.x,
-            y: state.position.y,
-            theta: metrics.unwrapped_angle,
-            vx: state.velocity.x,
-            vy: state.velocity.y,
-            omega: state.angular_velocity,
-            speed_error: metrics.speed_error(state),
-        },
+        writer.write(
+            PayloadRow {
+                t,
+                x: state.position.x,
+                y: state.position.y,
+                theta: metrics.unwrapped_angle,
+                vx: state.velocity.x,
+                vy: state.velocity.y,
+                omega: state.angular_velocity,
+                speed_error: metrics.speed_error(state),
+            },
             &mut failure,
         );
     }
