@@ -108,3 +108,13 @@ pub fn check_keys(
     }
     Ok(())
 }
+
+/// The number under `key` of a table [`check_keys`] accepted (an integer reads as a
+/// float), or `default` when the key is absent.
+pub fn number_or(table: &toml::Table, key: &str, default: f64) -> f64 {
+    match table.get(key) {
+        Some(toml::Value::Integer(i)) => *i as f64,
+        Some(toml::Value::Float(f)) => *f,
+        _ => default,
+    }
+}

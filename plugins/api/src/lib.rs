@@ -5,6 +5,15 @@
 //! the [`StepSystems`] sets, and learns about collisions from [`CollisionStarted`]
 //! messages. It never sees the physics engine.
 
+// What a plugin crate needs besides this one, so that it can depend on `swarmsim-api`
+// (and `swarmsim`) alone. `#[derive(Component)]` and `#[derive(Resource)]` find
+// `bevy_ecs` by name: `use swarmsim_api::bevy_ecs;` in the deriving module.
+pub use bevy_ecs;
+pub use rand;
+pub use rand_chacha;
+pub use rand_distr;
+pub use toml;
+
 mod collision;
 mod components;
 pub mod config_checks;
@@ -38,6 +47,6 @@ pub use plugin::{
 pub use potential_field::{ForceLaw, PotentialField};
 pub use robot_model::RobotModel;
 pub use run_failure::RunFailure;
-pub use seeded_rng::seeded_rng;
+pub use seeded_rng::{robot_rng, seeded_rng};
 pub use sim_clock::{SimClock, not_final_observation, step_time};
 pub use step_systems::{ActuateSystems, SenseSystems, StepSystems};

@@ -17,3 +17,12 @@ pub fn seeded_rng(seed: u64, stream: &str) -> ChaCha8Rng {
     }
     ChaCha8Rng::seed_from_u64(seed ^ h.rotate_left(17))
 }
+
+/// Robot `robot`'s sub-stream of the named stream `stream`: what a robot's own sensor
+/// noise draws from, so the values a robot gets do not depend on the order (or the
+/// thread) in which robots are processed.
+pub fn robot_rng(seed: u64, stream: &str, robot: u32) -> ChaCha8Rng {
+    let mut rng = seeded_rng(seed, stream);
+    rng.set_stream(u64::from(robot));
+    rng
+}

@@ -128,7 +128,7 @@ impl Plugin for FlockingPlugin {
                     let stream = noise_stream(
                         ctx.scenario.seed,
                         RangeBearingSensor::NOISE_STREAM,
-                        robot.id as u64,
+                        robot.id,
                     );
                     e.insert(SensorNoiseStream(stream));
                 }

@@ -6,10 +6,8 @@ use rand_chacha::ChaCha8Rng;
 ///
 /// Each robot draws from its own ChaCha sub-stream of the named stream, so the values a
 /// robot gets do not depend on the order (or the thread) in which robots are processed.
-pub fn noise_stream(seed: u64, name: &str, index: u64) -> ChaCha8Rng {
-    let mut rng = swarmsim_api::seeded_rng(seed, name);
-    rng.set_stream(index);
-    rng
+pub fn noise_stream(seed: u64, name: &str, index: u32) -> ChaCha8Rng {
+    swarmsim_api::robot_rng(seed, name, index)
 }
 
 #[cfg(test)]
