@@ -9,7 +9,6 @@
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use glam::DVec2;
 use swarmsim::control::{ActuatorLimits, PaperController};
-use swarmsim::geometry::ObstacleIndex;
 use swarmsim::scenario::{BenchDensity, BenchScenarioParams};
 use swarmsim::sensing::{ObstacleGrid, SensorParams, sense_contacts};
 use swarmsim_api::{NeighborGrid, Percept};
@@ -28,7 +27,7 @@ fn controller(c: &mut Criterion) {
         sensing_range: scenario.sensing_range,
     };
     let obstacles = ObstacleGrid::new(
-        &ObstacleIndex::new(scenario.obstacles.clone()),
+        scenario.obstacles.clone(),
         params.radius + params.sensing_range,
     );
     let mut grid = NeighborGrid::default();

@@ -9,7 +9,6 @@
 use std::hint::black_box;
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
-use swarmsim::geometry::ObstacleIndex;
 use swarmsim::scenario::{BenchDensity, BenchScenarioParams};
 use swarmsim::sensing::{ObstacleGrid, SensorParams, sense_contacts};
 use swarmsim_api::{NeighborGrid, SensedContact};
@@ -28,8 +27,8 @@ fn sensing(c: &mut Criterion) {
         sensing_range: scenario.sensing_range,
     };
     let reach = params.radius + params.sensing_range;
-    let index = ObstacleIndex::new(scenario.obstacles.clone());
-    let obstacles = ObstacleGrid::new(&index, reach);
+    let index = scenario.obstacles.clone();
+    let obstacles = ObstacleGrid::new(index.clone(), reach);
     let states: Vec<_> = scenario
         .robots
         .iter()

@@ -8,7 +8,7 @@
 )]
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
-use swarmsim::plugin_registry::available_plugins;
+use swarmsim::default_plugins;
 use swarmsim::reference::ReferenceIntegrator;
 use swarmsim::scenario::{BenchDensity, BenchScenarioParams};
 use swarmsim::sim::{Simulation, SimulationOptions, init_thread_pool};
@@ -27,12 +27,8 @@ fn step(c: &mut Criterion) {
         .scenario()
         .expect("the bench scenario is valid");
         group.throughput(Throughput::Elements(robots as u64));
-        let mut sim = Simulation::new(
-            &scenario,
-            &available_plugins(),
-            SimulationOptions::default(),
-        )
-        .expect("the bench scenario builds");
+        let mut sim = Simulation::new(&scenario, &default_plugins(), SimulationOptions::default())
+            .expect("the bench scenario builds");
         group.bench_function(BenchmarkId::new("full_pipeline", robots), |b| {
             b.iter(|| sim.step().expect("a bench step succeeds"))
         });

@@ -22,8 +22,11 @@ pub struct CheckArgs {
     pub strict: bool,
 }
 
-/// Runs `swarmsim check`.
-pub fn check_command(args: &CheckArgs) -> Result<(), String> {
+/// Runs `swarmsim check`; `plugins` are those `run` would build the scenario with.
+pub fn check_command(
+    args: &CheckArgs,
+    plugins: &[Box<dyn swarmsim_api::Plugin>],
+) -> Result<(), String> {
     if let Some(v0) = args.v0
         && !(v0.is_finite() && v0 >= 0.0)
     {
@@ -34,12 +37,8 @@ pub fn check_command(args: &CheckArgs) -> Result<(), String> {
     let scenario =
         load_scenario(&args.scenario, ScenarioOverrides::default()).map_err(|e| e.to_string())?;
     // The plugin tables are checked by building the world, exactly as `run` does.
-    crate::sim::Simulation::new(
-        &scenario,
-        &crate::plugin_registry::available_plugins(),
-        crate::sim::SimulationOptions::default(),
-    )
-    .map_err(|e| e.to_string())?;
+    crate::sim::Simulation::new(&scenario, plugins, crate::sim::SimulationOptions::default())
+        .map_err(|e| e.to_string())?;
     let report = CheckReport::for_scenario(&scenario, args.v0);
     if args.json {
         let json = serde_json::to_string_pretty(&report).map_err(|e| e.to_string())?;

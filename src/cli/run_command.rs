@@ -4,10 +4,10 @@ use std::io::IsTerminal;
 use std::path::PathBuf;
 
 use indicatif::{ProgressBar, ProgressStyle};
+use swarmsim_api::Plugin;
 
 use super::RunArgs;
 use super::interrupt_signal::InterruptSignal;
-use crate::plugin_registry::available_plugins;
 use crate::record::{RunDirectory, RunStatus, RunSummary};
 use crate::scenario::{ScenarioOverrides, load_scenario};
 use crate::sim::{Simulation, SimulationOptions, capped_threads, init_thread_pool};
@@ -24,11 +24,11 @@ pub struct RunOutcome {
     pub interrupted: Option<i32>,
 }
 
-/// Runs the scenario; errors are returned as text for `main` to print.
+/// Runs the scenario with `plugins`; errors are returned as text for `main` to print.
 ///
 /// Warnings (those of `swarmsim check` that need no pair search, a capped thread count,
 /// stale staging directories) go to stderr as they are found.
-pub fn run_command(args: &RunArgs) -> Result<RunOutcome, String> {
+pub fn run_command(args: &RunArgs, plugins: &[Box<dyn Plugin>]) -> Result<RunOutcome, String> {
     let signal = InterruptSignal::install()
         .map_err(|e| format!("cannot install the SIGINT/SIGTERM handlers: {e}"))?;
     let overrides = ScenarioOverrides {
@@ -39,7 +39,7 @@ pub fn run_command(args: &RunArgs) -> Result<RunOutcome, String> {
     let target = args
         .out
         .clone()
-        .unwrap_or_else(|| PathBuf::from("runs").join(&scenario.file.name));
+        .unwrap_or_else(|| PathBuf::from("runs").join(&scenario.name));
     let (threads, capped) = capped_threads(args.threads);
     if let Some(warning) = capped {
         eprintln!("warning: {warning}");
@@ -53,13 +53,11 @@ pub fn run_command(args: &RunArgs) -> Result<RunOutcome, String> {
     for w in &warnings {
         eprintln!("warning: {}", w.message);
     }
-    let plugins = available_plugins();
     let mut sim = Simulation::new(
         &scenario,
-        &plugins,
+        plugins,
         SimulationOptions {
             output_dir: Some(directory.path().to_path_buf()),
-            time_stages: false,
         },
     )
     .map_err(|e| e.to_string())?;

@@ -7,7 +7,7 @@ use crate::common;
 
 use glam::DVec2;
 use serde_json::Value;
-use swarmsim::plugin_registry::available_plugins;
+use swarmsim::default_plugins;
 use swarmsim::scenario::Scenario;
 use swarmsim::sim::{Simulation, SimulationOptions};
 use swarmsim_api::Robot;
@@ -80,7 +80,7 @@ fn p_only_steady_state_matches_the_force_balance() {
         assert!(
             relative < 0.01,
             "{}: v = {v}, force balance gives {expected} ({relative:e} off)",
-            scenario.file.name
+            scenario.name
         );
         assert!(t["payload_angular_speed"].as_f64().unwrap() < 1e-6, "{t}");
         // The P law leaves the error the balance predicts: drag / (N kp + drag) of v_des.
@@ -140,7 +140,7 @@ fn pi_reaches_v_des_for_symmetric_and_one_sided_attachments_and_two_masses() {
 #[test]
 fn the_robots_are_never_told_the_mass_or_the_drag() {
     let build = |scenario: &Scenario| {
-        Simulation::new(scenario, &available_plugins(), SimulationOptions::default())
+        Simulation::new(scenario, &default_plugins(), SimulationOptions::default())
             .unwrap_or_else(|e| panic!("{e}"))
     };
     let light = variant("transport/asymmetric.toml", &[]);
@@ -193,12 +193,8 @@ fn anti_windup_keeps_a_saturated_pi_convergent_and_the_integral_within_its_limit
             ("duration = 60.0", "duration = 90.0"),
         ],
     );
-    let mut sim = Simulation::new(
-        &scenario,
-        &available_plugins(),
-        SimulationOptions::default(),
-    )
-    .unwrap_or_else(|e| panic!("{e}"));
+    let mut sim = Simulation::new(&scenario, &default_plugins(), SimulationOptions::default())
+        .unwrap_or_else(|e| panic!("{e}"));
     let mut peak_integral: f64 = 0.0;
     let mut saturated_first_step = false;
     for step in 0..sim.steps() {
