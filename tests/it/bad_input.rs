@@ -182,148 +182,163 @@ fn snapshot(dir: &Path) -> BTreeMap<PathBuf, Vec<u8>> {
     files
 }
 
-// ---- unknown keys ----
+// ---- unknown keys, wrong types and shapes of values ----
 
-#[test]
-fn unknown_top_level_key() {
-    let text = edit(
-        "description = \"one robot, three obstacles, a fraction of a second\"",
-        "colour = \"red\"",
-    );
-    let stderr = Case::new(&text).fails_naming(
-        "colour",
-        "\"red\"",
-        &position(&text, "colour = \"red\"", "colour"),
-    );
-    assert!(stderr.contains("unknown field"), "{stderr}");
+/// One edited line and the error it must produce.
+struct KeyCase {
+    /// The line of `BASE` to replace.
+    line: &'static str,
+    /// What replaces it (may span lines; a spawn group is appended when `line` is empty).
+    replacement: &'static str,
+    /// The key the message must name.
+    key: &'static str,
+    /// The value the message must show.
+    value: &'static str,
+    /// The edited line the position points into, and the text the column points at.
+    at_line: &'static str,
+    at: &'static str,
+    /// Text the message must contain besides key, value and position.
+    says: &'static str,
 }
 
-#[test]
-fn unknown_key_in_a_circle_obstacle() {
-    let text = edit("radius = 1.0", "radius = 1.0\nheight = 2.0");
-    let stderr = Case::new(&text).fails_naming(
-        "obstacles[0].height",
-        "2.0",
-        &position(&text, "height = 2.0", "height"),
-    );
-    assert!(stderr.contains("unknown field"), "{stderr}");
-}
+const SPAWN_WITH_ROWS: &str = "\n[[spawn]]\nkind = \"grid\"\ncount = 4\nmin = [-6.0, -2.0]\nmax = [-4.0, 2.0]\nmin_spacing = 0.5\nrows = 2";
 
-#[test]
-fn unknown_key_in_a_superellipse_obstacle() {
-    let text = edit("exponent = 4.0", "exponent = 4.0\nsharpness = 1");
-    Case::new(&text).fails_naming(
-        "obstacles[2].sharpness",
-        "1",
-        &position(&text, "sharpness = 1", "sharpness"),
-    );
-}
-
-#[test]
-fn key_of_another_shape_in_an_obstacle() {
+const KEY_CASES: &[KeyCase] = &[
+    KeyCase {
+        line: "description = \"one robot, three obstacles, a fraction of a second\"",
+        replacement: "colour = \"red\"",
+        key: "colour",
+        value: "\"red\"",
+        at_line: "colour = \"red\"",
+        at: "colour",
+        says: "unknown field",
+    },
+    KeyCase {
+        line: "radius = 1.0",
+        replacement: "radius = 1.0\nheight = 2.0",
+        key: "obstacles[0].height",
+        value: "2.0",
+        at_line: "height = 2.0",
+        at: "height",
+        says: "unknown field",
+    },
+    KeyCase {
+        line: "exponent = 4.0",
+        replacement: "exponent = 4.0\nsharpness = 1",
+        key: "obstacles[2].sharpness",
+        value: "1",
+        at_line: "sharpness = 1",
+        at: "sharpness",
+        says: "",
+    },
     // `exponent` exists, but not for an ellipse.
-    let text = edit("rotation_deg = 30.0", "rotation_deg = 30.0\nexponent = 3.0");
-    let stderr = Case::new(&text).fails_naming(
-        "obstacles[1].exponent",
-        "3.0",
-        &position(&text, "exponent = 3.0", "3.0"),
-    );
-    assert!(stderr.contains("ellipse"), "{stderr}");
-}
+    KeyCase {
+        line: "rotation_deg = 30.0",
+        replacement: "rotation_deg = 30.0\nexponent = 3.0",
+        key: "obstacles[1].exponent",
+        value: "3.0",
+        at_line: "exponent = 3.0",
+        at: "3.0",
+        says: "ellipse",
+    },
+    KeyCase {
+        line: "k_r = 0.05",
+        replacement: "k_r = 0.05\ngain = 2.0",
+        key: "controller.gain",
+        value: "2.0",
+        at_line: "gain = 2.0",
+        at: "gain",
+        says: "",
+    },
+    KeyCase {
+        line: "velocity = [0.0, 0.0]",
+        replacement: "velocity = [0.0, 0.0]\nheading = 0.5",
+        key: "robots[0].heading",
+        value: "0.5",
+        at_line: "heading = 0.5",
+        at: "heading",
+        says: "",
+    },
+    KeyCase {
+        line: "",
+        replacement: SPAWN_WITH_ROWS,
+        key: "spawn[0].rows",
+        value: "2",
+        at_line: "rows = 2",
+        at: "rows",
+        says: "",
+    },
+    KeyCase {
+        line: "k = 1.0",
+        replacement: "k = \"one\"",
+        key: "controller.k",
+        value: "\"one\"",
+        at_line: "k = \"one\"",
+        at: "\"one\"",
+        says: "invalid type",
+    },
+    KeyCase {
+        line: "radius = 1.0",
+        replacement: "radius = \"big\"",
+        key: "obstacles[0].radius",
+        value: "\"big\"",
+        at_line: "radius = \"big\"",
+        at: "\"big\"",
+        says: "",
+    },
+    KeyCase {
+        line: "avoid_robots = false",
+        replacement: "avoid_robots = 1",
+        key: "controller.avoid_robots",
+        value: "1",
+        at_line: "avoid_robots = 1",
+        at: "1",
+        says: "",
+    },
+    KeyCase {
+        line: "v_des = [0.1, 0.0]",
+        replacement: "v_des = [0.1, 0.0, 0.0]",
+        key: "controller.v_des",
+        value: "[0.1, 0.0, 0.0]",
+        at_line: "v_des = [0.1, 0.0, 0.0]",
+        at: "[",
+        says: "two numbers",
+    },
+    KeyCase {
+        line: "shape = \"circle\"",
+        replacement: "shape = \"square\"",
+        key: "obstacles[0].shape",
+        value: "\"square\"",
+        at_line: "shape = \"square\"",
+        at: "\"",
+        says: "",
+    },
+    KeyCase {
+        line: "force_law = \"gradient\"",
+        replacement: "force_law = \"steepest\"",
+        key: "controller.force_law",
+        value: "\"steepest\"",
+        at_line: "force_law = \"steepest\"",
+        at: "\"",
+        says: "",
+    },
+];
 
 #[test]
-fn unknown_key_in_controller() {
-    let text = edit("k_r = 0.05", "k_r = 0.05\ngain = 2.0");
-    Case::new(&text).fails_naming(
-        "controller.gain",
-        "2.0",
-        &position(&text, "gain = 2.0", "gain"),
-    );
-}
-
-#[test]
-fn unknown_key_in_robots() {
-    let text = edit(
-        "velocity = [0.0, 0.0]",
-        "velocity = [0.0, 0.0]\nheading = 0.5",
-    );
-    Case::new(&text).fails_naming(
-        "robots[0].heading",
-        "0.5",
-        &position(&text, "heading = 0.5", "heading"),
-    );
-}
-
-#[test]
-fn unknown_key_in_spawn() {
-    let text = format!(
-        "{BASE}\n[[spawn]]\nkind = \"grid\"\ncount = 4\nmin = [-6.0, -2.0]\nmax = [-4.0, 2.0]\nmin_spacing = 0.5\nrows = 2\n"
-    );
-    Case::new(&text).fails_naming("spawn[0].rows", "2", &position(&text, "rows = 2", "rows"));
-}
-
-// ---- wrong types and shapes of values ----
-
-#[test]
-fn wrong_type_string_for_a_number() {
-    let text = edit("k = 1.0", "k = \"one\"");
-    let stderr = Case::new(&text).fails_naming(
-        "controller.k",
-        "\"one\"",
-        &position(&text, "k = \"one\"", "\"one\""),
-    );
-    assert!(stderr.contains("invalid type"), "{stderr}");
-}
-
-#[test]
-fn wrong_type_inside_an_obstacle() {
-    let text = edit("radius = 1.0", "radius = \"big\"");
-    Case::new(&text).fails_naming(
-        "obstacles[0].radius",
-        "\"big\"",
-        &position(&text, "radius = \"big\"", "\"big\""),
-    );
-}
-
-#[test]
-fn wrong_type_integer_for_a_bool() {
-    let text = edit("avoid_robots = false", "avoid_robots = 1");
-    Case::new(&text).fails_naming(
-        "controller.avoid_robots",
-        "1",
-        &position(&text, "avoid_robots = 1", "1"),
-    );
-}
-
-#[test]
-fn wrong_length_of_a_vector() {
-    let text = edit("v_des = [0.1, 0.0]", "v_des = [0.1, 0.0, 0.0]");
-    let stderr = Case::new(&text).fails_naming(
-        "controller.v_des",
-        "[0.1, 0.0, 0.0]",
-        &position(&text, "v_des = [0.1, 0.0, 0.0]", "["),
-    );
-    assert!(stderr.contains("two numbers"), "{stderr}");
-}
-
-#[test]
-fn unknown_obstacle_shape() {
-    let text = edit("shape = \"circle\"", "shape = \"square\"");
-    Case::new(&text).fails_naming(
-        "obstacles[0].shape",
-        "\"square\"",
-        &position(&text, "shape = \"square\"", "\""),
-    );
-}
-
-#[test]
-fn unknown_force_law() {
-    let text = edit("force_law = \"gradient\"", "force_law = \"steepest\"");
-    Case::new(&text).fails_naming(
-        "controller.force_law",
-        "\"steepest\"",
-        &position(&text, "force_law = \"steepest\"", "\""),
-    );
+fn unknown_keys_and_wrong_types_name_file_position_key_and_value() {
+    for case in KEY_CASES {
+        let text = if case.line.is_empty() {
+            format!("{BASE}{}\n", case.replacement)
+        } else {
+            edit(case.line, case.replacement)
+        };
+        let stderr = Case::new(&text).fails_naming(
+            case.key,
+            case.value,
+            &position(&text, case.at_line, case.at),
+        );
+        assert!(stderr.contains(case.says), "{}: {stderr}", case.key);
+    }
 }
 
 #[test]
@@ -369,74 +384,50 @@ fn rejects_values(line: &str, template: &str, key: &str, values: &[&str]) {
     }
 }
 
-#[test]
-fn non_positive_robot_radius() {
-    rejects_values(
+/// Lines of `BASE`, the template that replaces them, the key, and values that must be
+/// rejected because they are not positive.
+const NON_POSITIVE: &[(&str, &str, &str, &[&str])] = &[
+    (
         "radius = 0.1",
         "radius = {}",
         "robot.radius",
         &["-0.1", "0.0"],
-    );
-}
-
-#[test]
-fn non_positive_dt() {
-    rejects_values("dt = 0.01", "dt = {}", "simulation.dt", &["-0.01", "0.0"]);
-}
-
-#[test]
-fn non_positive_duration() {
-    rejects_values(
+    ),
+    ("dt = 0.01", "dt = {}", "simulation.dt", &["-0.01", "0.0"]),
+    (
         "duration = 0.05",
         "duration = {}",
         "simulation.duration",
         &["-1.0", "0.0"],
-    );
-}
-
-#[test]
-fn non_positive_sensing_range() {
-    rejects_values(
+    ),
+    (
         "sensing_range = 0.5",
         "sensing_range = {}",
         "robot.sensing_range",
         &["-0.5", "0.0"],
-    );
-}
-
-#[test]
-fn non_positive_k() {
-    rejects_values("k = 1.0", "k = {}", "controller.k", &["-1.0", "0.0"]);
-}
-
-#[test]
-fn non_positive_k_r() {
-    rejects_values(
+    ),
+    ("k = 1.0", "k = {}", "controller.k", &["-1.0", "0.0"]),
+    (
         "k_r = 0.05",
         "k_r = {}",
         "controller.k_r",
         &["-0.05", "0.0"],
-    );
-}
-
-#[test]
-fn non_positive_p() {
-    rejects_values("p = 0.4", "p = {}", "controller.p", &["-0.4", "0.0"]);
-}
-
-#[test]
-fn non_positive_obstacle_radius() {
-    rejects_values(
+    ),
+    ("p = 0.4", "p = {}", "controller.p", &["-0.4", "0.0"]),
+    (
         "radius = 1.0",
         "radius = {}",
         "obstacles[0].radius",
         &["-1.0", "0.0"],
-    );
-}
+    ),
+    ("mass = 1.0", "mass = {}", "robot.mass", &["-1.0", "0.0"]),
+];
 
 #[test]
-fn non_positive_mass() {
-    rejects_values("mass = 1.0", "mass = {}", "robot.mass", &["-1.0", "0.0"]);
+fn non_positive_values_are_rejected() {
+    for (line, template, key, values) in NON_POSITIVE {
+        rejects_values(line, template, key, values);
+    }
 }
 
 #[test]
