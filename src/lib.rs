@@ -1,6 +1,7 @@
 //! swarmsim: potential-field navigation of disk robots, on rapier physics in a bevy_ecs
 //! world, run from scenario files.
 
+pub mod campaign;
 pub mod cli;
 pub mod control;
 mod default_plugins;

@@ -8,7 +8,7 @@ use swarmsim_api::Plugin;
 
 use super::{
     Cli, Command, InterruptSignal, bench_command, check_command, human_summary, plot_command,
-    plugins_command, replay_command, run_command, write_stdout,
+    plugins_command, replay_command, run_command, sweep_command, write_stdout,
 };
 
 /// Parses the command line and runs it with `plugins` (for example
@@ -42,6 +42,7 @@ pub fn main_with(plugins: Vec<Box<dyn Plugin>>) -> ExitCode {
         Command::Bench(args) => finish(bench_command(&args)),
         Command::Plot(args) => finish(plot_command(&args)),
         Command::Replay(args) => finish(replay_command(&args)),
+        Command::Sweep(args) => finish(sweep_command(&args, &plugins)),
         Command::Plugins => finish(plugins_command(&plugins)),
     }
 }

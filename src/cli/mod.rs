@@ -1,4 +1,4 @@
-//! The command line: `run`, `check`, `bench`, `plot`, `replay`, `plugins`.
+//! The command line: `run`, `check`, `bench`, `plot`, `replay`, `sweep`, `plugins`.
 
 mod bench_command;
 mod check_command;
@@ -9,6 +9,8 @@ mod plugins_command;
 mod replay_command;
 mod run_command;
 mod stdout_text;
+mod sweep_command;
+mod sweep_plot_command;
 
 use std::path::PathBuf;
 
@@ -23,6 +25,10 @@ pub use plugins_command::plugins_command;
 pub use replay_command::{ReplayArgs, replay_command};
 pub use run_command::{RunOutcome, human_summary, run_command};
 pub use stdout_text::write_stdout;
+pub use sweep_command::{
+    SweepAction, SweepArgs, SweepMergeArgs, SweepPlanArgs, SweepRunArgs, sweep_command,
+};
+pub use sweep_plot_command::SweepPlotArgs;
 
 /// swarmsim: potential-field navigation of disk robots among strictly convex obstacles.
 #[derive(Parser, Debug)]
@@ -47,6 +53,8 @@ pub enum Command {
     Plot(PlotArgs),
     /// Write a self-contained HTML replay of a run directory.
     Replay(ReplayArgs),
+    /// Run a campaign (parameter sweep with replicates); plan, merge and plot it.
+    Sweep(SweepArgs),
     /// List the available plugins with an example configuration each.
     Plugins,
 }

@@ -103,7 +103,7 @@ pub fn parse_scenario(
 }
 
 /// A toml error names only a span; this finds the key and the value written there.
-fn parse_error(path: &Path, source: &str, error: &toml::de::Error) -> ScenarioError {
+pub(crate) fn parse_error(path: &Path, source: &str, error: &toml::de::Error) -> ScenarioError {
     let message = error.message();
     let named_field = field_named_in(message);
     let Some(span) = error.span() else {

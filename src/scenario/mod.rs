@@ -2,6 +2,7 @@
 
 mod bench_scenario;
 mod key_locator;
+mod key_override;
 mod loader;
 pub mod numeric_limits;
 mod obstacle_field;
@@ -13,6 +14,8 @@ mod validated_scenario;
 
 pub use bench_scenario::{BenchDensity, BenchScenarioParams};
 pub use key_locator::locate as locate_key;
+pub use key_override::{KeyOverrideError, apply_overrides, override_text};
+pub(crate) use loader::parse_error;
 pub use loader::{ScenarioOverrides, load_scenario, parse_scenario};
 pub use scenario_error::ScenarioError;
 pub use schema::{

@@ -1,0 +1,31 @@
+//! Why a campaign cannot run, naming the file, the key, the run and the value.
+
+use crate::scenario::ScenarioError;
+
+/// A campaign that cannot be planned or run.
+#[derive(Debug, thiserror::Error)]
+pub enum CampaignError {
+    /// A problem in the campaign file itself (or its base scenario), with file:line:column.
+    #[error("{0}")]
+    File(#[from] ScenarioError),
+    /// A design point that does not make a valid scenario.
+    #[error("{file}: run {run}: axis `{axis}` = {value}: {message}")]
+    Point {
+        /// The campaign file.
+        file: String,
+        /// The first run of the point.
+        run: String,
+        /// The axis to blame (or every axis, when the error names none of them).
+        axis: String,
+        /// Its value in this point.
+        value: String,
+        /// The scenario's error.
+        message: String,
+    },
+    /// A bad `--shard`, Slurm variable or other argument.
+    #[error("{0}")]
+    Argument(String),
+    /// A file of the campaign directory cannot be written or read.
+    #[error("{0}")]
+    Io(String),
+}

@@ -1,0 +1,231 @@
+//! The runs of a campaign: design points times replicates, each with its derived seed
+//! and its resolved scenario, every point validated before anything runs.
+
+use std::path::PathBuf;
+
+use super::axis::value_text;
+use super::campaign::Campaign;
+use super::campaign_error::CampaignError;
+use super::design::expand_design;
+use super::run_seed::run_seed;
+use crate::plugin_registry::available_plugins;
+use crate::scenario::{
+    KeyOverrideError, Scenario, ScenarioError, ScenarioOverrides, apply_overrides, parse_scenario,
+};
+use crate::sim::{Simulation, SimulationOptions};
+
+/// One design point: the axis values and the base scenario with them applied.
+#[derive(Debug, Clone)]
+pub struct DesignPoint {
+    /// One value per axis, in axis order.
+    pub values: Vec<toml::Value>,
+    /// The scenario document with the values (and the `[output]` choices) applied.
+    pub document: toml::Table,
+}
+
+/// One run: a design point and a replicate.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct RunSpec {
+    /// Index in the design, `point * replicates + replicate`.
+    pub index: u64,
+    /// The design point.
+    pub point: usize,
+    /// The replicate, from 0.
+    pub replicate: u64,
+    /// The run's scenario seed, `run_seed(campaign seed, index)`.
+    pub seed: u64,
+}
+
+/// A planned campaign.
+#[derive(Debug, Clone)]
+pub struct CampaignPlan {
+    /// The campaign.
+    pub campaign: Campaign,
+    /// Its design points.
+    pub points: Vec<DesignPoint>,
+    /// Every run, by index.
+    pub runs: Vec<RunSpec>,
+}
+
+impl CampaignPlan {
+    /// The run's directory name: `r` and the index, zero-padded to a common width.
+    pub fn run_id(&self, index: u64) -> String {
+        let width = self.runs.len().saturating_sub(1).to_string().len().max(5);
+        format!("r{index:0width$}")
+    }
+
+    /// The resolved scenario text of a run.
+    pub fn scenario_text(&self, run: &RunSpec) -> String {
+        let mut document = self.points[run.point].document.clone();
+        let simulation = document
+            .entry("simulation")
+            .or_insert_with(|| toml::Value::Table(toml::Table::new()));
+        if let toml::Value::Table(t) = simulation {
+            t.insert("seed".into(), toml::Value::Integer(run.seed as i64));
+        }
+        toml::to_string(&document).expect("a TOML table serializes")
+    }
+
+    /// The path the run's scenario is named by in messages.
+    pub fn scenario_label(&self, run: &RunSpec) -> PathBuf {
+        PathBuf::from(format!(
+            "{} [run {}]",
+            self.campaign.scenario_path.display(),
+            self.run_id(run.index)
+        ))
+    }
+
+    /// Parses and validates a run's scenario.
+    pub fn scenario(&self, run: &RunSpec) -> Result<Scenario, ScenarioError> {
+        parse_scenario(
+            &self.scenario_label(run),
+            self.scenario_text(run),
+            ScenarioOverrides::default(),
+        )
+    }
+}
+
+/// Expands the design and validates every point, so a bad value fails the campaign
+/// before any run starts.
+pub fn plan_campaign(campaign: Campaign) -> Result<CampaignPlan, CampaignError> {
+    let base: toml::Table = campaign
+        .scenario_source
+        .parse()
+        .map_err(|e: toml::de::Error| {
+            crate::scenario::parse_error(&campaign.scenario_path, &campaign.scenario_source, &e)
+        })?;
+    // The base scenario must be valid on its own, so errors below are the axes' doing.
+    parse_scenario(
+        &campaign.scenario_path,
+        campaign.scenario_source.clone(),
+        ScenarioOverrides::default(),
+    )?;
+    let values = expand_design(&campaign.axes, campaign.file.design, campaign.file.seed);
+    let output = campaign.file.output;
+    let mut points = Vec::with_capacity(values.len());
+    for point_values in values {
+        let mut document = base.clone();
+        let mut overrides: Vec<(String, toml::Value)> = campaign
+            .axes
+            .iter()
+            .map(|a| a.key.clone())
+            .zip(point_values.iter().cloned())
+            .collect();
+        overrides.push((
+            "output.trajectory".into(),
+            toml::Value::Boolean(output.trajectory),
+        ));
+        apply_overrides(&mut document, &overrides).map_err(|e| key_error(&campaign, &e))?;
+        points.push(DesignPoint {
+            values: point_values,
+            document,
+        });
+    }
+    let replicates = campaign.file.replicates as u64;
+    let runs = (0..points.len() as u64 * replicates)
+        .map(|index| RunSpec {
+            index,
+            point: (index / replicates) as usize,
+            replicate: index % replicates,
+            seed: run_seed(campaign.file.seed, index),
+        })
+        .collect();
+    let plan = CampaignPlan {
+        campaign,
+        points,
+        runs,
+    };
+    validate_points(&plan)?;
+    Ok(plan)
+}
+
+/// An axis key that names no place in the scenario, reported at the axis.
+fn key_error(campaign: &Campaign, e: &KeyOverrideError) -> CampaignError {
+    let i = campaign
+        .axes
+        .iter()
+        .position(|a| a.key == e.key)
+        .unwrap_or(0);
+    let key = format!("axis[{i}].key");
+    ScenarioError::new(
+        &campaign.path,
+        key.clone(),
+        format!(
+            "unknown scenario key path in {}: {}",
+            campaign.scenario_path.display(),
+            e.message
+        ),
+    )
+    .with_value(format!("\"{}\"", e.key))
+    .at(crate::scenario::locate_key(&campaign.source, &key))
+    .into()
+}
+
+/// Loads every point's scenario (its first replicate); with an axis inside
+/// `[plugins]`, also builds its world, since plugins check their own keys there.
+fn validate_points(plan: &CampaignPlan) -> Result<(), CampaignError> {
+    let axes = &plan.campaign.axes;
+    let builds_world = axes.iter().any(|a| a.key.starts_with("plugins."));
+    let plugins = builds_world.then(available_plugins);
+    let replicates = plan.campaign.file.replicates as usize;
+    for (p, point) in plan.points.iter().enumerate() {
+        let run = plan.runs[p * replicates];
+        let result = plan
+            .scenario(&run)
+            .map_err(|e| (e.key.clone(), e.to_string()));
+        let result = result.and_then(|scenario| match &plugins {
+            Some(plugins) => Simulation::new(&scenario, plugins, SimulationOptions::default())
+                .map(drop)
+                .map_err(|e| (String::new(), e.to_string())),
+            None => Ok(()),
+        });
+        if let Err((key, message)) = result {
+            let blamed = blamed_axis(axes.iter().map(|a| a.key.as_str()), &key, &message);
+            let (axis, value) = match blamed {
+                Some(a) => (axes[a].key.clone(), value_text(&point.values[a])),
+                None => (
+                    axes.iter()
+                        .map(|a| a.key.as_str())
+                        .collect::<Vec<_>>()
+                        .join("`, `"),
+                    point
+                        .values
+                        .iter()
+                        .map(value_text)
+                        .collect::<Vec<_>>()
+                        .join(", "),
+                ),
+            };
+            return Err(CampaignError::Point {
+                file: plan.campaign.path.display().to_string(),
+                run: plan.run_id(run.index),
+                axis,
+                value,
+                message,
+            });
+        }
+    }
+    Ok(())
+}
+
+/// The axis an error is about: the one whose key is, or contains, the key the error
+/// names (`obstacles[1].center` is axis `obstacles.1.center`), or that the message
+/// mentions.
+fn blamed_axis<'a>(
+    keys: impl Iterator<Item = &'a str>,
+    error_key: &str,
+    message: &str,
+) -> Option<usize> {
+    let normal = |k: &str| k.replace('[', ".").replace(']', "");
+    let error_key = normal(error_key);
+    let keys: Vec<String> = keys.map(normal).collect();
+    let within = |a: &str, b: &str| {
+        a == b || a.starts_with(&format!("{b}.")) || b.starts_with(&format!("{a}."))
+    };
+    keys.iter()
+        .position(|k| !error_key.is_empty() && within(k, &error_key))
+        .or_else(|| {
+            let message = normal(message);
+            keys.iter().position(|k| message.contains(k.as_str()))
+        })
+}

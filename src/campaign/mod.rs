@@ -1,0 +1,33 @@
+//! Campaigns: one scenario varied over parameter axes and replicated over seeds, run
+//! on a local worker pool or as shards of a Slurm job array, merged into one table.
+
+mod atomic_file;
+mod axis;
+mod campaign;
+mod campaign_error;
+mod campaign_file;
+mod campaign_manifest;
+mod campaign_plan;
+mod design;
+mod results_table;
+mod run_outcome;
+mod run_seed;
+mod shard;
+mod slurm_script;
+mod sweep_runner;
+
+pub use axis::{Axis, AxisValues, range_values, value_text};
+pub use campaign::{Campaign, load_campaign, parse_campaign};
+pub use campaign_error::CampaignError;
+pub use campaign_file::{
+    AxisEntry, CampaignFile, CampaignOutput, DesignKind, SlurmSection, Spacing,
+};
+pub use campaign_manifest::{CampaignManifest, MANIFEST_FILE, ManifestAxis, ManifestRun};
+pub use campaign_plan::{CampaignPlan, DesignPoint, RunSpec, plan_campaign};
+pub use design::expand_design;
+pub use results_table::{MISSING, MergeReport, RESULTS_FILE, merge_results};
+pub use run_outcome::{COMPLETED, FAILED, OUTCOME_FILE, RunOutcome, spec_hash};
+pub use run_seed::run_seed;
+pub use shard::Shard;
+pub use slurm_script::{ShardCommand, commands_file, slurm_script};
+pub use sweep_runner::{SweepOptions, SweepReport, run_sweep, runs_dir};

@@ -1,0 +1,195 @@
+//! `sweep merge`: every run of a campaign directory as one row of `results.csv`.
+
+use std::collections::{BTreeMap, BTreeSet};
+use std::path::{Path, PathBuf};
+
+use super::atomic_file::write_atomically;
+use super::campaign_error::CampaignError;
+use super::campaign_manifest::CampaignManifest;
+use super::run_outcome::{COMPLETED, FAILED, OUTCOME_FILE, RunOutcome};
+use super::sweep_runner::runs_dir;
+
+/// The merged table's file name inside the campaign directory.
+pub const RESULTS_FILE: &str = "results.csv";
+
+/// Status of a run with no complete directory.
+pub const MISSING: &str = "missing";
+
+/// What a merge found.
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub struct MergeReport {
+    /// The table written.
+    pub path: PathBuf,
+    /// Rows (runs in the design).
+    pub rows: usize,
+    /// Runs that failed.
+    pub failed: usize,
+    /// Runs of the design with no complete directory, by id.
+    pub missing: Vec<String>,
+    /// Directories that claim a run another directory also holds, or that the design
+    /// does not have.
+    pub duplicates: Vec<String>,
+}
+
+impl MergeReport {
+    /// Whether the table holds every run exactly once.
+    pub fn is_whole(&self) -> bool {
+        self.missing.is_empty() && self.duplicates.is_empty()
+    }
+}
+
+/// Fixed leading columns.
+const LEADING: [&str; 3] = ["run", "status", "seed"];
+
+/// Merges `dir/runs/*` into `dir/results.csv`.
+pub fn merge_results(dir: &Path) -> Result<MergeReport, CampaignError> {
+    let manifest = CampaignManifest::read(dir)?;
+    let runs = runs_dir(dir);
+    let entries = std::fs::read_dir(&runs)
+        .map_err(|e| CampaignError::Io(format!("cannot read {}: {e}", runs.display())))?;
+    let mut claims: BTreeMap<u64, Vec<(String, RunOutcome)>> = BTreeMap::new();
+    let mut report = MergeReport {
+        path: dir.join(RESULTS_FILE),
+        rows: manifest.runs.len(),
+        ..MergeReport::default()
+    };
+    let mut names: Vec<String> = entries
+        .flatten()
+        .filter(|e| e.path().is_dir())
+        .map(|e| e.file_name().to_string_lossy().into_owned())
+        .filter(|n| !n.starts_with('.'))
+        .collect();
+    names.sort();
+    for name in names {
+        let Some(outcome) = read_outcome(&runs.join(&name)) else {
+            continue;
+        };
+        let expected = manifest.runs.get(outcome.index as usize);
+        if expected.is_none_or(|r| r.run != name || r.seed != outcome.seed) {
+            report.duplicates.push(format!(
+                "{name} (run.json says run {} with seed {}, which the design does not have there)",
+                outcome.run, outcome.seed
+            ));
+            continue;
+        }
+        claims
+            .entry(outcome.index)
+            .or_default()
+            .push((name, outcome));
+    }
+    for (index, dirs) in &claims {
+        if dirs.len() > 1 {
+            report.duplicates.push(format!(
+                "run {index} is in {}",
+                dirs.iter()
+                    .map(|(n, _)| n.as_str())
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ));
+        }
+    }
+    let mut rows: Vec<(Vec<String>, BTreeMap<String, String>)> = Vec::new();
+    let mut metric_keys = BTreeSet::new();
+    for run in &manifest.runs {
+        let outcome = claims
+            .get(&run.index)
+            .and_then(|d| d.first())
+            .map(|(_, o)| o);
+        let (status, metrics) = match outcome {
+            None => {
+                report.missing.push(run.run.clone());
+                (MISSING.to_string(), BTreeMap::new())
+            }
+            Some(o) if o.status == FAILED => {
+                report.failed += 1;
+                let mut m = BTreeMap::new();
+                m.insert("error".to_string(), o.error.clone().unwrap_or_default());
+                (FAILED.to_string(), m)
+            }
+            Some(_) => {
+                let summary = read_summary(&runs.join(&run.run))?;
+                let status = summary
+                    .get("status")
+                    .and_then(|s| s.as_str())
+                    .unwrap_or(COMPLETED)
+                    .to_string();
+                let mut metrics = BTreeMap::new();
+                flatten("", &summary, &mut metrics);
+                (status, metrics)
+            }
+        };
+        metric_keys.extend(metrics.keys().filter(|k| *k != "error").cloned());
+        let mut leading = vec![run.run.clone(), status, run.seed.to_string()];
+        leading.extend(run.values.iter().cloned());
+        rows.push((leading, metrics));
+    }
+    let mut writer = csv::Writer::from_writer(Vec::new());
+    let mut header: Vec<String> = LEADING.iter().map(|s| s.to_string()).collect();
+    header.extend(manifest.axes.iter().map(|a| a.key.clone()));
+    // An axis key that is also a summary key would give two columns of one name.
+    let metric_keys: Vec<String> = metric_keys
+        .into_iter()
+        .filter(|k| !header.contains(k))
+        .collect();
+    header.extend(metric_keys.iter().cloned());
+    header.push("error".into());
+    let csv_error = |e: csv::Error| CampaignError::Io(format!("cannot write the table: {e}"));
+    writer.write_record(&header).map_err(csv_error)?;
+    for (leading, metrics) in rows {
+        let mut record = leading;
+        record.extend(
+            metric_keys
+                .iter()
+                .map(|k| metrics.get(k).cloned().unwrap_or_default()),
+        );
+        record.push(metrics.get("error").cloned().unwrap_or_default());
+        writer.write_record(&record).map_err(csv_error)?;
+    }
+    let bytes = writer
+        .into_inner()
+        .map_err(|e| CampaignError::Io(format!("cannot write the table: {e}")))?;
+    write_atomically(&report.path, &bytes)?;
+    Ok(report)
+}
+
+fn read_outcome(dir: &Path) -> Option<RunOutcome> {
+    let text = std::fs::read_to_string(dir.join(OUTCOME_FILE)).ok()?;
+    serde_json::from_str(&text).ok()
+}
+
+fn read_summary(dir: &Path) -> Result<serde_json::Value, CampaignError> {
+    let path = dir.join("summary.json");
+    let text = std::fs::read_to_string(&path)
+        .map_err(|e| CampaignError::Io(format!("cannot read {}: {e}", path.display())))?;
+    serde_json::from_str(&text)
+        .map_err(|e| CampaignError::Io(format!("{}: not a summary: {e}", path.display())))
+}
+
+/// Numeric (and boolean, as 0/1) leaves of `value` under dotted keys; `null` is an
+/// empty cell; strings and lists are left out. `seed` is a leading column already.
+fn flatten(prefix: &str, value: &serde_json::Value, out: &mut BTreeMap<String, String>) {
+    match value {
+        serde_json::Value::Object(map) => {
+            for (k, v) in map {
+                let key = if prefix.is_empty() {
+                    k.clone()
+                } else {
+                    format!("{prefix}.{k}")
+                };
+                if !(prefix.is_empty() && LEADING.contains(&k.as_str())) {
+                    flatten(&key, v, out);
+                }
+            }
+        }
+        serde_json::Value::Number(n) => {
+            out.insert(prefix.to_string(), n.to_string());
+        }
+        serde_json::Value::Bool(b) => {
+            out.insert(prefix.to_string(), u8::from(*b).to_string());
+        }
+        serde_json::Value::Null => {
+            out.insert(prefix.to_string(), String::new());
+        }
+        _ => {}
+    }
+}

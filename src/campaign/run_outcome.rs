@@ -1,0 +1,37 @@
+//! `runs/<id>/run.json`: how a run ended, and the spec it ran, for resuming.
+
+use serde::{Deserialize, Serialize};
+
+/// A run's `run.json`.
+#[derive(Serialize, Deserialize, Debug, Clone, PartialEq)]
+pub struct RunOutcome {
+    /// Run id.
+    pub run: String,
+    /// Index in the design.
+    pub index: u64,
+    /// Scenario seed.
+    pub seed: u64,
+    /// xxHash64 of the resolved scenario text (which holds the seed), in hex.
+    pub spec_hash: String,
+    /// `completed` or `failed`.
+    pub status: String,
+    /// Why it failed.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub error: Option<String>,
+}
+
+/// File name of the outcome inside a run directory.
+pub const OUTCOME_FILE: &str = "run.json";
+
+/// Status of a run that finished.
+pub const COMPLETED: &str = "completed";
+/// Status of a run that failed.
+pub const FAILED: &str = "failed";
+
+/// The spec hash of a run's resolved scenario text.
+pub fn spec_hash(scenario_text: &str) -> String {
+    format!(
+        "{:016x}",
+        twox_hash::XxHash64::oneshot(0, scenario_text.as_bytes())
+    )
+}

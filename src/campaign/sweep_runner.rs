@@ -1,0 +1,253 @@
+//! Runs a campaign's runs on a pool of worker threads, one single-threaded simulation
+//! per worker, each into its own run directory; resumable and failure-isolating.
+
+use std::io::IsTerminal;
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::mpsc;
+use std::time::Instant;
+
+use indicatif::{ProgressBar, ProgressStyle};
+
+use super::campaign_error::CampaignError;
+use super::campaign_manifest::CampaignManifest;
+use super::campaign_plan::{CampaignPlan, RunSpec};
+use super::run_outcome::{COMPLETED, FAILED, OUTCOME_FILE, RunOutcome, spec_hash};
+use super::shard::Shard;
+use crate::plugin_registry::available_plugins;
+use crate::record::{RunDirectory, RunSummary};
+use crate::sim::{Simulation, SimulationOptions, init_thread_pool};
+
+/// How to run a sweep.
+#[derive(Debug, Clone)]
+pub struct SweepOptions {
+    /// The campaign directory.
+    pub out: PathBuf,
+    /// Runs at once.
+    pub jobs: usize,
+    /// Only this shard's runs.
+    pub shard: Option<Shard>,
+    /// Rerun complete runs too.
+    pub force: bool,
+    /// Show a progress bar (when stderr is a terminal).
+    pub progress: bool,
+}
+
+/// What a sweep did.
+#[derive(Debug, Clone, Default)]
+pub struct SweepReport {
+    /// Runs in this shard (all runs without one).
+    pub selected: usize,
+    /// Runs skipped because they were complete with the same spec.
+    pub skipped: usize,
+    /// Runs that completed now.
+    pub completed: usize,
+    /// Runs that failed now, with their errors, by run id.
+    pub failed: Vec<(String, String)>,
+    /// Time spent inside simulation step loops, summed over runs (s).
+    pub simulation_s: f64,
+    /// Wall-clock time of the whole sweep (s).
+    pub wall_s: f64,
+}
+
+/// The `runs/` directory of a campaign directory.
+pub fn runs_dir(out: &Path) -> PathBuf {
+    out.join("runs")
+}
+
+/// Runs the selected, incomplete runs of `plan`.
+pub fn run_sweep(
+    plan: &CampaignPlan,
+    options: &SweepOptions,
+) -> Result<SweepReport, CampaignError> {
+    let start = Instant::now();
+    let runs = runs_dir(&options.out);
+    std::fs::create_dir_all(&runs)
+        .map_err(|e| CampaignError::Io(format!("cannot create {}: {e}", runs.display())))?;
+    CampaignManifest::of(plan).write(&options.out)?;
+    // Each simulation runs on its worker's thread; the campaign's parallelism is the pool.
+    init_thread_pool(Some(1));
+    let selected: Vec<RunSpec> = plan
+        .runs
+        .iter()
+        .filter(|r| options.shard.is_none_or(|s| s.contains(r.index)))
+        .copied()
+        .collect();
+    remove_stale_staging(plan, &runs, &selected);
+    let pending: Vec<RunSpec> = selected
+        .iter()
+        .filter(|r| options.force || !is_complete(plan, r, &runs))
+        .copied()
+        .collect();
+    let mut report = SweepReport {
+        selected: selected.len(),
+        skipped: selected.len() - pending.len(),
+        ..SweepReport::default()
+    };
+    let bar = (options.progress && std::io::stderr().is_terminal()).then(|| {
+        let bar = ProgressBar::new(pending.len() as u64);
+        bar.set_style(
+            ProgressStyle::with_template("{bar:40} {pos}/{len} runs  {msg}  {elapsed} eta {eta}")
+                .expect("valid template"),
+        );
+        bar.set_message("0 failed");
+        bar
+    });
+    let next = AtomicUsize::new(0);
+    let (sender, receiver) = mpsc::channel::<(String, Result<f64, String>)>();
+    std::thread::scope(|scope| {
+        for _ in 0..options.jobs.clamp(1, pending.len().max(1)) {
+            let sender = sender.clone();
+            let (next, pending, runs) = (&next, &pending, &runs);
+            scope.spawn(move || {
+                let plugins = available_plugins();
+                loop {
+                    let i = next.fetch_add(1, Ordering::Relaxed);
+                    let Some(run) = pending.get(i) else { break };
+                    let result = execute_run(plan, run, runs, &plugins);
+                    if sender.send((plan.run_id(run.index), result)).is_err() {
+                        break;
+                    }
+                }
+            });
+        }
+        drop(sender);
+        for (id, result) in receiver {
+            match result {
+                Ok(simulation_s) => {
+                    report.completed += 1;
+                    report.simulation_s += simulation_s;
+                }
+                Err(message) => report.failed.push((id, message)),
+            }
+            if let Some(bar) = &bar {
+                bar.set_message(format!("{} failed", report.failed.len()));
+                bar.inc(1);
+            }
+        }
+    });
+    if let Some(bar) = bar {
+        bar.finish_and_clear();
+    }
+    report.failed.sort();
+    report.wall_s = start.elapsed().as_secs_f64();
+    Ok(report)
+}
+
+/// Whether a run finished before with the same resolved scenario.
+fn is_complete(plan: &CampaignPlan, run: &RunSpec, runs: &Path) -> bool {
+    let dir = runs.join(plan.run_id(run.index));
+    let Ok(text) = std::fs::read_to_string(dir.join(OUTCOME_FILE)) else {
+        return false;
+    };
+    let Ok(outcome) = serde_json::from_str::<RunOutcome>(&text) else {
+        return false;
+    };
+    outcome.status == COMPLETED
+        && outcome.spec_hash == spec_hash(&plan.scenario_text(run))
+        && dir.join("summary.json").is_file()
+}
+
+/// Staging directories left by a killed sweep, for this shard's runs only: another
+/// shard may be writing its own at this moment.
+fn remove_stale_staging(plan: &CampaignPlan, runs: &Path, selected: &[RunSpec]) {
+    let Ok(entries) = std::fs::read_dir(runs) else {
+        return;
+    };
+    let ids: std::collections::HashSet<String> =
+        selected.iter().map(|r| plan.run_id(r.index)).collect();
+    for entry in entries.flatten() {
+        let name = entry.file_name().to_string_lossy().into_owned();
+        if let Some(id) = name
+            .strip_prefix('.')
+            .and_then(|n| n.split(".partial-").next())
+            && name.contains(".partial-")
+            && ids.contains(id)
+        {
+            let _ = std::fs::remove_dir_all(entry.path());
+        }
+    }
+}
+
+/// Runs one run into `runs/<id>`; returns its simulation time or its error. The
+/// directory appears only complete: summary and outcome, or the failure's outcome.
+fn execute_run(
+    plan: &CampaignPlan,
+    run: &RunSpec,
+    runs: &Path,
+    plugins: &[Box<dyn swarmsim_api::Plugin>],
+) -> Result<f64, String> {
+    let id = plan.run_id(run.index);
+    let text = plan.scenario_text(run);
+    let directory = RunDirectory::create(&runs.join(&id), true).map_err(|e| e.to_string())?;
+    let output = plan.campaign.file.output;
+    let keeps_files = output.trajectory || output.events;
+    let simulated = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+        simulate(
+            plan,
+            run,
+            keeps_files.then(|| directory.path().to_path_buf()),
+            plugins,
+        )
+    }))
+    .unwrap_or_else(|panic| {
+        let what = panic
+            .downcast_ref::<String>()
+            .cloned()
+            .or_else(|| panic.downcast_ref::<&str>().map(|s| s.to_string()))
+            .unwrap_or_else(|| "unknown panic".into());
+        Err(format!("the simulation panicked: {what}"))
+    });
+    let mut outcome = RunOutcome {
+        run: id.clone(),
+        index: run.index,
+        seed: run.seed,
+        spec_hash: spec_hash(&text),
+        status: COMPLETED.into(),
+        error: None,
+    };
+    let write = |name: &str, bytes: &[u8]| {
+        std::fs::write(directory.path().join(name), bytes)
+            .map_err(|e| format!("cannot write {name}: {e}"))
+    };
+    let result = match simulated {
+        Ok(summary) => {
+            let json = serde_json::to_string_pretty(&summary).map_err(|e| e.to_string())?;
+            write("summary.json", (json + "\n").as_bytes())?;
+            if output.scenario {
+                write("scenario.toml", text.as_bytes())?;
+            }
+            Ok(summary.wall_time_s)
+        }
+        Err(message) => {
+            outcome.status = FAILED.into();
+            outcome.error = Some(message.clone());
+            Err(message)
+        }
+    };
+    let json = serde_json::to_string_pretty(&outcome).map_err(|e| e.to_string())?;
+    write(OUTCOME_FILE, (json + "\n").as_bytes())?;
+    directory
+        .commit()
+        .map_err(|e| format!("cannot move run {id} into place: {e}"))?;
+    result
+}
+
+fn simulate(
+    plan: &CampaignPlan,
+    run: &RunSpec,
+    output_dir: Option<PathBuf>,
+    plugins: &[Box<dyn swarmsim_api::Plugin>],
+) -> Result<RunSummary, String> {
+    let scenario = plan.scenario(run).map_err(|e| e.to_string())?;
+    let mut sim = Simulation::new(
+        &scenario,
+        plugins,
+        SimulationOptions {
+            output_dir,
+            time_stages: false,
+        },
+    )
+    .map_err(|e| e.to_string())?;
+    sim.run(|_| {}).map_err(|e| e.to_string())
+}
