@@ -51,7 +51,7 @@ impl Axis {
 /// `num` values from `start` to `stop` inclusive, evenly spaced or evenly spaced in log.
 pub fn range_values(start: f64, stop: f64, num: usize, spacing: Spacing) -> Vec<f64> {
     let at = |i: usize| {
-        if num == 1 {
+        if num == 1 || i == 0 {
             return start;
         }
         if i == num - 1 {

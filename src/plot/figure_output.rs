@@ -60,10 +60,20 @@ pub fn write_figure(
     dir: &Path,
     format: FigureFormat,
 ) -> Result<Vec<PathBuf>, PlotError> {
+    write_figure_as(figure, dir, figure.file_stem(), format)
+}
+
+/// [`write_figure`] under the file name `stem` instead of the figure's own.
+pub fn write_figure_as(
+    figure: &impl Figure,
+    dir: &Path,
+    stem: &str,
+    format: FigureFormat,
+) -> Result<Vec<PathBuf>, PlotError> {
     register_bundled_font();
     let mut written = Vec::new();
     for extension in format.extensions() {
-        let path = dir.join(format!("{}.{extension}", figure.file_stem()));
+        let path = dir.join(format!("{stem}.{extension}"));
         let failure = |e: DrawFailure| PlotError::Draw {
             path: path.clone(),
             message: e.0,

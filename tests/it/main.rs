@@ -1,10 +1,15 @@
 //! Integration tests: one binary, so bevy, rapier and plotters link once. Each module
 //! runs scenarios through the real simulator or the `swarmsim` binary.
 
+mod campaign_fixture;
 mod common;
 mod figure_checks;
 
 mod bad_input;
+mod campaign_design;
+mod campaign_errors;
+mod campaign_slurm;
+mod campaign_sweep;
 mod collider_containment;
 mod collision_detection;
 mod determinism;

@@ -1,0 +1,136 @@
+//! The Slurm path on a real one-node cluster (scripts/slurm_local.sh): plan with
+//! `--slurm`, submit as a job array of 3 tasks, wait, merge, and compare with a local
+//! sweep. Skipped, with a visible line, where Slurm is not installed or not root.
+
+use std::process::{Command, Stdio};
+use std::time::{Duration, Instant};
+
+use crate::campaign_fixture::{CampaignFolder, shipped, table_without_wall_time};
+use crate::common::{repo_root, swarmsim};
+
+fn skip(why: &str) {
+    println!("SKIPPED campaign_slurm: {why}");
+    eprintln!("SKIPPED campaign_slurm: {why}");
+}
+
+/// Stops the cluster when the test ends, passing or not.
+struct Cluster {
+    dir: std::path::PathBuf,
+    conf: String,
+}
+
+impl Cluster {
+    fn start(dir: &std::path::Path) -> Result<Self, String> {
+        let out = Command::new(repo_root().join("scripts/slurm_local.sh"))
+            .arg("start")
+            .env("SWARMSIM_SLURM_DIR", dir)
+            .output()
+            .map_err(|e| e.to_string())?;
+        let stdout = String::from_utf8_lossy(&out.stdout);
+        let conf = stdout
+            .lines()
+            .find_map(|l| l.strip_prefix("export SLURM_CONF="))
+            .filter(|_| out.status.success())
+            .ok_or_else(|| format!("{stdout}{}", String::from_utf8_lossy(&out.stderr)))?;
+        Ok(Self {
+            dir: dir.to_path_buf(),
+            conf: conf.to_string(),
+        })
+    }
+}
+
+impl Drop for Cluster {
+    fn drop(&mut self) {
+        let _ = Command::new(repo_root().join("scripts/slurm_local.sh"))
+            .arg("stop")
+            .env("SWARMSIM_SLURM_DIR", &self.dir)
+            .status();
+    }
+}
+
+#[test]
+fn a_slurm_job_array_merges_to_the_local_table() {
+    if Command::new("sbatch").arg("--version").output().is_err() {
+        return skip("sbatch not found (install slurm-wlm and munge; .ci/run does)");
+    }
+    let uid = Command::new("id").arg("-u").output().map(|o| o.stdout).unwrap_or_default();
+    if String::from_utf8_lossy(&uid).trim() != "0" {
+        return skip("the local cluster needs root");
+    }
+    let campaign = format!(
+        r#"
+scenario = "{}"
+seed = 21
+replicates = 2
+[[axis]]
+key = "controller.p"
+values = [0.015, 0.05, 0.15]
+[[axis]]
+key = "simulation.duration"
+values = [3.0]
+[slurm]
+time = "00:05:00"
+mem = "200M"
+"#,
+        shipped("theory/trap_channel_theorem_p.toml")
+    );
+    let folder = CampaignFolder::new(&campaign, None);
+    let cluster_dir = folder.out("cluster");
+    let cluster = Cluster::start(&cluster_dir).unwrap_or_else(|e| panic!("cluster: {e}"));
+    let out = folder.out("slurm");
+    let script = folder.out("array.sh");
+    let (ok, stdout, stderr) = swarmsim(&[
+        "sweep",
+        "plan",
+        folder.campaign().to_str().expect("utf-8"),
+        "--out",
+        out.to_str().expect("utf-8"),
+        "--tasks",
+        "3",
+        "--slurm",
+        script.to_str().expect("utf-8"),
+    ]);
+    assert!(ok, "{stdout}{stderr}");
+    assert!(stdout.contains("3 design points x 2 replicates = 6 runs"), "{stdout}");
+    let text = std::fs::read_to_string(&script).expect("script");
+    assert!(text.contains("#SBATCH --array=0-2"), "{text}");
+    let mut sbatch = Command::new("sbatch")
+        .arg("--wait")
+        .arg(&script)
+        .env("SLURM_CONF", &cluster.conf)
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("sbatch");
+    let started = Instant::now();
+    let status = loop {
+        if let Some(status) = sbatch.try_wait().expect("wait") {
+            break status;
+        }
+        if started.elapsed() > Duration::from_secs(180) {
+            let _ = sbatch.kill();
+            let _ = Command::new("scancel").arg("--user=root").env("SLURM_CONF", &cluster.conf).status();
+            panic!("the array job did not finish in 180 s; see {}", cluster_dir.display());
+        }
+        std::thread::sleep(Duration::from_millis(100));
+    };
+    let output = sbatch.wait_with_output().expect("sbatch output");
+    assert!(status.success(), "sbatch: {}{}", String::from_utf8_lossy(&output.stdout), String::from_utf8_lossy(&output.stderr));
+    let logs: Vec<String> = std::fs::read_dir(out.join("slurm"))
+        .expect("task logs")
+        .flatten()
+        .map(|e| std::fs::read_to_string(e.path()).unwrap_or_default())
+        .collect();
+    assert_eq!(logs.len(), 3, "one log per array task: {logs:?}");
+    for shard in 0..3 {
+        assert!(logs.iter().any(|l| l.contains(&format!("(shard {shard}/3): 2 runs"))), "{logs:?}");
+    }
+    let (ok, stdout, stderr) = swarmsim(&["sweep", "merge", out.to_str().expect("utf-8")]);
+    assert!(ok, "{stdout}{stderr}");
+    let (ok, stdout, stderr) = folder.sweep("local", &["--jobs", "2"]);
+    assert!(ok, "{stdout}{stderr}");
+    let slurm = table_without_wall_time(&out);
+    assert_eq!(slurm.len(), 7);
+    assert_eq!(slurm, table_without_wall_time(&folder.out("local")));
+    drop(cluster);
+}
