@@ -92,7 +92,8 @@ impl SweepFigure {
 
     fn x_text(&self, u: f64) -> String {
         let x = if self.log_x { 10f64.powf(u) } else { u };
-        format!("{x:.3}")
+        let text = format!("{x:.3}");
+        text.trim_end_matches('0').trim_end_matches('.').to_string()
     }
 
     fn draw_line<DB: DrawingBackend>(&self, area: &DrawingArea<DB, Shift>) -> Result<(), DrawFailure> {

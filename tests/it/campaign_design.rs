@@ -56,8 +56,9 @@ num = 2
     // Replicates are innermost: runs 0..3 share point 0.
     assert_eq!(plan.runs[2].point, 0);
     assert_eq!(plan.runs[3].point, 1);
-    let text = plan.scenario_text(&plan.runs[5]);
-    assert!(text.contains("k_r = 0.1"), "{text}");
+    // Runs 6..9 are point 2: p = 0.01, k_r = 0.1, one robot.
+    let text = plan.scenario_text(&plan.runs[6]);
+    assert!(text.contains("k_r = 0.1") && text.contains("count = 1"), "{text}");
 }
 
 #[test]
