@@ -3,9 +3,7 @@
 
 use std::path::{Path, PathBuf};
 
-use crate::campaign::{
-    CampaignManifest, RESULTS_FILE, load_campaign, plan_campaign, value_text,
-};
+use crate::campaign::{CampaignManifest, RESULTS_FILE, load_campaign, plan_campaign, value_text};
 use crate::plot::{
     FigureFormat, SweepFigure, SweepReference, SweepSeries, read_sweep_series, write_figure_as,
 };
@@ -77,20 +75,32 @@ pub fn sweep_plot_command(args: &SweepPlotArgs) -> Result<(), String> {
             .map_or_else(|| key.to_string(), |a| a.label.clone())
     };
     let references = check_references(&manifest, args, &filters, &series)?;
-    let kind = if args.y.is_some() { "mean per cell" } else { "mean ± sd" };
-    let mut detail = format!(
-        "{} completed runs, {kind} over replicates",
-        series.runs
-    );
+    let kind = if args.y.is_some() {
+        "mean per cell"
+    } else {
+        "mean ± sd"
+    };
+    let mut detail = format!("{} completed runs, {kind} over replicates", series.runs);
     if series.left_out > 0 {
-        detail += &format!("; {} rows left out (not completed or filtered)", series.left_out);
+        detail += &format!(
+            "; {} rows left out (not completed or filtered)",
+            series.left_out
+        );
     }
     if !filters.is_empty() {
         let shown: Vec<String> = filters.iter().map(|(k, v)| format!("{k} = {v}")).collect();
         detail += &format!("; {}", shown.join(", "));
     }
     let figure = SweepFigure {
-        title: format!("{} over {}", args.metric, args.y.as_ref().map_or(label(&args.x), |y| format!("{} and {}", label(&args.x), label(y)))),
+        title: format!(
+            "{} over {}",
+            args.metric,
+            args.y.as_ref().map_or(label(&args.x), |y| format!(
+                "{} and {}",
+                label(&args.x),
+                label(y)
+            ))
+        ),
         detail,
         x_label: label(&args.x),
         y_label: args.y.as_deref().map_or(args.metric.clone(), label),
@@ -101,7 +111,10 @@ pub fn sweep_plot_command(args: &SweepPlotArgs) -> Result<(), String> {
     };
     let out = args.out.clone().unwrap_or_else(|| args.dir.join("plots"));
     std::fs::create_dir_all(&out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
-    let stem = args.name.clone().unwrap_or_else(|| default_stem(args, &filters));
+    let stem = args
+        .name
+        .clone()
+        .unwrap_or_else(|| default_stem(args, &filters));
     let written = write_figure_as(&figure, &out, &stem, args.format).map_err(|e| e.to_string())?;
     for path in written {
         println!("{}", path.display());
@@ -118,7 +131,13 @@ fn default_stem(args: &SweepPlotArgs, filters: &[(String, String)]) -> String {
         stem += &format!("_{k}_{v}");
     }
     stem.chars()
-        .map(|c| if c.is_ascii_alphanumeric() || c == '-' { c } else { '_' })
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || c == '-' {
+                c
+            } else {
+                '_'
+            }
+        })
         .collect()
 }
 
@@ -137,7 +156,10 @@ fn check_references(
     let plan = plan_campaign(campaign).map_err(|e| e.to_string())?;
     let axes = &plan.campaign.axes;
     let index_of = |key: &str| axes.iter().position(|a| a.key == key);
-    let y_axis = args.y.as_deref().map(|y| index_of(y).ok_or(format!("--y {y} is not an axis")));
+    let y_axis = args
+        .y
+        .as_deref()
+        .map(|y| index_of(y).ok_or(format!("--y {y} is not an axis")));
     let y_axis = y_axis.transpose()?;
     let ys: Vec<Option<f64>> = if y_axis.is_some() {
         series.ys.iter().map(|&y| Some(y)).collect()
@@ -147,9 +169,9 @@ fn check_references(
     let mut reports = Vec::new();
     for y in ys {
         let point = plan.points.iter().position(|p| {
-            let passes = filters.iter().all(|(k, v)| {
-                index_of(k).is_none_or(|a| value_text(&p.values[a]) == *v)
-            });
+            let passes = filters
+                .iter()
+                .all(|(k, v)| index_of(k).is_none_or(|a| value_text(&p.values[a]) == *v));
             let at_y = match (y_axis, y) {
                 (Some(a), Some(y)) => value_text(&p.values[a]).parse::<f64>().ok() == Some(y),
                 _ => true,
@@ -171,7 +193,9 @@ fn check_references(
                 .filter_map(|(y, r)| r.get(key).and_then(|v| v.as_f64()).map(|x| (x, *y)))
                 .collect();
             if points.is_empty() && reports.iter().all(|(_, r)| r.get(key).is_none()) {
-                return Err(format!("--check {key}: not a key of `swarmsim check --json`"));
+                return Err(format!(
+                    "--check {key}: not a key of `swarmsim check --json`"
+                ));
             }
             Ok(SweepReference {
                 label: format!("check: {key}"),

@@ -4,8 +4,8 @@
 
 use plotters::coord::Shift;
 use plotters::prelude::{
-    ChartBuilder, Circle, DashedLineSeries, DrawingArea, DrawingBackend, LineSeries,
-    PathElement, Rectangle, SeriesLabelPosition, Text, WHITE,
+    ChartBuilder, Circle, DashedLineSeries, DrawingArea, DrawingBackend, LineSeries, PathElement,
+    Rectangle, SeriesLabelPosition, Text, WHITE,
 };
 use plotters::style::{Color, IntoFont, RGBColor};
 
@@ -96,19 +96,32 @@ impl SweepFigure {
         text.trim_end_matches('0').trim_end_matches('.').to_string()
     }
 
-    fn draw_line<DB: DrawingBackend>(&self, area: &DrawingArea<DB, Shift>) -> Result<(), DrawFailure> {
+    fn draw_line<DB: DrawingBackend>(
+        &self,
+        area: &DrawingArea<DB, Shift>,
+    ) -> Result<(), DrawFailure> {
         let s = &self.series;
-        let points: Vec<(f64, f64, f64)> = s
-            .xs
-            .iter()
-            .enumerate()
-            .filter_map(|(i, &x)| s.cells.get(&(i, 0)).map(|c| (self.u(x), c.mean, c.sd)))
-            .collect();
+        let points: Vec<(f64, f64, f64)> =
+            s.xs.iter()
+                .enumerate()
+                .filter_map(|(i, &x)| s.cells.get(&(i, 0)).map(|c| (self.u(x), c.mean, c.sd)))
+                .collect();
         let us: Vec<f64> = s.xs.iter().map(|&x| self.u(x)).collect();
         let e = edges(&us);
-        let low = points.iter().map(|p| p.1 - p.2).fold(f64::INFINITY, f64::min).min(0.0);
-        let high = points.iter().map(|p| p.1 + p.2).fold(f64::NEG_INFINITY, f64::max);
-        let high = if high > low { high + 0.08 * (high - low) } else { low + 1.0 };
+        let low = points
+            .iter()
+            .map(|p| p.1 - p.2)
+            .fold(f64::INFINITY, f64::min)
+            .min(0.0);
+        let high = points
+            .iter()
+            .map(|p| p.1 + p.2)
+            .fold(f64::NEG_INFINITY, f64::max);
+        let high = if high > low {
+            high + 0.08 * (high - low)
+        } else {
+            low + 1.0
+        };
         let mut chart = ChartBuilder::on(area)
             .margin(16)
             .margin_right(32)
@@ -128,7 +141,10 @@ impl SweepFigure {
             .draw()?;
         let colour = robot_colour(0);
         chart
-            .draw_series(LineSeries::new(points.iter().map(|p| (p.0, p.1)), colour.stroke_width(2)))?
+            .draw_series(LineSeries::new(
+                points.iter().map(|p| (p.0, p.1)),
+                colour.stroke_width(2),
+            ))?
             .label("mean ± sd over runs")
             .legend(move |(x, y)| PathElement::new([(x, y), (x + 24, y)], colour.stroke_width(2)));
         // Error bars: a vertical stroke from mean - sd to mean + sd with caps 2% of the
@@ -143,7 +159,11 @@ impl SweepFigure {
             .into_iter()
             .map(move |line| PathElement::new(line, colour.stroke_width(2)))
         }))?;
-        chart.draw_series(points.iter().map(|p| Circle::new((p.0, p.1), 4, colour.filled())))?;
+        chart.draw_series(
+            points
+                .iter()
+                .map(|p| Circle::new((p.0, p.1), 4, colour.filled())),
+        )?;
         for (i, reference) in self.references.iter().enumerate() {
             let colour = reference_colour(i);
             for &(x, _) in &reference.points {
@@ -155,7 +175,9 @@ impl SweepFigure {
                         colour.stroke_width(2),
                     ))?
                     .label(&reference.label)
-                    .legend(move |(x, y)| PathElement::new([(x, y), (x + 24, y)], colour.stroke_width(2)));
+                    .legend(move |(x, y)| {
+                        PathElement::new([(x, y), (x + 24, y)], colour.stroke_width(2))
+                    });
             }
         }
         chart
@@ -168,21 +190,30 @@ impl SweepFigure {
         Ok(())
     }
 
-    fn draw_heat_map<DB: DrawingBackend>(&self, area: &DrawingArea<DB, Shift>) -> Result<(), DrawFailure> {
+    fn draw_heat_map<DB: DrawingBackend>(
+        &self,
+        area: &DrawingArea<DB, Shift>,
+    ) -> Result<(), DrawFailure> {
         let s = &self.series;
         let (plot, bar) = area.split_horizontally(area.dim_in_pixel().0 - 150);
         let us: Vec<f64> = s.xs.iter().map(|&x| self.u(x)).collect();
         let xe = edges(&us);
         let ye = edges(&s.ys);
-        let (lo, hi) = s.cells.values().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), c| {
-            (lo.min(c.mean), hi.max(c.mean))
-        });
+        let (lo, hi) = s
+            .cells
+            .values()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), c| {
+                (lo.min(c.mean), hi.max(c.mean))
+            });
         let level = |v: f64| if hi > lo { (v - lo) / (hi - lo) } else { 0.5 };
         let mut chart = ChartBuilder::on(&plot)
             .margin(16)
             .x_label_area_size(50)
             .y_label_area_size(90)
-            .build_cartesian_2d(xe[0]..*xe.last().expect("edges"), ye[0]..*ye.last().expect("edges"))?;
+            .build_cartesian_2d(
+                xe[0]..*xe.last().expect("edges"),
+                ye[0]..*ye.last().expect("edges"),
+            )?;
         let x_text = |u: &f64| self.x_text(*u);
         chart
             .configure_mesh()
@@ -201,11 +232,17 @@ impl SweepFigure {
         }))?;
         for (i, reference) in self.references.iter().enumerate() {
             let colour = reference_colour(i);
-            let line: Vec<(f64, f64)> = reference.points.iter().map(|&(x, y)| (self.u(x), y)).collect();
+            let line: Vec<(f64, f64)> = reference
+                .points
+                .iter()
+                .map(|&(x, y)| (self.u(x), y))
+                .collect();
             chart
                 .draw_series(DashedLineSeries::new(line, 10, 6, colour.stroke_width(3)))?
                 .label(&reference.label)
-                .legend(move |(x, y)| PathElement::new([(x, y), (x + 24, y)], colour.stroke_width(3)));
+                .legend(move |(x, y)| {
+                    PathElement::new([(x, y), (x + 24, y)], colour.stroke_width(3))
+                });
         }
         if !self.references.is_empty() {
             chart
@@ -224,13 +261,27 @@ impl SweepFigure {
             let f0 = k as f64 / steps as f64;
             let y0 = bottom - ((bottom - top) as f64 * (f0 + 1.0 / steps as f64)) as i32;
             let y1 = bottom - ((bottom - top) as f64 * f0) as i32;
-            bar.draw(&Rectangle::new([(20, y0), (50, y1)], density_colour(f0).filled()))?;
+            bar.draw(&Rectangle::new(
+                [(20, y0), (50, y1)],
+                density_colour(f0).filled(),
+            ))?;
         }
-        bar.draw(&Rectangle::new([(20, top), (50, bottom)], RGBColor(120, 120, 120).stroke_width(1)))?;
+        bar.draw(&Rectangle::new(
+            [(20, top), (50, bottom)],
+            RGBColor(120, 120, 120).stroke_width(1),
+        ))?;
         let font = (FONT_FAMILY, 15).into_font();
         bar.draw(&Text::new(format!("{hi:.3}"), (56, top - 6), font.clone()))?;
-        bar.draw(&Text::new(format!("{lo:.3}"), (56, bottom - 8), font.clone()))?;
-        bar.draw(&Text::new(format!("mean {}", self.metric), (4, bottom + 14), font))?;
+        bar.draw(&Text::new(
+            format!("{lo:.3}"),
+            (56, bottom - 8),
+            font.clone(),
+        ))?;
+        bar.draw(&Text::new(
+            format!("mean {}", self.metric),
+            (4, bottom + 14),
+            font,
+        ))?;
         Ok(())
     }
 }

@@ -86,11 +86,18 @@ pub fn read_sweep_series(
     for (line, record) in reader.records().enumerate() {
         let record = record.map_err(|e| read(e.to_string()))?;
         let number = |i: usize, what: &str| {
-            record[i].parse::<f64>().ok().filter(|v| v.is_finite()).ok_or_else(|| PlotError::Format {
-                path: path.to_path_buf(),
-                line: line as u64 + 2,
-                message: format!("{what} `{}` = {:?} is not a finite number", header[i], &record[i]),
-            })
+            record[i]
+                .parse::<f64>()
+                .ok()
+                .filter(|v| v.is_finite())
+                .ok_or_else(|| PlotError::Format {
+                    path: path.to_path_buf(),
+                    line: line as u64 + 2,
+                    message: format!(
+                        "{what} `{}` = {:?} is not a finite number",
+                        header[i], &record[i]
+                    ),
+                })
         };
         let kept = filters.iter().all(|&(i, v)| same_cell(&record[i], v));
         if &record[istatus] != crate::campaign::COMPLETED || !kept || record[im].is_empty() {
@@ -99,11 +106,16 @@ pub fn read_sweep_series(
         }
         let xv = number(ix, "--x")?;
         let yv = iy.map(|i| number(i, "--y")).transpose()?.unwrap_or(0.0);
-        groups.entry((xv.to_bits(), yv.to_bits())).or_default().push(number(im, "--metric")?);
+        groups
+            .entry((xv.to_bits(), yv.to_bits()))
+            .or_default()
+            .push(number(im, "--metric")?);
         runs += 1;
     }
     if runs == 0 {
-        return Err(read(format!("no completed run has a value of `{metric}` (after --where)")));
+        return Err(read(format!(
+            "no completed run has a value of `{metric}` (after --where)"
+        )));
     }
     let sorted = |pick: fn(&(u64, u64)) -> u64| {
         let mut v: Vec<f64> = groups.keys().map(|k| f64::from_bits(pick(k))).collect();
@@ -112,7 +124,11 @@ pub fn read_sweep_series(
         v
     };
     let xs = sorted(|k| k.0);
-    let ys = if iy.is_some() { sorted(|k| k.1) } else { Vec::new() };
+    let ys = if iy.is_some() {
+        sorted(|k| k.1)
+    } else {
+        Vec::new()
+    };
     let position = |v: &[f64], bits: u64| v.iter().position(|&a| a.to_bits() == bits).unwrap_or(0);
     let cells = groups
         .iter()
@@ -129,6 +145,5 @@ pub fn read_sweep_series(
 
 /// Whether a cell equals a `--where` value, as text or as the same number.
 fn same_cell(cell: &str, value: &str) -> bool {
-    cell == value
-        || matches!((cell.parse::<f64>(), value.parse::<f64>()), (Ok(a), Ok(b)) if a == b)
+    cell == value || matches!((cell.parse::<f64>(), value.parse::<f64>()), (Ok(a), Ok(b)) if a == b)
 }

@@ -17,7 +17,12 @@ fn plan(campaign: &str) -> CampaignPlan {
 fn floats(plan: &CampaignPlan, axis: usize) -> Vec<f64> {
     plan.points
         .iter()
-        .map(|p| p.values[axis].as_float().or(p.values[axis].as_integer().map(|i| i as f64)).expect("number"))
+        .map(|p| {
+            p.values[axis]
+                .as_float()
+                .or(p.values[axis].as_integer().map(|i| i as f64))
+                .expect("number")
+        })
         .collect()
 }
 
@@ -58,7 +63,10 @@ num = 2
     assert_eq!(plan.runs[3].point, 1);
     // Runs 6..9 are point 2: p = 0.01, k_r = 0.1, one robot.
     let text = plan.scenario_text(&plan.runs[6]);
-    assert!(text.contains("k_r = 0.1") && text.contains("count = 1"), "{text}");
+    assert!(
+        text.contains("k_r = 0.1") && text.contains("count = 1"),
+        "{text}"
+    );
 }
 
 #[test]
@@ -81,12 +89,20 @@ zip = "place"
     );
     assert_eq!(plan.points.len(), 6);
     for point in &plan.points {
-        let x = point.values[0].as_array().expect("pair")[0].as_float().expect("x");
+        let x = point.values[0].as_array().expect("pair")[0]
+            .as_float()
+            .expect("x");
         let radius = point.values[2].as_float().expect("radius");
-        assert!((radius - (0.3 + 0.1 * (x - 3.0))).abs() < 1e-12, "{point:?}");
+        assert!(
+            (radius - (0.3 + 0.1 * (x - 3.0))).abs() < 1e-12,
+            "{point:?}"
+        );
     }
     let text = plan.scenario_text(&plan.runs[5]);
-    assert!(text.contains("center = [5.0, 0.25]") && text.contains("radius = 0.5"), "{text}");
+    assert!(
+        text.contains("center = [5.0, 0.25]") && text.contains("radius = 0.5"),
+        "{text}"
+    );
 }
 
 #[test]
@@ -121,7 +137,11 @@ values = [1.0, 2.0]
             .map(|v| ((v - min) / (max - min) * 8.0).floor() as usize)
             .collect();
         strata.sort();
-        assert_eq!(strata, (0..8).collect::<Vec<_>>(), "axis {axis}: {values:?}");
+        assert_eq!(
+            strata,
+            (0..8).collect::<Vec<_>>(),
+            "axis {axis}: {values:?}"
+        );
     }
     // The two sampled axes are not drawn in lockstep.
     let p = floats(&plan, 0);
@@ -150,7 +170,10 @@ spacing = "log"
     );
     assert_eq!(plan.points.len(), 25);
     let values = floats(&plan, 0);
-    assert!(values.iter().all(|v| (0.001..=0.1).contains(v)), "{values:?}");
+    assert!(
+        values.iter().all(|v| (0.001..=0.1).contains(v)),
+        "{values:?}"
+    );
     // Log-uniform: about half the samples below the geometric midpoint 0.01.
     let below = values.iter().filter(|&&v| v < 0.01).count();
     assert!((5..=20).contains(&below), "{below} of 25 below 0.01");
@@ -158,15 +181,23 @@ spacing = "log"
 
 #[test]
 fn run_seeds_depend_only_on_campaign_seed_and_index() {
-    let campaign = |axes: &str| format!("scenario = \"base.toml\"\nseed = 99\nreplicates = 2\n{axes}");
-    let a = plan(&campaign("[[axis]]\nkey = \"controller.p\"\nvalues = [0.01, 0.02]\n"));
-    let b = plan(&campaign("[[axis]]\nkey = \"controller.k\"\nvalues = [3.0, 2.0]\n"));
+    let campaign =
+        |axes: &str| format!("scenario = \"base.toml\"\nseed = 99\nreplicates = 2\n{axes}");
+    let a = plan(&campaign(
+        "[[axis]]\nkey = \"controller.p\"\nvalues = [0.01, 0.02]\n",
+    ));
+    let b = plan(&campaign(
+        "[[axis]]\nkey = \"controller.k\"\nvalues = [3.0, 2.0]\n",
+    ));
     for (ra, rb) in a.runs.iter().zip(&b.runs) {
         assert_eq!(ra.seed, rb.seed);
         assert_eq!(ra.seed, run_seed(99, ra.index));
     }
     let seeds: std::collections::BTreeSet<u64> = a.runs.iter().map(|r| r.seed).collect();
     assert_eq!(seeds.len(), a.runs.len(), "replicates get distinct seeds");
-    assert!(a.scenario_text(&a.runs[1]).contains(&format!("seed = {}", a.runs[1].seed)));
+    assert!(
+        a.scenario_text(&a.runs[1])
+            .contains(&format!("seed = {}", a.runs[1].seed))
+    );
     assert!(Path::new(&a.campaign.scenario_path).ends_with("base.toml"));
 }

@@ -88,7 +88,12 @@ pub const WALL_COLUMNS: [&str; 2] = ["wall_time_s", "robot_steps_per_s"];
 /// `dir/results.csv` as rows of cells, wall-clock columns removed.
 pub fn table_without_wall_time(dir: &Path) -> Vec<Vec<String>> {
     let mut reader = csv::Reader::from_path(dir.join("results.csv")).expect("results.csv");
-    let header: Vec<String> = reader.headers().expect("header").iter().map(String::from).collect();
+    let header: Vec<String> = reader
+        .headers()
+        .expect("header")
+        .iter()
+        .map(String::from)
+        .collect();
     let keep: Vec<usize> = (0..header.len())
         .filter(|&i| !WALL_COLUMNS.contains(&header[i].as_str()))
         .collect();

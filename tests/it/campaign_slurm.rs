@@ -53,7 +53,11 @@ fn a_slurm_job_array_merges_to_the_local_table() {
     if Command::new("sbatch").arg("--version").output().is_err() {
         return skip("sbatch not found (install slurm-wlm and munge; .ci/run does)");
     }
-    let uid = Command::new("id").arg("-u").output().map(|o| o.stdout).unwrap_or_default();
+    let uid = Command::new("id")
+        .arg("-u")
+        .output()
+        .map(|o| o.stdout)
+        .unwrap_or_default();
     if String::from_utf8_lossy(&uid).trim() != "0" {
         return skip("the local cluster needs root");
     }
@@ -91,7 +95,10 @@ mem = "200M"
         script.to_str().expect("utf-8"),
     ]);
     assert!(ok, "{stdout}{stderr}");
-    assert!(stdout.contains("3 design points x 2 replicates = 6 runs"), "{stdout}");
+    assert!(
+        stdout.contains("3 design points x 2 replicates = 6 runs"),
+        "{stdout}"
+    );
     let text = std::fs::read_to_string(&script).expect("script");
     assert!(text.contains("#SBATCH --array=0-2"), "{text}");
     let mut sbatch = Command::new("sbatch")
@@ -109,13 +116,24 @@ mem = "200M"
         }
         if started.elapsed() > Duration::from_secs(180) {
             let _ = sbatch.kill();
-            let _ = Command::new("scancel").arg("--user=root").env("SLURM_CONF", &cluster.conf).status();
-            panic!("the array job did not finish in 180 s; see {}", cluster_dir.display());
+            let _ = Command::new("scancel")
+                .arg("--user=root")
+                .env("SLURM_CONF", &cluster.conf)
+                .status();
+            panic!(
+                "the array job did not finish in 180 s; see {}",
+                cluster_dir.display()
+            );
         }
         std::thread::sleep(Duration::from_millis(100));
     };
     let output = sbatch.wait_with_output().expect("sbatch output");
-    assert!(status.success(), "sbatch: {}{}", String::from_utf8_lossy(&output.stdout), String::from_utf8_lossy(&output.stderr));
+    assert!(
+        status.success(),
+        "sbatch: {}{}",
+        String::from_utf8_lossy(&output.stdout),
+        String::from_utf8_lossy(&output.stderr)
+    );
     let logs: Vec<String> = std::fs::read_dir(out.join("slurm"))
         .expect("task logs")
         .flatten()
@@ -123,7 +141,11 @@ mem = "200M"
         .collect();
     assert_eq!(logs.len(), 3, "one log per array task: {logs:?}");
     for shard in 0..3 {
-        assert!(logs.iter().any(|l| l.contains(&format!("(shard {shard}/3): 2 runs"))), "{logs:?}");
+        assert!(
+            logs.iter()
+                .any(|l| l.contains(&format!("(shard {shard}/3): 2 runs"))),
+            "{logs:?}"
+        );
     }
     let (ok, stdout, stderr) = swarmsim(&["sweep", "merge", out.to_str().expect("utf-8")]);
     assert!(ok, "{stdout}{stderr}");

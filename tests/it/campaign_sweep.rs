@@ -5,7 +5,9 @@
 use std::process::Command;
 use std::time::{Duration, Instant};
 
-use crate::campaign_fixture::{CampaignFolder, SPAWN_SCENARIO, column, shipped, table_without_wall_time};
+use crate::campaign_fixture::{
+    CampaignFolder, SPAWN_SCENARIO, column, shipped, table_without_wall_time,
+};
 use crate::common::swarmsim;
 
 /// 2 x 2 points x 3 replicates of the paper's trap channel, short runs.
@@ -57,7 +59,12 @@ fn workers_and_shards_give_the_table_of_one_worker() {
     // The trapped p = 0.15 runs and the passing p = 0.015 runs are told apart.
     let trapped = column(&one, "trapped.count");
     let p = column(&one, "controller.p");
-    assert!(p.iter().zip(&trapped).any(|(p, t)| *p == "0.015" && *t == "0"), "{one:?}");
+    assert!(
+        p.iter()
+            .zip(&trapped)
+            .any(|(p, t)| *p == "0.015" && *t == "0"),
+        "{one:?}"
+    );
 }
 
 #[test]
@@ -113,8 +120,14 @@ fn a_killed_sweep_resumes_to_the_same_table() {
     child.kill().expect("kill the sweep");
     child.wait().expect("reap");
     let done_before = complete();
-    assert!((3..12).contains(&done_before), "killed after {done_before} runs");
-    assert!(!out.join("results.csv").exists(), "a killed sweep has not merged");
+    assert!(
+        (3..12).contains(&done_before),
+        "killed after {done_before} runs"
+    );
+    assert!(
+        !out.join("results.csv").exists(),
+        "a killed sweep has not merged"
+    );
     let (ok, stdout, stderr) = folder.sweep("killed", &["--jobs", "2"]);
     assert!(ok, "{stdout}{stderr}");
     let skipped: usize = stdout
@@ -129,25 +142,43 @@ fn a_killed_sweep_resumes_to_the_same_table() {
         .flatten()
         .filter(|e| e.file_name().to_string_lossy().starts_with('.'))
         .collect();
-    assert!(leftovers.is_empty(), "staging directories left: {leftovers:?}");
+    assert!(
+        leftovers.is_empty(),
+        "staging directories left: {leftovers:?}"
+    );
     let (ok, stdout, stderr) = folder.sweep("fresh", &["--jobs", "2"]);
     assert!(ok, "{stdout}{stderr}");
-    assert_eq!(table_without_wall_time(&out), table_without_wall_time(&folder.out("fresh")));
+    assert_eq!(
+        table_without_wall_time(&out),
+        table_without_wall_time(&folder.out("fresh"))
+    );
 }
 
 #[test]
 fn a_changed_spec_reruns_and_force_reruns_everything() {
     let folder = CampaignFolder::new(&channel_campaign(1.0), None);
     let (ok, stdout, _) = folder.sweep("dir", &[]);
-    assert!(ok && stdout.contains("0 already complete, 12 completed"), "{stdout}");
+    assert!(
+        ok && stdout.contains("0 already complete, 12 completed"),
+        "{stdout}"
+    );
     let (ok, stdout, _) = folder.sweep("dir", &[]);
-    assert!(ok && stdout.contains("12 already complete, 0 completed"), "{stdout}");
+    assert!(
+        ok && stdout.contains("12 already complete, 0 completed"),
+        "{stdout}"
+    );
     let (ok, stdout, _) = folder.sweep("dir", &["--force"]);
-    assert!(ok && stdout.contains("0 already complete, 12 completed"), "{stdout}");
+    assert!(
+        ok && stdout.contains("0 already complete, 12 completed"),
+        "{stdout}"
+    );
     // A new duration changes every run's resolved scenario, so nothing is skipped.
     std::fs::write(folder.campaign(), channel_campaign(1.5)).expect("rewrite");
     let (ok, stdout, _) = folder.sweep("dir", &[]);
-    assert!(ok && stdout.contains("0 already complete, 12 completed"), "{stdout}");
+    assert!(
+        ok && stdout.contains("0 already complete, 12 completed"),
+        "{stdout}"
+    );
 }
 
 #[test]
@@ -169,19 +200,39 @@ values = [4]
     let status = column(&table, "status");
     let failed = status.iter().filter(|s| **s == "failed").count();
     let completed = status.iter().filter(|s| **s == "completed").count();
-    assert!(failed >= 1 && completed >= 1 && failed + completed == 10, "{status:?}\n{stdout}");
+    assert!(
+        failed >= 1 && completed >= 1 && failed + completed == 10,
+        "{status:?}\n{stdout}"
+    );
     let errors = column(&table, "error");
     for (s, e) in status.iter().zip(&errors) {
-        assert_eq!(*s == "failed", e.contains("cannot fit 4 robots"), "{s}: {e}");
+        assert_eq!(
+            *s == "failed",
+            e.contains("cannot fit 4 robots"),
+            "{s}: {e}"
+        );
     }
-    let first_failed = status.iter().position(|s| *s == "failed").expect("a failure");
+    let first_failed = status
+        .iter()
+        .position(|s| *s == "failed")
+        .expect("a failure");
     let run_json = std::fs::read_to_string(
-        folder.out("fail").join(format!("runs/r{first_failed:05}/run.json")),
+        folder
+            .out("fail")
+            .join(format!("runs/r{first_failed:05}/run.json")),
     )
     .expect("run.json of the failed run");
-    assert!(run_json.contains("\"status\": \"failed\"") && run_json.contains("cannot fit"), "{run_json}");
+    assert!(
+        run_json.contains("\"status\": \"failed\"") && run_json.contains("cannot fit"),
+        "{run_json}"
+    );
     // A rerun retries only the failed runs (the same seeds fail again).
     let (ok, stdout, _) = folder.sweep("fail", &[]);
     assert!(!ok);
-    assert!(stdout.contains(&format!("{completed} already complete, 0 completed, {failed} failed")), "{stdout}");
+    assert!(
+        stdout.contains(&format!(
+            "{completed} already complete, 0 completed, {failed} failed"
+        )),
+        "{stdout}"
+    );
 }
