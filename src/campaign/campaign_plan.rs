@@ -4,8 +4,8 @@
 use std::path::PathBuf;
 
 use super::axis::value_text;
-use super::campaign::Campaign;
 use super::campaign_error::CampaignError;
+use super::campaign_loader::Campaign;
 use super::design::expand_design;
 use super::run_seed::run_seed;
 use crate::plugin_registry::available_plugins;

@@ -3,9 +3,9 @@
 
 mod atomic_file;
 mod axis;
-mod campaign;
 mod campaign_error;
 mod campaign_file;
+mod campaign_loader;
 mod campaign_manifest;
 mod campaign_plan;
 mod design;
@@ -17,11 +17,11 @@ mod slurm_script;
 mod sweep_runner;
 
 pub use axis::{Axis, AxisValues, range_values, value_text};
-pub use campaign::{Campaign, load_campaign, parse_campaign};
 pub use campaign_error::CampaignError;
 pub use campaign_file::{
     AxisEntry, CampaignFile, CampaignOutput, DesignKind, SlurmSection, Spacing,
 };
+pub use campaign_loader::{Campaign, load_campaign, parse_campaign};
 pub use campaign_manifest::{CampaignManifest, MANIFEST_FILE, ManifestAxis, ManifestRun};
 pub use campaign_plan::{CampaignPlan, DesignPoint, RunSpec, plan_campaign};
 pub use design::expand_design;
