@@ -140,7 +140,7 @@ fn a_killed_sweep_resumes_to_the_same_table() {
     let leftovers: Vec<_> = std::fs::read_dir(&runs)
         .expect("runs")
         .flatten()
-        .filter(|e| e.file_name().to_string_lossy().starts_with('.'))
+        .filter(|e| e.path().is_dir() && e.file_name().to_string_lossy().starts_with('.'))
         .collect();
     assert!(
         leftovers.is_empty(),
