@@ -208,7 +208,7 @@ values = [4]
     for (s, e) in status.iter().zip(&errors) {
         assert_eq!(
             *s == "failed",
-            e.contains("cannot fit 4 robots"),
+            e.contains("4 robots 0.25 m apart"),
             "{s}: {e}"
         );
     }
@@ -223,7 +223,7 @@ values = [4]
     )
     .expect("run.json of the failed run");
     assert!(
-        run_json.contains("\"status\": \"failed\"") && run_json.contains("cannot fit"),
+        run_json.contains("\"status\": \"failed\"") && run_json.contains("4 robots 0.25 m apart"),
         "{run_json}"
     );
     // A rerun retries only the failed runs (the same seeds fail again).
