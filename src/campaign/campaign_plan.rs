@@ -2,13 +2,13 @@
 //! and its resolved scenario, every point validated before anything runs.
 
 use std::path::PathBuf;
+use swarmsim_api::Plugin;
 
 use super::axis::value_text;
 use super::campaign_error::CampaignError;
 use super::campaign_loader::Campaign;
 use super::design::expand_design;
 use super::run_seed::run_seed;
-use crate::plugin_registry::available_plugins;
 use crate::scenario::{
     KeyOverrideError, Scenario, ScenarioError, ScenarioOverrides, apply_overrides, parse_scenario,
 };
@@ -86,8 +86,12 @@ impl CampaignPlan {
 }
 
 /// Expands the design and validates every point, so a bad value fails the campaign
-/// before any run starts.
-pub fn plan_campaign(campaign: Campaign) -> Result<CampaignPlan, CampaignError> {
+/// before any run starts; `plugins` (the list the runs will use) check axes inside
+/// `[plugins]`.
+pub fn plan_campaign(
+    campaign: Campaign,
+    plugins: &[Box<dyn Plugin>],
+) -> Result<CampaignPlan, CampaignError> {
     let base: toml::Table = campaign
         .scenario_source
         .parse()
@@ -135,7 +139,7 @@ pub fn plan_campaign(campaign: Campaign) -> Result<CampaignPlan, CampaignError> 
         points,
         runs,
     };
-    validate_points(&plan)?;
+    validate_points(&plan, plugins)?;
     Ok(plan)
 }
 
@@ -163,10 +167,10 @@ fn key_error(campaign: &Campaign, e: &KeyOverrideError) -> CampaignError {
 
 /// Loads every point's scenario (its first replicate); with an axis inside
 /// `[plugins]`, also builds its world, since plugins check their own keys there.
-fn validate_points(plan: &CampaignPlan) -> Result<(), CampaignError> {
+fn validate_points(plan: &CampaignPlan, plugins: &[Box<dyn Plugin>]) -> Result<(), CampaignError> {
     let axes = &plan.campaign.axes;
     let builds_world = axes.iter().any(|a| a.key.starts_with("plugins."));
-    let plugins = builds_world.then(available_plugins);
+    let plugins = builds_world.then_some(plugins);
     let replicates = plan.campaign.file.replicates as usize;
     for (p, point) in plan.points.iter().enumerate() {
         let run = plan.runs[p * replicates];

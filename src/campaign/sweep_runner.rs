@@ -6,6 +6,7 @@ use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::mpsc;
 use std::time::Instant;
+use swarmsim_api::Plugin;
 
 use indicatif::{ProgressBar, ProgressStyle};
 
@@ -14,7 +15,6 @@ use super::campaign_manifest::CampaignManifest;
 use super::campaign_plan::{CampaignPlan, RunSpec};
 use super::run_outcome::{COMPLETED, FAILED, OUTCOME_FILE, RunOutcome, spec_hash};
 use super::shard::Shard;
-use crate::plugin_registry::available_plugins;
 use crate::record::{RunDirectory, RunSummary};
 use crate::sim::{Simulation, SimulationOptions, init_thread_pool};
 
@@ -58,6 +58,7 @@ pub fn runs_dir(out: &Path) -> PathBuf {
 /// Runs the selected, incomplete runs of `plan`.
 pub fn run_sweep(
     plan: &CampaignPlan,
+    plugins: &[Box<dyn Plugin>],
     options: &SweepOptions,
 ) -> Result<SweepReport, CampaignError> {
     let start = Instant::now();
@@ -100,11 +101,10 @@ pub fn run_sweep(
             let sender = sender.clone();
             let (next, pending, runs) = (&next, &pending, &runs);
             scope.spawn(move || {
-                let plugins = available_plugins();
                 loop {
                     let i = next.fetch_add(1, Ordering::Relaxed);
                     let Some(run) = pending.get(i) else { break };
-                    let result = execute_run(plan, run, runs, &plugins);
+                    let result = execute_run(plan, run, runs, plugins);
                     if sender.send((plan.run_id(run.index), result)).is_err() {
                         break;
                     }
@@ -175,7 +175,7 @@ fn execute_run(
     plan: &CampaignPlan,
     run: &RunSpec,
     runs: &Path,
-    plugins: &[Box<dyn swarmsim_api::Plugin>],
+    plugins: &[Box<dyn Plugin>],
 ) -> Result<f64, String> {
     let id = plan.run_id(run.index);
     let text = plan.scenario_text(run);
@@ -237,17 +237,10 @@ fn simulate(
     plan: &CampaignPlan,
     run: &RunSpec,
     output_dir: Option<PathBuf>,
-    plugins: &[Box<dyn swarmsim_api::Plugin>],
+    plugins: &[Box<dyn Plugin>],
 ) -> Result<RunSummary, String> {
     let scenario = plan.scenario(run).map_err(|e| e.to_string())?;
-    let mut sim = Simulation::new(
-        &scenario,
-        plugins,
-        SimulationOptions {
-            output_dir,
-            time_stages: false,
-        },
-    )
-    .map_err(|e| e.to_string())?;
+    let mut sim = Simulation::new(&scenario, plugins, SimulationOptions { output_dir })
+        .map_err(|e| e.to_string())?;
     sim.run(|_| {}).map_err(|e| e.to_string())
 }

@@ -2,6 +2,7 @@
 //! runner, merge its runs into one table, plot the table.
 
 use std::path::{Path, PathBuf};
+use swarmsim_api::Plugin;
 
 use crate::campaign::{
     AxisValues, CampaignPlan, MergeReport, Shard, ShardCommand, SweepOptions, commands_file,
@@ -82,15 +83,17 @@ pub struct SweepMergeArgs {
 }
 
 /// Runs `swarmsim sweep`.
-pub fn sweep_command(args: &SweepArgs) -> Result<(), String> {
+pub fn sweep_command(args: &SweepArgs, plugins: &[Box<dyn Plugin>]) -> Result<(), String> {
     match &args.action {
-        Some(SweepAction::Plan(plan)) => plan_command(plan),
+        Some(SweepAction::Plan(plan)) => plan_command(plan, plugins),
         Some(SweepAction::Merge(merge)) => {
             let report = merge_results(&merge.dir).map_err(|e| e.to_string())?;
             merge_verdict(&report)
         }
-        Some(SweepAction::Plot(plot)) => super::sweep_plot_command::sweep_plot_command(plot),
-        None => run_command(&args.run),
+        Some(SweepAction::Plot(plot)) => {
+            super::sweep_plot_command::sweep_plot_command(plot, plugins)
+        }
+        None => run_command(&args.run, plugins),
     }
 }
 
@@ -101,12 +104,12 @@ fn default_out(campaign: &Path) -> PathBuf {
     PathBuf::from("runs").join(stem)
 }
 
-fn planned(campaign: &Path) -> Result<CampaignPlan, String> {
+fn planned(campaign: &Path, plugins: &[Box<dyn Plugin>]) -> Result<CampaignPlan, String> {
     let campaign = load_campaign(campaign).map_err(|e| e.to_string())?;
-    plan_campaign(campaign).map_err(|e| e.to_string())
+    plan_campaign(campaign, plugins).map_err(|e| e.to_string())
 }
 
-fn run_command(args: &SweepRunArgs) -> Result<(), String> {
+fn run_command(args: &SweepRunArgs, plugins: &[Box<dyn Plugin>]) -> Result<(), String> {
     let campaign = args.campaign.as_ref().expect("clap requires the campaign");
     let shard = match &args.shard {
         Some(text) => Some(Shard::parse(text).map_err(|e| e.to_string())?),
@@ -117,10 +120,11 @@ fn run_command(args: &SweepRunArgs) -> Result<(), String> {
         Some(n) => n,
         None => std::thread::available_parallelism().map_or(1, |n| n.get()),
     };
-    let plan = planned(campaign)?;
+    let plan = planned(campaign, plugins)?;
     let out = args.out.clone().unwrap_or_else(|| default_out(campaign));
     let report = run_sweep(
         &plan,
+        plugins,
         &SweepOptions {
             out: out.clone(),
             jobs,
@@ -187,8 +191,8 @@ fn merge_verdict(report: &MergeReport) -> Result<(), String> {
     }
 }
 
-fn plan_command(args: &SweepPlanArgs) -> Result<(), String> {
-    let plan = planned(&args.campaign)?;
+fn plan_command(args: &SweepPlanArgs, plugins: &[Box<dyn Plugin>]) -> Result<(), String> {
+    let plan = planned(&args.campaign, plugins)?;
     let campaign = &plan.campaign;
     println!(
         "{}: {} design points x {} replicates = {} runs of {}",

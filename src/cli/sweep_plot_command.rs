@@ -2,6 +2,7 @@
 //! bars over replicates) or two (heat map), with `swarmsim check` bounds overlaid.
 
 use std::path::{Path, PathBuf};
+use swarmsim_api::Plugin;
 
 use crate::campaign::{CampaignManifest, RESULTS_FILE, load_campaign, plan_campaign, value_text};
 use crate::plot::{
@@ -45,7 +46,7 @@ pub struct SweepPlotArgs {
 }
 
 /// Runs `swarmsim sweep plot`.
-pub fn sweep_plot_command(args: &SweepPlotArgs) -> Result<(), String> {
+pub fn sweep_plot_command(args: &SweepPlotArgs, plugins: &[Box<dyn Plugin>]) -> Result<(), String> {
     let filters: Vec<(String, String)> = args
         .filters
         .iter()
@@ -74,7 +75,7 @@ pub fn sweep_plot_command(args: &SweepPlotArgs) -> Result<(), String> {
             .find(|a| a.key == key)
             .map_or_else(|| key.to_string(), |a| a.label.clone())
     };
-    let references = check_references(&manifest, args, &filters, &series)?;
+    let references = check_references(&manifest, args, &filters, &series, plugins)?;
     let kind = if args.y.is_some() {
         "mean per cell"
     } else {
@@ -148,12 +149,13 @@ fn check_references(
     args: &SweepPlotArgs,
     filters: &[(String, String)],
     series: &SweepSeries,
+    plugins: &[Box<dyn Plugin>],
 ) -> Result<Vec<SweepReference>, String> {
     if args.checks.is_empty() {
         return Ok(Vec::new());
     }
     let campaign = load_campaign(Path::new(&manifest.campaign)).map_err(|e| e.to_string())?;
-    let plan = plan_campaign(campaign).map_err(|e| e.to_string())?;
+    let plan = plan_campaign(campaign, plugins).map_err(|e| e.to_string())?;
     let axes = &plan.campaign.axes;
     let index_of = |key: &str| axes.iter().position(|a| a.key == key);
     let y_axis = args

@@ -1,5 +1,10 @@
 //! Replaces scenario values by dotted key path (`controller.p`, `obstacles.1.center`)
 //! in the raw TOML document, before the loader validates it.
+//!
+//! This is the one implementation of dotted scenario overrides: campaign axes use it, and
+//! every other caller that varies a scenario by key (bindings, scripts built on the
+//! library) should call [`apply_overrides`] or [`override_text`] rather than edit TOML
+//! itself, so that key paths, index syntax and error messages stay the same everywhere.
 
 use std::fmt;
 
