@@ -5,6 +5,7 @@ pub mod campaign;
 pub mod cli;
 pub mod control;
 mod default_plugins;
+pub mod expect;
 pub mod geometry;
 pub mod physics;
 pub mod plot;

@@ -8,7 +8,7 @@ use swarmsim_api::Plugin;
 
 use super::{
     Cli, Command, InterruptSignal, bench_command, check_command, human_summary, plot_command,
-    plugins_command, replay_command, run_command, sweep_command, write_stdout,
+    plugins_command, replay_command, run_command, sweep_command, test_command, write_stdout,
 };
 
 /// Parses the command line and runs it with `plugins` (for example
@@ -44,6 +44,14 @@ pub fn main_with(plugins: Vec<Box<dyn Plugin>>) -> ExitCode {
         Command::Replay(args) => finish(replay_command(&args)),
         Command::Sweep(args) => finish(sweep_command(&args, &plugins)),
         Command::Plugins => finish(plugins_command(&plugins)),
+        Command::Test(args) => match test_command(&args, &plugins) {
+            Ok(report) if report.all_passed() => ExitCode::SUCCESS,
+            Ok(_) => ExitCode::FAILURE,
+            Err(message) => {
+                eprintln!("error: {message}");
+                ExitCode::from(2)
+            }
+        },
     }
 }
 

@@ -11,6 +11,7 @@ mod run_command;
 mod stdout_text;
 mod sweep_command;
 mod sweep_plot_command;
+mod test_command;
 
 use std::path::PathBuf;
 
@@ -29,6 +30,7 @@ pub use sweep_command::{
     SweepAction, SweepArgs, SweepMergeArgs, SweepPlanArgs, SweepRunArgs, sweep_command,
 };
 pub use sweep_plot_command::SweepPlotArgs;
+pub use test_command::{TestReport, result_lines, test_command};
 
 /// swarmsim: potential-field navigation of disk robots among strictly convex obstacles.
 #[derive(Parser, Debug)]
@@ -57,6 +59,9 @@ pub enum Command {
     Sweep(SweepArgs),
     /// List the available plugins with an example configuration each.
     Plugins,
+    /// Run every scenario with an `[expect]` table under PATH... and check its conditions;
+    /// exits 0 only if all pass.
+    Test(TestArgs),
 }
 
 /// Arguments of `swarmsim run`.
@@ -107,4 +112,24 @@ pub fn threads_arg(text: &str) -> Result<usize, String> {
             "`{text}` is not a thread count (a whole number, at least 1)"
         )),
     }
+}
+
+/// Arguments of `swarmsim test`.
+#[derive(clap::Args, Debug, Clone)]
+pub struct TestArgs {
+    /// Scenario files, or directories searched recursively for `*.toml`.
+    #[arg(required = true)]
+    pub paths: Vec<PathBuf>,
+    /// Also write a JUnit XML report to FILE.
+    #[arg(long, value_name = "FILE")]
+    pub junit: Option<PathBuf>,
+    /// Scenarios run side by side, each on one thread [default: all cores].
+    #[arg(long, value_name = "N")]
+    pub jobs: Option<usize>,
+    /// Rewrite each `[expect]` table to the measured values (in place; prints a diff).
+    #[arg(long)]
+    pub bless: bool,
+    /// Only scenarios whose path or name contains TEXT.
+    #[arg(long, value_name = "TEXT")]
+    pub filter: Option<String>,
 }

@@ -8,8 +8,9 @@ use swarmsim_api::Plugin;
 
 use super::RunArgs;
 use super::interrupt_signal::InterruptSignal;
+use crate::expect::evaluate_summary;
 use crate::record::{RunDirectory, RunStatus, RunSummary};
-use crate::scenario::{ScenarioOverrides, load_scenario};
+use crate::scenario::{ScenarioOverrides, check_scenario_expectations, load_scenario};
 use crate::sim::{Simulation, SimulationOptions, capped_threads, init_thread_pool};
 use crate::theory::run_warnings;
 
@@ -36,6 +37,8 @@ pub fn run_command(args: &RunArgs, plugins: &[Box<dyn Plugin>]) -> Result<RunOut
         seed: args.seed,
     };
     let scenario = load_scenario(&args.scenario, overrides).map_err(|e| e.to_string())?;
+    // Before the run directory exists, so a mistyped key leaves nothing behind.
+    check_scenario_expectations(&scenario, plugins).map_err(|e| e.to_string())?;
     let target = args
         .out
         .clone()
@@ -88,6 +91,7 @@ pub fn run_command(args: &RunArgs, plugins: &[Box<dyn Plugin>]) -> Result<RunOut
         .then(|| signal.received())
         .flatten();
     summary.interrupted_by = interrupted.map(|s| InterruptSignal::name(s).to_string());
+    summary.expectations = evaluate_summary(&scenario.expectations, &summary);
     let json = serde_json::to_string_pretty(&summary).map_err(|e| e.to_string())?;
     std::fs::write(directory.path().join("summary.json"), json + "\n")
         .map_err(|e| format!("cannot write summary.json: {e}"))?;
@@ -157,6 +161,24 @@ pub fn human_summary(summary: &RunSummary, out: &std::path::Path) -> String {
             "status: interrupted by {} at t = {} s\n",
             summary.interrupted_by.as_deref().unwrap_or("a signal"),
             summary.sim_time
+        );
+    }
+    if !summary.expectations.is_empty() {
+        let failed: Vec<&str> = summary
+            .expectations
+            .iter()
+            .filter(|e| !e.pass)
+            .map(|e| e.key.as_str())
+            .collect();
+        text += &format!(
+            "expectations: {} of {} hold{}\n",
+            summary.expectations.len() - failed.len(),
+            summary.expectations.len(),
+            if failed.is_empty() {
+                String::new()
+            } else {
+                format!(" (failed: {})", failed.join(", "))
+            }
         );
     }
     text + &format!("output: {}\n", out.display())

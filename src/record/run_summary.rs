@@ -55,7 +55,7 @@ pub enum RunStatus {
 }
 
 /// Everything `summary.json` holds.
-#[derive(Serialize, Clone, Debug, PartialEq)]
+#[derive(Serialize, Clone, Debug, Default, PartialEq)]
 pub struct RunSummary {
     /// Scenario name.
     pub scenario: String,
@@ -106,6 +106,10 @@ pub struct RunSummary {
     pub seed: u64,
     /// swarmsim version.
     pub swarmsim_version: String,
+    /// The scenario's `[expect]` conditions checked against this summary (absent without
+    /// an `[expect]` table).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub expectations: Vec<crate::expect::ExpectationOutcome>,
     /// Sections added by plugins.
     #[serde(flatten)]
     pub extras: std::collections::BTreeMap<String, serde_json::Value>,

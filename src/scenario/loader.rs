@@ -10,6 +10,7 @@ use crate::geometry::{
     Circle, CircumscribedPolygon, Ellipse, Obstacle, ObstacleIndex, Shape, Superellipse,
 };
 
+use super::expect_table::read_expect_table;
 use super::key_locator::{key_at, line_column, locate, written_value};
 use super::numeric_limits::{
     BYTES_PER_OBSTACLE, BYTES_PER_ROBOT, MAX_COORDINATE, MAX_LENGTH, MAX_SCENARIO_BYTES, MAX_SPEED,
@@ -85,6 +86,9 @@ pub fn parse_scenario(
 ) -> Result<Scenario, ScenarioError> {
     let mut file: ScenarioFile =
         toml::from_str(&source).map_err(|e| parse_error(path, &source, &e))?;
+    // Read before the generators run, so a malformed condition is reported at once; the
+    // keys are checked against the plugins before the run is built.
+    let expectations = read_expect_table(path, &source)?;
     let mut overridden = Vec::new();
     if let Some(duration) = overrides.duration {
         file.simulation.duration = duration;
@@ -94,12 +98,14 @@ pub fn parse_scenario(
         file.simulation.seed = seed;
         overridden.push(("simulation.seed", "--seed"));
     }
-    Checker {
+    let mut scenario = Checker {
         path,
         source: &source,
         overridden: &overridden,
     }
-    .resolve(file, source.clone())
+    .resolve(file, source.clone())?;
+    scenario.expectations = expectations;
+    Ok(scenario)
 }
 
 /// A toml error names only a span; this finds the key and the value written there.
@@ -545,6 +551,7 @@ impl Checker<'_> {
             },
             write_trajectory: file.output.trajectory,
             plugins: file.plugins,
+            expectations: Vec::new(),
         })
     }
 

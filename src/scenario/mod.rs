@@ -1,6 +1,7 @@
 //! Scenario files: the TOML schema, validation with clear errors, and generators.
 
 mod bench_scenario;
+mod expect_table;
 mod key_locator;
 mod key_override;
 mod loader;
@@ -13,6 +14,10 @@ mod spawn;
 mod validated_scenario;
 
 pub use bench_scenario::{BenchDensity, BenchScenarioParams};
+pub use expect_table::{
+    CONDITION_KEYS, check_expectation_keys, check_scenario_expectations, expectations_for,
+    is_condition_table, read_expect_table,
+};
 pub use key_locator::locate as locate_key;
 pub use key_override::{KeyOverrideError, apply_overrides, override_text};
 pub(crate) use loader::parse_error;

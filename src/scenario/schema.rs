@@ -45,6 +45,10 @@ pub struct ScenarioFile {
     /// Plugin tables, `[plugins.<name>]`; each plugin checks its own keys.
     #[serde(default)]
     pub plugins: BTreeMap<String, toml::Value>,
+    /// `[expect]`: conditions on the run's summary, read with their positions by the
+    /// loader into [`crate::scenario::Scenario::expectations`].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub expect: Option<toml::Table>,
 }
 
 /// `[simulation]`.

@@ -102,6 +102,8 @@ pub struct Scenario {
     pub write_trajectory: bool,
     /// Each `[plugins.<name>]` table, by name, for its plugin to parse.
     pub plugins: BTreeMap<String, toml::Value>,
+    /// The `[expect]` conditions, in file order; empty without the table.
+    pub expectations: Vec<crate::expect::Expectation>,
 }
 
 impl Scenario {

@@ -55,7 +55,9 @@ impl Simulation {
     ) -> Result<Self, SimError> {
         // Tools that did not size the pool get one thread per core.
         super::thread_pool::init_thread_pool(None);
-        let plugins = PluginList::select(scenario, plugins)?;
+        let selected = PluginList::select(scenario, plugins)?;
+        crate::scenario::check_scenario_expectations(scenario, plugins)?;
+        let plugins = selected;
         let info = scenario.plugin_info();
         let (robots, own) = plugins.robots(scenario, &info)?;
         let mut world = World::new();
@@ -249,6 +251,7 @@ impl Simulation {
                 .max_collider_deviation(),
             seed: self.seed,
             swarmsim_version: env!("CARGO_PKG_VERSION").to_string(),
+            expectations: Vec::new(),
             extras: self.world.resource::<SummaryExtras>().0.clone(),
         }
     }

@@ -18,6 +18,7 @@ mod collision;
 mod components;
 pub mod config_checks;
 mod csv_output;
+mod flat_summary;
 mod neighbor_grid;
 mod obstacle_field;
 mod payload;
@@ -36,6 +37,7 @@ pub use components::{
     SensedContact,
 };
 pub use csv_output::CsvOutput;
+pub use flat_summary::flatten_summary;
 pub use glam::DVec2;
 pub use neighbor_grid::NeighborGrid;
 pub use obstacle_field::{ObstacleField, Obstacles};

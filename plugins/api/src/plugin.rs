@@ -131,6 +131,14 @@ pub trait Plugin: Send + Sync {
         Ok(Vec::new())
     }
 
+    /// The dotted `summary.json` keys (as [`crate::flatten_summary`] names them) that
+    /// appear because this plugin is in the scenario: its own section's, and core keys
+    /// that exist only with what it adds. `[expect]` tables may name only these and the
+    /// core's keys, checked before anything runs.
+    fn summary_keys(&self) -> Vec<String> {
+        Vec::new()
+    }
+
     /// Parses `config` (unknown keys are errors, see [`crate::config_checks`]) and
     /// installs the plugin.
     fn build(&self, config: toml::Value, ctx: &mut PluginContext<'_>) -> Result<(), PluginError>;

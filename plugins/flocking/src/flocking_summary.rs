@@ -1,10 +1,11 @@
 //! The finish-schedule system that puts a `flocking` object into `summary.json`.
 
 use bevy_ecs::prelude::{Res, ResMut, Resource};
-use serde_json::json;
-use swarmsim_api::{RunFailure, SummaryExtras};
+use serde_json::{Value, json};
+use swarmsim_api::{RunFailure, SummaryExtras, flatten_summary};
 
 use crate::config::FlockingConfig;
+use crate::metrics::FlockMetrics;
 use crate::metrics_history::FlockMetricsHistory;
 use crate::metrics_writer::MetricsWriter;
 
@@ -15,21 +16,14 @@ pub struct SummaryConfig(pub FlockingConfig);
 /// The section name in `summary.json`.
 pub const SUMMARY_SECTION: &str = "flocking";
 
-/// Flushes `metrics.csv` and writes the `flocking` summary section: the final value of
-/// every metric at the top level, extremes over the run under `over_run`, and the
-/// configuration under `config`.
-pub fn write_flocking_summary(
-    config: Res<SummaryConfig>,
-    history: Res<FlockMetricsHistory>,
-    writer: Option<ResMut<MetricsWriter>>,
-    mut failure: ResMut<RunFailure>,
-    mut extras: ResMut<SummaryExtras>,
-) {
+/// The `flocking` section: the final value of every metric at the top level, extremes
+/// over the run under `over_run`, and the configuration under `config`.
+pub fn flocking_section(config: &FlockingConfig, history: &FlockMetricsHistory) -> Value {
     let mut section = match history.last() {
         Some(last) => serde_json::to_value(last).expect("metrics serialize"),
         None => json!({}),
     };
-    let c = config.0;
+    let c = config;
     let mean_degree_over_run = if history.rows.is_empty() {
         None
     } else {
@@ -69,8 +63,41 @@ pub fn write_flocking_summary(
             },
         }),
     );
+    section
+}
+
+/// Flushes `metrics.csv` and writes the `flocking` summary section
+/// ([`flocking_section`]).
+pub fn write_flocking_summary(
+    config: Res<SummaryConfig>,
+    history: Res<FlockMetricsHistory>,
+    writer: Option<ResMut<MetricsWriter>>,
+    mut failure: ResMut<RunFailure>,
+    mut extras: ResMut<SummaryExtras>,
+) {
+    let section = flocking_section(&config.0, &history);
     if let Some(mut writer) = writer {
         writer.flush(&mut failure);
     }
     extras.0.insert(SUMMARY_SECTION.to_string(), section);
+}
+
+/// Every dotted key with a number, boolean or optional number that the `flocking` section has, read off a section built from
+/// `example_config` (a `[plugins.flocking]` table) and one recorded state.
+pub fn flocking_summary_keys(example_config: &str) -> Vec<String> {
+    let document: toml::Table = example_config
+        .parse()
+        .expect("the example configuration is TOML");
+    let table = document["plugins"][SUMMARY_SECTION].clone();
+    let config = FlockingConfig::from_toml(table).expect("the example configuration is valid");
+    let history = FlockMetricsHistory {
+        rows: vec![(0.0, FlockMetrics::default())],
+        min_inter_robot_gap: None,
+    };
+    let summary = json!({ SUMMARY_SECTION: flocking_section(&config, &history) });
+    flatten_summary(&summary)
+        .into_iter()
+        .filter(|(_, leaf)| leaf.is_number() || leaf.is_boolean() || leaf.is_null())
+        .map(|(key, _)| key)
+        .collect()
 }

@@ -32,7 +32,9 @@ pub use bump::bump;
 pub use config::{FlockingConfig, NoiseConfig, RANGE_PER_SPACING};
 pub use flocking_control::{FlockingControl, accumulate_flocking};
 pub use flocking_law::FlockingLaw;
-pub use flocking_summary::{SUMMARY_SECTION, SummaryConfig, write_flocking_summary};
+pub use flocking_summary::{
+    SUMMARY_SECTION, SummaryConfig, flocking_section, flocking_summary_keys, write_flocking_summary,
+};
 pub use metrics::FlockMetrics;
 pub use metrics_history::{FlockMetricsHistory, MetricsSetup, record_flock_metrics};
 pub use metrics_writer::MetricsWriter;
@@ -77,6 +79,10 @@ impl Plugin for FlockingPlugin {
             "control = true    # false: metrics only, no flocking terms\n",
             "noise = { range_sd = 0.0, bearing_sd_deg = 0.0, velocity_sd = 0.0 }\n",
         )
+    }
+
+    fn summary_keys(&self) -> Vec<String> {
+        flocking_summary_keys(self.example_config())
     }
 
     fn build(&self, config: toml::Value, ctx: &mut PluginContext<'_>) -> Result<(), PluginError> {

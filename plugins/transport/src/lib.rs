@@ -48,7 +48,10 @@ pub use rim_search::{RimBlocks, RimHit};
 pub use transport_control::{TransportControl, TransportPayload, control_transport_robots};
 pub use transport_metrics::{SETTLING_BAND, TransportMetrics};
 pub use transport_robot::{PiIntegral, TransportForce, TransportRobot};
-pub use transport_summary::{SUMMARY_SECTION, TransportSetup, write_transport_summary};
+pub use transport_summary::{
+    SUMMARY_SECTION, TransportSetup, transport_section, transport_summary_keys,
+    write_transport_summary,
+};
 
 /// Rim sample spacing as a fraction of the sensing range: 5 mm for the paper's 0.5 m.
 ///
@@ -211,6 +214,10 @@ impl Plugin for TransportPlugin {
                 rotation_locked: config.payload.joint == JointKind::Revolute,
             })
             .collect())
+    }
+
+    fn summary_keys(&self) -> Vec<String> {
+        transport_summary_keys(self.example_config())
     }
 
     fn build(&self, config: toml::Value, ctx: &mut PluginContext<'_>) -> Result<(), PluginError> {

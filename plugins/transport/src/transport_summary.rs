@@ -3,7 +3,9 @@
 use bevy_ecs::prelude::{Query, Res, ResMut, Resource, With};
 use glam::DVec2;
 use serde_json::{Value, json};
-use swarmsim_api::{JointKind, PayloadShape, PayloadState, RunFailure, SummaryExtras};
+use swarmsim_api::{
+    JointKind, PayloadShape, PayloadState, RunFailure, SummaryExtras, flatten_summary,
+};
 
 use crate::config::{ControllerKind, TransportConfig};
 use crate::measure_transport::MeasuredPayload;
@@ -58,23 +60,17 @@ fn config_json(setup: &TransportSetup) -> Value {
     })
 }
 
-/// Flushes `payload.csv` and writes the `transport` summary section: the final errors,
-/// the settling time into a band of 5% of `|v_des|`, the peak robot force, collisions,
-/// clearances, the integral's peak and the configuration.
-pub fn write_transport_summary(
-    setup: Res<TransportSetup>,
-    measured: Res<MeasuredPayload>,
-    metrics: Res<TransportMetrics>,
-    writer: Option<ResMut<PayloadWriter>>,
-    mut failure: ResMut<RunFailure>,
-    payload: Query<&PayloadState, With<TransportPayload>>,
-    mut extras: ResMut<SummaryExtras>,
-) {
-    let Ok(state) = payload.single() else {
-        return;
-    };
-    let m = &*metrics;
-    let section = json!({
+/// The `transport` section for a payload in `state` measured by `metrics`, held by
+/// `robots`.
+pub fn transport_section(
+    setup: &TransportSetup,
+    metrics: &TransportMetrics,
+    state: &PayloadState,
+    payload_id: u32,
+    robots: &[u32],
+) -> Value {
+    let m = metrics;
+    json!({
         "payload_velocity_error": m.speed_error(state),
         "payload_angular_speed": state.angular_velocity.abs(),
         "settling_time": m.settled_since,
@@ -98,12 +94,53 @@ pub fn write_transport_summary(
         "final_angle": m.unwrapped_angle,
         "final_velocity": pair(state.velocity),
         "final_angular_velocity": state.angular_velocity,
-        "payload_id": measured.id,
-        "robots": measured.robots,
-        "config": config_json(&setup),
-    });
+        "payload_id": payload_id,
+        "robots": robots,
+        "config": config_json(setup),
+    })
+}
+
+/// Flushes `payload.csv` and writes the `transport` summary section: the final errors,
+/// the settling time into a band of 5% of `|v_des|`, the peak robot force, collisions,
+/// clearances, the integral's peak and the configuration.
+pub fn write_transport_summary(
+    setup: Res<TransportSetup>,
+    measured: Res<MeasuredPayload>,
+    metrics: Res<TransportMetrics>,
+    writer: Option<ResMut<PayloadWriter>>,
+    mut failure: ResMut<RunFailure>,
+    payload: Query<&PayloadState, With<TransportPayload>>,
+    mut extras: ResMut<SummaryExtras>,
+) {
+    let Ok(state) = payload.single() else {
+        return;
+    };
+    let section = transport_section(&setup, &metrics, state, measured.id, &measured.robots);
     if let Some(mut writer) = writer {
         writer.flush(&mut failure);
     }
     extras.0.insert(SUMMARY_SECTION.to_string(), section);
+}
+
+/// Every dotted key with a number, boolean or optional number that the `transport` section has, read off a section built from
+/// `example_config` (a `[plugins.transport]` table), plus the core's payload collision
+/// counts, which exist only when a payload does.
+pub fn transport_summary_keys(example_config: &str) -> Vec<String> {
+    let document: toml::Table = example_config
+        .parse()
+        .expect("the example configuration is TOML");
+    let table = document["plugins"][SUMMARY_SECTION].clone();
+    let config = TransportConfig::from_toml(&table).expect("the example configuration is valid");
+    let v_des = config.desired_velocity(DVec2::ZERO);
+    let setup = TransportSetup { config, v_des };
+    let metrics = TransportMetrics::new(v_des);
+    let section = transport_section(&setup, &metrics, &PayloadState::default(), 0, &[]);
+    let summary = json!({ SUMMARY_SECTION: section });
+    let mut keys: Vec<String> = flatten_summary(&summary)
+        .into_iter()
+        .filter(|(_, leaf)| leaf.is_number() || leaf.is_boolean() || leaf.is_null())
+        .map(|(key, _)| key)
+        .collect();
+    keys.extend(["collisions.payload_obstacle", "collisions.robot_payload"].map(String::from));
+    keys
 }

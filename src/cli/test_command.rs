@@ -1,0 +1,310 @@
+//! `swarmsim test`: runs every scenario with an `[expect]` table under the given paths
+//! on a worker pool and reports pass or fail per scenario (and as JUnit XML).
+
+use std::collections::VecDeque;
+use std::io::IsTerminal;
+use std::path::{Path, PathBuf};
+use std::sync::Mutex;
+use std::time::Instant;
+
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+
+use super::TestArgs;
+use crate::expect::{
+    BlessedFile, ScenarioTest, TestOutcome, bless_source, evaluate, file_stem, junit_xml,
+    load_for_test, run_loaded,
+};
+use swarmsim_api::Plugin;
+
+use crate::scenario::{Scenario, expectations_for};
+use crate::sim::init_thread_pool;
+
+/// What `swarmsim test` found: every result, in path order.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TestReport {
+    /// One per scenario with an `[expect]` table.
+    pub tests: Vec<ScenarioTest>,
+    /// Files skipped because they have no `[expect]` table.
+    pub skipped: usize,
+}
+
+impl TestReport {
+    /// Whether every scenario ran and met every condition.
+    pub fn all_passed(&self) -> bool {
+        self.tests.iter().all(ScenarioTest::passed)
+    }
+}
+
+/// Runs the tests with `plugins` (those `run` would build each scenario with); `Err` is a
+/// usage problem (no such path, nothing to test, a report that cannot be written),
+/// reported before or instead of results.
+pub fn test_command(args: &TestArgs, plugins: &[Box<dyn Plugin>]) -> Result<TestReport, String> {
+    let start = Instant::now();
+    let files = scenario_files(&args.paths)?;
+    let mut selected = Vec::new();
+    let mut skipped = 0;
+    for path in files {
+        match has_expect_table(&path) {
+            Some(false) => skipped += 1,
+            // Unreadable or unparsable files are tested, so their error is reported.
+            Some(true) | None => {
+                let name = file_stem(&path);
+                let wanted = args.filter.as_deref().is_none_or(|text| {
+                    path.display().to_string().contains(text) || name.contains(text)
+                });
+                if wanted {
+                    selected.push(path);
+                }
+            }
+        }
+    }
+    if selected.is_empty() {
+        let filter = args
+            .filter
+            .as_deref()
+            .map_or(String::new(), |f| format!(" matching `{f}`"));
+        return Err(format!(
+            "no scenario with an [expect] table{filter} under {}",
+            args.paths
+                .iter()
+                .map(|p| p.display().to_string())
+                .collect::<Vec<_>>()
+                .join(", ")
+        ));
+    }
+    // Each run is single-threaded; scenarios run side by side instead.
+    init_thread_pool(Some(1));
+    let jobs = args
+        .jobs
+        .filter(|&j| j > 0)
+        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
+        .min(selected.len());
+    let bar = ProgressBar::with_draw_target(
+        Some(selected.len() as u64),
+        if std::io::stderr().is_terminal() {
+            ProgressDrawTarget::stderr()
+        } else {
+            ProgressDrawTarget::hidden()
+        },
+    );
+    bar.set_style(
+        ProgressStyle::with_template("{bar:40} {pos}/{len} scenarios  {elapsed}  {msg}")
+            .expect("valid template"),
+    );
+    let mut tests = run_all(&selected, plugins, jobs, &bar);
+    bar.finish_and_clear();
+    tests.sort_by(|a, b| a.path.cmp(&b.path));
+
+    if args.bless {
+        for test in &mut tests {
+            bless(test, plugins);
+        }
+    }
+    let passed = tests.iter().filter(|t| t.passed()).count();
+    println!(
+        "{passed} passed, {} failed, of {} scenarios ({skipped} without [expect] skipped) in {:.1} s on {jobs} jobs",
+        tests.len() - passed,
+        tests.len(),
+        start.elapsed().as_secs_f64()
+    );
+    for test in tests.iter().filter(|t| !t.passed()) {
+        println!("FAILED {}", test.path.display());
+    }
+    if let Some(junit) = &args.junit {
+        std::fs::write(junit, junit_xml("swarmsim test", &tests))
+            .map_err(|e| format!("cannot write {}: {e}", junit.display()))?;
+    }
+    Ok(TestReport { tests, skipped })
+}
+
+/// Loads every scenario, then runs them largest first (robots times steps), so the
+/// longest runs do not start last; both phases share `jobs` worker threads.
+fn run_all(
+    paths: &[PathBuf],
+    plugins: &[Box<dyn Plugin>],
+    jobs: usize,
+    bar: &ProgressBar,
+) -> Vec<ScenarioTest> {
+    bar.set_message("loading");
+    let loaded: Vec<(PathBuf, Result<Scenario, String>, f64)> =
+        pool_map(paths.to_vec(), jobs, |path| {
+            let start = Instant::now();
+            let scenario = load_for_test(&path);
+            let load_time = start.elapsed().as_secs_f64();
+            (path, scenario, load_time)
+        });
+    let mut work: Vec<_> = loaded.into_iter().collect();
+    work.sort_by_key(|(_, scenario, _)| {
+        std::cmp::Reverse(
+            scenario
+                .as_ref()
+                .map_or(0, |s| s.robots.len() as u64 * s.steps),
+        )
+    });
+    bar.set_message("running");
+    pool_map(work, jobs, |(path, scenario, load_time)| {
+        let start = Instant::now();
+        let (name, outcome) = match scenario {
+            Ok(scenario) => (scenario.name.clone(), run_loaded(&scenario, plugins)),
+            Err(e) => (file_stem(&path), TestOutcome::Error(e)),
+        };
+        let test = ScenarioTest {
+            path,
+            name,
+            wall_time_s: load_time + start.elapsed().as_secs_f64(),
+            outcome,
+        };
+        bar.suspend(|| print!("{}", result_lines(&test)));
+        bar.inc(1);
+        test
+    })
+}
+
+/// Runs `f` on every item on `jobs` threads; results come back in completion order.
+fn pool_map<T: Send, R: Send>(items: Vec<T>, jobs: usize, f: impl Fn(T) -> R + Sync) -> Vec<R> {
+    let queue = Mutex::new(VecDeque::from(items));
+    let results = Mutex::new(Vec::new());
+    std::thread::scope(|scope| {
+        for _ in 0..jobs.max(1) {
+            scope.spawn(|| {
+                loop {
+                    let next = queue.lock().expect("queue lock").pop_front();
+                    let Some(item) = next else { break };
+                    let result = f(item);
+                    results.lock().expect("results lock").push(result);
+                }
+            });
+        }
+    });
+    results.into_inner().expect("results lock")
+}
+
+/// `pass  name (path)  1.23 s`, then one line per failed condition.
+pub fn result_lines(test: &ScenarioTest) -> String {
+    let verdict = if test.passed() { "pass" } else { "FAIL" };
+    let mut text = format!(
+        "{verdict}  {}  ({})  {:.2} s\n",
+        test.name,
+        test.path.display(),
+        test.wall_time_s
+    );
+    match &test.outcome {
+        TestOutcome::Error(message) => text += &format!("      error: {message}\n"),
+        TestOutcome::Ran { .. } => {
+            for o in test.failures() {
+                text += &format!(
+                    "      `{}`: expected {} (as written: {}), measured {}\n",
+                    o.key,
+                    o.condition,
+                    o.expected,
+                    o.measured_text()
+                );
+            }
+        }
+    }
+    text
+}
+
+/// Rewrites the scenario's `[expect]` table to what it measured, prints a diff of the
+/// file, and re-checks the new conditions against the same run.
+fn bless(test: &mut ScenarioTest, plugins: &[Box<dyn Plugin>]) {
+    let TestOutcome::Ran { summary, .. } = &test.outcome else {
+        println!("not blessed: {} (it did not run)", test.path.display());
+        return;
+    };
+    let path = test.path.clone();
+    let result = std::fs::read_to_string(&path)
+        .map_err(|e| format!("cannot read: {e}"))
+        .and_then(|source| {
+            let blessed = bless_source(&source, summary).map_err(|e| e.to_string())?;
+            Ok((source, blessed))
+        });
+    let (source, blessed) = match result {
+        Ok(pair) => pair,
+        Err(e) => {
+            println!("not blessed: {}: {e}", path.display());
+            return;
+        }
+    };
+    let BlessedFile {
+        text, not_blessed, ..
+    } = &blessed;
+    for key in not_blessed {
+        println!(
+            "not blessed: {}: `{key}` has no measured number to bless to",
+            path.display()
+        );
+    }
+    if *text != source {
+        if let Err(e) = std::fs::write(&path, text) {
+            println!("not blessed: cannot write {}: {e}", path.display());
+            return;
+        }
+        let name = path.display().to_string();
+        print!(
+            "{}",
+            similar::TextDiff::from_lines(&source, text)
+                .unified_diff()
+                .context_radius(1)
+                .header(&name, &name)
+        );
+    }
+    // The file now says what the run measured; check it says so.
+    let enabled: Vec<String> = text
+        .parse::<toml::Table>()
+        .ok()
+        .and_then(|t| {
+            t.get("plugins")?
+                .as_table()
+                .map(|p| p.keys().cloned().collect())
+        })
+        .unwrap_or_default();
+    let recheck = expectations_for(&path, text, enabled.iter().map(String::as_str), plugins)
+        .map_err(|e| e.to_string());
+    test.outcome = match recheck {
+        Ok(expectations) => TestOutcome::Ran {
+            outcomes: evaluate(&expectations, summary),
+            summary: summary.clone(),
+        },
+        Err(e) => TestOutcome::Error(e),
+    };
+}
+
+/// The files under `paths`: files as given, directories searched recursively for
+/// `*.toml`, in path order.
+fn scenario_files(paths: &[PathBuf]) -> Result<Vec<PathBuf>, String> {
+    let mut files = Vec::new();
+    for path in paths {
+        if path.is_dir() {
+            collect_toml(path, &mut files)
+                .map_err(|e| format!("cannot read directory {}: {e}", path.display()))?;
+        } else if path.is_file() {
+            files.push(path.clone());
+        } else {
+            return Err(format!("{}: no such file or directory", path.display()));
+        }
+    }
+    files.sort();
+    files.dedup();
+    Ok(files)
+}
+
+fn collect_toml(dir: &Path, files: &mut Vec<PathBuf>) -> std::io::Result<()> {
+    for entry in std::fs::read_dir(dir)? {
+        let path = entry?.path();
+        if path.is_dir() {
+            collect_toml(&path, files)?;
+        } else if path.extension().is_some_and(|e| e == "toml") {
+            files.push(path);
+        }
+    }
+    Ok(())
+}
+
+/// Whether the file has a top-level `[expect]` table; `None` when it cannot be read as
+/// TOML (the test then reports why).
+fn has_expect_table(path: &Path) -> Option<bool> {
+    let text = std::fs::read_to_string(path).ok()?;
+    let table: toml::Table = text.parse().ok()?;
+    Some(table.contains_key("expect"))
+}

@@ -1,0 +1,62 @@
+//! Which summary keys an `[expect]` table may name, known before anything runs.
+
+use std::collections::{BTreeMap, BTreeSet};
+
+use serde_json::Value;
+use swarmsim_api::{Plugin, flatten_summary};
+
+use crate::record::RunSummary;
+
+/// The keys a scenario's summary will have, and those it would have with plugins it
+/// does not enable.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct SummaryKeys {
+    /// Keys the summary will have: the core's and those of the enabled plugins.
+    pub available: BTreeSet<String>,
+    /// Keys of linked plugins the scenario does not enable, with the plugin's name.
+    pub of_disabled_plugins: BTreeMap<String, &'static str>,
+}
+
+/// Whether a summary leaf is something a condition can test: a number, a boolean, or an
+/// optional number (`null` until measured).
+pub fn is_testable(leaf: &Value) -> bool {
+    leaf.is_number() || leaf.is_boolean() || leaf.is_null()
+}
+
+/// The core's testable keys, read off the structure of an empty [`RunSummary`].
+pub fn core_summary_keys() -> Vec<String> {
+    let template = serde_json::to_value(RunSummary::default()).expect("the summary serializes");
+    flatten_summary(&template)
+        .into_iter()
+        .filter(|(_, leaf)| is_testable(leaf))
+        .map(|(key, _)| key)
+        .collect()
+}
+
+impl SummaryKeys {
+    /// The keys for a scenario that enables the plugins named `enabled`, out of the
+    /// linked `plugins` (those [`Plugin::always_built`] count as enabled).
+    pub fn for_plugins<'a>(
+        enabled: impl IntoIterator<Item = &'a str>,
+        plugins: &[Box<dyn Plugin>],
+    ) -> Self {
+        let enabled: BTreeSet<&str> = enabled.into_iter().collect();
+        let mut keys = SummaryKeys {
+            available: core_summary_keys().into_iter().collect(),
+            of_disabled_plugins: BTreeMap::new(),
+        };
+        for plugin in plugins {
+            for key in plugin.summary_keys() {
+                if plugin.always_built() || enabled.contains(plugin.name()) {
+                    keys.available.insert(key);
+                } else if !keys.available.contains(&key) {
+                    keys.of_disabled_plugins.insert(key, plugin.name());
+                }
+            }
+        }
+        // A key two plugins add is available when either is enabled.
+        keys.of_disabled_plugins
+            .retain(|key, _| !keys.available.contains(key));
+        keys
+    }
+}

@@ -1,0 +1,272 @@
+//! Reads the `[expect]` table: dotted summary keys with an exact value, a bound or a
+//! tolerance each, checked against the keys the summary will have.
+
+use std::ops::Range;
+use std::path::Path;
+
+use toml_edit::{Item, TableLike, Value};
+
+use super::key_locator::line_column;
+use super::scenario_error::ScenarioError;
+use swarmsim_api::Plugin;
+
+use super::validated_scenario::Scenario;
+use crate::expect::{Condition, ExactValue, Expectation, SummaryKeys};
+
+/// The keys a condition table may hold.
+pub const CONDITION_KEYS: [&str; 5] = ["min", "max", "value", "abs", "rel"];
+
+/// Whether a table under `[expect]` is one condition (`{ min = 0.04 }`) rather than a
+/// level of a dotted key (`[expect.collisions]`, `trapped.count = ...`).
+pub fn is_condition_table(table: &dyn TableLike) -> bool {
+    table.iter().any(|(key, _)| CONDITION_KEYS.contains(&key))
+}
+
+/// The conditions of the `[expect]` table of `source` for a scenario that enables the
+/// plugins named `enabled`, checked against the keys its summary will have with the
+/// linked `plugins`.
+pub fn expectations_for<'a>(
+    path: &Path,
+    source: &str,
+    enabled: impl IntoIterator<Item = &'a str>,
+    plugins: &[Box<dyn Plugin>],
+) -> Result<Vec<Expectation>, ScenarioError> {
+    let expectations = read_expect_table(path, source)?;
+    check_expectation_keys(path, &expectations, &SummaryKeys::for_plugins(enabled, plugins))?;
+    Ok(expectations)
+}
+
+/// Checks that every key of the scenario's `[expect]` table is one its summary will have
+/// when it runs with `plugins`; run before anything is built or written.
+pub fn check_scenario_expectations(
+    scenario: &Scenario,
+    plugins: &[Box<dyn Plugin>],
+) -> Result<(), ScenarioError> {
+    if scenario.expectations.is_empty() {
+        return Ok(());
+    }
+    let keys = SummaryKeys::for_plugins(scenario.plugins.keys().map(String::as_str), plugins);
+    check_expectation_keys(&scenario.path, &scenario.expectations, &keys)
+}
+
+/// The conditions of the `[expect]` table of `source`, in file order; empty without one.
+/// Their keys are checked against the plugins later, by [`check_expectation_keys`].
+pub fn read_expect_table(path: &Path, source: &str) -> Result<Vec<Expectation>, ScenarioError> {
+    let document = toml_edit::Document::parse(source)
+        .map_err(|e| ScenarioError::new(path, "expect", e.message().to_string()))?;
+    let Some(item) = document.get("expect") else {
+        return Ok(Vec::new());
+    };
+    let reader = Reader { path, source };
+    let Some(table) = item.as_table_like() else {
+        return Err(reader.error("expect", item.span(), "must be a table"));
+    };
+    let mut expectations = Vec::new();
+    reader.walk(table, "", &mut expectations)?;
+    Ok(expectations)
+}
+
+/// Each key of `expectations` (read from `path`) must be one of `keys.available`; the
+/// error lists them, and names the plugin a key belongs to when it is not enabled.
+pub fn check_expectation_keys(
+    path: &Path,
+    expectations: &[Expectation],
+    keys: &SummaryKeys,
+) -> Result<(), ScenarioError> {
+    let Some(e) = expectations
+        .iter()
+        .find(|e| !keys.available.contains(&e.key))
+    else {
+        return Ok(());
+    };
+    let available = keys
+        .available
+        .iter()
+        .map(String::as_str)
+        .collect::<Vec<_>>()
+        .join(", ");
+    let message = match keys.of_disabled_plugins.get(&e.key) {
+        Some(plugin) => format!(
+            "this key belongs to plugin `{plugin}`, which this scenario does not enable (no [plugins.{plugin}] table); available keys: {available}"
+        ),
+        None => format!("not a key of the run's summary; available keys: {available}"),
+    };
+    Err(ScenarioError::new(path, format!("expect.{}", e.key), message).at(Some(e.location)))
+}
+
+struct Reader<'a> {
+    path: &'a Path,
+    source: &'a str,
+}
+
+impl Reader<'_> {
+    fn error(
+        &self,
+        key: &str,
+        span: Option<Range<usize>>,
+        message: impl Into<String>,
+    ) -> ScenarioError {
+        let location = span.as_ref().map(|s| line_column(self.source, s.start));
+        let mut error = ScenarioError::new(self.path, key, message).at(location);
+        if let Some(span) = span
+            && let Some(text) = self.source.get(span)
+            && !text.contains('\n')
+        {
+            error.value = Some(text.trim().to_string());
+        }
+        error
+    }
+
+    fn walk(
+        &self,
+        table: &dyn TableLike,
+        prefix: &str,
+        out: &mut Vec<Expectation>,
+    ) -> Result<(), ScenarioError> {
+        for (name, item) in table.iter() {
+            let key = if prefix.is_empty() {
+                name.to_string()
+            } else {
+                format!("{prefix}.{name}")
+            };
+            let key_span = table.key(name).and_then(|k| k.span());
+            let label = format!("expect.{key}");
+            let location = key_span
+                .clone()
+                .or_else(|| item.span())
+                .map_or((1, 1), |s| line_column(self.source, s.start));
+            match item {
+                Item::Value(Value::InlineTable(t)) if is_condition_table(t) => {
+                    out.push(self.condition(&key, t, location)?);
+                }
+                Item::Table(t) if is_condition_table(t) => {
+                    out.push(self.condition(&key, t, location)?);
+                }
+                Item::Value(Value::InlineTable(t)) => self.walk(t, &key, out)?,
+                Item::Table(t) => self.walk(t, &key, out)?,
+                Item::Value(v) => {
+                    let exact = self.exact(&label, v)?;
+                    out.push(Expectation {
+                        key,
+                        condition: Condition::Exact(exact),
+                        location,
+                    });
+                }
+                Item::ArrayOfTables(a) => {
+                    return Err(self.error(
+                        &label,
+                        a.span().or(key_span),
+                        "must be a value or a condition table, not an array of tables",
+                    ));
+                }
+                Item::None => {}
+            }
+        }
+        Ok(())
+    }
+
+    fn exact(&self, label: &str, value: &Value) -> Result<ExactValue, ScenarioError> {
+        match value {
+            Value::Integer(i) => Ok(ExactValue::Integer(*i.value())),
+            Value::Float(f) if f.value().is_finite() => Ok(ExactValue::Float(*f.value())),
+            Value::Boolean(b) => Ok(ExactValue::Bool(*b.value())),
+            _ => Err(self.error(
+                label,
+                value.span(),
+                "must be a finite number, a boolean, or a table `{ min, max }` or `{ value, abs | rel }`",
+            )),
+        }
+    }
+
+    fn number(&self, label: &str, item: &Item) -> Result<f64, ScenarioError> {
+        let value = match item {
+            Item::Value(Value::Integer(i)) => Some(*i.value() as f64),
+            Item::Value(Value::Float(f)) => Some(*f.value()).filter(|v| v.is_finite()),
+            _ => None,
+        };
+        value.ok_or_else(|| self.error(label, item.span(), "must be a finite number"))
+    }
+
+    fn condition(
+        &self,
+        key: &str,
+        table: &dyn TableLike,
+        location: (usize, usize),
+    ) -> Result<Expectation, ScenarioError> {
+        let label = format!("expect.{key}");
+        let mut found: [Option<(f64, Option<Range<usize>>)>; 5] = Default::default();
+        for (name, item) in table.iter() {
+            let inner = format!("{label}.{name}");
+            let Some(slot) = CONDITION_KEYS.iter().position(|k| *k == name) else {
+                return Err(self.error(
+                    &inner,
+                    table.key(name).and_then(|k| k.span()),
+                    format!(
+                        "unknown condition key; a condition is `{{ min = .., max = .. }}` (either or both) or `{{ value = .., abs = .. }}` / `rel = ..`, keys: {}",
+                        CONDITION_KEYS.join(", ")
+                    ),
+                ));
+            };
+            let number = self.number(&inner, item)?;
+            if matches!(name, "abs" | "rel") && number < 0.0 {
+                return Err(self.error(&inner, item.span(), "must be zero or greater"));
+            }
+            found[slot] = Some((number, item.span()));
+        }
+        let [min, max, value, abs, rel] = found;
+        let span_of =
+            |slot: &Option<(f64, Option<Range<usize>>)>| slot.as_ref().and_then(|s| s.1.clone());
+        let number_of = |slot: &Option<(f64, Option<Range<usize>>)>| slot.as_ref().map(|s| s.0);
+        let condition = match (value, min.is_some() || max.is_some()) {
+            (Some(_), true) => {
+                return Err(self.error(
+                    &label,
+                    span_of(&min).or(span_of(&max)),
+                    "give a bound (`min`, `max`) or a value with a tolerance (`value`, `abs`, `rel`), not both",
+                ));
+            }
+            (None, true) => {
+                if abs.is_some() || rel.is_some() {
+                    return Err(self.error(
+                        &label,
+                        span_of(&abs).or(span_of(&rel)),
+                        "`abs` and `rel` are tolerances around `value`; a bound takes only `min` and `max`",
+                    ));
+                }
+                if let (Some(lo), Some(hi)) = (number_of(&min), number_of(&max))
+                    && lo > hi
+                {
+                    return Err(self.error(
+                        &format!("{label}.max"),
+                        span_of(&max),
+                        format!("must be at least `min` = {lo}"),
+                    ));
+                }
+                Condition::Bound {
+                    min: number_of(&min),
+                    max: number_of(&max),
+                }
+            }
+            (Some((v, _)), false) if abs.is_none() && rel.is_none() => {
+                Condition::Exact(ExactValue::Float(v))
+            }
+            (Some((v, _)), false) => Condition::Tolerance {
+                value: v,
+                abs: number_of(&abs),
+                rel: number_of(&rel),
+            },
+            (None, false) => {
+                return Err(self.error(
+                    &label,
+                    span_of(&abs).or(span_of(&rel)),
+                    "a tolerance needs the `value` it is around",
+                ));
+            }
+        };
+        Ok(Expectation {
+            key: key.to_string(),
+            condition,
+            location,
+        })
+    }
+}
