@@ -192,14 +192,16 @@ mod tests {
     #[test]
     fn abs_tolerance_holds_exactly_at_its_boundary_and_not_one_ulp_beyond() {
         let c = Condition::Tolerance {
-            value: 1.0,
+            value: 2.0,
             abs: Some(0.5),
             rel: None,
         };
+        // Within a factor 2 of `value` the difference is exact (Sterbenz), so one ulp
+        // beyond the boundary is beyond it.
+        assert!(c.holds(number(2.5)));
         assert!(c.holds(number(1.5)));
-        assert!(c.holds(number(0.5)));
-        assert!(!c.holds(number(1.5f64.next_up())));
-        assert!(!c.holds(number(0.5f64.next_down())));
+        assert!(!c.holds(number(2.5f64.next_up())));
+        assert!(!c.holds(number(1.5f64.next_down())));
         let zero = Condition::Tolerance {
             value: 0.0,
             abs: Some(0.0),
@@ -226,7 +228,7 @@ mod tests {
             rel: Some(0.25),
         };
         assert!(negative.holds(number(-5.0)));
-        assert!(!negative.holds(number(-5.0f64.next_down())));
+        assert!(!negative.holds(number((-5.0f64).next_down())));
         // Relative to zero nothing but zero is close.
         let zero = Condition::Tolerance {
             value: 0.0,

@@ -100,21 +100,30 @@ struct Reader<'a> {
 }
 
 impl Reader<'_> {
+    /// An error about a value: located at it, and showing it as written.
     fn error(
         &self,
         key: &str,
         span: Option<Range<usize>>,
         message: impl Into<String>,
     ) -> ScenarioError {
-        let location = span.as_ref().map(|s| line_column(self.source, s.start));
-        let mut error = ScenarioError::new(self.path, key, message).at(location);
-        if let Some(span) = span
-            && let Some(text) = self.source.get(span)
-            && !text.contains('\n')
-        {
-            error.value = Some(text.trim().to_string());
-        }
+        let mut error = self.key_error(key, span.clone(), message);
+        error.value = span
+            .and_then(|s| self.source.get(s))
+            .filter(|text| !text.contains('\n'))
+            .map(|text| text.trim().to_string());
         error
+    }
+
+    /// An error about a key itself (unknown, misplaced): located at the key, no value.
+    fn key_error(
+        &self,
+        key: &str,
+        span: Option<Range<usize>>,
+        message: impl Into<String>,
+    ) -> ScenarioError {
+        let location = span.map(|s| line_column(self.source, s.start));
+        ScenarioError::new(self.path, key, message).at(location)
     }
 
     fn walk(
@@ -153,9 +162,9 @@ impl Reader<'_> {
                     });
                 }
                 Item::ArrayOfTables(a) => {
-                    return Err(self.error(
+                    return Err(self.key_error(
                         &label,
-                        a.span().or(key_span),
+                        key_span.or(a.span()),
                         "must be a value or a condition table, not an array of tables",
                     ));
                 }
@@ -198,7 +207,7 @@ impl Reader<'_> {
         for (name, item) in table.iter() {
             let inner = format!("{label}.{name}");
             let Some(slot) = CONDITION_KEYS.iter().position(|k| *k == name) else {
-                return Err(self.error(
+                return Err(self.key_error(
                     &inner,
                     table.key(name).and_then(|k| k.span()),
                     format!(

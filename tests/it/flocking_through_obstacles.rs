@@ -1,17 +1,13 @@
 //! A flock of at least 200 robots crosses a field of mixed strictly convex obstacles
 //! (scenarios/flocking/through_obstacles.toml) through the real simulator: no collision of
 //! either kind, every robot past the field and back at v_des by the end. The number of
-//! connected components at the end is pinned in
-//! tests/golden/flocking_through_obstacles.json; if a change to dynamics, sensing or the
-//! flocking law changes it on purpose, re-bless with
-//! `SWARMSIM_BLESS=1 cargo test --release --test it flocking_through_obstacles` and commit
-//! the file.
+//! connected components at the end and the other regression values are pinned in the
+//! scenario's own `[expect]` table, checked by `expect_shipped_scenarios`.
 
 use crate::common;
 
 use std::collections::BTreeSet;
 
-use serde_json::{Value, json};
 use swarmsim_api::{Kinematics, Robot};
 use swarmsim_flocking::FlockMetricsHistory;
 
@@ -83,25 +79,5 @@ fn flock_crosses_the_field_without_collisions_and_settles_at_v_des() {
     println!(
         "through_obstacles: {} components at the end (order {:.5}, cohesion radius {:.3} m)",
         last.components, last.order, last.cohesion_radius
-    );
-    let actual = json!({
-        "robots": summary.robots,
-        "steps": summary.steps,
-        "components": last.components,
-    });
-    let path = common::repo_root().join("tests/golden/flocking_through_obstacles.json");
-    let bless = "SWARMSIM_BLESS=1 cargo test --release --test it flocking_through_obstacles";
-    if std::env::var_os("SWARMSIM_BLESS").is_some() {
-        std::fs::write(&path, serde_json::to_string_pretty(&actual).unwrap() + "\n").unwrap();
-        return;
-    }
-    let text = std::fs::read_to_string(&path)
-        .unwrap_or_else(|e| panic!("{}: {e}; create it with {bless}", path.display()));
-    let expected: Value = serde_json::from_str(&text).unwrap();
-    assert_eq!(
-        actual,
-        expected,
-        "the final component count changed; if intended, re-bless with {bless} and commit {}",
-        path.display()
     );
 }

@@ -17,7 +17,8 @@ pub fn flatten_summary(value: &Value) -> Vec<(String, Value)> {
 
 fn flatten_into(value: &Value, prefix: &mut String, leaves: &mut Vec<(String, Value)>) {
     match value {
-        Value::Object(map) if !(map.is_empty() && !prefix.is_empty()) => {
+        // An empty nested object is a leaf, so its key is not lost.
+        Value::Object(map) if !map.is_empty() || prefix.is_empty() => {
             for (key, child) in map {
                 let outer = prefix.len();
                 if !prefix.is_empty() {

@@ -1,0 +1,67 @@
+//! The keys `[expect]` accepts, known before a run (from the summary's structure and
+//! what each plugin declares), are exactly the testable keys a real run's summary has.
+
+use std::collections::BTreeSet;
+
+use swarmsim::expect::{SummaryKeys, is_testable};
+use swarmsim::default_plugins;
+use swarmsim::scenario::{ScenarioOverrides, load_scenario};
+use swarmsim_api::flatten_summary;
+
+use crate::common;
+
+fn keys_match(relative: &str) {
+    let scenario = load_scenario(
+        &common::scenario_path(relative),
+        ScenarioOverrides {
+            duration: Some(0.5),
+            seed: None,
+        },
+    )
+    .unwrap_or_else(|e| panic!("{e}"));
+    let (_, summary) = common::run(&scenario);
+    let json = serde_json::to_value(&summary).expect("summary");
+    let measured: BTreeSet<String> = flatten_summary(&json)
+        .into_iter()
+        .filter(|(_, leaf)| is_testable(leaf))
+        .map(|(k, _)| k)
+        .collect();
+    let declared = SummaryKeys::for_plugins(
+        scenario.plugins.keys().map(String::as_str),
+        &default_plugins(),
+    );
+    assert_eq!(declared.available, measured, "{relative}");
+    for key in &declared.available {
+        assert!(!declared.of_disabled_plugins.contains_key(key), "{key}");
+    }
+}
+
+#[test]
+fn declared_keys_are_the_keys_of_a_real_summary() {
+    keys_match("paper/fig08_single_ellipse.toml");
+    keys_match("flocking/open_arena.toml");
+    keys_match("transport/open_p_vs_pi.toml");
+}
+
+#[test]
+fn plugin_keys_are_known_but_unavailable_without_the_plugin() {
+    let keys = SummaryKeys::for_plugins([], &default_plugins());
+    assert_eq!(
+        keys.of_disabled_plugins.get("flocking.components"),
+        Some(&"flocking")
+    );
+    assert_eq!(
+        keys.of_disabled_plugins.get("transport.settling_time"),
+        Some(&"transport")
+    );
+    assert_eq!(
+        keys.of_disabled_plugins.get("collisions.payload_obstacle"),
+        Some(&"transport")
+    );
+    assert!(keys.available.contains("collisions.robot_obstacle"));
+    assert!(!keys.available.contains("scenario"), "text is not testable");
+    assert!(
+        !keys.available.contains("trapped.robots"),
+        "lists are not testable"
+    );
+}
