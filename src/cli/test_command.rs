@@ -10,6 +10,7 @@ use std::time::Instant;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
 use super::TestArgs;
+use super::stdout_text::write_stdout;
 use crate::expect::{
     BlessedFile, ScenarioTest, TestOutcome, bless_source, evaluate, file_stem, junit_xml,
     load_for_test, run_loaded,
@@ -101,14 +102,14 @@ pub fn test_command(args: &TestArgs, plugins: &[Box<dyn Plugin>]) -> Result<Test
         }
     }
     let passed = tests.iter().filter(|t| t.passed()).count();
-    println!(
+    say_line(&format!(
         "{passed} passed, {} failed, of {} scenarios ({skipped} without [expect] skipped) in {:.1} s on {jobs} jobs",
         tests.len() - passed,
         tests.len(),
         start.elapsed().as_secs_f64()
-    );
+    ));
     for test in tests.iter().filter(|t| !t.passed()) {
-        println!("FAILED {}", test.path.display());
+        say_line(&format!("FAILED {}", test.path.display()));
     }
     if let Some(junit) = &args.junit {
         std::fs::write(junit, junit_xml("swarmsim test", &tests))
@@ -154,7 +155,7 @@ fn run_all(
             wall_time_s: load_time + start.elapsed().as_secs_f64(),
             outcome,
         };
-        bar.suspend(|| print!("{}", result_lines(&test)));
+        bar.suspend(|| say(&result_lines(&test)));
         bar.inc(1);
         test
     })
@@ -209,7 +210,10 @@ pub fn result_lines(test: &ScenarioTest) -> String {
 /// file, and re-checks the new conditions against the same run.
 fn bless(test: &mut ScenarioTest, plugins: &[Box<dyn Plugin>]) {
     let TestOutcome::Ran { summary, .. } = &test.outcome else {
-        println!("not blessed: {} (it did not run)", test.path.display());
+        say_line(&format!(
+            "not blessed: {} (it did not run)",
+            test.path.display()
+        ));
         return;
     };
     let path = test.path.clone();
@@ -222,7 +226,7 @@ fn bless(test: &mut ScenarioTest, plugins: &[Box<dyn Plugin>]) {
     let (source, blessed) = match result {
         Ok(pair) => pair,
         Err(e) => {
-            println!("not blessed: {}: {e}", path.display());
+            say_line(&format!("not blessed: {}: {e}", path.display()));
             return;
         }
     };
@@ -230,24 +234,25 @@ fn bless(test: &mut ScenarioTest, plugins: &[Box<dyn Plugin>]) {
         text, not_blessed, ..
     } = &blessed;
     for key in not_blessed {
-        println!(
+        say_line(&format!(
             "not blessed: {}: `{key}` has no measured number to bless to",
             path.display()
-        );
+        ));
     }
     if *text != source {
         if let Err(e) = std::fs::write(&path, text) {
-            println!("not blessed: cannot write {}: {e}", path.display());
+            say_line(&format!(
+                "not blessed: cannot write {}: {e}",
+                path.display()
+            ));
             return;
         }
         let name = path.display().to_string();
-        print!(
-            "{}",
-            similar::TextDiff::from_lines(&source, text)
-                .unified_diff()
-                .context_radius(1)
-                .header(&name, &name)
-        );
+        say(&similar::TextDiff::from_lines(&source, text)
+            .unified_diff()
+            .context_radius(1)
+            .header(&name, &name)
+            .to_string());
     }
     // The file now says what the run measured; check it says so.
     let enabled: Vec<String> = text
@@ -307,4 +312,17 @@ fn has_expect_table(path: &Path) -> Option<bool> {
     let text = std::fs::read_to_string(path).ok()?;
     let table: toml::Table = text.parse().ok()?;
     Some(table.contains_key("expect"))
+}
+
+/// Prints a line to stdout; a reader that went away ends output quietly, other failures
+/// are reported on stderr (the exit code still reflects the tests).
+fn say_line(text: &str) {
+    say(&format!("{text}\n"));
+}
+
+/// Prints to stdout; see [`say_line`].
+fn say(text: &str) {
+    if let Err(e) = write_stdout(text) {
+        eprintln!("error: {e}");
+    }
 }
