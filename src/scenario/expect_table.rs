@@ -32,7 +32,11 @@ pub fn expectations_for<'a>(
     plugins: &[Box<dyn Plugin>],
 ) -> Result<Vec<Expectation>, ScenarioError> {
     let expectations = read_expect_table(path, source)?;
-    check_expectation_keys(path, &expectations, &SummaryKeys::for_plugins(enabled, plugins))?;
+    check_expectation_keys(
+        path,
+        &expectations,
+        &SummaryKeys::for_plugins(enabled, plugins),
+    )?;
     Ok(expectations)
 }
 

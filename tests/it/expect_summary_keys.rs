@@ -3,8 +3,8 @@
 
 use std::collections::BTreeSet;
 
-use swarmsim::expect::{SummaryKeys, is_testable};
 use swarmsim::default_plugins;
+use swarmsim::expect::{SummaryKeys, is_testable};
 use swarmsim::scenario::{ScenarioOverrides, load_scenario};
 use swarmsim_api::flatten_summary;
 

@@ -170,3 +170,26 @@ fn the_examples_binary_lists_and_runs_its_plugins() {
     assert!(dir.join("trajectory.csv").is_file());
     std::fs::remove_dir_all(&dir).expect("cleans up");
 }
+
+#[test]
+fn the_examples_binary_tests_the_expect_tables_of_its_scenarios() {
+    let bin = env!("CARGO_BIN_EXE_swarmsim-examples");
+    let scenarios = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("scenarios");
+    let out = Command::new(bin)
+        .arg("test")
+        .arg(&scenarios)
+        .args(["--jobs", "1"])
+        .output()
+        .expect("runs");
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success(),
+        "{stdout}{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(stdout.contains("pass  examples-dispersion"), "{stdout}");
+    assert!(
+        stdout.contains("1 passed, 0 failed, of 1 scenarios"),
+        "{stdout}"
+    );
+}
