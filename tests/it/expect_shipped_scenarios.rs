@@ -18,6 +18,10 @@ fn every_shipped_scenario_meets_its_expect_table() {
     let report: JunitReport = parse_junit(&std::fs::read_to_string(&junit).expect("report"));
     let mut shipped = Vec::new();
     collect(&common::repo_root().join("scenarios"), &mut shipped);
+    // Campaign files name a scenario rather than being one; `test` skips them as files
+    // without an [expect] table.
+    let campaigns = common::repo_root().join("scenarios/campaigns");
+    shipped.retain(|path| !path.starts_with(&campaigns));
     assert!(shipped.len() >= 16, "{shipped:?}");
     for path in &shipped {
         let text = std::fs::read_to_string(path).expect("scenario");
