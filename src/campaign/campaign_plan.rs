@@ -10,7 +10,7 @@ use super::campaign_loader::Campaign;
 use super::design::expand_design;
 use super::run_seed::run_seed;
 use crate::scenario::{
-    KeyOverrideError, Scenario, ScenarioError, ScenarioOverrides, apply_overrides, parse_scenario,
+    KeyOverrideError, Scenario, ScenarioError, ScenarioOverrides, override_text, parse_scenario,
 };
 use crate::sim::{Simulation, SimulationOptions};
 
@@ -19,8 +19,9 @@ use crate::sim::{Simulation, SimulationOptions};
 pub struct DesignPoint {
     /// One value per axis, in axis order.
     pub values: Vec<toml::Value>,
-    /// The scenario document with the values (and the `[output]` choices) applied.
-    pub document: toml::Table,
+    /// The base scenario's text with the values (and the `[output]` choices) applied;
+    /// every line they do not touch stays where it was in the base file.
+    pub text: String,
 }
 
 /// One run: a design point and a replicate.
@@ -56,14 +57,12 @@ impl CampaignPlan {
 
     /// The resolved scenario text of a run.
     pub fn scenario_text(&self, run: &RunSpec) -> String {
-        let mut document = self.points[run.point].document.clone();
-        let simulation = document
-            .entry("simulation")
-            .or_insert_with(|| toml::Value::Table(toml::Table::new()));
-        if let toml::Value::Table(t) = simulation {
-            t.insert("seed".into(), toml::Value::Integer(run.seed as i64));
-        }
-        toml::to_string(&document).expect("a TOML table serializes")
+        let seed = toml::Value::Integer(run.seed as i64);
+        override_text(
+            &self.points[run.point].text,
+            &[("simulation.seed".to_string(), seed)],
+        )
+        .expect("the point's text was parsed when it was planned, and `simulation` is a table")
     }
 
     /// The path the run's scenario is named by in messages.
@@ -92,9 +91,10 @@ pub fn plan_campaign(
     campaign: Campaign,
     plugins: &[Box<dyn Plugin>],
 ) -> Result<CampaignPlan, CampaignError> {
-    let base: toml::Table = campaign
+    // Reported with the base file's line and column, before any override sees it.
+    campaign
         .scenario_source
-        .parse()
+        .parse::<toml::Table>()
         .map_err(|e: toml::de::Error| {
             crate::scenario::parse_error(&campaign.scenario_path, &campaign.scenario_source, &e)
         })?;
@@ -108,7 +108,6 @@ pub fn plan_campaign(
     let output = campaign.file.output;
     let mut points = Vec::with_capacity(values.len());
     for point_values in values {
-        let mut document = base.clone();
         let mut overrides: Vec<(String, toml::Value)> = campaign
             .axes
             .iter()
@@ -119,10 +118,11 @@ pub fn plan_campaign(
             "output.trajectory".into(),
             toml::Value::Boolean(output.trajectory),
         ));
-        apply_overrides(&mut document, &overrides).map_err(|e| key_error(&campaign, &e))?;
+        let text = override_text(&campaign.scenario_source, &overrides)
+            .map_err(|e| key_error(&campaign, &e))?;
         points.push(DesignPoint {
             values: point_values,
-            document,
+            text,
         });
     }
     let replicates = campaign.file.replicates as u64;

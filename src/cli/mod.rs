@@ -23,7 +23,7 @@ pub use interrupt_signal::InterruptSignal;
 pub use plot_command::{PlotArgs, plot_command};
 pub use plugins_command::plugins_command;
 pub use replay_command::{ReplayArgs, replay_command};
-pub use run_command::{RunOutcome, human_summary, run_command};
+pub use run_command::{RunError, RunOutcome, human_summary, run_command, run_into_directory};
 pub use stdout_text::write_stdout;
 pub use sweep_command::{
     SweepAction, SweepArgs, SweepMergeArgs, SweepPlanArgs, SweepRunArgs, sweep_command,

@@ -1,7 +1,7 @@
 //! `swarmsim run`: one scenario, start to finish, into a run directory.
 
 use std::io::IsTerminal;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use indicatif::{ProgressBar, ProgressStyle};
 use swarmsim_api::Plugin;
@@ -9,8 +9,8 @@ use swarmsim_api::Plugin;
 use super::RunArgs;
 use super::interrupt_signal::InterruptSignal;
 use crate::record::{RunDirectory, RunStatus, RunSummary};
-use crate::scenario::{ScenarioOverrides, load_scenario};
-use crate::sim::{Simulation, SimulationOptions, capped_threads, init_thread_pool};
+use crate::scenario::{Scenario, ScenarioOverrides, load_scenario};
+use crate::sim::{SimError, Simulation, SimulationOptions, capped_threads, init_thread_pool};
 use crate::theory::run_warnings;
 
 /// What a run produced.
@@ -44,24 +44,61 @@ pub fn run_command(args: &RunArgs, plugins: &[Box<dyn Plugin>]) -> Result<RunOut
     if let Some(warning) = capped {
         eprintln!("warning: {warning}");
     }
-    let directory = RunDirectory::create(&target, args.force).map_err(|e| e.to_string())?;
+    let progress = !args.quiet && std::io::stderr().is_terminal();
+    run_into_directory(
+        &scenario,
+        plugins,
+        &target,
+        args.force,
+        threads,
+        progress,
+        || signal.received(),
+    )
+    .map_err(|e| e.to_string())
+}
+
+/// Why a run into a directory failed.
+#[derive(Debug, thiserror::Error)]
+pub enum RunError {
+    /// The simulation could not be built or run.
+    #[error(transparent)]
+    Sim(#[from] SimError),
+    /// The run directory could not be prepared, written or moved into place.
+    #[error("{0}")]
+    Directory(String),
+}
+
+/// Runs a loaded scenario with `plugins` into the run directory `target` (refused when
+/// non-empty unless `force`), with a progress bar on stderr when `progress`. `interrupted` returns the
+/// signal that asks the run to stop, if one came; the partial run then goes to
+/// `<target>.interrupted`.
+pub fn run_into_directory(
+    scenario: &Scenario,
+    plugins: &[Box<dyn Plugin>],
+    target: &Path,
+    force: bool,
+    threads: Option<usize>,
+    progress: bool,
+    interrupted: impl Fn() -> Option<i32>,
+) -> Result<RunOutcome, RunError> {
+    let directory =
+        RunDirectory::create(target, force).map_err(|e| RunError::Directory(e.to_string()))?;
     for note in directory.notes() {
         eprintln!("note: {note}");
     }
     init_thread_pool(threads);
-    let warnings = run_warnings(&scenario);
+    let warnings = run_warnings(scenario);
     for w in &warnings {
         eprintln!("warning: {}", w.message);
     }
     let mut sim = Simulation::new(
-        &scenario,
+        scenario,
         plugins,
         SimulationOptions {
             output_dir: Some(directory.path().to_path_buf()),
         },
-    )
-    .map_err(|e| e.to_string())?;
-    let bar = (!args.quiet && std::io::stderr().is_terminal()).then(|| {
+    )?;
+    let bar = progress.then(|| {
         let bar = ProgressBar::new(sim.steps());
         bar.set_style(
             ProgressStyle::with_template("{bar:40} {pos}/{len} steps  {per_sec}  eta {eta}")
@@ -77,26 +114,27 @@ pub fn run_command(args: &RunArgs, plugins: &[Box<dyn Plugin>]) -> Result<RunOut
                 bar.set_position(step);
             }
         },
-        || signal.received().is_some(),
+        || interrupted().is_some(),
     );
     if let Some(bar) = bar {
         bar.finish_and_clear();
     }
-    let mut summary = result.map_err(|e| e.to_string())?;
+    let mut summary = result?;
     summary.warnings = warnings;
     let interrupted = (summary.status == RunStatus::Interrupted)
-        .then(|| signal.received())
+        .then(&interrupted)
         .flatten();
     summary.interrupted_by = interrupted.map(|s| InterruptSignal::name(s).to_string());
-    let json = serde_json::to_string_pretty(&summary).map_err(|e| e.to_string())?;
+    let json =
+        serde_json::to_string_pretty(&summary).map_err(|e| RunError::Directory(e.to_string()))?;
     std::fs::write(directory.path().join("summary.json"), json + "\n")
-        .map_err(|e| format!("cannot write summary.json: {e}"))?;
+        .map_err(|e| RunError::Directory(format!("cannot write summary.json: {e}")))?;
     let out = if interrupted.is_some() {
         directory.commit_interrupted()
     } else {
         directory.commit()
     }
-    .map_err(|e| e.to_string())?;
+    .map_err(|e| RunError::Directory(e.to_string()))?;
     if let Some(s) = interrupted {
         eprintln!(
             "interrupted by {} at t = {} s of {} s; the partial run is in {}",

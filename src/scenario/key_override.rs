@@ -1,14 +1,17 @@
-//! Replaces scenario values by dotted key path (`controller.p`, `obstacles.1.center`)
-//! in the raw TOML document, before the loader validates it.
+//! Replaces scenario values by dotted key path (`controller.p`, `obstacles[1].center`,
+//! `obstacles.1.center.0`) in the scenario text, before the loader validates it.
 //!
-//! This is the one implementation of dotted scenario overrides: campaign axes use it, and
-//! every other caller that varies a scenario by key (bindings, scripts built on the
-//! library) should call [`apply_overrides`] or [`override_text`] rather than edit TOML
-//! itself, so that key paths, index syntax and error messages stay the same everywhere.
+//! The text is edited in place: every line the overrides do not touch keeps its
+//! position, so errors elsewhere in the file keep their `file:line:column`, and an error
+//! about an overridden value points at the line that now holds it.
+//!
+//! This is the one implementation of dotted scenario overrides: campaign axes and the
+//! Python bindings call [`override_text`], so key paths, index syntax and error messages
+//! are the same everywhere.
 
-use std::fmt;
+use toml_edit::{DocumentMut, Item};
 
-/// A key path that does not lead to a place in the scenario.
+/// A key path that does not lead to a place in the scenario, or a value that is not TOML.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 #[error("`{key}`: {message}")]
 pub struct KeyOverrideError {
@@ -18,28 +21,15 @@ pub struct KeyOverrideError {
     pub message: String,
 }
 
-/// One segment of a dotted path: a table key or an array index.
-#[derive(Debug, Clone, PartialEq, Eq)]
+/// One step of a dotted path: a table key or a list index.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Segment<'a> {
     Key(&'a str),
     Index(usize),
 }
 
-impl fmt::Display for Segment<'_> {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            Segment::Key(k) => write!(f, "{k}"),
-            Segment::Index(i) => write!(f, "{i}"),
-        }
-    }
-}
-
 /// Splits `spawn.0.count` or `spawn[0].count` into segments; a number is an index.
-fn segments(key: &str) -> Result<Vec<Segment<'_>>, KeyOverrideError> {
-    let error = |message: &str| KeyOverrideError {
-        key: key.to_string(),
-        message: message.to_string(),
-    };
+fn segments(key: &str) -> Result<Vec<Segment<'_>>, String> {
     let mut out = Vec::new();
     for part in key.split('.') {
         let (name, index) = match part.split_once('[') {
@@ -47,17 +37,16 @@ fn segments(key: &str) -> Result<Vec<Segment<'_>>, KeyOverrideError> {
                 let index = rest
                     .strip_suffix(']')
                     .and_then(|i| i.parse::<usize>().ok())
-                    .ok_or_else(|| error("an index must be written `name[N]` or `name.N`"))?;
+                    .ok_or("an index must be written `name[N]` or `name.N`")?;
                 (name, Some(index))
             }
             None => (part, None),
         };
-        if name.is_empty() {
-            return Err(error("empty segment in the key path"));
-        }
-        match name.parse::<usize>() {
-            Ok(i) => out.push(Segment::Index(i)),
-            Err(_) => out.push(Segment::Key(name)),
+        match (name.parse::<usize>(), name.is_empty(), index) {
+            (_, true, None) => return Err("empty segment in the key path".into()),
+            (_, true, Some(_)) => return Err("an index needs a list name before it".into()),
+            (Ok(i), false, _) => out.push(Segment::Index(i)),
+            (Err(_), false, _) => out.push(Segment::Key(name)),
         }
         if let Some(i) = index {
             out.push(Segment::Index(i));
@@ -66,131 +55,95 @@ fn segments(key: &str) -> Result<Vec<Segment<'_>>, KeyOverrideError> {
     Ok(out)
 }
 
-/// Sets each `(key, value)` in `document`, in order.
+/// Returns `source` with each `(key, value)` set, in order.
 ///
-/// A table key that the document does not have is created (a key or a table left at its
-/// default, such as `[robot]`), so the loader, which rejects unknown keys, decides
-/// whether the path names a real key. List entries are addressed by index
-/// (`obstacles.1.center`, `center.0`) and must exist.
-pub fn apply_overrides(
-    document: &mut toml::Table,
-    overrides: &[(String, toml::Value)],
-) -> Result<(), KeyOverrideError> {
-    for (key, value) in overrides {
-        set_value(document, key, value.clone())?;
-    }
-    Ok(())
-}
-
-/// [`apply_overrides`] on scenario text; returns the new text.
+/// A table key the text does not have is created (a key left at its default, or a table
+/// such as `[robot]` that is not written), so the loader, which rejects unknown keys,
+/// decides whether the path names a real key. List entries are addressed by index and
+/// must exist.
 pub fn override_text(
     source: &str,
     overrides: &[(String, toml::Value)],
 ) -> Result<String, KeyOverrideError> {
-    let mut document: toml::Table =
+    let mut document: DocumentMut =
         source
             .parse()
-            .map_err(|e: toml::de::Error| KeyOverrideError {
+            .map_err(|e: toml_edit::TomlError| KeyOverrideError {
                 key: String::new(),
                 message: format!("the scenario is not valid TOML: {}", e.message()),
             })?;
-    apply_overrides(&mut document, overrides)?;
-    Ok(toml::to_string(&document).expect("a TOML table serializes"))
-}
-
-fn set_value(
-    document: &mut toml::Table,
-    key: &str,
-    value: toml::Value,
-) -> Result<(), KeyOverrideError> {
-    let path = segments(key)?;
-    let error = |depth: usize, message: String| KeyOverrideError {
-        key: key.to_string(),
-        message: format!(
-            "{message} (at `{}`)",
-            path[..=depth]
-                .iter()
-                .map(ToString::to_string)
-                .collect::<Vec<_>>()
-                .join(".")
-        ),
-    };
-    let last = path.len() - 1;
-    let (first, rest) = match path[0] {
-        Segment::Key(k) => (k, &path[1..]),
-        Segment::Index(_) => return Err(error(0, "the scenario is a table, not a list".into())),
-    };
-    if rest.is_empty() {
-        document.insert(first.to_string(), value);
-        return Ok(());
-    }
-    if !matches!(rest[0], Segment::Key(_)) && !document.contains_key(first) {
-        return Err(error(0, "the scenario has no such list".into()));
-    }
-    let mut current = document.entry(first).or_insert_with(new_table);
-    for (offset, segment) in rest.iter().enumerate() {
-        let depth = offset + 1;
-        let is_last = depth == last;
-        current = match (current, segment) {
-            (toml::Value::Table(table), Segment::Key(k)) => {
-                if is_last {
-                    table.insert((*k).to_string(), value);
-                    return Ok(());
-                }
-                if !matches!(rest.get(offset + 1), Some(Segment::Key(_))) && !table.contains_key(*k)
-                {
-                    return Err(error(depth, "the scenario has no such list".into()));
-                }
-                table.entry(*k).or_insert_with(new_table)
-            }
-            (toml::Value::Array(items), Segment::Index(i)) => {
-                let len = items.len();
-                let item = items.get_mut(*i).ok_or_else(|| {
-                    error(
-                        depth,
-                        format!("index {i} is out of range: the list has {len} entries"),
-                    )
-                })?;
-                if is_last {
-                    *item = value;
-                    return Ok(());
-                }
-                item
-            }
-            (toml::Value::Table(_), Segment::Index(i)) => {
-                return Err(error(depth, format!("a table has no index {i}")));
-            }
-            (toml::Value::Array(_), Segment::Key(k)) => {
-                return Err(error(
-                    depth,
-                    format!("a list has no key `{k}`; use an index"),
-                ));
-            }
-            (other, _) => {
-                return Err(error(
-                    depth,
-                    format!("`{other}` is a {}, not a table or list", other.type_str()),
-                ));
-            }
+    for (key, value) in overrides {
+        let error = |message: String| KeyOverrideError {
+            key: key.clone(),
+            message,
         };
+        let path = segments(key).map_err(error)?;
+        // A `toml::Value` prints as an inline TOML value, which `toml_edit` parses back.
+        let new: toml_edit::Value = value
+            .to_string()
+            .parse()
+            .map_err(|e: toml_edit::TomlError| error(format!("not a TOML value: {e}")))?;
+        set(document.as_item_mut(), &path, new).map_err(error)?;
     }
-    unreachable!("the last segment returns inside the loop")
+    Ok(document.to_string())
 }
 
-fn new_table() -> toml::Value {
-    toml::Value::Table(toml::Table::new())
+/// Walks `path` from `item` and stores `value` at its end, keeping the comment and
+/// spacing around a value it replaces.
+fn set(item: &mut Item, path: &[Segment<'_>], mut value: toml_edit::Value) -> Result<(), String> {
+    let Some((&first, rest)) = path.split_first() else {
+        if let Item::Value(old) = &*item {
+            *value.decor_mut() = old.decor().clone();
+        }
+        *item = Item::Value(value);
+        return Ok(());
+    };
+    let next = match first {
+        Segment::Key(name) => {
+            let inline = item.is_inline_table();
+            let Some(table) = item.as_table_like_mut() else {
+                return Err(format!("`{name}` is looked up in a {}", item.type_name()));
+            };
+            if table.get(name).is_none() {
+                let created = match rest.first() {
+                    None => {
+                        table.insert(name, Item::Value(value));
+                        return Ok(());
+                    }
+                    Some(Segment::Key(_)) if inline => {
+                        Item::Value(toml_edit::InlineTable::new().into())
+                    }
+                    Some(Segment::Key(_)) => Item::Table(toml_edit::Table::new()),
+                    Some(Segment::Index(_)) => {
+                        return Err(format!("the scenario has no list `{name}`"));
+                    }
+                };
+                table.insert(name, created);
+            }
+            table.get_mut(name).expect("present or just inserted")
+        }
+        Segment::Index(i) => {
+            let len = match &*item {
+                Item::ArrayOfTables(a) => a.len(),
+                Item::Value(toml_edit::Value::Array(a)) => a.len(),
+                other => return Err(format!("index {i} is used on a {}", other.type_name())),
+            };
+            item.get_mut(i)
+                .ok_or_else(|| format!("index {i} is out of range: the list has {len} entries"))?
+        }
+    };
+    set(next, rest, value)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
 
-    const SOURCE: &str = "[controller]\np = 1.0\n[[obstacles]]\ncenter = [0.0, 1.0]\n[[obstacles]]\ncenter = [2.0, 3.0]\n";
+    const SOURCE: &str = "name = \"x\"\n[controller]\np = 1.0 # a comment\n[[obstacles]]\ncenter = [0.0, 1.0]\n[[obstacles]]\ncenter = [2.0, 3.0]\n";
 
     fn apply(key: &str, value: toml::Value) -> Result<toml::Table, KeyOverrideError> {
-        let mut doc: toml::Table = SOURCE.parse().expect("valid");
-        apply_overrides(&mut doc, &[(key.to_string(), value)])?;
-        Ok(doc)
+        let text = override_text(SOURCE, &[(key.to_string(), value)])?;
+        Ok(text.parse().expect("valid TOML"))
     }
 
     #[test]
@@ -199,14 +152,28 @@ mod tests {
         assert_eq!(doc["controller"]["p"].as_float(), Some(0.5));
         let doc = apply("obstacles.1.center.0", 7.0.into()).expect("set");
         assert_eq!(doc["obstacles"][1]["center"][0].as_float(), Some(7.0));
-        let doc = apply(
-            "obstacles[0].center",
-            toml::Value::Array(vec![1.0.into(), 2.0.into()]),
-        )
-        .expect("set");
+        let pair = toml::Value::Array(vec![1.0.into(), 2.0.into()]);
+        let doc = apply("obstacles[0].center", pair).expect("set");
         assert_eq!(doc["obstacles"][0]["center"][1].as_float(), Some(2.0));
         let doc = apply("controller.avoid_robots", true.into()).expect("a new leaf key");
         assert_eq!(doc["controller"]["avoid_robots"].as_bool(), Some(true));
+        let doc = apply("robot.sensing_range", 1.0.into()).expect("[robot] is created");
+        assert_eq!(doc["robot"]["sensing_range"].as_float(), Some(1.0));
+    }
+
+    #[test]
+    fn lines_the_overrides_do_not_touch_stay_where_they_were() {
+        let text = override_text(SOURCE, &[("controller.p".into(), 0.25.into())]).expect("set");
+        let lines: Vec<&str> = text.lines().collect();
+        assert_eq!(lines[2], "p = 0.25 # a comment");
+        assert_eq!(
+            SOURCE
+                .lines()
+                .enumerate()
+                .filter(|(i, l)| lines[*i] != *l)
+                .count(),
+            1
+        );
     }
 
     #[test]
@@ -218,11 +185,11 @@ mod tests {
                 .contains("index 5 is out of range: the list has 2 entries"),
             "{e}"
         );
-        let doc = apply("robot.sensing_range", 1.0.into()).expect("[robot] is created");
-        assert_eq!(doc["robot"]["sensing_range"].as_float(), Some(1.0));
         let e = apply("spawn.0.count", 1.into()).expect_err("no [[spawn]]");
-        assert!(e.message.contains("no such list (at `spawn`)"), "{e}");
+        assert!(e.message.contains("no list `spawn`"), "{e}");
         let e = apply("controller.p.x", 1.0.into()).expect_err("p is a number");
-        assert!(e.message.contains("is a float"), "{e}");
+        assert!(e.message.contains("looked up in a float"), "{e}");
+        let e = apply("controller..p", 1.0.into()).expect_err("empty");
+        assert!(e.message.contains("empty segment"), "{e}");
     }
 }

@@ -36,6 +36,12 @@ pub struct ScenarioOverrides {
 /// Files larger than [`MAX_SCENARIO_BYTES`] are refused without being read whole, so a
 /// device such as `/dev/zero` cannot exhaust memory.
 pub fn load_scenario(path: &Path, overrides: ScenarioOverrides) -> Result<Scenario, ScenarioError> {
+    parse_scenario(path, read_scenario_source(path)?, overrides)
+}
+
+/// The text of the scenario file at `path`, refused when larger than
+/// [`MAX_SCENARIO_BYTES`] or not UTF-8.
+pub fn read_scenario_source(path: &Path) -> Result<String, ScenarioError> {
     use std::io::Read;
     let cannot_read = |e: std::io::Error| {
         ScenarioError::new(path, "", format!("cannot read the scenario file: {e}"))
@@ -74,7 +80,7 @@ pub fn load_scenario(path: &Path, overrides: ScenarioOverrides) -> Result<Scenar
             ),
         )
     })?;
-    parse_scenario(path, source, overrides)
+    Ok(source)
 }
 
 /// Parses and validates scenario text; `path` is used in messages and for provenance.

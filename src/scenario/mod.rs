@@ -14,9 +14,9 @@ mod validated_scenario;
 
 pub use bench_scenario::{BenchDensity, BenchScenarioParams};
 pub use key_locator::locate as locate_key;
-pub use key_override::{KeyOverrideError, apply_overrides, override_text};
+pub use key_override::{KeyOverrideError, override_text};
 pub(crate) use loader::parse_error;
-pub use loader::{ScenarioOverrides, load_scenario, parse_scenario};
+pub use loader::{ScenarioOverrides, load_scenario, parse_scenario, read_scenario_source};
 pub use scenario_error::ScenarioError;
 pub use schema::{
     ControllerSection, EngineBodies, ObstacleEntry, ObstacleFieldEntry, ObstacleFields,

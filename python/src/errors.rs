@@ -1,0 +1,44 @@
+//! How failures cross into Python: scenario errors, run errors, and panics caught at the
+//! boundary.
+
+use std::panic::{AssertUnwindSafe, catch_unwind};
+
+use pyo3::exceptions::{PyOSError, PyRuntimeError, PyValueError};
+use pyo3::prelude::*;
+use swarmsim_core::scenario::ScenarioError as CoreScenarioError;
+use swarmsim_core::sim::SimError;
+
+pyo3::create_exception!(
+    swarmsim,
+    ScenarioError,
+    PyValueError,
+    "A scenario that cannot be run; the message is the command line's `file:line:column: `key` = value: reason` text."
+);
+
+/// A scenario error as Python's `swarmsim.ScenarioError`, with the CLI's message.
+pub fn scenario_error(error: &CoreScenarioError) -> PyErr {
+    ScenarioError::new_err(error.to_string())
+}
+
+/// A simulation error as the matching Python exception.
+pub fn sim_error(error: SimError) -> PyErr {
+    match &error {
+        SimError::Scenario(e) => scenario_error(e),
+        SimError::Output(_) => PyOSError::new_err(error.to_string()),
+        SimError::Run(_) => PyRuntimeError::new_err(error.to_string()),
+    }
+}
+
+/// Runs `f`, turning a panic into a `RuntimeError`, so that no panic reaches Python.
+pub fn without_panic<T>(f: impl FnOnce() -> PyResult<T>) -> PyResult<T> {
+    catch_unwind(AssertUnwindSafe(f)).unwrap_or_else(|payload| {
+        let what = payload
+            .downcast_ref::<String>()
+            .map(String::as_str)
+            .or_else(|| payload.downcast_ref::<&str>().copied())
+            .unwrap_or("unknown cause");
+        Err(PyRuntimeError::new_err(format!(
+            "internal error in swarmsim: {what}"
+        )))
+    })
+}

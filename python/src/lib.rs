@@ -1,0 +1,22 @@
+//! The `swarmsim` Python package: run scenarios, step simulations with numpy state, and
+//! drive robots from Python controllers through `[plugins.external]`.
+
+mod errors;
+mod external_control;
+mod json_value;
+mod py_simulation;
+mod run_function;
+mod scenario_input;
+mod thread_count;
+
+use pyo3::prelude::*;
+
+/// The extension module, re-exported by the `swarmsim` package.
+#[pymodule]
+fn _swarmsim(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add("ScenarioError", m.py().get_type::<errors::ScenarioError>())?;
+    m.add_class::<py_simulation::PySimulation>()?;
+    m.add_function(wrap_pyfunction!(run_function::run, m)?)?;
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    Ok(())
+}

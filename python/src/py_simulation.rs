@@ -1,0 +1,391 @@
+//! `swarmsim.Simulation`: a scenario stepped from Python, with its state as numpy arrays.
+
+use bevy_ecs::message::{MessageCursor, Messages};
+use bevy_ecs::prelude::{Entity, IntoScheduleConfigs, Schedule, World};
+use bevy_ecs::schedule::{ScheduleLabel, SingleThreadedExecutor};
+use numpy::ndarray::{Array1, Array2};
+use numpy::{PyArray1, PyArray2, PyReadonlyArray2, PyUntypedArrayMethods};
+use pyo3::exceptions::{PyRuntimeError, PyValueError};
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyList};
+use swarmsim_api::{CollisionStarted, DVec2, Kinematics, Percept, Robot, SimClock, step_time};
+use swarmsim_core::control::PaperControl;
+use swarmsim_core::record::EventLog;
+use swarmsim_core::scenario::Scenario;
+use swarmsim_core::sensing::{rebuild_neighbor_grid, sense};
+use swarmsim_core::sim::{Simulation, SimulationOptions};
+
+use crate::errors::{sim_error, without_panic};
+use crate::external_control::{EXTERNAL, ExternalForces};
+use crate::json_value::to_python;
+use crate::scenario_input::load;
+use crate::thread_count::pool_with;
+
+/// Senses the current state without stepping: percepts between steps.
+#[derive(ScheduleLabel, Debug, Clone, PartialEq, Eq, Hash)]
+struct SenseNow;
+
+/// The scenario values a Python controller needs.
+#[derive(Clone, Copy, Debug)]
+struct ControllerValues {
+    dt: f64,
+    k: f64,
+    k_r: f64,
+    p: f64,
+    v_des: DVec2,
+    mass: f64,
+    radius: f64,
+    sensing_range: f64,
+}
+
+/// A simulation of one scenario, stepped from Python.
+#[pyclass(module = "swarmsim", name = "Simulation")]
+pub struct PySimulation {
+    sim: Simulation,
+    /// Robot entities by robot id.
+    entities: Vec<Entity>,
+    sense_now: Schedule,
+    /// The step whose state the percepts describe.
+    sensed_step: Option<u64>,
+    cursor: MessageCursor<CollisionStarted>,
+    events: Vec<CollisionStarted>,
+    external: bool,
+    values: ControllerValues,
+}
+
+impl PySimulation {
+    fn world(&self) -> &World {
+        self.sim.world()
+    }
+
+    fn step_count(&self) -> u64 {
+        self.world().resource::<SimClock>().step
+    }
+
+    /// One value per robot, in id order.
+    fn per_robot<T>(&self, f: impl Fn(&World, Entity) -> T) -> Vec<T> {
+        let world = self.world();
+        self.entities.iter().map(|&e| f(world, e)).collect()
+    }
+
+    /// An `(N, 2)` array of one vector per robot.
+    fn vectors<'py>(
+        &self,
+        py: Python<'py>,
+        f: impl Fn(&World, Entity) -> DVec2,
+    ) -> Bound<'py, PyArray2<f64>> {
+        let flat: Vec<f64> = self
+            .per_robot(f)
+            .into_iter()
+            .flat_map(|v| [v.x, v.y])
+            .collect();
+        let array =
+            Array2::from_shape_vec((self.entities.len(), 2), flat).expect("two numbers per robot");
+        PyArray2::from_owned_array(py, array)
+    }
+
+    /// Makes the percepts describe the current state (they are sensed at the start of
+    /// each step, so after a step they describe the state before it). Sensing is a pure
+    /// function of the state: sensing again in the next step gives the same percepts.
+    fn ensure_sensed(&mut self) {
+        let step = self.step_count();
+        if self.sensed_step != Some(step) {
+            self.sense_now.run(self.sim.world_mut());
+            self.sensed_step = Some(step);
+        }
+    }
+
+    fn build(scenario: &Scenario) -> Result<Self, swarmsim_core::sim::SimError> {
+        let mut plugins = swarmsim_core::plugin_registry::available_plugins();
+        plugins.push(Box::new(crate::external_control::ExternalControlPlugin));
+        let mut sim = Simulation::new(scenario, &plugins, SimulationOptions::default())?;
+        let world = sim.world_mut();
+        let mut rows: Vec<(u32, Entity)> = world
+            .query::<(Entity, &Robot)>()
+            .iter(world)
+            .map(|(e, r)| (r.id, e))
+            .collect();
+        rows.sort_unstable_by_key(|&(id, _)| id);
+        let mut sense_now = Schedule::new(SenseNow);
+        sense_now.set_executor(SingleThreadedExecutor::new());
+        sense_now.add_systems((rebuild_neighbor_grid, sense).chain());
+        let c = scenario.controller;
+        Ok(Self {
+            external: world.get_resource::<ExternalForces>().is_some(),
+            entities: rows.into_iter().map(|(_, e)| e).collect(),
+            sense_now,
+            sensed_step: None,
+            cursor: MessageCursor::default(),
+            events: Vec::new(),
+            values: ControllerValues {
+                dt: scenario.dt,
+                k: c.k,
+                k_r: c.k_r,
+                p: c.p,
+                v_des: c.v_des,
+                mass: scenario.robot_mass,
+                radius: scenario.robot_radius,
+                sensing_range: scenario.sensing_range,
+            },
+            sim,
+        })
+    }
+
+    /// Steps `n` times, keeping every collision that starts.
+    fn run_steps(&mut self, n: u64) -> PyResult<()> {
+        for _ in 0..n {
+            self.sim.step().map_err(sim_error)?;
+            // Messages live for two steps: read them after every one.
+            let messages = self.sim.world().resource::<Messages<CollisionStarted>>();
+            self.events.extend(self.cursor.read(messages).copied());
+        }
+        Ok(())
+    }
+}
+
+#[pymethods]
+impl PySimulation {
+    /// Builds a simulation of `scenario` (a path or TOML text), with `overrides`
+    /// (dotted keys such as ``{"controller.p": 0.3}``) set before validation and
+    /// `threads` worker threads (the pool is sized once per process).
+    #[new]
+    #[pyo3(signature = (scenario, overrides=None, threads=None))]
+    fn new(
+        py: Python<'_>,
+        scenario: &Bound<'_, PyAny>,
+        overrides: Option<&Bound<'_, PyDict>>,
+        threads: Option<usize>,
+    ) -> PyResult<Self> {
+        without_panic(|| {
+            let scenario = load(scenario, overrides)?;
+            pool_with(threads)?;
+            py.detach(|| without_panic(|| Self::build(&scenario).map_err(sim_error)))
+        })
+    }
+
+    /// Advances `n` steps (default 1) with the GIL released. Forces set with
+    /// `set_forces` are held for all `n` steps.
+    #[pyo3(signature = (n=1))]
+    fn step(&mut self, py: Python<'_>, n: u64) -> PyResult<()> {
+        let done = self.step_count();
+        let total = self.sim.steps();
+        if n > total - done.min(total) {
+            return Err(PyValueError::new_err(format!(
+                "cannot step {n} times: the scenario lasts {total} steps and {done} have run \
+                 (override `simulation.duration` for a longer run)"
+            )));
+        }
+        self.sensed_step = None;
+        py.detach(|| without_panic(|| self.run_steps(n)))
+    }
+
+    /// Simulation time (s).
+    #[getter]
+    fn time(&self) -> f64 {
+        step_time(self.step_count(), self.values.dt)
+    }
+
+    /// Steps run so far.
+    #[getter]
+    fn steps(&self) -> u64 {
+        self.step_count()
+    }
+
+    /// Steps in the scenario's whole duration.
+    #[getter]
+    fn total_steps(&self) -> u64 {
+        self.sim.steps()
+    }
+
+    /// Time step (s).
+    #[getter]
+    fn dt(&self) -> f64 {
+        self.values.dt
+    }
+
+    /// Number of robots.
+    #[getter]
+    fn robots(&self) -> usize {
+        self.entities.len()
+    }
+
+    /// Robot centres (m), shape (N, 2), float64, row i for robot i.
+    #[getter]
+    fn positions<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
+        self.vectors(py, |w, e| kinematics(w, e).position)
+    }
+
+    /// Robot velocities (m/s), shape (N, 2), float64.
+    #[getter]
+    fn velocities<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
+        self.vectors(py, |w, e| kinematics(w, e).velocity)
+    }
+
+    /// The closest sensed obstacle of each robot in the current state: ``gap`` (N,)
+    /// (m, NaN when none is sensed), ``collision_vector`` (N, 2) (NaN when none) and
+    /// ``obstacle`` (N,) int64 (-1 when none).
+    #[getter]
+    fn percepts<'py>(&mut self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        self.ensure_sensed();
+        let closest = self.per_robot(|w, e| {
+            percept(w, e).closest_obstacle().map(|c| {
+                let index = match c.source {
+                    swarmsim_api::ContactSource::Obstacle(i) => i64::from(i),
+                    swarmsim_api::ContactSource::Robot(_) => -1,
+                };
+                (c.gap, c.collision_vector, index)
+            })
+        });
+        let gap: Array1<f64> = closest
+            .iter()
+            .map(|c| c.map_or(f64::NAN, |c| c.0))
+            .collect();
+        let obstacle: Array1<i64> = closest.iter().map(|c| c.map_or(-1, |c| c.2)).collect();
+        let vector = self.vectors(py, |w, e| {
+            percept(w, e)
+                .closest_obstacle()
+                .map_or(DVec2::NAN, |c| c.collision_vector)
+        });
+        let dict = PyDict::new(py);
+        dict.set_item("gap", PyArray1::from_owned_array(py, gap))?;
+        dict.set_item("collision_vector", vector)?;
+        dict.set_item("obstacle", PyArray1::from_owned_array(py, obstacle))?;
+        Ok(dict)
+    }
+
+    /// The paper's repulsive term as a force (N) for each robot in the current state,
+    /// ``-m k_R phi'(delta*) e_d*`` for the closest sensed contact (zero when nothing is
+    /// sensed); shape (N, 2).
+    fn paper_obstacle_force<'py>(&mut self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
+        self.ensure_sensed();
+        let controller = self.world().resource::<PaperControl>().controller;
+        self.vectors(py, |w, e| {
+            let mass = w.get::<Robot>(e).expect("robots have Robot").mass;
+            mass * controller.repulsion(percept(w, e))
+        })
+    }
+
+    /// Sets the force (N) each robot applies from the next step on, a float64 array of
+    /// shape (N, 2). Needs ``[plugins.external]`` in the scenario. Actuator limits
+    /// (``max_force``, ``max_speed``) still apply.
+    fn set_forces(&mut self, forces: &Bound<'_, PyAny>) -> PyResult<()> {
+        let n = self.entities.len();
+        if !self.external {
+            return Err(PyRuntimeError::new_err(format!(
+                "set_forces needs `[plugins.{EXTERNAL}]` in the scenario; without it the paper's controller sets the forces"
+            )));
+        }
+        let expected = || format!("forces must be a float64 numpy array of shape ({n}, 2)");
+        let array: PyReadonlyArray2<'_, f64> = forces.extract().map_err(|_| {
+            let got = describe_array(forces);
+            PyValueError::new_err(format!("{}; got {got}", expected()))
+        })?;
+        if array.shape() != [n, 2] {
+            return Err(PyValueError::new_err(format!(
+                "{}; got shape {:?}",
+                expected(),
+                array.shape()
+            )));
+        }
+        let view = array.as_array();
+        let mut values = Vec::with_capacity(n);
+        for (i, row) in view.rows().into_iter().enumerate() {
+            let force = DVec2::new(row[0], row[1]);
+            if !force.is_finite() {
+                return Err(PyValueError::new_err(format!(
+                    "forces must be finite; robot {i} has [{}, {}]",
+                    force.x, force.y
+                )));
+            }
+            values.push(force);
+        }
+        self.sim.world_mut().resource_mut::<ExternalForces>().0 = values;
+        Ok(())
+    }
+
+    /// Collisions counted so far (robot_obstacle, robot_robot, payload_obstacle,
+    /// robot_payload), from the engine's contacts.
+    #[getter]
+    fn collisions<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let log = self.world().resource::<EventLog>();
+        let dict = PyDict::new(py);
+        dict.set_item("robot_obstacle", log.robot_obstacle)?;
+        dict.set_item("robot_robot", log.robot_robot)?;
+        dict.set_item("payload_obstacle", log.payload_obstacle)?;
+        dict.set_item("robot_payload", log.robot_payload)?;
+        Ok(dict)
+    }
+
+    /// Collisions that started since the last call, as dicts with the columns of
+    /// events.csv: t, kind, robot, other, x, y, depth.
+    fn events<'py>(&mut self, py: Python<'py>) -> PyResult<Bound<'py, PyList>> {
+        let list = PyList::empty(py);
+        for e in self.events.drain(..) {
+            let row = PyDict::new(py);
+            row.set_item("t", e.time)?;
+            row.set_item("kind", e.kind.name())?;
+            row.set_item("robot", e.robot)?;
+            row.set_item("other", e.other)?;
+            row.set_item("x", e.point.x)?;
+            row.set_item("y", e.point.y)?;
+            row.set_item("depth", e.depth)?;
+            list.append(row)?;
+        }
+        Ok(list)
+    }
+
+    /// The summary of the state reached so far, with the keys of summary.json
+    /// (``wall_time_s`` is 0: only ``swarmsim.run`` times a run).
+    fn summary<'py>(&mut self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        let summary = without_panic(|| Ok(self.sim.summary()))?;
+        to_python(py, &summary)
+    }
+
+    /// Scenario values a controller needs: dt, k, k_r, p, v_des, mass, radius,
+    /// sensing_range.
+    #[getter]
+    fn parameters<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let v = self.values;
+        let dict = PyDict::new(py);
+        dict.set_item("dt", v.dt)?;
+        dict.set_item("k", v.k)?;
+        dict.set_item("k_r", v.k_r)?;
+        dict.set_item("p", v.p)?;
+        dict.set_item("v_des", (v.v_des.x, v.v_des.y))?;
+        dict.set_item("mass", v.mass)?;
+        dict.set_item("radius", v.radius)?;
+        dict.set_item("sensing_range", v.sensing_range)?;
+        Ok(dict)
+    }
+
+    fn __repr__(&self) -> String {
+        format!(
+            "Simulation(robots={}, steps={}/{}, time={})",
+            self.entities.len(),
+            self.step_count(),
+            self.sim.steps(),
+            self.time()
+        )
+    }
+}
+
+fn kinematics(world: &World, entity: Entity) -> Kinematics {
+    *world
+        .get::<Kinematics>(entity)
+        .expect("robots have Kinematics")
+}
+
+fn percept(world: &World, entity: Entity) -> &Percept {
+    world.get::<Percept>(entity).expect("robots have a Percept")
+}
+
+/// `dtype int64 and shape (3,)` for an array, the type name for anything else.
+fn describe_array(value: &Bound<'_, PyAny>) -> String {
+    match (value.getattr("dtype"), value.getattr("shape")) {
+        (Ok(dtype), Ok(shape)) => format!("dtype {dtype} and shape {shape}"),
+        _ => value
+            .get_type()
+            .name()
+            .map_or_else(|_| "an object".to_string(), |n| format!("a {n}")),
+    }
+}

@@ -1,0 +1,53 @@
+//! `swarmsim.run`: one scenario, start to finish, like `swarmsim run`.
+
+use std::path::PathBuf;
+
+use pyo3::exceptions::PyOSError;
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+use swarmsim_core::cli::{RunError, run_into_directory};
+use swarmsim_core::plugin_registry::available_plugins;
+use swarmsim_core::sim::{Simulation, SimulationOptions};
+
+use crate::errors::{sim_error, without_panic};
+use crate::json_value::to_python;
+use crate::scenario_input::load;
+use crate::thread_count::pool_with;
+
+/// Runs `scenario` (a path or TOML text) to its end and returns the contents of
+/// summary.json as a dict. With `out`, writes the run directory exactly as
+/// ``swarmsim run --out OUT`` does (refusing a non-empty one unless `force`); without
+/// it, nothing is written. `overrides` sets dotted keys (``{"controller.p": 0.3}``)
+/// before the scenario is validated.
+#[pyfunction]
+#[pyo3(signature = (scenario, out=None, overrides=None, threads=None, force=false))]
+pub fn run<'py>(
+    py: Python<'py>,
+    scenario: &Bound<'py, PyAny>,
+    out: Option<PathBuf>,
+    overrides: Option<&Bound<'py, PyDict>>,
+    threads: Option<usize>,
+    force: bool,
+) -> PyResult<Bound<'py, PyAny>> {
+    let scenario = without_panic(|| load(scenario, overrides))?;
+    let threads = Some(pool_with(threads)?);
+    let summary = py.detach(|| {
+        without_panic(|| match &out {
+            None => {
+                let mut sim = Simulation::new(
+                    &scenario,
+                    &available_plugins(),
+                    SimulationOptions::default(),
+                )
+                .map_err(sim_error)?;
+                sim.run(|_| {}).map_err(sim_error)
+            }
+            Some(dir) => match run_into_directory(&scenario, dir, force, threads, false) {
+                Ok((summary, _)) => Ok(summary),
+                Err(RunError::Sim(e)) => Err(sim_error(e)),
+                Err(e @ RunError::Directory(_)) => Err(PyOSError::new_err(e.to_string())),
+            },
+        })
+    })?;
+    to_python(py, &summary)
+}

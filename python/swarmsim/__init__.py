@@ -1,0 +1,15 @@
+"""swarmsim from Python: run scenarios, step simulations with numpy state, and drive
+robots from Python controllers.
+
+- ``swarmsim.run(scenario, out=None, overrides=None)`` runs a scenario to its end and
+  returns the contents of ``summary.json`` as a dict.
+- ``swarmsim.Simulation(scenario, overrides=None, threads=None)`` steps a scenario from
+  Python; positions, velocities and percepts are numpy arrays.
+- A scenario with a ``[plugins.external]`` table takes its forces from
+  ``Simulation.set_forces`` instead of the paper's controller;
+  ``Simulation.paper_obstacle_force()`` gives the paper's obstacle term to keep.
+"""
+
+from ._swarmsim import ScenarioError, Simulation, __version__, run
+
+__all__ = ["ScenarioError", "Simulation", "run", "__version__"]

@@ -1,0 +1,147 @@
+"""Type stubs of the swarmsim extension module."""
+
+import os
+from typing import Any, Mapping, Optional, TypedDict, Union
+
+import numpy as np
+import numpy.typing as npt
+
+__version__: str
+
+Scenario = Union[str, "os.PathLike[str]"]
+"""A scenario file's path, or the scenario's TOML text."""
+
+OverrideValue = Union[bool, int, float, str, list[Any], dict[str, Any]]
+
+class ScenarioError(ValueError):
+    """A scenario that cannot be run. The message is the command line's text:
+    ``file:line:column: `key` = value: reason`` (``<string>`` for TOML text)."""
+
+class Percepts(TypedDict):
+    """The closest sensed obstacle of each robot, as in trajectory.csv."""
+
+    gap: npt.NDArray[np.float64]
+    """(N,) rim-to-boundary gap (m); NaN when nothing is sensed."""
+    collision_vector: npt.NDArray[np.float64]
+    """(N, 2) vector from the closest boundary point to the centre (m); NaN when none."""
+    obstacle: npt.NDArray[np.int64]
+    """(N,) obstacle index in scenario order; -1 when none."""
+
+class Collisions(TypedDict):
+    """Collisions counted so far from the engine's contacts."""
+
+    robot_obstacle: int
+    robot_robot: int
+    payload_obstacle: int
+    robot_payload: int
+
+class CollisionEvent(TypedDict):
+    """One collision start, with the columns of events.csv."""
+
+    t: float
+    kind: str
+    robot: int
+    other: int
+    x: float
+    y: float
+    depth: float
+
+class Parameters(TypedDict):
+    """Scenario values a Python controller needs."""
+
+    dt: float
+    k: float
+    k_r: float
+    p: float
+    v_des: tuple[float, float]
+    mass: float
+    radius: float
+    sensing_range: float
+
+def run(
+    scenario: Scenario,
+    out: Optional[Union[str, "os.PathLike[str]"]] = None,
+    overrides: Optional[Mapping[str, OverrideValue]] = None,
+    threads: Optional[int] = None,
+    force: bool = False,
+) -> dict[str, Any]:
+    """Runs `scenario` to its end and returns the contents of summary.json.
+
+    With `out`, writes the run directory as ``swarmsim run --out OUT`` does
+    (trajectory.csv, events.csv, summary.json, scenario.toml), refusing a non-empty
+    directory unless `force`. Without it nothing is written. `overrides` sets dotted
+    keys (``{"controller.p": 0.3, "obstacles[1].center": [2.0, 0.0]}``) in the scenario
+    text before it is validated. The GIL is released while the run goes.
+
+    Raises ScenarioError for a bad scenario, OSError when the output cannot be written,
+    RuntimeError when the run stops (a non-finite state).
+    """
+
+class Simulation:
+    """A scenario stepped from Python.
+
+    Positions, velocities and percepts are numpy arrays with one row per robot, in robot
+    id order. With ``[plugins.external]`` in the scenario, the forces come from
+    `set_forces` instead of the paper's controller.
+    """
+
+    def __init__(
+        self,
+        scenario: Scenario,
+        overrides: Optional[Mapping[str, OverrideValue]] = None,
+        threads: Optional[int] = None,
+    ) -> None:
+        """Builds the simulation. `threads` sizes the worker pool, once per process.
+
+        Raises ScenarioError for a bad scenario, ValueError for a thread count the pool
+        cannot have.
+        """
+    def step(self, n: int = 1) -> None:
+        """Advances `n` steps with the GIL released; forces set by `set_forces` hold for
+        all of them. Raises ValueError past the scenario's duration, RuntimeError when
+        the state becomes non-finite."""
+    @property
+    def time(self) -> float:
+        """Simulation time (s)."""
+    @property
+    def steps(self) -> int:
+        """Steps run so far."""
+    @property
+    def total_steps(self) -> int:
+        """Steps in the scenario's whole duration."""
+    @property
+    def dt(self) -> float:
+        """Time step (s)."""
+    @property
+    def robots(self) -> int:
+        """Number of robots N."""
+    @property
+    def positions(self) -> npt.NDArray[np.float64]:
+        """Robot centres (m), a new (N, 2) float64 array."""
+    @property
+    def velocities(self) -> npt.NDArray[np.float64]:
+        """Robot velocities (m/s), a new (N, 2) float64 array."""
+    @property
+    def percepts(self) -> Percepts:
+        """What each robot senses in the current state: its closest obstacle."""
+    def paper_obstacle_force(self) -> npt.NDArray[np.float64]:
+        """The paper's repulsive term ``-m k_R phi'(delta*) e_d*`` (N) for the closest
+        sensed contact of each robot in the current state, (N, 2); zero rows where
+        nothing is sensed."""
+    def set_forces(self, forces: npt.NDArray[np.float64]) -> None:
+        """Sets the force (N) of every robot from the next step on: a float64 array of
+        shape (N, 2), finite. Needs ``[plugins.external]``; actuator limits still apply.
+
+        Raises ValueError naming the expected shape for a wrong shape or dtype,
+        RuntimeError without ``[plugins.external]``.
+        """
+    @property
+    def collisions(self) -> Collisions:
+        """Collisions counted so far."""
+    def events(self) -> list[CollisionEvent]:
+        """Collisions that started since the last call."""
+    def summary(self) -> dict[str, Any]:
+        """The summary of the state reached so far, with summary.json's keys."""
+    @property
+    def parameters(self) -> Parameters:
+        """Scenario values a controller needs."""
