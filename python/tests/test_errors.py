@@ -1,0 +1,78 @@
+"""Errors reach Python as ScenarioError, ValueError, OSError or RuntimeError: never a panic."""
+
+import subprocess
+
+import numpy as np
+import pytest
+import swarmsim
+
+from conftest import REPO, scenario
+
+FIG08 = scenario("paper/fig08_single_ellipse.toml")
+EXTERNAL = FIG08.read_text() + "\n[plugins.external]\n"
+
+
+def test_a_bad_scenario_file_has_the_cli_message(tmp_path, swarmsim_bin):
+    bad = tmp_path / "bad.toml"
+    bad.write_text(FIG08.read_text().replace("k_r = 0.05", "k_r = -0.05"))
+    cli = subprocess.run(
+        [swarmsim_bin, "run", bad, "--out", tmp_path / "out"],
+        capture_output=True,
+        text=True,
+        cwd=REPO,
+    )
+    assert cli.returncode != 0
+    message = cli.stderr.strip().removeprefix("error: ")
+    assert ":" in message and "controller.k_r" in message
+    with pytest.raises(swarmsim.ScenarioError) as run_error:
+        swarmsim.run(str(bad))
+    with pytest.raises(swarmsim.ScenarioError) as sim_error:
+        swarmsim.Simulation(bad)
+    assert str(run_error.value) == message
+    assert str(sim_error.value) == message
+    assert not (tmp_path / "out").exists()
+
+
+def test_scenario_errors_are_value_errors_with_a_location():
+    assert issubclass(swarmsim.ScenarioError, ValueError)
+    with pytest.raises(swarmsim.ScenarioError, match=r"^<string>:\d+:\d+: `controller.p` = -1"):
+        swarmsim.Simulation(EXTERNAL, overrides={"controller.p": -1})
+    with pytest.raises(swarmsim.ScenarioError, match=r"`obstacles.7.center`: index 7 is out of range"):
+        swarmsim.Simulation(EXTERNAL, overrides={"obstacles.7.center": [0.0, 0.0]})
+    with pytest.raises(swarmsim.ScenarioError, match="unknown field `q`"):
+        swarmsim.Simulation(EXTERNAL, overrides={"controller.q": 1.0})
+    with pytest.raises(swarmsim.ScenarioError, match=r"<string>:\d+:\d+: `plugins.external.gain`"):
+        swarmsim.Simulation(EXTERNAL + "gain = 2.0\n")
+    with pytest.raises(swarmsim.ScenarioError, match="cannot read the scenario file"):
+        swarmsim.run("no/such/scenario.toml")
+
+
+def test_set_forces_names_the_expected_shape():
+    sim = swarmsim.Simulation(EXTERNAL)
+    expected = r"shape \(1, 2\)"
+    for wrong in [np.zeros((2, 2)), np.zeros(2), np.zeros((1, 3))]:
+        with pytest.raises(ValueError, match=expected):
+            sim.set_forces(wrong)
+    with pytest.raises(ValueError, match=expected + ".*dtype int64"):
+        sim.set_forces(np.zeros((1, 2), dtype=np.int64))
+    with pytest.raises(ValueError, match=expected + ".*a list"):
+        sim.set_forces([[0.0, 0.0]])
+    with pytest.raises(ValueError, match="finite; robot 0"):
+        sim.set_forces(np.array([[np.nan, 0.0]]))
+    sim.set_forces(np.zeros((1, 2)))
+    sim.set_forces(np.zeros((2, 1)).T)  # a non-contiguous view is fine
+
+
+def test_set_forces_needs_the_external_plugin():
+    sim = swarmsim.Simulation(FIG08)
+    with pytest.raises(RuntimeError, match=r"\[plugins.external\]"):
+        sim.set_forces(np.zeros((1, 2)))
+
+
+def test_stepping_past_the_duration_and_bad_threads():
+    sim = swarmsim.Simulation(FIG08, overrides={"simulation.duration": 0.05})
+    sim.step(5)
+    with pytest.raises(ValueError, match="lasts 5 steps and 5 have run"):
+        sim.step()
+    with pytest.raises(ValueError, match="at least 1"):
+        swarmsim.Simulation(FIG08, threads=0)

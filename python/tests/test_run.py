@@ -1,0 +1,56 @@
+"""swarmsim.run gives what the command line gives."""
+
+import json
+import subprocess
+
+import pytest
+import swarmsim
+
+from conftest import REPO, scenario
+
+# The only summary fields that depend on the machine and the moment.
+TIMING = {"wall_time_s", "robot_steps_per_s", "threads"}
+
+
+def without_timing(summary: dict) -> dict:
+    return {k: v for k, v in summary.items() if k not in TIMING}
+
+
+@pytest.mark.parametrize("name", ["paper/fig10_six_circles.toml", "paper/fig12_four_convex.toml"])
+def test_run_returns_the_cli_summary_and_files(tmp_path, swarmsim_bin, name):
+    cli_out = tmp_path / "cli"
+    subprocess.run(
+        [swarmsim_bin, "run", scenario(name), "--out", cli_out, "--quiet"],
+        check=True,
+        cwd=REPO,
+    )
+    cli = json.loads((cli_out / "summary.json").read_text())
+
+    py_out = tmp_path / "py"
+    in_memory = swarmsim.run(str(scenario(name)))
+    written = swarmsim.run(scenario(name), out=py_out)
+
+    assert without_timing(in_memory) == without_timing(cli)
+    assert without_timing(written) == without_timing(cli)
+    assert json.loads((py_out / "summary.json").read_text()) == written
+    for file in ["trajectory.csv", "events.csv", "scenario.toml"]:
+        assert (py_out / file).read_bytes() == (cli_out / file).read_bytes(), file
+    assert cli["wall_time_s"] > 0 and in_memory["wall_time_s"] > 0
+
+
+def test_run_accepts_toml_text_and_overrides():
+    text = scenario("paper/fig08_single_ellipse.toml").read_text()
+    base = swarmsim.run(text)
+    shorter = swarmsim.run(text, overrides={"simulation.duration": 10.0, "controller.p": 0.3})
+    assert base["steps"] == 12000
+    assert shorter["steps"] == 1000
+    assert shorter["scenario"] == base["scenario"]
+
+
+def test_run_refuses_a_non_empty_directory_without_force(tmp_path):
+    (tmp_path / "keep.txt").write_text("x")
+    path = scenario("paper/fig08_single_ellipse.toml")
+    with pytest.raises(OSError, match="not empty"):
+        swarmsim.run(path, out=tmp_path, overrides={"simulation.duration": 1.0})
+    summary = swarmsim.run(path, out=tmp_path, overrides={"simulation.duration": 1.0}, force=True)
+    assert summary["steps"] == 100
