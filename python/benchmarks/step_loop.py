@@ -69,14 +69,18 @@ def main() -> None:
     parser.add_argument("--threads", type=int, default=None)
     args = parser.parse_args()
     swarmsim.Simulation(SINGLE, threads=args.threads)  # sizes the worker pool
-    rows = {
-        "rust (swarmsim.run)": [rust_run(args.steps) for _ in range(args.runs)],
-        "python-regulation": [python_loop(args.steps, False) for _ in range(args.runs)],
-        "python-paper-law": [python_loop(args.steps, True) for _ in range(args.runs)],
-    }
+    # Interleaved, so that load from elsewhere on the machine falls on all three alike.
+    rows = {"rust (swarmsim.run)": [], "python-regulation": [], "python-paper-law": []}
+    for _ in range(args.runs):
+        rows["rust (swarmsim.run)"].append(rust_run(args.steps))
+        rows["python-regulation"].append(python_loop(args.steps, False))
+        rows["python-paper-law"].append(python_loop(args.steps, True))
     for name, values in rows.items():
         print(f"{name:24s} {statistics.median(values) / 1e6:6.2f} M robot-steps/s  (runs: "
               + ", ".join(f"{v / 1e6:.2f}" for v in values) + ")")
+    rust = statistics.median(rows["rust (swarmsim.run)"])
+    for name in ["python-regulation", "python-paper-law"]:
+        print(f"{name} / rust: {statistics.median(rows[name]) / rust:.2f}")
     overheads = [step_overhead(20000) for _ in range(args.runs)]
     extra = statistics.median(o[0] for o in overheads)
     inside = statistics.median(o[1] for o in overheads)

@@ -1,7 +1,7 @@
 """A Python controller: vectorised Reynolds boids plus the paper's obstacle term, on
 1,000 robots crossing a Poisson-disk obstacle field.
 
-    python python/examples/boids_controller.py [--seconds 20]
+    python python/examples/boids_controller.py [--seconds 10]
 
 Each robot applies (all numpy, no Python loop over robots)
 
@@ -31,30 +31,29 @@ C_COHESION = 0.05
 
 
 def boids(positions: np.ndarray, velocities: np.ndarray) -> np.ndarray:
-    """Separation, alignment and cohesion accelerations, (N, 2)."""
-    offset = positions[None, :, :] - positions[:, None, :]  # offset[i, j] = q_j - q_i
-    distance = np.linalg.norm(offset, axis=2)
-    np.fill_diagonal(distance, np.inf)
-    near = distance < NEIGHBOUR_RANGE
-    count = near.sum(axis=1, keepdims=True)
-    has = count[:, 0] > 0
-    safe_count = np.maximum(count, 1)
+    """Separation, alignment and cohesion accelerations, (N, 2).
 
-    close = distance < SEPARATION_RANGE
-    away = np.where(close[:, :, None], -offset / np.maximum(distance, 1e-9)[:, :, None] ** 2, 0.0)
-    separation = away.sum(axis=1)
-
-    mean_velocity = (near[:, :, None] * velocities[None, :, :]).sum(axis=1) / safe_count
-    alignment = np.where(has[:, None], mean_velocity - velocities, 0.0)
-
-    centre = (near[:, :, None] * positions[None, :, :]).sum(axis=1) / safe_count
-    cohesion = np.where(has[:, None], centre - positions, 0.0)
+    Neighbour sums are matrix products with a 0/1 (or weighted) neighbour matrix, so
+    the work is a few N x N array operations and BLAS calls.
+    """
+    sq = (positions**2).sum(axis=1)
+    d2 = np.maximum(sq[:, None] + sq[None, :] - 2.0 * positions @ positions.T, 1e-18)
+    np.fill_diagonal(d2, np.inf)
+    near = (d2 < NEIGHBOUR_RANGE**2).astype(np.float64)
+    count = near.sum(axis=1)[:, None]
+    has = count > 0
+    safe = np.maximum(count, 1.0)
+    alignment = np.where(has, near @ velocities / safe - velocities, 0.0)
+    cohesion = np.where(has, near @ positions / safe - positions, 0.0)
+    # sum_j (q_i - q_j) / |q_i - q_j|^2 over the close neighbours j.
+    weight = np.where(d2 < SEPARATION_RANGE**2, 1.0 / d2, 0.0)
+    separation = positions * weight.sum(axis=1)[:, None] - weight @ positions
     return C_SEPARATION * separation + C_ALIGNMENT * alignment + C_COHESION * cohesion
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description="boids + the paper's obstacle term")
-    parser.add_argument("--seconds", type=float, default=20.0)
+    parser.add_argument("--seconds", type=float, default=10.0)
     args = parser.parse_args()
     text = SCENARIO.read_text() + "\n[plugins.external]\n"
     sim = swarmsim.Simulation(text, overrides={"simulation.duration": args.seconds})
