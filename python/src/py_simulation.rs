@@ -87,12 +87,19 @@ impl PySimulation {
     /// Makes the percepts describe the current state (they are sensed at the start of
     /// each step, so after a step they describe the state before it). Sensing is a pure
     /// function of the state: sensing again in the next step gives the same percepts.
-    fn ensure_sensed(&mut self) {
+    fn ensure_sensed(&mut self, py: Python<'_>) -> PyResult<()> {
         let step = self.step_count();
         if self.sensed_step != Some(step) {
-            self.sense_now.run(self.sim.world_mut());
+            let (schedule, sim) = (&mut self.sense_now, &mut self.sim);
+            py.detach(|| {
+                without_panic(|| {
+                    schedule.run(sim.world_mut());
+                    Ok(())
+                })
+            })?;
             self.sensed_step = Some(step);
         }
+        Ok(())
     }
 
     fn build(scenario: &Scenario) -> Result<Self, swarmsim_core::sim::SimError> {
@@ -226,7 +233,7 @@ impl PySimulation {
     /// ``obstacle`` (N,) int64 (-1 when none).
     #[getter]
     fn percepts<'py>(&mut self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
-        self.ensure_sensed();
+        self.ensure_sensed(py)?;
         let closest = self.per_robot(|w, e| {
             percept(w, e).closest_obstacle().map(|c| {
                 let index = match c.source {
@@ -256,13 +263,16 @@ impl PySimulation {
     /// The paper's repulsive term as a force (N) for each robot in the current state,
     /// ``-m k_R phi'(delta*) e_d*`` for the closest sensed contact (zero when nothing is
     /// sensed); shape (N, 2).
-    fn paper_obstacle_force<'py>(&mut self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
-        self.ensure_sensed();
+    fn paper_obstacle_force<'py>(
+        &mut self,
+        py: Python<'py>,
+    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        self.ensure_sensed(py)?;
         let controller = self.world().resource::<PaperControl>().controller;
-        self.vectors(py, |w, e| {
+        Ok(self.vectors(py, |w, e| {
             let mass = w.get::<Robot>(e).expect("robots have Robot").mass;
             mass * controller.repulsion(percept(w, e))
-        })
+        }))
     }
 
     /// Sets the force (N) each robot applies from the next step on, a float64 array of
