@@ -40,10 +40,13 @@ pub fn run<'py>(
                     SimulationOptions::default(),
                 )
                 .map_err(sim_error)?;
-                sim.run(|_| {}).map_err(sim_error)
+                let mut summary = sim.run(|_| {}).map_err(sim_error)?;
+                // The same warnings as summary.json of `swarmsim run`.
+                summary.warnings = swarmsim_core::theory::run_warnings(&scenario);
+                Ok(summary)
             }
-            Some(dir) => match run_into_directory(&scenario, dir, force, threads, false) {
-                Ok((summary, _)) => Ok(summary),
+            Some(dir) => match run_into_directory(&scenario, dir, force, threads, false, || None) {
+                Ok(outcome) => Ok(outcome.summary),
                 Err(RunError::Sim(e)) => Err(sim_error(e)),
                 Err(e @ RunError::Directory(_)) => Err(PyOSError::new_err(e.to_string())),
             },
