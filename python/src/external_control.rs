@@ -1,9 +1,9 @@
 //! `[plugins.external]`: forces set from Python replace the paper's law.
 
 use bevy_ecs::prelude::{Entity, IntoScheduleConfigs, Query, Res, Resource, With};
+use swarmsim_api::config_checks::{check_keys, table};
 use swarmsim_api::{
-    DVec2, ForceAccumulator, PaperTerms, Plugin, PluginConfigError, PluginContext, Robot,
-    StepSystems,
+    DVec2, ForceAccumulator, PaperTerms, Plugin, PluginContext, PluginError, Robot, StepSystems,
 };
 
 /// The plugin's name, as `[plugins.external]` writes it.
@@ -31,20 +31,8 @@ impl Plugin for ExternalControlPlugin {
         "[plugins.external]\n"
     }
 
-    fn build(
-        &self,
-        config: toml::Value,
-        ctx: &mut PluginContext<'_>,
-    ) -> Result<(), PluginConfigError> {
-        let table = config
-            .as_table()
-            .ok_or_else(|| PluginConfigError::new("", format!("must be a table, got {config}")))?;
-        if let Some(key) = table.keys().next() {
-            return Err(PluginConfigError::new(
-                key.as_str(),
-                "unknown key: [plugins.external] takes no keys",
-            ));
-        }
+    fn build(&self, config: toml::Value, ctx: &mut PluginContext<'_>) -> Result<(), PluginError> {
+        check_keys("", table("", &config)?, &[])?;
         let robots: Vec<Entity> = ctx
             .world
             .query_filtered::<Entity, With<Robot>>()
@@ -56,8 +44,9 @@ impl Plugin for ExternalControlPlugin {
                 repulsion: false,
             });
         }
+        // Indexed by robot id: `ctx.robots` lists every robot of the run in id order.
         ctx.world
-            .insert_resource(ExternalForces(vec![DVec2::ZERO; robots.len()]));
+            .insert_resource(ExternalForces(vec![DVec2::ZERO; ctx.robots.len()]));
         ctx.step
             .add_systems(apply_external_forces.in_set(StepSystems::Control));
         Ok(())

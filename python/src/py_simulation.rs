@@ -8,7 +8,9 @@ use numpy::{PyArray1, PyArray2, PyReadonlyArray2, PyUntypedArrayMethods};
 use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
-use swarmsim_api::{CollisionStarted, DVec2, Kinematics, Percept, Robot, SimClock, step_time};
+use swarmsim_api::{
+    CollisionStarted, DVec2, Kinematics, Percept, Robot, RobotModel, SimClock, step_time,
+};
 use swarmsim_core::control::PaperControl;
 use swarmsim_core::record::EventLog;
 use swarmsim_core::scenario::Scenario;
@@ -103,7 +105,7 @@ impl PySimulation {
     }
 
     fn build(scenario: &Scenario) -> Result<Self, swarmsim_core::sim::SimError> {
-        let mut plugins = swarmsim_core::plugin_registry::available_plugins();
+        let mut plugins = swarmsim_core::default_plugins();
         plugins.push(Box::new(crate::external_control::ExternalControlPlugin));
         let mut sim = Simulation::new(scenario, &plugins, SimulationOptions::default())?;
         let world = sim.world_mut();
@@ -269,10 +271,8 @@ impl PySimulation {
     ) -> PyResult<Bound<'py, PyArray2<f64>>> {
         self.ensure_sensed(py)?;
         let controller = self.world().resource::<PaperControl>().controller;
-        Ok(self.vectors(py, |w, e| {
-            let mass = w.get::<Robot>(e).expect("robots have Robot").mass;
-            mass * controller.repulsion(percept(w, e))
-        }))
+        let mass = self.world().resource::<RobotModel>().mass;
+        Ok(self.vectors(py, |w, e| mass * controller.repulsion(percept(w, e))))
     }
 
     /// Sets the force (N) each robot applies from the next step on, a float64 array of

@@ -6,7 +6,7 @@ use pyo3::exceptions::PyOSError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use swarmsim_core::cli::{RunError, run_into_directory};
-use swarmsim_core::plugin_registry::available_plugins;
+use swarmsim_core::default_plugins;
 use swarmsim_core::sim::{Simulation, SimulationOptions};
 
 use crate::errors::{sim_error, without_panic};
@@ -31,25 +31,24 @@ pub fn run<'py>(
 ) -> PyResult<Bound<'py, PyAny>> {
     let scenario = without_panic(|| load(scenario, overrides))?;
     let threads = Some(pool_with(threads)?);
+    let plugins = default_plugins();
     let summary = py.detach(|| {
         without_panic(|| match &out {
             None => {
-                let mut sim = Simulation::new(
-                    &scenario,
-                    &available_plugins(),
-                    SimulationOptions::default(),
-                )
-                .map_err(sim_error)?;
+                let mut sim = Simulation::new(&scenario, &plugins, SimulationOptions::default())
+                    .map_err(sim_error)?;
                 let mut summary = sim.run(|_| {}).map_err(sim_error)?;
                 // The same warnings as summary.json of `swarmsim run`.
                 summary.warnings = swarmsim_core::theory::run_warnings(&scenario);
                 Ok(summary)
             }
-            Some(dir) => match run_into_directory(&scenario, dir, force, threads, false, || None) {
-                Ok(outcome) => Ok(outcome.summary),
-                Err(RunError::Sim(e)) => Err(sim_error(e)),
-                Err(e @ RunError::Directory(_)) => Err(PyOSError::new_err(e.to_string())),
-            },
+            Some(dir) => {
+                match run_into_directory(&scenario, &plugins, dir, force, threads, false, || None) {
+                    Ok(outcome) => Ok(outcome.summary),
+                    Err(RunError::Sim(e)) => Err(sim_error(e)),
+                    Err(e @ RunError::Directory(_)) => Err(PyOSError::new_err(e.to_string())),
+                }
+            }
         })
     })?;
     to_python(py, &summary)
