@@ -4,8 +4,8 @@ use glam::DVec2;
 
 use super::shape::Shape;
 
-/// A strictly convex obstacle: a [`Shape`] rotated by `rotation` and moved to `center`.
-#[derive(Clone, Copy, Debug, PartialEq)]
+/// A convex obstacle: a [`Shape`] rotated by `rotation` and moved to `center`.
+#[derive(Clone, Debug, PartialEq)]
 pub struct Obstacle {
     /// The shape in its local frame.
     pub shape: Shape,
@@ -70,14 +70,37 @@ impl Obstacle {
 
     /// Half extents of the world axis-aligned bounding box around `center`.
     pub fn aabb_half_extents(&self) -> DVec2 {
-        match self.shape {
-            super::shape::Shape::Circle(c) => DVec2::splat(c.radius),
+        match &self.shape {
+            Shape::Circle(c) => DVec2::splat(c.radius),
             _ => {
-                // The rotated local box contains the shape; its AABB is conservative.
+                // The rotated local box contains the shape; its AABB is conservative (and
+                // exact for rectangles).
                 let h = self.shape.half_extents();
                 let (c, s) = (self.rotation.x.abs(), self.rotation.y.abs());
                 DVec2::new(h.x * c + h.y * s, h.x * s + h.y * c)
             }
+        }
+    }
+}
+
+impl Obstacle {
+    /// For a shape with flat sides, its core and rounding: the shape is the set of points
+    /// within `rounding` of the convex hull of the core points (world frame). A box or a
+    /// polygon is its own core (rounding 0), a capsule is its segment grown by its
+    /// radius. `None` for curved shapes.
+    pub fn polygonal_core(&self) -> Option<(Vec<DVec2>, f64)> {
+        let world = |points: &[DVec2]| points.iter().map(|&p| self.to_world(p)).collect();
+        match &self.shape {
+            Shape::Rectangle(r) => Some((world(&r.corners()), 0.0)),
+            Shape::Polygon(p) => Some((world(p.vertices()), 0.0)),
+            Shape::Capsule(c) => Some((
+                world(&[
+                    DVec2::new(-c.half_length, 0.0),
+                    DVec2::new(c.half_length, 0.0),
+                ]),
+                c.radius,
+            )),
+            Shape::Circle(_) | Shape::Ellipse(_) | Shape::Superellipse(_) => None,
         }
     }
 }

@@ -1,14 +1,19 @@
-//! The strictly convex shapes an obstacle can have, in their own frame.
+//! The convex shapes an obstacle can have, in their own frame.
 
 use glam::DVec2;
 
 use super::boundary_point::BoundaryPoint;
+use super::capsule::Capsule;
 use super::circle::Circle;
+use super::convex_polygon::ConvexPolygon;
 use super::ellipse::Ellipse;
+use super::rectangle::Rectangle;
 use super::superellipse::Superellipse;
 
-/// A strictly convex shape centred at its local origin, symmetric about both local axes.
-#[derive(Clone, Copy, Debug, PartialEq)]
+/// A convex shape around its local origin. Circles, ellipses and superellipses are
+/// strictly convex and symmetric about both local axes; rectangles, capsules and
+/// polygons have flat sides.
+#[derive(Clone, Debug, PartialEq)]
 pub enum Shape {
     /// A circle.
     Circle(Circle),
@@ -16,6 +21,12 @@ pub enum Shape {
     Ellipse(Ellipse),
     /// A superellipse with exponent `n > 1`.
     Superellipse(Superellipse),
+    /// A rectangle (scenario shape `box`).
+    Rectangle(Rectangle),
+    /// A capsule (scenario shape `segment`: a segment with a thickness).
+    Capsule(Capsule),
+    /// A convex polygon.
+    Polygon(ConvexPolygon),
 }
 
 impl Shape {
@@ -25,6 +36,9 @@ impl Shape {
             Shape::Circle(s) => s.closest_point(q),
             Shape::Ellipse(s) => s.closest_point(q),
             Shape::Superellipse(s) => s.closest_point(q),
+            Shape::Rectangle(s) => s.closest_point(q),
+            Shape::Capsule(s) => s.closest_point(q),
+            Shape::Polygon(s) => s.closest_point(q),
         }
     }
 
@@ -34,6 +48,9 @@ impl Shape {
             Shape::Circle(s) => s.contains(q),
             Shape::Ellipse(s) => s.contains(q),
             Shape::Superellipse(s) => s.contains(q),
+            Shape::Rectangle(s) => s.contains(q),
+            Shape::Capsule(s) => s.contains(q),
+            Shape::Polygon(s) => s.contains(q),
         }
     }
 
@@ -43,6 +60,9 @@ impl Shape {
             Shape::Circle(s) => s.point_with_normal(beta),
             Shape::Ellipse(s) => s.point_with_normal(beta),
             Shape::Superellipse(s) => s.point_with_normal(beta),
+            Shape::Rectangle(s) => s.point_with_normal(beta),
+            Shape::Capsule(s) => s.point_with_normal(beta),
+            Shape::Polygon(s) => s.point_with_normal(beta),
         }
     }
 
@@ -52,6 +72,9 @@ impl Shape {
             Shape::Circle(s) => s.bounding_radius(),
             Shape::Ellipse(s) => s.bounding_radius(),
             Shape::Superellipse(s) => s.bounding_radius(),
+            Shape::Rectangle(s) => s.bounding_radius(),
+            Shape::Capsule(s) => s.bounding_radius(),
+            Shape::Polygon(s) => s.bounding_radius(),
         }
     }
 
@@ -61,6 +84,9 @@ impl Shape {
             Shape::Circle(s) => DVec2::splat(s.radius),
             Shape::Ellipse(s) => s.semi_axes,
             Shape::Superellipse(s) => s.semi_axes,
+            Shape::Rectangle(s) => s.half_extents,
+            Shape::Capsule(s) => DVec2::new(s.half_length + s.radius, s.radius),
+            Shape::Polygon(s) => s.half_extents(),
         }
     }
 
@@ -70,6 +96,16 @@ impl Shape {
             Shape::Circle(_) => "circle",
             Shape::Ellipse(_) => "ellipse",
             Shape::Superellipse(_) => "superellipse",
+            Shape::Rectangle(_) => "box",
+            Shape::Capsule(_) => "segment",
+            Shape::Polygon(_) => "polygon",
         }
+    }
+
+    /// `true` when the contact engine has this exact shape (a ball, cuboid, capsule or
+    /// convex polygon collider), so its collider deviation is 0; curved shapes get a
+    /// containing polygon instead.
+    pub fn has_exact_collider(&self) -> bool {
+        !matches!(self, Shape::Ellipse(_) | Shape::Superellipse(_))
     }
 }

@@ -250,12 +250,9 @@ impl PhysicsWorld {
             // Curved obstacles get their contact polygon when a robot first comes near
             // (until then a disabled stand-in keeps their place in the collider order); the
             // polygons of a large field would otherwise dominate memory.
-            let (builder, ready) = match obstacle.shape {
-                Shape::Circle(c) => (
-                    ColliderBuilder::ball(c.radius).translation(obstacle.center),
-                    true,
-                ),
-                _ => (
+            let (builder, ready) = match exact_collider(obstacle) {
+                Some(builder) => (builder, true),
+                None => (
                     ColliderBuilder::ball(obstacle.shape.bounding_radius()).enabled(false),
                     false,
                 ),
@@ -514,6 +511,25 @@ impl PhysicsWorld {
         }
     }
 
+    /// The signed distance (negative inside) from world point `q` to the engine's
+    /// collider of obstacle `i`, and the collider's closest boundary point: what the
+    /// contact engine believes, for comparison with the exact geometry. Builds the
+    /// obstacle's contact shape if it has none yet.
+    pub fn obstacle_collider_projection(&mut self, i: usize, q: DVec2) -> (f64, DVec2) {
+        self.give_contact_shape(i);
+        let collider = &self.colliders[self.obstacle_colliders[i].0];
+        let projection = collider.shape().project_point(collider.position(), q, false);
+        let distance = q.distance(projection.point);
+        (
+            if projection.is_inside {
+                -distance
+            } else {
+                distance
+            },
+            projection.point,
+        )
+    }
+
     /// The largest distance between a curved obstacle and its contact polygon (m).
     pub fn max_collider_deviation(&self) -> f64 {
         self.max_collider_deviation
@@ -747,6 +763,29 @@ fn convex_shape(vertices: Vec<DVec2>) -> SharedShape {
     SharedShape::convex_hull(&vertices)
         .or_else(|| SharedShape::convex_polyline(vertices))
         .expect("the tangent polygon of a strictly convex shape has a non-degenerate hull")
+}
+
+/// The engine's own shape for an obstacle it can represent exactly: a ball, a cuboid, a
+/// capsule or the obstacle's own convex polygon, placed at the obstacle's pose. `None`
+/// for curved shapes, which get a containing polygon instead.
+fn exact_collider(obstacle: &Obstacle) -> Option<ColliderBuilder> {
+    let angle = obstacle.rotation.to_angle();
+    let placed = |builder: ColliderBuilder| builder.translation(obstacle.center).rotation(angle);
+    match &obstacle.shape {
+        Shape::Circle(c) => Some(ColliderBuilder::ball(c.radius).translation(obstacle.center)),
+        Shape::Rectangle(r) => Some(placed(ColliderBuilder::cuboid(
+            r.half_extents.x,
+            r.half_extents.y,
+        ))),
+        Shape::Capsule(c) => Some(placed(ColliderBuilder::capsule_x(c.half_length, c.radius))),
+        Shape::Polygon(p) => {
+            // The validated vertices as they are: no hull, no point removed.
+            let shape = SharedShape::convex_polyline_unmodified(p.vertices().to_vec())
+                .expect("a validated polygon has at least 3 vertices");
+            Some(placed(ColliderBuilder::new(shape)))
+        }
+        Shape::Ellipse(_) | Shape::Superellipse(_) => None,
+    }
 }
 
 /// A collider for a convex polygon (see [`convex_shape`]).

@@ -8,7 +8,9 @@ use rand::Rng;
 use rand_chacha::ChaCha8Rng;
 use swarmsim_api::NeighborGrid;
 
-use crate::geometry::{Circle, Ellipse, Obstacle, ObstacleIndex, Shape, Superellipse};
+use crate::geometry::{
+    Circle, ConvexPolygon, Ellipse, Obstacle, ObstacleIndex, Rectangle, Shape, Superellipse,
+};
 
 use super::numeric_limits::{MAX_PLACEMENT_ATTEMPTS, packing_bound};
 use super::schema::{ObstacleFieldEntry, ShapeKind};
@@ -73,9 +75,12 @@ pub fn requested_count(field: &ObstacleFieldEntry) -> usize {
 }
 
 /// The largest bounding radius a shape of `field` can have: a superellipse's corner
-/// reaches `sqrt(2)` times its larger semi-axis as the exponent grows.
+/// reaches `sqrt(2)` times its larger semi-axis as the exponent grows, a box's corner
+/// `sqrt(1 + aspect^2)` times its half length.
 fn largest_bounding_radius(field: &ObstacleFieldEntry) -> f64 {
-    let corner = if field.shapes.contains(&ShapeKind::Superellipse) {
+    let corner = if field.shapes.contains(&ShapeKind::Superellipse)
+        || field.shapes.contains(&ShapeKind::Box)
+    {
         std::f64::consts::SQRT_2
     } else {
         1.0
@@ -83,8 +88,10 @@ fn largest_bounding_radius(field: &ObstacleFieldEntry) -> f64 {
     field.size[1] * corner
 }
 
-/// Draws one shape of `field`. Every draw takes the same number of values from `rng`,
-/// whatever the shape, so one attempt never shifts the numbers of the next.
+/// Draws one shape of `field`. Every draw of a field takes the same number of values from
+/// `rng`, whatever the shape, so one attempt never shifts the numbers of the next; the
+/// polygon side count is drawn only by fields that list polygons, so the draws of other
+/// fields are those they always were.
 fn draw_obstacle(field: &ObstacleFieldEntry, rng: &mut ChaCha8Rng) -> Obstacle {
     let center = DVec2::new(
         rng.random_range(field.min[0]..=field.max[0]),
@@ -95,8 +102,27 @@ fn draw_obstacle(field: &ObstacleFieldEntry, rng: &mut ChaCha8Rng) -> Obstacle {
     let aspect = rng.random_range(field.aspect[0]..=field.aspect[1]);
     let exponent = rng.random_range(field.exponent[0]..=field.exponent[1]);
     let rotation = rng.random_range(0.0..std::f64::consts::PI);
+    let sides = if field.shapes.contains(&ShapeKind::Polygon) {
+        rng.random_range(field.sides[0]..=field.sides[1])
+    } else {
+        0
+    };
     let semi_axes = DVec2::new(size, size * aspect);
     let shape = match kind {
+        ShapeKind::Box => Shape::Rectangle(Rectangle {
+            half_extents: semi_axes,
+        }),
+        // A regular polygon of circumradius `size`, squeezed by `aspect` across: an
+        // affine image of a convex polygon is convex, counter-clockwise still.
+        ShapeKind::Polygon => Shape::Polygon(ConvexPolygon::from_local_ccw(
+            (0..sides)
+                .map(|i| {
+                    DVec2::from_angle(std::f64::consts::TAU * i as f64 / sides as f64)
+                        * semi_axes
+                })
+                .collect(),
+        )),
+        ShapeKind::Segment => unreachable!("fields are checked not to list segments"),
         ShapeKind::Circle => Shape::Circle(Circle { radius: size }),
         ShapeKind::Ellipse => Shape::Ellipse(Ellipse { semi_axes }),
         ShapeKind::Superellipse => Shape::Superellipse(Superellipse {

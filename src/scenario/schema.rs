@@ -39,6 +39,9 @@ pub struct ScenarioFile {
     /// Generated obstacle fields; their obstacles follow the listed ones in index order.
     #[serde(default)]
     pub obstacle_field: Vec<ObstacleFieldEntry>,
+    /// Walls around the world; they follow every other obstacle in index order.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub arena: Option<ArenaSection>,
     /// What the run writes.
     #[serde(default)]
     pub output: OutputSection,
@@ -238,6 +241,31 @@ pub enum ObstacleEntry {
         /// Counter-clockwise rotation (degrees), default 0.
         rotation_deg: f64,
     },
+    /// A rectangle.
+    Box {
+        /// Centre (m).
+        center: [f64; 2],
+        /// Side lengths `[w, h]` along the rotated x and y axes (m).
+        size: [f64; 2],
+        /// Counter-clockwise rotation (degrees), default 0.
+        rotation_deg: f64,
+    },
+    /// A segment of a thickness: a capsule (round ends).
+    Segment {
+        /// One end of the core segment (m).
+        from: [f64; 2],
+        /// The other end (m).
+        to: [f64; 2],
+        /// Full thickness (m): the shape is every point within `thickness / 2` of the
+        /// segment.
+        thickness: f64,
+    },
+    /// A convex polygon.
+    Polygon {
+        /// Vertices `[x, y]` in order, either winding (m); each checked for length 2
+        /// when the scenario is validated.
+        vertices: Vec<Vec<f64>>,
+    },
 }
 
 /// The shape names of `[[obstacles]] shape`.
@@ -250,6 +278,12 @@ pub enum ShapeKind {
     Ellipse,
     /// `superellipse`: `center`, `semi_axes`, `exponent`, optional `rotation_deg`.
     Superellipse,
+    /// `box`: `center`, `size`, optional `rotation_deg`.
+    Box,
+    /// `segment`: `from`, `to`, `thickness`.
+    Segment,
+    /// `polygon`: `vertices`.
+    Polygon,
 }
 
 /// Every key any obstacle shape takes; [`ObstacleEntry`] checks which belong to the
@@ -271,9 +305,24 @@ pub struct ObstacleFields {
     /// Superellipse exponent.
     #[serde(default)]
     pub exponent: Option<f64>,
-    /// Ellipse and superellipse rotation (degrees).
+    /// Ellipse, superellipse and box rotation (degrees).
     #[serde(default)]
     pub rotation_deg: Option<f64>,
+    /// Box side lengths (m).
+    #[serde(default, deserialize_with = "optional_pair")]
+    pub size: Option<[f64; 2]>,
+    /// Segment start (m).
+    #[serde(default, deserialize_with = "optional_pair")]
+    pub from: Option<[f64; 2]>,
+    /// Segment end (m).
+    #[serde(default, deserialize_with = "optional_pair")]
+    pub to: Option<[f64; 2]>,
+    /// Segment thickness (m).
+    #[serde(default)]
+    pub thickness: Option<f64>,
+    /// Polygon vertices (m).
+    #[serde(default)]
+    pub vertices: Option<Vec<Vec<f64>>>,
 }
 
 impl TryFrom<ObstacleFields> for ObstacleEntry {
@@ -287,8 +336,17 @@ impl TryFrom<ObstacleFields> for ObstacleEntry {
                 "superellipse",
                 &["center", "semi_axes", "exponent", "rotation_deg"],
             ),
+            ShapeKind::Box => ("box", &["center", "size", "rotation_deg"]),
+            ShapeKind::Segment => ("segment", &["from", "to", "thickness"]),
+            ShapeKind::Polygon => ("polygon", &["vertices"]),
         };
         let present = [
+            ("center", fields.center.is_some()),
+            ("size", fields.size.is_some()),
+            ("from", fields.from.is_some()),
+            ("to", fields.to.is_some()),
+            ("thickness", fields.thickness.is_some()),
+            ("vertices", fields.vertices.is_some()),
             ("radius", fields.radius.is_some()),
             ("semi_axes", fields.semi_axes.is_some()),
             ("exponent", fields.exponent.is_some()),
@@ -316,20 +374,33 @@ impl TryFrom<ObstacleFields> for ObstacleEntry {
                 expected()
             )
         };
-        let center = fields.center.ok_or_else(|| missing("center"))?;
+        let center = || fields.center.ok_or_else(|| missing("center"));
         let rotation_deg = fields.rotation_deg.unwrap_or(0.0);
         Ok(match fields.shape {
+            ShapeKind::Box => ObstacleEntry::Box {
+                center: center()?,
+                size: fields.size.ok_or_else(|| missing("size"))?,
+                rotation_deg,
+            },
+            ShapeKind::Segment => ObstacleEntry::Segment {
+                from: fields.from.ok_or_else(|| missing("from"))?,
+                to: fields.to.ok_or_else(|| missing("to"))?,
+                thickness: fields.thickness.ok_or_else(|| missing("thickness"))?,
+            },
+            ShapeKind::Polygon => ObstacleEntry::Polygon {
+                vertices: fields.vertices.clone().ok_or_else(|| missing("vertices"))?,
+            },
             ShapeKind::Circle => ObstacleEntry::Circle {
-                center,
+                center: center()?,
                 radius: fields.radius.ok_or_else(|| missing("radius"))?,
             },
             ShapeKind::Ellipse => ObstacleEntry::Ellipse {
-                center,
+                center: center()?,
                 semi_axes: fields.semi_axes.ok_or_else(|| missing("semi_axes"))?,
                 rotation_deg,
             },
             ShapeKind::Superellipse => ObstacleEntry::Superellipse {
-                center,
+                center: center()?,
                 semi_axes: fields.semi_axes.ok_or_else(|| missing("semi_axes"))?,
                 exponent: fields.exponent.ok_or_else(|| missing("exponent"))?,
                 rotation_deg,
@@ -391,6 +462,35 @@ pub struct ObstacleFieldEntry {
     /// Range of the superellipse exponent.
     #[serde(default = "default_field_exponent", deserialize_with = "pair")]
     pub exponent: [f64; 2],
+    /// Range of the number of polygon sides.
+    #[serde(default = "default_field_sides")]
+    pub sides: [usize; 2],
+}
+
+/// `[arena]`: walls that enclose the world.
+#[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct ArenaSection {
+    /// The arena's form; only `box` so far.
+    pub kind: ArenaKind,
+    /// Corner of the free space with the smallest coordinates: where the inner faces of
+    /// the left and bottom walls meet (m).
+    #[serde(deserialize_with = "pair")]
+    pub min: [f64; 2],
+    /// Corner of the free space with the largest coordinates (m).
+    #[serde(deserialize_with = "pair")]
+    pub max: [f64; 2],
+    /// Thickness of every wall (m).
+    #[serde(default = "default_wall_thickness")]
+    pub wall_thickness: f64,
+}
+
+/// The forms of `[arena] kind`.
+#[derive(Clone, Copy, Debug, Deserialize, Serialize, PartialEq, Eq)]
+#[serde(rename_all = "lowercase")]
+pub enum ArenaKind {
+    /// Four straight walls around an axis-aligned rectangle.
+    Box,
 }
 
 /// `[output]`.
@@ -418,8 +518,14 @@ fn default_field_shapes() -> Vec<ShapeKind> {
 fn default_field_aspect() -> [f64; 2] {
     [0.5, 1.0]
 }
+fn default_field_sides() -> [usize; 2] {
+    [3, 8]
+}
 fn default_field_exponent() -> [f64; 2] {
     [2.5, 5.0]
+}
+fn default_wall_thickness() -> f64 {
+    0.2
 }
 fn default_record_every() -> u64 {
     10

@@ -8,7 +8,7 @@ use bevy_ecs::prelude::Resource;
 use glam::DVec2;
 use swarmsim_api::{ContactThresholds, ForceLaw, PotentialField, RobotModel, ScenarioInfo};
 
-use crate::geometry::ObstacleIndex;
+use crate::geometry::{BoxArena, ObstacleIndex};
 
 use super::schema::EngineBodies;
 
@@ -83,9 +83,12 @@ pub struct Scenario {
     pub robot_mass: f64,
     /// Sensing range `delta_c` (m).
     pub sensing_range: f64,
-    /// Obstacles: the listed ones in file order, then every `[[obstacle_field]]`'s,
-    /// indexed once and shared by every stage.
+    /// Obstacles: the listed ones in file order, then every `[[obstacle_field]]`'s, then
+    /// the arena's four walls (bottom, right, top, left), indexed once and shared by
+    /// every stage.
     pub obstacles: Arc<ObstacleIndex>,
+    /// The arena, if the scenario has one.
+    pub arena: Option<BoxArena>,
     /// The largest distance of any obstacle's contact polygon from its true shape (m).
     pub max_collider_deviation: f64,
     /// Controller parameters.
@@ -112,6 +115,11 @@ impl Scenario {
             self.sensing_range,
             self.controller.force_law,
         )
+    }
+
+    /// The index of the arena's first wall: the walls are the last four obstacles.
+    pub fn first_wall(&self) -> Option<usize> {
+        self.arena.map(|_| self.obstacles.obstacles().len() - 4)
     }
 
     /// The trap window (s).

@@ -34,6 +34,9 @@ pub enum GapMethod {
     Projection,
     /// Two non-circular shapes: the boundary search of [`boundary_gap`].
     BoundarySearch,
+    /// Two shapes with flat sides (boxes, polygons, segments): exact, from the vertices
+    /// of their cores ([`core_gap`]).
+    Vertices,
 }
 
 /// The gap between two obstacles and where it is attained.
@@ -65,7 +68,7 @@ pub fn obstacle_gap(ia: u32, a: &Obstacle, ib: u32, b: &Obstacle) -> ObstacleGap
         point_b,
         method,
     };
-    match (a.shape, b.shape) {
+    match (&a.shape, &b.shape) {
         (Shape::Circle(ca), Shape::Circle(cb)) => {
             let axis = (b.center - a.center).normalize_or(DVec2::X);
             make(
@@ -82,6 +85,10 @@ pub fn obstacle_gap(ia: u32, a: &Obstacle, ib: u32, b: &Obstacle) -> ObstacleGap
         (_, Shape::Circle(c)) => {
             let (gap, on_circle, on_other) = circle_gap(b.center, c.radius, a);
             make(gap, on_other, on_circle, GapMethod::Projection)
+        }
+        _ if a.polygonal_core().is_some() && b.polygonal_core().is_some() => {
+            let (gap, pa, pb) = core_gap(a, b);
+            make(gap, pa, pb, GapMethod::Vertices)
         }
         _ => {
             let (gap_ab, pa, pb) = boundary_gap(a, b);
@@ -110,6 +117,61 @@ fn circle_gap(center: DVec2, radius: f64, other: &Obstacle) -> (f64, DVec2, DVec
         center + toward * radius,
         projection.point,
     )
+}
+
+/// The gap between two shapes with flat sides, with the closest points.
+///
+/// Each is a convex core (polygon or segment) grown by a rounding radius. Two disjoint
+/// convex polygons are closest at a vertex of one of them, so the smallest distance from
+/// any core vertex to the other core, minus both roundings, is the exact gap. When the
+/// shapes overlap, the result is negative (a vertex of one is inside the other), a lower
+/// bound on neither the depth nor its sign beyond "they overlap".
+pub fn core_gap(a: &Obstacle, b: &Obstacle) -> (f64, DVec2, DVec2) {
+    let ((core_a, round_a), (core_b, round_b)) = (
+        a.polygonal_core().expect("a has flat sides"),
+        b.polygonal_core().expect("b has flat sides"),
+    );
+    let mut best = (f64::INFINITY, DVec2::ZERO, DVec2::ZERO);
+    for (from, onto, flip) in [(&core_a, &core_b, false), (&core_b, &core_a, true)] {
+        for &v in from {
+            let (distance, foot) = distance_to_core(v, onto);
+            if distance < best.0 {
+                best = if flip {
+                    (distance, foot, v)
+                } else {
+                    (distance, v, foot)
+                };
+            }
+        }
+    }
+    let (distance, on_a, on_b) = best;
+    // Move the core points out to the rounded boundaries along the line joining them.
+    let axis = (on_b - on_a).normalize_or(DVec2::X);
+    (
+        distance - round_a - round_b,
+        on_a + axis * round_a,
+        on_b - axis * round_b,
+    )
+}
+
+/// Signed distance from `q` to the convex hull of `core` (a segment or a convex polygon,
+/// counter-clockwise), negative inside, with the closest point of the hull's boundary.
+fn distance_to_core(q: DVec2, core: &[DVec2]) -> (f64, DVec2) {
+    let n = core.len();
+    let mut best = (f64::INFINITY, core[0]);
+    let mut inside = n >= 3;
+    for i in 0..n {
+        let (a, b) = (core[i], core[(i + 1) % n]);
+        let edge = b - a;
+        let along = (q - a).dot(edge) / edge.length_squared();
+        let foot = a + edge * along.clamp(0.0, 1.0);
+        let d = q.distance(foot);
+        if d < best.0 {
+            best = (d, foot);
+        }
+        inside &= edge.perp_dot(q - a) > 0.0;
+    }
+    if inside { (-best.0, best.1) } else { best }
 }
 
 /// The smallest signed distance from a boundary point of `from` to `to`, with the point

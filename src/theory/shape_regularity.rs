@@ -23,8 +23,12 @@ pub const FLATNESS_TOLERANCE: f64 = 1e-6;
 pub fn flat_length(obstacle: &Obstacle) -> f64 {
     let tol = FLATNESS_TOLERANCE;
     let bending = |rho: f64| 2.0 * (2.0 * rho * tol).sqrt();
-    match obstacle.shape {
+    match &obstacle.shape {
         Shape::Circle(c) => bending(c.radius),
+        // Flat sides: the whole longest side is straight.
+        Shape::Rectangle(r) => 2.0 * r.half_extents.max_element(),
+        Shape::Capsule(c) => 2.0 * c.half_length,
+        Shape::Polygon(p) => p.longest_edge(),
         Shape::Ellipse(e) => {
             let (a, b) = (e.semi_axes.x, e.semi_axes.y);
             bending((a * a / b).max(b * b / a))
@@ -69,7 +73,29 @@ pub fn shape_warnings(index: usize, obstacle: &Obstacle, r: f64) -> Vec<CheckWar
             ),
         ));
     }
-    if let Shape::Superellipse(s) = obstacle.shape
+    let corners = match &obstacle.shape {
+        Shape::Rectangle(_) => Some("4 corners"),
+        Shape::Polygon(p) => Some(if p.vertices().len() == 3 { "3 corners" } else { "corners" }),
+        _ => None,
+    };
+    if let Some(corners) = corners {
+        warnings.push(CheckWarning::new(
+            WarningKind::DegenerateCurvature,
+            format!(
+                "obstacle {index} ({}) has {corners} (infinite curvature); the paper assumes a twice differentiable boundary (Problem 2.3, Eq. 20). The closest point is still exact and continuous outside the obstacle",
+                obstacle.shape.kind()
+            ),
+        ));
+    }
+    if let Shape::Capsule(_) = &obstacle.shape {
+        warnings.push(CheckWarning::new(
+            WarningKind::DegenerateCurvature,
+            format!(
+                "obstacle {index} (segment) has a curvature that jumps from 0 to 1/radius where its flat sides meet its round ends; the paper assumes a twice differentiable boundary (Problem 2.3, Eq. 20)"
+            ),
+        ));
+    }
+    if let Shape::Superellipse(s) = &obstacle.shape
         && s.exponent != 2.0
     {
         let (what, why) = if s.exponent > 2.0 {
