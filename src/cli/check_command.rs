@@ -211,6 +211,46 @@ pub fn check_table(report: &CheckReport) -> String {
             );
         }
     }
+    if let Some(arena) = &report.arena {
+        let _ = writeln!(
+            out,
+            "\narena walls facing each other (Theorem 5.1 at g/2 - r):"
+        );
+        for f in &arena.facing_walls {
+            let _ = writeln!(
+                out,
+                "  {}-{}: g = {:.6} m, delta_s = {:.6} m, p max = {}, p ok: {}",
+                f.walls[0],
+                f.walls[1],
+                f.gap,
+                f.delta_s,
+                bound(f.p_max),
+                yes_no(f.p_ok)
+            );
+        }
+        let _ = writeln!(
+            out,
+            "arena corners (walls touch: Assumption 2.4 and Theorem 5.1 do not apply):"
+        );
+        for c in &arena.corners {
+            let rest = match (c.rest_gap, c.rest_position) {
+                (Some(gap), Some([x, y])) => format!(
+                    "v_des points into it: rest on the bisector at gap {gap:.6} m to both walls, centre [{x:.6}, {y:.6}]"
+                ),
+                _ => "v_des does not point into it: no rest point there".to_string(),
+            };
+            let _ = writeln!(
+                out,
+                "  {} [{}, {}] (walls {}-{}, {} deg): {rest}",
+                c.corner,
+                c.position[0],
+                c.position[1],
+                c.walls[0],
+                c.walls[1],
+                c.interior_angle_deg
+            );
+        }
+    }
     if report.warnings.is_empty() {
         let _ = writeln!(out, "\nno warnings");
     } else {

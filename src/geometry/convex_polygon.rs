@@ -96,9 +96,7 @@ impl ConvexPolygon {
     /// A polygon from counter-clockwise local vertices that are known to be convex.
     pub fn from_local_ccw(vertices: Vec<DVec2>) -> Self {
         let bounding_radius = vertices.iter().map(|v| v.length()).fold(0.0, f64::max);
-        let half_extents = vertices
-            .iter()
-            .fold(DVec2::ZERO, |h, v| h.max(v.abs()));
+        let half_extents = vertices.iter().fold(DVec2::ZERO, |h, v| h.max(v.abs()));
         Self {
             vertices: vertices.into(),
             bounding_radius,
@@ -201,7 +199,10 @@ mod tests {
     #[test]
     fn bad_vertex_lists_name_the_vertex() {
         let cases = [
-            (vec![[0.0, 0.0], [1.0, 0.0]], PolygonError::TooFewVertices(2)),
+            (
+                vec![[0.0, 0.0], [1.0, 0.0]],
+                PolygonError::TooFewVertices(2),
+            ),
             (
                 vec![[0.0, 0.0], [2.0, 0.0], [1.0, 0.5], [2.0, 2.0], [0.0, 2.0]],
                 PolygonError::NotConvex(2),

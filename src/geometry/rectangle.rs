@@ -51,7 +51,10 @@ impl Rectangle {
     pub fn point_with_normal(&self, beta: f64) -> DVec2 {
         let n = DVec2::from_angle(beta);
         let sign = |v: f64| if v < 0.0 { -1.0 } else { 1.0 };
-        DVec2::new(sign(n.x) * self.half_extents.x, sign(n.y) * self.half_extents.y)
+        DVec2::new(
+            sign(n.x) * self.half_extents.x,
+            sign(n.y) * self.half_extents.y,
+        )
     }
 
     /// Radius of the smallest origin-centred disk that contains the shape.

@@ -518,7 +518,9 @@ impl PhysicsWorld {
     pub fn obstacle_collider_projection(&mut self, i: usize, q: DVec2) -> (f64, DVec2) {
         self.give_contact_shape(i);
         let collider = &self.colliders[self.obstacle_colliders[i].0];
-        let projection = collider.shape().project_point(collider.position(), q, false);
+        let projection = collider
+            .shape()
+            .project_point(collider.position(), q, false);
         let distance = q.distance(projection.point);
         (
             if projection.is_inside {

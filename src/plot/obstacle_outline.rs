@@ -25,6 +25,9 @@ const MAX_DEPTH: u32 = 1100;
 /// normal angle cannot be split any further in `f64`: the middle of a superellipse's
 /// flat side, which is straight there to far below `max_chord`.
 pub fn obstacle_outline(obstacle: &Obstacle, max_chord: f64) -> Vec<DVec2> {
+    if let Some((core, rounding)) = obstacle.polygonal_core() {
+        return rounded_core_outline(&core, rounding, max_chord);
+    }
     let at = |beta: f64| obstacle.point_with_normal(beta);
     let mut points = Vec::new();
     for i in 0..INITIAL_SAMPLES {
@@ -62,6 +65,37 @@ fn refine(
     refine(at, a, mid, max_chord, depth - 1, points);
     points.push(mid.1);
     refine(at, mid, b, max_chord, depth - 1, points);
+}
+
+/// The boundary of the points within `rounding` of the convex hull of `core`
+/// (counter-clockwise; a segment when it has two points): the core's edges moved out by
+/// `rounding`, joined by arcs around each core point with chords at most `max_chord`.
+/// Without rounding it is the polygon itself, exact.
+fn rounded_core_outline(core: &[DVec2], rounding: f64, max_chord: f64) -> Vec<DVec2> {
+    let n = core.len();
+    if rounding <= 0.0 {
+        let mut points = core.to_vec();
+        points.push(core[0]);
+        return points;
+    }
+    let mut points = Vec::new();
+    for i in 0..n {
+        // Outward normals of the edges before and after core point i.
+        let normal = |a: DVec2, b: DVec2| -(b - a).perp().normalize();
+        let before = normal(core[(i + n - 1) % n], core[i]);
+        let after = normal(core[i], core[(i + 1) % n]);
+        let (start, mut sweep) = (before.to_angle(), after.to_angle() - before.to_angle());
+        if sweep <= 0.0 {
+            sweep += TAU;
+        }
+        let steps = ((sweep * rounding / max_chord).ceil() as usize).max(1);
+        for k in 0..=steps {
+            let angle = start + sweep * k as f64 / steps as f64;
+            points.push(core[i] + rounding * DVec2::from_angle(angle));
+        }
+    }
+    points.push(points[0]);
+    points
 }
 
 /// A circle as a closed polyline with chords at most `max_chord` long (at least 24

@@ -12,6 +12,8 @@ pub use event_log::{EventLog, record_events};
 pub use gap_monitor::GapMonitor;
 pub use recording_plugin::RecordingPlugin;
 pub use run_directory::{RunDirectory, RunDirectoryError};
-pub use run_summary::{CollisionCounts, RunStatus, RunSummary, TrappedReport, TrappedRobot};
+pub use run_summary::{
+    ArenaRecord, CollisionCounts, RunStatus, RunSummary, TrappedReport, TrappedRobot,
+};
 pub use trajectory_writer::{TrajectoryRow, TrajectoryWriter, record_trajectory, step_time};
 pub use trap_detector::{TrapDetector, snapshot_for_traps};

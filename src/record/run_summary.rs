@@ -54,6 +54,35 @@ pub enum RunStatus {
     Interrupted,
 }
 
+/// The arena of a run, as `summary.json` records it.
+#[derive(Serialize, Clone, Debug, PartialEq)]
+pub struct ArenaRecord {
+    /// `box`.
+    pub kind: &'static str,
+    /// Corner of the free space with the smallest coordinates (m).
+    pub min: [f64; 2],
+    /// Corner of the free space with the largest coordinates (m).
+    pub max: [f64; 2],
+    /// Wall thickness (m).
+    pub wall_thickness: f64,
+    /// Obstacle indices of the walls: bottom, right, top, left.
+    pub walls: [u32; 4],
+}
+
+impl ArenaRecord {
+    /// The record of `scenario`'s arena, if it has one.
+    pub fn of(scenario: &crate::scenario::Scenario) -> Option<Self> {
+        let (arena, first) = (scenario.arena?, scenario.first_wall()? as u32);
+        Some(Self {
+            kind: "box",
+            min: arena.min.to_array(),
+            max: arena.max.to_array(),
+            wall_thickness: arena.wall_thickness,
+            walls: [first, first + 1, first + 2, first + 3],
+        })
+    }
+}
+
 /// Everything `summary.json` holds.
 #[derive(Serialize, Clone, Debug, PartialEq)]
 pub struct RunSummary {
@@ -68,8 +97,11 @@ pub struct RunSummary {
     pub warnings: Vec<crate::theory::CheckWarning>,
     /// Number of robots.
     pub robots: usize,
-    /// Number of obstacles.
+    /// Number of obstacles (arena walls included).
     pub obstacles: usize,
+    /// The arena; absent when the world is open.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub arena: Option<ArenaRecord>,
     /// Steps run.
     pub steps: u64,
     /// Time step (s).

@@ -20,8 +20,7 @@ use super::numeric_limits::{
 use super::obstacle_field::{generate_obstacle_fields, requested_count};
 use super::scenario_error::ScenarioError;
 use super::schema::{
-    ArenaSection, ObstacleEntry, ObstacleFieldEntry, ScenarioFile, ShapeKind, SpawnEntry,
-    SpawnKind,
+    ArenaSection, ObstacleEntry, ObstacleFieldEntry, ScenarioFile, ShapeKind, SpawnEntry, SpawnKind,
 };
 use super::spawn::spawn_group;
 use super::validated_scenario::{ControllerParams, RobotInit, Scenario, SimulationParams};
@@ -762,12 +761,18 @@ impl Checker<'_> {
                 continue;
             }
             let (key, who) = if i < listed {
-                (format!("robots[{i}].position"), format!("robot {i} (robots[{i}])"))
+                (
+                    format!("robots[{i}].position"),
+                    format!("robot {i} (robots[{i}])"),
+                )
             } else {
                 let g = groups.iter().position(|g| g.contains(&i)).unwrap_or(0);
                 (
                     format!("spawn[{g}]"),
-                    format!("robot {i} (spawn[{g}], number {} of the group)", i - groups[g].start),
+                    format!(
+                        "robot {i} (spawn[{g}], number {} of the group)",
+                        i - groups[g].start
+                    ),
                 )
             };
             let outside = r.position.cmplt(arena.min).any() || r.position.cmpgt(arena.max).any();

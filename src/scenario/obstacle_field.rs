@@ -117,8 +117,7 @@ fn draw_obstacle(field: &ObstacleFieldEntry, rng: &mut ChaCha8Rng) -> Obstacle {
         ShapeKind::Polygon => Shape::Polygon(ConvexPolygon::from_local_ccw(
             (0..sides)
                 .map(|i| {
-                    DVec2::from_angle(std::f64::consts::TAU * i as f64 / sides as f64)
-                        * semi_axes
+                    DVec2::from_angle(std::f64::consts::TAU * i as f64 / sides as f64) * semi_axes
                 })
                 .collect(),
         )),

@@ -5,11 +5,12 @@ use serde::Serialize;
 
 use crate::scenario::Scenario;
 
+use super::arena_check::ArenaCheck;
 use super::check_warning::{CheckWarning, WarningKind};
 use super::equilibrium::EquilibriumGap;
 use super::headon_clearance::{HeadOnClearance, headon_clearance};
 use super::no_trap_bound::{geometric_delta_s, largest_admissible_p, theorem_delta_s};
-use super::obstacle_gaps::{GAP_TOLERANCE, GapMethod, closest_pair, gaps_within};
+use super::obstacle_gaps::{GAP_TOLERANCE, GapMethod, closest_pair_where, gaps_within_where};
 use super::run_warnings::{default_entry_speed, repulsion_floor_warning, rounding_warning};
 use super::shape_regularity::shape_warnings;
 use super::stopping_distance::stopping_warnings;
@@ -82,8 +83,12 @@ pub struct CheckReport {
     pub p_max_geometric: Option<f64>,
     /// The scenario's `p` satisfies the geometry-aware bound of every pair.
     pub p_ok: bool,
-    /// Every pair of obstacles closer than `2 (r + dc)`, so both can be sensed at once.
+    /// Every pair of obstacles closer than `2 (r + dc)`, so both can be sensed at once
+    /// (two arena walls only in `arena`).
     pub obstacle_pairs: Vec<PairBound>,
+    /// The arena's corners and facing walls; absent when the world is open.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub arena: Option<ArenaCheck>,
     /// Entry speed used for the head-on clearance (m/s).
     pub headon_v0: f64,
     /// Smallest gap on the head-on line, Eq. (26) integrated (m); 0 on collision.
@@ -126,7 +131,21 @@ impl CheckReport {
 
         let equilibrium = EquilibriumGap::of(&params);
 
-        let closest = closest_pair(&scenario.obstacles, 2.0 * (r + dc));
+        let index = &scenario.obstacles;
+        // Pairs of arena walls are reported in `arena`: they are one boundary, whose
+        // corners are concave, not two convex obstacles.
+        let first_wall = scenario.first_wall().map(|w| w as u32);
+        let not_two_walls = |a: u32, b: u32| first_wall.is_none_or(|w| a < w || b < w);
+        let arena = scenario.arena.zip(first_wall).map(|(arena, first)| {
+            ArenaCheck::of(
+                &arena,
+                first,
+                &params,
+                scenario.controller.v_des,
+                &mut warnings,
+            )
+        });
+        let closest = closest_pair_where(index, 2.0 * (r + dc), &not_two_walls);
         let assumption_2_4 = closest.is_none_or(|c| c.gap > 2.0 * r);
         if let Some(c) = closest
             && !assumption_2_4
@@ -146,22 +165,23 @@ impl CheckReport {
         let delta_s_theorem = theorem_delta_s(&params);
         let p_max_theorem = largest_admissible_p(&params, delta_s_theorem);
         let p_ok_theorem = p_max_theorem.is_none_or(|max| p < max);
-        let obstacle_pairs: Vec<PairBound> = gaps_within(&scenario.obstacles, 2.0 * (r + dc))
-            .into_iter()
-            .map(|g| {
-                let delta_s = geometric_delta_s(&params, g.gap);
-                let p_max = largest_admissible_p(&params, delta_s);
-                PairBound {
-                    a: g.a,
-                    b: g.b,
-                    gap: g.gap,
-                    method: g.method,
-                    delta_s,
-                    p_max,
-                    p_ok: p_max.is_none_or(|max| p < max),
-                }
-            })
-            .collect();
+        let obstacle_pairs: Vec<PairBound> =
+            gaps_within_where(index, 2.0 * (r + dc), &not_two_walls)
+                .into_iter()
+                .map(|g| {
+                    let delta_s = geometric_delta_s(&params, g.gap);
+                    let p_max = largest_admissible_p(&params, delta_s);
+                    PairBound {
+                        a: g.a,
+                        b: g.b,
+                        gap: g.gap,
+                        method: g.method,
+                        delta_s,
+                        p_max,
+                        p_ok: p_max.is_none_or(|max| p < max),
+                    }
+                })
+                .collect();
         let delta_s_geometric = obstacle_pairs
             .iter()
             .map(|b| b.delta_s)
@@ -170,7 +190,8 @@ impl CheckReport {
             .iter()
             .filter_map(|b| b.p_max)
             .min_by(f64::total_cmp);
-        let p_ok = obstacle_pairs.iter().all(|b| b.p_ok);
+        let p_ok = obstacle_pairs.iter().all(|b| b.p_ok)
+            && arena.iter().flat_map(|a| &a.facing_walls).all(|f| f.p_ok);
         for b in obstacle_pairs.iter().filter(|b| !b.p_ok) {
             warnings.push(CheckWarning::new(
                 WarningKind::NoTrapBound,
@@ -221,6 +242,7 @@ impl CheckReport {
             (has(WarningKind::StiffTimeStep), "time_step"),
             (has(WarningKind::FlooredRepulsion), "repulsion_floor"),
             (has(WarningKind::PositionRounding), "position_resolution"),
+            (has(WarningKind::ConcaveCorner), "convex_free_space"),
         ] {
             if failed {
                 preconditions_failed.push(key);
@@ -250,6 +272,7 @@ impl CheckReport {
             p_max_geometric,
             p_ok,
             obstacle_pairs,
+            arena,
             headon_v0,
             headon_min_gap: headon.min_gap,
             headon_collides: headon.collides,

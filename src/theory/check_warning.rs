@@ -29,6 +29,8 @@ pub enum WarningKind {
     FlooredRepulsion,
     /// Robots start where f64 resolves positions coarsely relative to one step.
     PositionRounding,
+    /// Walls meet at a concave corner of the free space, outside the theory.
+    ConcaveCorner,
 }
 
 /// A warning.

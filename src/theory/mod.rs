@@ -1,6 +1,8 @@
 //! The paper's guarantees made executable: equilibrium gap, Assumption 2.4, the no-trap
-//! bound on `p`, the head-on clearance and the force bound, with corrected formulas.
+//! bound on `p`, the head-on clearance and the force bound, with corrected formulas; and
+//! where an arena's corners leave the theory.
 
+mod arena_check;
 mod check_report;
 mod check_warning;
 mod dormand_prince;
@@ -14,6 +16,7 @@ mod stopping_distance;
 mod theory_params;
 mod time_step_stiffness;
 
+pub use arena_check::{ArenaCheck, CornerCheck, FacingWalls, corner_rest_gap};
 pub use check_report::{CheckReport, PairBound};
 pub use check_warning::{CheckWarning, WarningKind};
 pub use dormand_prince::{Event, Stop, Tolerances, integrate_until};
@@ -26,7 +29,7 @@ pub use no_trap_bound::{
 };
 pub use obstacle_gaps::{
     ANGLE_TOLERANCE, BOUNDARY_SAMPLES, GAP_TOLERANCE, GapMethod, ObstacleGap, boundary_gap,
-    closest_pair, gaps_within, obstacle_gap,
+    closest_pair, closest_pair_where, core_gap, gaps_within, gaps_within_where, obstacle_gap,
 };
 pub use run_warnings::{
     default_entry_speed, repulsion_floor_warning, rounding_warning, run_warnings,

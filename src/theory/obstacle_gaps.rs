@@ -230,13 +230,22 @@ fn golden_section_minimum(f: &impl Fn(f64) -> f64, mut lo: f64, mut hi: f64) -> 
 
 /// Every pair of obstacles with a gap of at most `reach`, ordered by `(a, b)`.
 pub fn gaps_within(index: &ObstacleIndex, reach: f64) -> Vec<ObstacleGap> {
+    gaps_within_where(index, reach, &|_, _| true)
+}
+
+/// [`gaps_within`] for the pairs `(a, b)`, `a < b`, that `keep` accepts.
+pub fn gaps_within_where(
+    index: &ObstacleIndex,
+    reach: f64,
+    keep: &dyn Fn(u32, u32) -> bool,
+) -> Vec<ObstacleGap> {
     let obstacles = index.obstacles();
     let mut pairs = Vec::new();
     for (i, a) in obstacles.iter().enumerate() {
         let ra = a.shape.bounding_radius();
         // Any point of a shape within `reach` of `a` lies within `ra + reach` of a's centre.
         index.for_each_near(a.center, ra + reach, |j, b| {
-            if j as usize <= i {
+            if j as usize <= i || !keep(i as u32, j) {
                 return;
             }
             let lower_bound = (b.center - a.center).length() - ra - b.shape.bounding_radius();
@@ -257,8 +266,19 @@ pub fn gaps_within(index: &ObstacleIndex, reach: f64) -> Vec<ObstacleGap> {
 /// Searches within a reach that doubles until a pair turns up, so only nearby pairs are
 /// ever measured exactly.
 pub fn closest_pair(index: &ObstacleIndex, initial_reach: f64) -> Option<ObstacleGap> {
+    closest_pair_where(index, initial_reach, &|_, _| true)
+}
+
+/// [`closest_pair`] among the pairs `(a, b)`, `a < b`, that `keep` accepts; `None` when
+/// it accepts none.
+pub fn closest_pair_where(
+    index: &ObstacleIndex,
+    initial_reach: f64,
+    keep: &dyn Fn(u32, u32) -> bool,
+) -> Option<ObstacleGap> {
     let obstacles = index.obstacles();
-    if obstacles.len() < 2 {
+    let n = obstacles.len() as u32;
+    if !(0..n).any(|a| (a + 1..n).any(|b| keep(a, b))) {
         return None;
     }
     let extent = obstacles
@@ -267,7 +287,7 @@ pub fn closest_pair(index: &ObstacleIndex, initial_reach: f64) -> Option<Obstacl
         .fold(0.0, f64::max);
     let mut reach = initial_reach.max(1e-3);
     loop {
-        let pairs = gaps_within(index, reach);
+        let pairs = gaps_within_where(index, reach, keep);
         if let Some(closest) = pairs.into_iter().min_by(|x, y| x.gap.total_cmp(&y.gap)) {
             return Some(closest);
         }

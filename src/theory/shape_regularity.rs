@@ -75,7 +75,11 @@ pub fn shape_warnings(index: usize, obstacle: &Obstacle, r: f64) -> Vec<CheckWar
     }
     let corners = match &obstacle.shape {
         Shape::Rectangle(_) => Some("4 corners"),
-        Shape::Polygon(p) => Some(if p.vertices().len() == 3 { "3 corners" } else { "corners" }),
+        Shape::Polygon(p) => Some(if p.vertices().len() == 3 {
+            "3 corners"
+        } else {
+            "corners"
+        }),
         _ => None,
     };
     if let Some(corners) = corners {
