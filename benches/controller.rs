@@ -19,6 +19,7 @@ fn controller(c: &mut Criterion) {
         obstacles: None,
         density: BenchDensity::Sparse,
         steps: 1,
+        arena: false,
     }
     .scenario()
     .expect("the bench scenario is valid");

@@ -23,6 +23,7 @@ fn step(c: &mut Criterion) {
             obstacles: None,
             density: BenchDensity::Sparse,
             steps: 1_000_000,
+            arena: false,
         }
         .scenario()
         .expect("the bench scenario is valid");

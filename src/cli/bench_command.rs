@@ -34,6 +34,9 @@ pub struct BenchArgs {
     /// Runs of each integrator; the report gives medians.
     #[arg(long, default_value_t = 3)]
     pub runs: usize,
+    /// Put the swarm and the field inside a box arena (four walls 0.4 m outside them).
+    #[arg(long)]
+    pub arena: bool,
     /// Print the report as JSON.
     #[arg(long)]
     pub json: bool,
@@ -112,6 +115,8 @@ pub struct BenchReport {
     pub dt: f64,
     /// Robot packing.
     pub density: BenchDensity,
+    /// Whether a box arena encloses the world (its four walls count as obstacles).
+    pub arena: bool,
     /// Runs of each integrator.
     pub runs: usize,
     /// Untimed steps before the timed ones, per run.
@@ -231,6 +236,7 @@ pub fn bench(args: &BenchArgs) -> Result<BenchReport, String> {
         obstacles: args.obstacles,
         density: args.density,
         steps: args.warmup + args.steps,
+        arena: args.arena,
     };
     let setup = Instant::now();
     let scenario = params
@@ -258,6 +264,7 @@ pub fn bench(args: &BenchArgs) -> Result<BenchReport, String> {
         steps: args.steps,
         dt: scenario.dt,
         density: args.density,
+        arena: args.arena,
         runs: args.runs,
         warmup_steps: args.warmup,
         robot_steps_per_s,
@@ -276,10 +283,11 @@ pub fn bench(args: &BenchArgs) -> Result<BenchReport, String> {
 /// The report as a human-readable table.
 pub fn bench_table(report: &BenchReport) -> String {
     let mut text = format!(
-        "swarmsim bench: {} robots, {} obstacles ({}), {} threads, dt = {} s, {} timed steps after {} warm-up, median of {} runs\n\n",
+        "swarmsim bench: {} robots, {} obstacles ({}{}), {} threads, dt = {} s, {} timed steps after {} warm-up, median of {} runs\n\n",
         report.robots,
         report.obstacles,
         report.density.name(),
+        if report.arena { ", box arena" } else { "" },
         report.threads,
         report.dt,
         report.steps,
