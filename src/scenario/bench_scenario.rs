@@ -116,7 +116,11 @@ jitter = {jitter}
             density = self.density.name(),
             spacing = 0.5 * pitch,
             jitter = 0.05 * pitch,
-            inside = if self.arena { ", inside a box arena" } else { "" },
+            inside = if self.arena {
+                ", inside a box arena"
+            } else {
+                ""
+            },
         );
         if obstacles > 0 {
             text += &format!(

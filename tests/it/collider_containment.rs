@@ -56,6 +56,7 @@ fn boundary_point(shape: &Shape, s: f64) -> DVec2 {
                 _ => DVec2::new(q.x, -q.y),
             }
         }
+        other => unreachable!("{} is not a curved shape", other.kind()),
     }
 }
 
@@ -133,7 +134,7 @@ impl SampledObstacle {
             }
         }
         let step = 8.0 / SAMPLES as f64;
-        let shape = self.obstacle.shape;
+        let shape = &self.obstacle.shape;
         let at = |s: f64| (boundary_point(&shape, s) - e).length();
         let centre = step * best.1 as f64;
         let (mut lo, mut hi) = (centre - step, centre + step);
@@ -297,7 +298,7 @@ fn scenario_obstacles() -> Vec<(String, Obstacle)> {
                     continue;
                 }
                 let name = path.file_name().unwrap_or_default().to_string_lossy();
-                found.push((format!("{folder}/{name} obstacle {i}"), *obstacle));
+                found.push((format!("{folder}/{name} obstacle {i}"), obstacle.clone()));
             }
         }
     }
@@ -339,7 +340,7 @@ fn polygons_contain_the_shape_and_report_their_deviation() {
 
     let mut largest_default: f64 = 0.0;
     for (label, obstacle) in &cases {
-        let sampled = SampledObstacle::new(*obstacle);
+        let sampled = SampledObstacle::new(obstacle.clone());
         let mut line = format!("{label:55}");
         for tolerance in TOLERANCES {
             let m = check_polygon(

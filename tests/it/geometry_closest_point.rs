@@ -35,6 +35,7 @@ fn level(shape: &Shape, p: DVec2) -> f64 {
             let z = (p / s.semi_axes).abs();
             z.x.powf(s.exponent) + z.y.powf(s.exponent)
         }
+        other => unreachable!("{} is not a curved shape", other.kind()),
     }
 }
 
@@ -52,6 +53,7 @@ fn level_gradient(shape: &Shape, p: DVec2) -> DVec2 {
                     z.y.abs().powf(k).copysign(z.y) / s.semi_axes.y,
                 )
         }
+        other => unreachable!("{} is not a curved shape", other.kind()),
     }
 }
 
@@ -104,6 +106,7 @@ fn boundary_point(shape: &Shape, s: f64) -> DVec2 {
                 _ => DVec2::new(q.x, -q.y),
             }
         }
+        other => unreachable!("{} is not a curved shape", other.kind()),
     }
 }
 
@@ -317,8 +320,8 @@ fn query(shape: &Shape, kind: u8, u1: f64, u2: f64) -> (DVec2, Expectation, &'st
 /// Runs every query through `Shape::closest_point` (local frame, so points exactly on
 /// the axes stay exact) and through `Obstacle::project` with the given placement.
 fn check_queries(shape: Shape, center: DVec2, rotation: f64, queries: &[(u8, f64, f64)]) {
-    let boundary = SampledBoundary::new(shape);
-    let obstacle = Obstacle::new(shape, center, rotation);
+    let boundary = SampledBoundary::new(shape.clone());
+    let obstacle = Obstacle::new(shape.clone(), center, rotation);
     let (sin, cos) = rotation.sin_cos();
     let to_world = |p: DVec2| center + DVec2::new(cos * p.x - sin * p.y, sin * p.x + cos * p.y);
     let to_local = |w: DVec2| {

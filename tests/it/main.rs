@@ -5,6 +5,8 @@ mod campaign_fixture;
 mod common;
 mod figure_checks;
 
+mod arena_geometry;
+mod arena_scenarios;
 mod bad_input;
 mod campaign_design;
 mod campaign_errors;

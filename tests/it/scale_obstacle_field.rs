@@ -75,13 +75,14 @@ fn field_places_the_count_inside_the_region_with_the_promised_gaps_and_sizes() {
         let h = o.shape.half_extents();
         let (major, minor) = (h.max_element(), h.min_element());
         assert!((0.3..=0.8).contains(&major), "size {major}");
-        match o.shape {
+        match &o.shape {
             Shape::Circle(_) => kinds[0] += 1,
             Shape::Ellipse(_) => kinds[1] += 1,
             Shape::Superellipse(s) => {
                 kinds[2] += 1;
                 assert!((2.5..=4.0).contains(&s.exponent), "exponent {}", s.exponent);
             }
+            other => panic!("the field lists no {}", other.kind()),
         }
         if !matches!(o.shape, Shape::Circle(_)) {
             let aspect = minor / major;

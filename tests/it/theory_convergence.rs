@@ -144,7 +144,7 @@ fn lyapunov_function_does_not_increase_in_the_back_area() {
         let samples = trajectory(&scenario);
         let (k, k_r) = (gains.0, gains.1);
         let field = scenario.potential_field();
-        let o: Obstacle = scenario.obstacles[0];
+        let o: Obstacle = scenario.obstacles[0].clone();
         let r = scenario.robot_radius;
         let v_des = scenario.controller.v_des;
         let geometry = |q: DVec2| {

@@ -18,7 +18,7 @@ use swarmsim_api::Kinematics;
 fn sliding_equilibrium(scenario: &swarmsim::scenario::Scenario) -> Option<f64> {
     let field = scenario.potential_field();
     let c = scenario.controller;
-    let circle = scenario.obstacles[0];
+    let circle = scenario.obstacles[0].clone();
     let radius = circle.shape.bounding_radius();
     let offset = circle.center.y;
     let r = scenario.robot_radius;
