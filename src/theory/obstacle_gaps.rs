@@ -367,7 +367,7 @@ mod tests {
             DVec2::ZERO,
             0.0,
         );
-        let sb = Obstacle::new(sa.shape, DVec2::new(0.0, 1.25), 0.0);
+        let sb = Obstacle::new(sa.shape.clone(), DVec2::new(0.0, 1.25), 0.0);
         let g = obstacle_gap(0, &sa, 1, &sb);
         assert!((g.gap - 0.25).abs() < GAP_TOLERANCE, "{}", g.gap);
     }
@@ -406,5 +406,71 @@ mod tests {
         assert_eq!((g.a, g.b), (1, 2));
         assert!((g.gap - 5.0).abs() < 1e-12);
         assert!(gaps_within(&index, 0.2).is_empty());
+    }
+
+    #[test]
+    fn flat_shapes_have_exact_vertex_gaps() {
+        use crate::geometry::{Capsule, Rectangle};
+        let square = |center: DVec2, rotation: f64| {
+            Obstacle::new(
+                Shape::Rectangle(Rectangle {
+                    half_extents: DVec2::splat(0.5),
+                }),
+                center,
+                rotation,
+            )
+        };
+        // A square turned 45 degrees, its corner pointing at an upright square's side.
+        let g = obstacle_gap(
+            0,
+            &square(DVec2::ZERO, 0.0),
+            1,
+            &square(DVec2::new(2.0, 0.1), std::f64::consts::FRAC_PI_4),
+        );
+        assert_eq!(g.method, GapMethod::Vertices);
+        assert!((g.gap - (1.5 - 0.5 * 2f64.sqrt())).abs() < 1e-12, "{g:?}");
+        // A capsule across from a square's side: the core's distance minus its radius.
+        let capsule = Obstacle::new(
+            Shape::Capsule(Capsule {
+                half_length: 1.0,
+                radius: 0.2,
+            }),
+            DVec2::new(0.0, 1.5),
+            0.3,
+        );
+        let g = obstacle_gap(0, &square(DVec2::ZERO, 0.0), 1, &capsule);
+        // The square's corner (-0.5, 0.5) is nearest, at its perpendicular distance from
+        // the tilted core line (the foot lies inside the core).
+        let axis = DVec2::from_angle(0.3);
+        let corner = DVec2::new(-0.5, 0.5) - DVec2::new(0.0, 1.5);
+        assert!(corner.dot(axis).abs() < 1.0);
+        let expected = corner.perp_dot(axis).abs() - 0.2;
+        assert!((g.gap - expected).abs() < 1e-12, "{g:?} vs {expected}");
+        // Walls that touch have gap 0.
+        let g = obstacle_gap(
+            0,
+            &square(DVec2::ZERO, 0.0),
+            1,
+            &square(DVec2::new(1.0, 0.3), 0.0),
+        );
+        assert!(g.gap.abs() < 1e-15, "{g:?}");
+    }
+
+    #[test]
+    fn curved_and_flat_shapes_meet_by_boundary_search() {
+        use crate::geometry::Rectangle;
+        let wall = Obstacle::new(
+            Shape::Rectangle(Rectangle {
+                half_extents: DVec2::new(3.0, 0.25),
+            }),
+            DVec2::new(0.0, -0.25),
+            0.0,
+        );
+        // An ellipse whose lowest point is 0.3 m above the wall's top face.
+        let e = ellipse(DVec2::new(0.4, 0.8), 1.0, 0.5, 0.0);
+        let g = obstacle_gap(0, &e, 1, &wall);
+        assert_eq!(g.method, GapMethod::BoundarySearch);
+        assert!((g.gap - 0.3).abs() < GAP_TOLERANCE, "{g:?}");
+        assert!(g.gap.is_finite() && g.point_a.is_finite() && g.point_b.is_finite());
     }
 }

@@ -330,3 +330,44 @@ fn fields_cannot_generate_segments() {
     let err = rejected(&text);
     assert!(err.contains("`obstacle_field[0].shapes`"), "{err}");
 }
+
+#[test]
+fn check_reports_walls_corners_and_flat_shapes_without_nan() {
+    let (_, out, err) =
+        common::swarmsim(&["check", "scenarios/arena/corridor_pillars.toml", "--json"]);
+    let report: serde_json::Value =
+        serde_json::from_str(&out).unwrap_or_else(|e| panic!("{e}: {err}"));
+    // Every pair involving a pillar has a finite gap and bound; two walls are not a pair.
+    let pairs = report["obstacle_pairs"].as_array().unwrap();
+    assert!(!pairs.is_empty());
+    for pair in pairs {
+        assert!(pair["gap"].as_f64().unwrap().is_finite(), "{pair}");
+        assert!(pair["p_max"].as_f64().is_some_and(f64::is_finite), "{pair}");
+        assert!(pair["a"].as_u64().unwrap() < 6, "{pair}");
+    }
+    assert!(report["min_obstacle_gap"].as_f64().unwrap() > 0.2);
+    let arena = &report["arena"];
+    assert_eq!(arena["corners"].as_array().unwrap().len(), 4);
+    assert_eq!(arena["facing_walls"][0]["gap"], serde_json::json!(6.0));
+    let failed: Vec<&str> = report["preconditions_failed"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter_map(|v| v.as_str())
+        .collect();
+    assert!(failed.contains(&"convex_free_space") && failed.contains(&"strictly_convex"));
+    let kinds: Vec<&str> = report["warnings"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter_map(|w| w["kind"].as_str())
+        .collect();
+    for kind in [
+        "concave-corner",
+        "not-strictly-convex",
+        "degenerate-curvature",
+    ] {
+        assert!(kinds.contains(&kind), "{kind} in {kinds:?}");
+    }
+    assert!(!out.contains("NaN") && !out.contains("null,\n      \"p_ok\": true"));
+}
