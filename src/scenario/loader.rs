@@ -237,6 +237,25 @@ impl ObstacleNames {
     }
 }
 
+/// The key to blame for robot `i` of `count`, and how to tell the reader which robot it
+/// is: listed robots come first, then the spawn `groups`.
+fn robot_origin(i: usize, count: usize, groups: &[Range<usize>]) -> (String, String) {
+    let listed = groups.first().map_or(count, |g| g.start);
+    if i < listed {
+        (
+            format!("robots[{i}].position"),
+            format!("robot {i} (robots[{i}])"),
+        )
+    } else {
+        let g = groups.iter().position(|g| g.contains(&i)).unwrap_or(0);
+        let nth = i - groups.get(g).map_or(0, |g| g.start);
+        (
+            format!("spawn[{g}]"),
+            format!("robot {i} (spawn[{g}], number {nth} of the group)"),
+        )
+    }
+}
+
 struct Checker<'a> {
     path: &'a Path,
     source: &'a str,
@@ -624,7 +643,7 @@ impl Checker<'_> {
                 let b = self.vector(&key("to"), to)?;
                 let thickness = self.positive(&key("thickness"), thickness)?;
                 let length = a.distance(b);
-                if !(length > 0.0) {
+                if length <= 0.0 {
                     return Err(self.error(
                         &key("to"),
                         format!("{to:?}"),
@@ -754,27 +773,12 @@ impl Checker<'_> {
         radius: f64,
         groups: &[Range<usize>],
     ) -> Result<(), ScenarioError> {
-        let listed = groups.first().map_or(robots.len(), |g| g.start);
         for (i, r) in robots.iter().enumerate() {
             let clearance = arena.clearance(r.position, radius);
             if clearance > ContactThresholds::TOUCH {
                 continue;
             }
-            let (key, who) = if i < listed {
-                (
-                    format!("robots[{i}].position"),
-                    format!("robot {i} (robots[{i}])"),
-                )
-            } else {
-                let g = groups.iter().position(|g| g.contains(&i)).unwrap_or(0);
-                (
-                    format!("spawn[{g}]"),
-                    format!(
-                        "robot {i} (spawn[{g}], number {} of the group)",
-                        i - groups[g].start
-                    ),
-                )
-            };
+            let (key, who) = robot_origin(i, robots.len(), groups);
             let outside = r.position.cmplt(arena.min).any() || r.position.cmpgt(arena.max).any();
             let how = if outside {
                 "outside the arena"
@@ -1127,23 +1131,7 @@ impl Checker<'_> {
         groups: &[Range<usize>],
         names: &ObstacleNames,
     ) -> Result<(), ScenarioError> {
-        let listed = groups.first().map_or(robots.len(), |g| g.start);
-        // The key to blame for robot `i`, and how to tell the reader which robot it is.
-        let origin = |i: usize| -> (String, String) {
-            if i < listed {
-                (
-                    format!("robots[{i}].position"),
-                    format!("robot {i} (robots[{i}])"),
-                )
-            } else {
-                let g = groups.iter().position(|g| g.contains(&i)).unwrap_or(0);
-                let nth = i - groups.get(g).map_or(0, |g| g.start);
-                (
-                    format!("spawn[{g}]"),
-                    format!("robot {i} (spawn[{g}], number {nth} of the group)"),
-                )
-            }
-        };
+        let origin = |i: usize| robot_origin(i, robots.len(), groups);
         let position = |r: &RobotInit| format!("[{}, {}]", r.position.x, r.position.y);
         let reach =
             radius + deviations.iter().copied().fold(0.0, f64::max) + ContactThresholds::TOUCH;

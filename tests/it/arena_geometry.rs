@@ -29,7 +29,6 @@ fn boundary(obstacle: &Obstacle) -> Vec<Piece> {
         (0..corners.len())
             .map(|i| {
                 let (a, b) = (corners[i], corners[(i + 1) % corners.len()]);
-                let world = world;
                 Box::new(move |t: f64| world(a + (b - a) * t)) as Piece
             })
             .collect()
@@ -50,7 +49,6 @@ fn boundary(obstacle: &Obstacle) -> Vec<Piece> {
             let (l, r) = (c.half_length, c.radius);
             let side = |a: DVec2, b: DVec2| edges(vec![a, b]).into_iter().next().unwrap();
             let end = |x: f64, start: f64| -> Piece {
-                let world = world;
                 Box::new(move |t: f64| {
                     world(DVec2::new(x, 0.0) + r * DVec2::from_angle(start + PI * t))
                 })

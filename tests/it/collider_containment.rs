@@ -135,7 +135,7 @@ impl SampledObstacle {
         }
         let step = 8.0 / SAMPLES as f64;
         let shape = &self.obstacle.shape;
-        let at = |s: f64| (boundary_point(&shape, s) - e).length();
+        let at = |s: f64| (boundary_point(shape, s) - e).length();
         let centre = step * best.1 as f64;
         let (mut lo, mut hi) = (centre - step, centre + step);
         let ratio = (5f64.sqrt() - 1.0) / 2.0;
