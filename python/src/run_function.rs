@@ -7,9 +7,11 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use swarmsim_core::cli::{RunError, run_into_directory};
 use swarmsim_core::default_plugins;
+use swarmsim_core::expect::evaluate_summary;
+use swarmsim_core::scenario::check_scenario_expectations;
 use swarmsim_core::sim::{Simulation, SimulationOptions};
 
-use crate::errors::{sim_error, without_panic};
+use crate::errors::{scenario_error, sim_error, without_panic};
 use crate::json_value::to_python;
 use crate::scenario_input::load;
 use crate::thread_count::pool_with;
@@ -32,14 +34,17 @@ pub fn run<'py>(
     let scenario = without_panic(|| load(scenario, overrides))?;
     let threads = Some(pool_with(threads)?);
     let plugins = default_plugins();
+    // As `swarmsim run` does: an [expect] key no summary has fails before anything runs.
+    check_scenario_expectations(&scenario, &plugins).map_err(|e| scenario_error(&e))?;
     let summary = py.detach(|| {
         without_panic(|| match &out {
             None => {
                 let mut sim = Simulation::new(&scenario, &plugins, SimulationOptions::default())
                     .map_err(sim_error)?;
                 let mut summary = sim.run(|_| {}).map_err(sim_error)?;
-                // The same warnings as summary.json of `swarmsim run`.
+                // The same warnings and expectations as summary.json of `swarmsim run`.
                 summary.warnings = swarmsim_core::theory::run_warnings(&scenario);
+                summary.expectations = evaluate_summary(&scenario.expectations, &summary);
                 Ok(summary)
             }
             Some(dir) => {

@@ -76,3 +76,12 @@ def test_stepping_past_the_duration_and_bad_threads():
         sim.step()
     with pytest.raises(ValueError, match="at least 1"):
         swarmsim.Simulation(FIG08, threads=0)
+
+
+def test_an_expect_key_the_summary_lacks_is_a_scenario_error_before_the_run(tmp_path):
+    text = FIG08.read_text().replace("[expect]\n", '[expect]\n"no_such_key" = 0\n', 1)
+    with pytest.raises(swarmsim.ScenarioError, match=r"<string>:\d+:\d+: .*no_such_key"):
+        swarmsim.run(text)
+    with pytest.raises(swarmsim.ScenarioError, match="no_such_key"):
+        swarmsim.run(text, out=tmp_path / "out")
+    assert not (tmp_path / "out").exists()
