@@ -4,6 +4,7 @@
 use std::path::PathBuf;
 use std::process::Command;
 
+use swarmsim::record::RunSummary;
 use swarmsim::scenario::{Scenario, ScenarioOverrides, load_scenario};
 use swarmsim::sim::{Simulation, SimulationOptions};
 use swarmsim_api::{DVec2, Kinematics, Robot};
@@ -56,6 +57,17 @@ fn box_area(p: &[DVec2]) -> f64 {
     (hi - lo).x * (hi - lo).y
 }
 
+/// No engine collision of either kind, and every robot kept a positive gap.
+fn assert_collision_free(summary: &RunSummary) {
+    assert_eq!(summary.collisions.robot_robot, 0);
+    assert_eq!(summary.collisions.robot_obstacle, 0);
+    assert!(
+        summary.min_gap.is_some_and(|g| g > 0.0),
+        "{:?}",
+        summary.min_gap
+    );
+}
+
 #[test]
 fn dispersion_spreads_the_clump_until_no_robot_detects_another() {
     let scenario = load("dispersion.toml");
@@ -80,13 +92,52 @@ fn dispersion_spreads_the_clump_until_no_robot_detects_another() {
         area_after > 4.0 * area_before,
         "{area_before} -> {area_after}"
     );
-    assert_eq!(summary.collisions.robot_robot, 0);
-    assert_eq!(summary.collisions.robot_obstacle, 0);
-    assert!(
-        summary.min_gap.is_some_and(|g| g > 0.0),
-        "{:?}",
+    assert_collision_free(&summary);
+}
+
+#[test]
+fn dispersion_in_a_box_arena_fills_the_box_and_keeps_off_its_walls() {
+    let scenario = load("dispersion_arena.toml");
+    let mut sim = simulation(&scenario);
+    let start = positions(&mut sim);
+    let summary = sim.run(|_| {}).unwrap_or_else(|e| panic!("{e}"));
+    let end = positions(&mut sim);
+    // The free space is [-3, 3]^2; count the 1 m cells of it that hold a robot's centre.
+    let occupied = |p: &[DVec2]| {
+        let mut cells: Vec<(i64, i64)> = p
+            .iter()
+            .map(|q| ((q.x + 3.0).floor() as i64, (q.y + 3.0).floor() as i64))
+            .collect();
+        cells.sort_unstable();
+        cells.dedup();
+        cells.len()
+    };
+    let (before, after) = (nearest_distances(&start), nearest_distances(&end));
+    let mean = |d: &[f64]| d.iter().sum::<f64>() / d.len() as f64;
+    let wall_clearance = end
+        .iter()
+        .map(|q| 3.0 - q.x.abs().max(q.y.abs()) - 0.1)
+        .fold(f64::INFINITY, f64::min);
+    println!(
+        "occupied 1 m cells {} -> {} of 36; nearest-neighbour distance: mean {:.3} -> {:.3} m; closest robot to a wall {wall_clearance:.3} m; min gap {:?}",
+        occupied(&start),
+        occupied(&end),
+        mean(&before),
+        mean(&after),
         summary.min_gap
     );
+    // 64 robots start in 9 cells of one corner; spread evenly they would hold all 36.
+    assert_eq!(occupied(&start), 9);
+    assert!(occupied(&end) >= 30, "{} cells", occupied(&end));
+    assert!(
+        mean(&after) > 2.0 * mean(&before),
+        "{before:?} -> {after:?}"
+    );
+    assert!(
+        wall_clearance > 0.0,
+        "a robot ends {wall_clearance} m past a wall"
+    );
+    assert_collision_free(&summary);
 }
 
 #[test]
@@ -189,7 +240,7 @@ fn the_examples_binary_tests_the_expect_tables_of_its_scenarios() {
     );
     assert!(stdout.contains("pass  examples-dispersion"), "{stdout}");
     assert!(
-        stdout.contains("1 passed, 0 failed, of 1 scenarios"),
+        stdout.contains("2 passed, 0 failed, of 2 scenarios"),
         "{stdout}"
     );
 }
