@@ -240,7 +240,7 @@ fn the_examples_binary_tests_the_expect_tables_of_its_scenarios() {
     );
     assert!(stdout.contains("pass  examples-dispersion"), "{stdout}");
     assert!(
-        stdout.contains("2 passed, 0 failed, of 2 scenarios"),
+        stdout.contains("3 passed, 0 failed, of 3 scenarios"),
         "{stdout}"
     );
 }
