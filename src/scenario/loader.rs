@@ -21,8 +21,16 @@ use super::numeric_limits::{
 use super::obstacle_field::{generate_obstacle_fields, requested_count};
 use super::scenario_error::ScenarioError;
 use super::schema::{
-    ArenaSection, ObstacleEntry, ObstacleFieldEntry, ScenarioFile, ShapeKind, SpawnEntry, SpawnKind,
+    ArenaSection, NoiseSection, ObstacleEntry, ObstacleFieldEntry, RayPhase, RobotDefaults,
+    ScenarioFile, SensorKind, ShapeKind, SpawnEntry, SpawnKind,
 };
+use crate::noise::{NoiseParams, NoiseTable, SensorModel};
+
+/// Most beams a ray sensor may have: ten per degree is far finer than any range sensor.
+pub const MAX_RAYS: u32 = 36_000;
+
+/// Longest latency (steps): each robot keeps this many percepts.
+pub const MAX_LATENCY_STEPS: usize = 10_000;
 use super::spawn::spawn_group;
 use super::validated_scenario::{ControllerParams, RobotInit, Scenario, SimulationParams};
 
@@ -451,6 +459,32 @@ impl Checker<'_> {
         let radius = self.length("robot.radius", file.robot.radius)?;
         let mass = self.positive("robot.mass", file.robot.mass)?;
         let sensing_range = self.length("robot.sensing_range", file.robot.sensing_range)?;
+        let sensor = self.sensor_model(&file.robot)?;
+        let default_noise = match &file.robot.noise {
+            Some(section) => {
+                self.noise_section("robot.noise", section, &NoiseParams::default(), sensor)?
+            }
+            None => NoiseParams::default(),
+        };
+        let group_noise = file
+            .spawn
+            .iter()
+            .enumerate()
+            .map(|(i, group)| {
+                group
+                    .noise
+                    .as_ref()
+                    .map(|section| {
+                        self.noise_section(
+                            &format!("spawn[{i}].noise"),
+                            section,
+                            &default_noise,
+                            sensor,
+                        )
+                    })
+                    .transpose()
+            })
+            .collect::<Result<Vec<_>, _>>()?;
 
         let c = &file.controller;
         let controller = ControllerParams {
@@ -574,6 +608,14 @@ impl Checker<'_> {
             groups.push(robots.len()..robots.len() + placed.len());
             robots.extend(placed);
         }
+        let noise = NoiseTable {
+            default: default_noise,
+            groups: groups
+                .iter()
+                .zip(group_noise)
+                .filter_map(|(range, params)| Some((range.clone(), params?)))
+                .collect(),
+        };
         if let Some(arena) = &arena {
             self.check_inside_arena(arena, &robots, radius, &groups)?;
         }
@@ -594,6 +636,8 @@ impl Checker<'_> {
             robot_radius: radius,
             robot_mass: mass,
             sensing_range,
+            sensor,
+            noise,
             obstacles: index,
             arena,
             max_collider_deviation: max_deviation,
@@ -614,6 +658,161 @@ impl Checker<'_> {
             write_trajectory: file.output.trajectory,
             plugins: file.plugins,
             expectations: Vec::new(),
+        })
+    }
+
+    /// `[robot] sensor`, `rays` and `ray_phase`: the beam keys belong to the ray sensor
+    /// only, and it needs a beam count.
+    fn sensor_model(&self, robot: &RobotDefaults) -> Result<SensorModel, ScenarioError> {
+        match robot.sensor {
+            SensorKind::Exact => {
+                for (key, given) in [
+                    ("robot.rays", robot.rays.is_some()),
+                    ("robot.ray_phase", robot.ray_phase.is_some()),
+                ] {
+                    if given {
+                        return Err(self.error(
+                            key,
+                            "…",
+                            "applies only to the ray sensor: set `robot.sensor = \"rays\"` or remove this key",
+                        ));
+                    }
+                }
+                Ok(SensorModel::Exact)
+            }
+            SensorKind::Rays => {
+                let Some(beams) = robot.rays else {
+                    return Err(self.error(
+                        "robot.sensor",
+                        "\"rays\"",
+                        "needs `robot.rays`, the number of beams (for example `rays = 32`)",
+                    ));
+                };
+                if !(1..=i64::from(MAX_RAYS)).contains(&beams) {
+                    return Err(self.error(
+                        "robot.rays",
+                        beams,
+                        &format!("must be a number of beams from 1 to {MAX_RAYS}"),
+                    ));
+                }
+                Ok(SensorModel::Rays {
+                    beams: beams as u32,
+                    random_phase: robot.ray_phase == Some(RayPhase::Random),
+                })
+            }
+        }
+    }
+
+    /// A `[robot.noise]` table (`prefix` = `robot.noise`) or a spawn group's (`prefix` =
+    /// `spawn[i].noise`): every key checked, absent keys taken from `base`.
+    fn noise_section(
+        &self,
+        prefix: &str,
+        section: &NoiseSection,
+        base: &NoiseParams,
+        sensor: SensorModel,
+    ) -> Result<NoiseParams, ScenarioError> {
+        let key = |name: &str| format!("{prefix}.{name}");
+        let sigma = |name: &str, value: Option<f64>, inherited: f64| match value {
+            None => Ok(inherited),
+            Some(v) if v.is_finite() && v >= 0.0 => Ok(v),
+            Some(v) => Err(self.error(
+                &key(name),
+                v,
+                "must be a finite standard deviation, zero or greater",
+            )),
+        };
+        if matches!(sensor, SensorModel::Rays { .. }) {
+            for (name, given) in [
+                (
+                    "detection_probability",
+                    section.detection_probability.is_some(),
+                ),
+                ("range_bias_sigma", section.range_bias_sigma.is_some()),
+            ] {
+                if given {
+                    return Err(self.error(
+                        &key(name),
+                        "…",
+                        "applies only to the exact sensor (`robot.sensor = \"exact\"`); the ray sensor takes `range_sigma`, `range_sigma_rel` and `bearing_sigma_deg` on each beam",
+                    ));
+                }
+            }
+        }
+        let detection_probability = match section.detection_probability {
+            None => base.detection_probability,
+            Some(p) if (0.0..=1.0).contains(&p) => p,
+            Some(p) => {
+                return Err(self.error(
+                    &key("detection_probability"),
+                    p,
+                    "must be a probability, from 0 to 1",
+                ));
+            }
+        };
+        let latency_steps = match section.latency_steps {
+            None => base.latency_steps,
+            Some(k) if (0..=MAX_LATENCY_STEPS as i64).contains(&k) => k as usize,
+            Some(k) => {
+                return Err(self.error(
+                    &key("latency_steps"),
+                    k,
+                    &format!("must be a whole number of steps from 0 to {MAX_LATENCY_STEPS}"),
+                ));
+            }
+        };
+        let bearing_sigma_deg = sigma(
+            "bearing_sigma_deg",
+            section.bearing_sigma_deg,
+            base.bearing_sigma_deg,
+        )?;
+        if bearing_sigma_deg > 180.0 {
+            return Err(self.error(
+                &key("bearing_sigma_deg"),
+                bearing_sigma_deg,
+                "must be at most 180 degrees",
+            ));
+        }
+        Ok(NoiseParams {
+            range_sigma: sigma("range_sigma", section.range_sigma, base.range_sigma)?,
+            range_sigma_rel: sigma(
+                "range_sigma_rel",
+                section.range_sigma_rel,
+                base.range_sigma_rel,
+            )?,
+            bearing_sigma_deg,
+            detection_probability,
+            range_bias_sigma: sigma(
+                "range_bias_sigma",
+                section.range_bias_sigma,
+                base.range_bias_sigma,
+            )?,
+            velocity_sigma: sigma(
+                "velocity_sigma",
+                section.velocity_sigma,
+                base.velocity_sigma,
+            )?,
+            velocity_bias_sigma: sigma(
+                "velocity_bias_sigma",
+                section.velocity_bias_sigma,
+                base.velocity_bias_sigma,
+            )?,
+            velocity_bias_walk: sigma(
+                "velocity_bias_walk",
+                section.velocity_bias_walk,
+                base.velocity_bias_walk,
+            )?,
+            force_factor_sigma: sigma(
+                "force_factor_sigma",
+                section.force_factor_sigma,
+                base.force_factor_sigma,
+            )?,
+            force_bias_sigma: sigma(
+                "force_bias_sigma",
+                section.force_bias_sigma,
+                base.force_bias_sigma,
+            )?,
+            latency_steps,
         })
     }
 

@@ -114,6 +114,20 @@ pub struct RobotDefaults {
     /// Sensing range `delta_c` (m).
     #[serde(default = "default_sensing_range")]
     pub sensing_range: f64,
+    /// How obstacles are sensed: `exact` (default, the paper's projection) or `rays`.
+    #[serde(default, skip_serializing_if = "SensorKind::is_exact")]
+    pub sensor: SensorKind,
+    /// Number of beams of the `rays` sensor (read as a signed integer so that zero and
+    /// negative counts get their own message).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rays: Option<i64>,
+    /// Beam phase of the `rays` sensor: `fixed` (default) or `random` per robot.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub ray_phase: Option<RayPhase>,
+    /// `[robot.noise]`: sensing, odometry and actuation noise and latency; all off when
+    /// absent.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub noise: Option<NoiseSection>,
 }
 
 impl Default for RobotDefaults {
@@ -122,8 +136,83 @@ impl Default for RobotDefaults {
             radius: default_radius(),
             mass: default_mass(),
             sensing_range: default_sensing_range(),
+            sensor: SensorKind::Exact,
+            rays: None,
+            ray_phase: None,
+            noise: None,
         }
     }
+}
+
+/// The choices of `[robot] sensor`.
+#[derive(Clone, Copy, Debug, Default, Deserialize, Serialize, PartialEq, Eq)]
+#[serde(rename_all = "lowercase")]
+pub enum SensorKind {
+    /// The paper's sensor: the exact closest point of every obstacle in range.
+    #[default]
+    Exact,
+    /// A ring of evenly spaced range beams; the shortest beam to each obstacle.
+    Rays,
+}
+
+impl SensorKind {
+    /// `true` for the default, exact sensor.
+    pub fn is_exact(&self) -> bool {
+        *self == SensorKind::Exact
+    }
+}
+
+/// The choices of `[robot] ray_phase`.
+#[derive(Clone, Copy, Debug, Default, Deserialize, Serialize, PartialEq, Eq)]
+#[serde(rename_all = "lowercase")]
+pub enum RayPhase {
+    /// Beam `j` points at angle `2 pi j / N` for every robot.
+    #[default]
+    Fixed,
+    /// Every robot's ring is turned by its own uniform angle in `[0, 2 pi / N)`, drawn
+    /// once.
+    Random,
+}
+
+/// `[robot.noise]`, or a spawn group's `noise` table, which overrides it key by key.
+/// Every key is optional; an absent key is off (or, in a spawn group, inherited).
+#[derive(Clone, Debug, Default, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct NoiseSection {
+    /// Standard deviation of the Gaussian range error (m).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub range_sigma: Option<f64>,
+    /// Standard deviation of the range error per metre of range.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub range_sigma_rel: Option<f64>,
+    /// Standard deviation of the Gaussian bearing error (degrees).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub bearing_sigma_deg: Option<f64>,
+    /// Probability that an obstacle in range is sensed at a step (exact sensor).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub detection_probability: Option<f64>,
+    /// Standard deviation of each robot's constant range bias (m) (exact sensor).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub range_bias_sigma: Option<f64>,
+    /// Standard deviation of the Gaussian error of each measured velocity component (m/s).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub velocity_sigma: Option<f64>,
+    /// Standard deviation of each robot's initial velocity bias, per component (m/s).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub velocity_bias_sigma: Option<f64>,
+    /// Diffusion rate of the velocity bias's random walk (m/s per square root of s).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub velocity_bias_walk: Option<f64>,
+    /// Standard deviation of the per-step force factor around 1.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub force_factor_sigma: Option<f64>,
+    /// Standard deviation of each robot's constant force bias, per component (N).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub force_bias_sigma: Option<f64>,
+    /// Steps by which percepts reach the controller late (read as a signed integer so
+    /// that a negative count gets its own message).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub latency_steps: Option<i64>,
 }
 
 /// `[controller]`: Eqs. (1), (2), (40).
@@ -196,6 +285,9 @@ pub struct SpawnEntry {
     /// Uniform random offset of each grid point, at most this in x and y (m) (`grid`).
     #[serde(default)]
     pub jitter: f64,
+    /// This group's noise: keys given here replace `[robot.noise]`'s for its robots.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub noise: Option<NoiseSection>,
 }
 
 /// How a spawn group places its robots.

@@ -9,6 +9,7 @@ use glam::DVec2;
 use swarmsim_api::{ContactThresholds, ForceLaw, PotentialField, RobotModel, ScenarioInfo};
 
 use crate::geometry::{BoxArena, ObstacleIndex};
+use crate::noise::{NoiseTable, SensorModel};
 
 use super::schema::EngineBodies;
 
@@ -83,6 +84,10 @@ pub struct Scenario {
     pub robot_mass: f64,
     /// Sensing range `delta_c` (m).
     pub sensing_range: f64,
+    /// How robots sense obstacles.
+    pub sensor: SensorModel,
+    /// Every robot's noise and latency.
+    pub noise: NoiseTable,
     /// Obstacles: the listed ones in file order, then every `[[obstacle_field]]`'s, then
     /// the arena's four walls (bottom, right, top, left), indexed once and shared by
     /// every stage.

@@ -3,11 +3,13 @@
 mod contact_sensor;
 mod nearest_gaps;
 mod obstacle_grid;
+mod ray_sensor;
 mod sensing_plugin;
 mod sensing_systems;
 
 pub use contact_sensor::{SensorParams, sense_contacts};
 pub use nearest_gaps::NearestGaps;
 pub use obstacle_grid::ObstacleGrid;
+pub use ray_sensor::RaySensor;
 pub use sensing_plugin::SensingPlugin;
 pub use sensing_systems::{SensingConfig, rebuild_neighbor_grid, sense};

@@ -9,7 +9,9 @@ use swarmsim_api::{
 
 use super::nearest_gaps::NearestGaps;
 use super::obstacle_grid::ObstacleGrid;
+use super::ray_sensor::RaySensor;
 use super::sensing_systems::{SensingConfig, rebuild_neighbor_grid, sense};
+use crate::noise::SensorModel;
 use crate::physics::PhysicsWorld;
 use crate::record::GapMonitor;
 use crate::scenario::Scenario;
@@ -18,7 +20,7 @@ use crate::scenario::Scenario;
 /// `avoid_robots`, the robots) within its sensing range, from exact geometry.
 ///
 /// Installs [`Obstacles`] (the scenario's shared obstacle index), [`ObstacleGrid`],
-/// [`NeighborGrid`] and [`SensingConfig`]; gives every robot [`NearestGaps`] and
+/// [`NeighborGrid`] and [`SensingConfig`] (and [`RaySensor`] for `sensor = "rays"`); gives every robot [`NearestGaps`] and
 /// [`GapMonitor`]; runs [`rebuild_neighbor_grid`] in [`SenseSystems::Index`] and
 /// [`sense`] in [`SenseSystems::Measure`].
 #[derive(Debug, Default, Clone, Copy)]
@@ -54,6 +56,16 @@ impl Plugin for SensingPlugin {
             // Sensing measures every robot gap the engine membership rule needs.
             contact_reach: PhysicsWorld::robot_contact_reach(),
         };
+        let rays = match scenario.sensor {
+            SensorModel::Exact => None,
+            SensorModel::Rays {
+                beams,
+                random_phase,
+            } => Some(RaySensor::new(beams, random_phase, scenario.seed)),
+        };
+        if let Some(rays) = rays {
+            world.insert_resource(rays);
+        }
         world.insert_resource(ObstacleGrid::new(
             index.clone(),
             sensing.radius + sensing.sensing_range,

@@ -3,11 +3,13 @@
 use bevy_ecs::prelude::{Local, Query, Res, ResMut, Resource};
 use glam::DVec2;
 use swarmsim_api::for_each_robot;
-use swarmsim_api::{ForceAccumulator, Kinematics, NeighborGrid, Percept, Robot};
+use swarmsim_api::{ForceAccumulator, Kinematics, NeighborGrid, Percept, Robot, SimClock};
 
 use super::contact_sensor::{SensorParams, sense_contacts};
 use super::nearest_gaps::NearestGaps;
 use super::obstacle_grid::ObstacleGrid;
+use super::ray_sensor::RaySensor;
+use crate::noise::RobotNoise;
 use crate::record::GapMonitor;
 
 /// How robots sense.
@@ -54,14 +56,22 @@ pub fn rebuild_neighbor_grid(
 }
 
 /// Fills every robot's percept from exact geometry, notes its nearest gaps, updates its
-/// exact-gap record, and clears its force accumulator (a new step begins).
+/// exact-gap record, and clears its force accumulator (a new step begins). With the ray
+/// sensor ([`RaySensor`] installed), the beams then replace the obstacle contacts.
 ///
 /// The record is updated in the same pass as the percept it reads: one walk over the
-/// robots instead of two.
+/// robots instead of two. It and the nearest gaps are ground truth, so they are taken
+/// from the exact contacts before the beams replace them.
+#[allow(
+    clippy::type_complexity,
+    reason = "one pass over every component the measurement touches"
+)]
 pub fn sense(
     config: Res<SensingConfig>,
     obstacles: Res<ObstacleGrid>,
     grid: Res<NeighborGrid>,
+    rays: Option<Res<RaySensor>>,
+    clock: Res<SimClock>,
     mut robots: Query<(
         &Robot,
         &Kinematics,
@@ -69,8 +79,11 @@ pub fn sense(
         &mut ForceAccumulator,
         &mut NearestGaps,
         &mut GapMonitor,
+        Option<&RobotNoise>,
     )>,
 ) {
+    let rays = rays.as_deref();
+    let step = clock.step;
     let params = SensorParams {
         radius: config.radius,
         sensing_range: config.sensing_range,
@@ -86,6 +99,7 @@ pub fn sense(
         mut force,
         mut nearest,
         mut monitor,
+        noise,
     )| {
         let percept = &mut *percept;
         percept.velocity = k.velocity;
@@ -108,6 +122,17 @@ pub fn sense(
             &mut nearest,
             &mut monitor,
         );
+        if let Some(rays) = rays {
+            rays.sense(
+                robot.id,
+                k.position,
+                step,
+                params,
+                obstacles,
+                noise,
+                &mut percept.contacts,
+            );
+        }
     });
 }
 

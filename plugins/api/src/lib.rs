@@ -17,6 +17,7 @@ pub use toml;
 mod collision;
 mod components;
 pub mod config_checks;
+mod counter_stream;
 mod csv_output;
 mod flat_summary;
 mod neighbor_grid;
@@ -36,6 +37,7 @@ pub use components::{
     ContactSource, DesiredVelocity, ForceAccumulator, Kinematics, PaperTerms, Percept, Robot,
     SensedContact,
 };
+pub use counter_stream::CounterStream;
 pub use csv_output::CsvOutput;
 pub use flat_summary::flatten_summary;
 pub use glam::DVec2;
