@@ -162,6 +162,26 @@ pub fn check_table(report: &CheckReport) -> String {
             ),
         );
     }
+    if let Some(n) = &report.noise {
+        let e = n.range_error;
+        row(
+            "range error bound",
+            format!("{:.6} m", e.total()),
+            &format!(
+                "3 sigma noise {:.4} + 3 sigma bias {:.4} + beam spacing {:.4} + latency travel {:.4} m",
+                e.noise_3_sigma, e.bias_3_sigma, e.ray_spacing, e.latency_travel
+            ),
+        );
+        row(
+            "head-on min gap under it",
+            if n.headon_under_error.collides {
+                "COLLIDES".into()
+            } else {
+                meters(Some(n.headon_under_error.min_gap))
+            },
+            "Eq. (26) with every gap reported that much too large",
+        );
+    }
 
     let mut out = String::new();
     let _ = writeln!(

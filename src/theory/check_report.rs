@@ -10,6 +10,7 @@ use super::check_warning::{CheckWarning, WarningKind};
 use super::equilibrium::EquilibriumGap;
 use super::headon_clearance::{HeadOnClearance, headon_clearance};
 use super::no_trap_bound::{geometric_delta_s, largest_admissible_p, theorem_delta_s};
+use super::noise_check::{NoiseCheck, noise_check};
 use super::obstacle_gaps::{GAP_TOLERANCE, GapMethod, closest_pair_where, gaps_within_where};
 use super::run_warnings::{default_entry_speed, repulsion_floor_warning, rounding_warning};
 use super::shape_regularity::shape_warnings;
@@ -108,6 +109,10 @@ pub struct CheckReport {
     pub stiffness: Option<LocalStiffness>,
     /// Keys of the preconditions that fail; `--strict` exits non-zero unless empty.
     pub preconditions_failed: Vec<&'static str>,
+    /// What noise, the ray sensor and latency do to the head-on clearance; absent for
+    /// the paper's exact robot.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub noise: Option<NoiseCheck>,
     /// Everything worth a look.
     pub warnings: Vec<CheckWarning>,
 }
@@ -224,6 +229,10 @@ impl CheckReport {
         }
         warnings.extend(repulsion_floor_warning(&params, &headon));
         warnings.extend(rounding_warning(scenario));
+        let noise = noise_check(scenario, &params, &headon).map(|(check, noise_warnings)| {
+            warnings.extend(noise_warnings);
+            check
+        });
         if scenario.controller.avoid_robots && scenario.robots.len() > 1 {
             warnings.push(CheckWarning::new(
                 WarningKind::RobotsAsObstacles,
@@ -243,6 +252,10 @@ impl CheckReport {
             (has(WarningKind::FlooredRepulsion), "repulsion_floor"),
             (has(WarningKind::PositionRounding), "position_resolution"),
             (has(WarningKind::ConcaveCorner), "convex_free_space"),
+            (
+                has(WarningKind::NoisyRange) || has(WarningKind::Latency),
+                "noise_bounds",
+            ),
         ] {
             if failed {
                 preconditions_failed.push(key);
@@ -282,6 +295,7 @@ impl CheckReport {
             max_repulsive_acceleration: max_repulsion,
             stiffness,
             preconditions_failed,
+            noise,
             warnings,
         }
     }

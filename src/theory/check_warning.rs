@@ -31,6 +31,12 @@ pub enum WarningKind {
     PositionRounding,
     /// Walls meet at a concave corner of the free space, outside the theory.
     ConcaveCorner,
+    /// Range noise, range bias or beam spacing can hide the stopping distance.
+    NoisyRange,
+    /// Latency times speed is comparable to the head-on clearance.
+    Latency,
+    /// Obstacles in range go unsensed at some steps.
+    MissedDetection,
 }
 
 /// A warning.

@@ -46,15 +46,27 @@ pub struct HeadOnClearance {
 /// The repulsion is the field's own slope, floor included, so a robot that gets closer
 /// than the floor meets the same capped force as in the simulator.
 pub fn headon_clearance(params: &TheoryParams, v0: f64) -> HeadOnClearance {
-    let fine = integrate(params, v0, HEADON_TOLERANCE);
-    let coarse = integrate(params, v0, HEADON_CHECK_TOLERANCE);
+    headon_clearance_under_range_error(params, v0, 0.0)
+}
+
+/// [`headon_clearance`] for a robot whose sensor reports every gap `range_error` (m)
+/// too large: the repulsion acts as at `delta + range_error`, and the robot enters the
+/// range when the reported gap is `dc`, at the true gap `dc - range_error`. The true gap
+/// is reported; a positive error is the worst case of a bounded one.
+pub fn headon_clearance_under_range_error(
+    params: &TheoryParams,
+    v0: f64,
+    range_error: f64,
+) -> HeadOnClearance {
+    let fine = integrate(params, v0, HEADON_TOLERANCE, range_error);
+    let coarse = integrate(params, v0, HEADON_CHECK_TOLERANCE, range_error);
     HeadOnClearance {
         error_estimate: (fine.min_gap - coarse.min_gap).abs(),
         ..fine
     }
 }
 
-fn integrate(params: &TheoryParams, v0: f64, tolerance: f64) -> HeadOnClearance {
+fn integrate(params: &TheoryParams, v0: f64, tolerance: f64, range_error: f64) -> HeadOnClearance {
     let dc = params.sensing_range();
     let (k, kv) = (params.k, params.k * params.speed);
     let mut result = HeadOnClearance {
@@ -77,14 +89,18 @@ fn integrate(params: &TheoryParams, v0: f64, tolerance: f64) -> HeadOnClearance 
     let omega2 = params.k_r * params.field.curvature(delta_e);
     let slow_rate = 0.5 * k - (0.25 * k * k - omega2).max(0.0).sqrt();
     let max_time = 60.0 / slow_rate.max(1e-3 * k);
-    let rhs =
-        |_t: f64, y: &[f64; 2]| [y[1], -k * y[1] - params.k_r * params.field.slope(y[0]) - kv];
+    let rhs = |_t: f64, y: &[f64; 2]| {
+        [
+            y[1],
+            -k * y[1] - params.k_r * params.field.slope(y[0] + range_error) - kv,
+        ]
+    };
     let turns_back = |y: &[f64; 2]| y[1];
     let reaches_obstacle = |y: &[f64; 2]| -y[0];
     let stop = integrate_until(
         rhs,
         0.0,
-        [dc, -v0],
+        [dc - range_error, -v0],
         Tolerances {
             relative: tolerance,
             absolute: tolerance,

@@ -9,6 +9,7 @@ mod dormand_prince;
 mod equilibrium;
 mod headon_clearance;
 mod no_trap_bound;
+mod noise_check;
 mod obstacle_gaps;
 mod run_warnings;
 mod shape_regularity;
@@ -23,10 +24,12 @@ pub use dormand_prince::{Event, Stop, Tolerances, integrate_until};
 pub use equilibrium::EquilibriumGap;
 pub use headon_clearance::{
     HEADON_CHECK_TOLERANCE, HEADON_TOLERANCE, HeadOnClearance, headon_clearance,
+    headon_clearance_under_range_error,
 };
 pub use no_trap_bound::{
     geometric_delta_s, largest_admissible_p, no_trap_condition_holds, theorem_delta_s,
 };
+pub use noise_check::{LATENCY_WARN_FRACTION, NoiseCheck, RangeErrorBound, noise_check};
 pub use obstacle_gaps::{
     ANGLE_TOLERANCE, BOUNDARY_SAMPLES, GAP_TOLERANCE, GapMethod, ObstacleGap, boundary_gap,
     closest_pair, closest_pair_where, core_gap, gaps_within, gaps_within_where, obstacle_gap,

@@ -9,6 +9,7 @@ use crate::scenario::numeric_limits::{ROUNDING_WARN_FRACTION, rounding_fraction,
 use super::check_warning::{CheckWarning, WarningKind};
 use super::equilibrium::EquilibriumGap;
 use super::headon_clearance::{HeadOnClearance, headon_clearance};
+use super::noise_check::noise_check;
 use super::theory_params::TheoryParams;
 use super::time_step_stiffness::LocalStiffness;
 
@@ -24,7 +25,8 @@ pub fn default_entry_speed(scenario: &Scenario, params: &TheoryParams) -> f64 {
 }
 
 /// The run-time warnings of `scenario`: the time step against the local period at the
-/// head-on clearance, the force law's gap floor, and positions f64 resolves coarsely.
+/// head-on clearance, the force law's gap floor, positions f64 resolves coarsely, and
+/// what noise and latency do to the head-on clearance.
 pub fn run_warnings(scenario: &Scenario) -> Vec<CheckWarning> {
     let params = TheoryParams::of(scenario);
     let headon = headon_clearance(&params, default_entry_speed(scenario, &params));
@@ -37,6 +39,9 @@ pub fn run_warnings(scenario: &Scenario) -> Vec<CheckWarning> {
     }
     warnings.extend(repulsion_floor_warning(&params, &headon));
     warnings.extend(rounding_warning(scenario));
+    if let Some((_, noise_warnings)) = noise_check(scenario, &params, &headon) {
+        warnings.extend(noise_warnings);
+    }
     warnings
 }
 

@@ -26,6 +26,7 @@ mod flocking_split_rejoin;
 mod flocking_through_obstacles;
 mod geometry_closest_point;
 mod noise_bad_input;
+mod noise_check;
 mod noise_distributions;
 mod noise_sensing;
 mod paper_scenarios;
