@@ -20,6 +20,8 @@ fn controller(c: &mut Criterion) {
         density: BenchDensity::Sparse,
         steps: 1,
         arena: false,
+        rays: None,
+        noise: false,
     }
     .scenario()
     .expect("the bench scenario is valid");

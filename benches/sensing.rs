@@ -20,6 +20,8 @@ fn sensing(c: &mut Criterion) {
         density: BenchDensity::Sparse,
         steps: 1,
         arena: false,
+        rays: None,
+        noise: false,
     }
     .scenario()
     .expect("the bench scenario is valid");

@@ -24,6 +24,8 @@ fn step(c: &mut Criterion) {
             density: BenchDensity::Sparse,
             steps: 1_000_000,
             arena: false,
+            rays: None,
+            noise: false,
         }
         .scenario()
         .expect("the bench scenario is valid");

@@ -37,6 +37,13 @@ pub struct BenchArgs {
     /// Put the swarm and the field inside a box arena (four walls 0.4 m outside them).
     #[arg(long)]
     pub arena: bool,
+    /// Sense obstacles with a ray sensor of this many beams (random phase per robot).
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=36_000))]
+    pub rays: Option<u32>,
+    /// Turn every noise source on (range, bearing, odometry, actuation, 2 steps of
+    /// latency; with the exact sensor also missed detections and range bias).
+    #[arg(long)]
+    pub noise: bool,
     /// Print the report as JSON.
     #[arg(long)]
     pub json: bool,
@@ -117,6 +124,10 @@ pub struct BenchReport {
     pub density: BenchDensity,
     /// Whether a box arena encloses the world (its four walls count as obstacles).
     pub arena: bool,
+    /// Beams of the ray sensor; null for the exact sensor.
+    pub rays: Option<u32>,
+    /// Whether every noise source was on.
+    pub noise: bool,
     /// Runs of each integrator.
     pub runs: usize,
     /// Untimed steps before the timed ones, per run.
@@ -237,6 +248,8 @@ pub fn bench(args: &BenchArgs) -> Result<BenchReport, String> {
         density: args.density,
         steps: args.warmup + args.steps,
         arena: args.arena,
+        rays: args.rays,
+        noise: args.noise,
     };
     let setup = Instant::now();
     let scenario = params
@@ -265,6 +278,8 @@ pub fn bench(args: &BenchArgs) -> Result<BenchReport, String> {
         dt: scenario.dt,
         density: args.density,
         arena: args.arena,
+        rays: args.rays,
+        noise: args.noise,
         runs: args.runs,
         warmup_steps: args.warmup,
         robot_steps_per_s,
@@ -283,11 +298,19 @@ pub fn bench(args: &BenchArgs) -> Result<BenchReport, String> {
 /// The report as a human-readable table.
 pub fn bench_table(report: &BenchReport) -> String {
     let mut text = format!(
-        "swarmsim bench: {} robots, {} obstacles ({}{}), {} threads, dt = {} s, {} timed steps after {} warm-up, median of {} runs\n\n",
+        "swarmsim bench: {} robots, {} obstacles ({}{}{}{}), {} threads, dt = {} s, {} timed steps after {} warm-up, median of {} runs\n\n",
         report.robots,
         report.obstacles,
         report.density.name(),
         if report.arena { ", box arena" } else { "" },
+        report
+            .rays
+            .map_or(String::new(), |n| format!(", {n}-beam ray sensor")),
+        if report.noise {
+            ", every noise source on"
+        } else {
+            ""
+        },
         report.threads,
         report.dt,
         report.steps,

@@ -1,14 +1,14 @@
 //! Where a ray from outside first meets an obstacle: closed form for circles, ellipses,
-//! rectangles, capsules and polygons, a bracketed root for superellipses.
+//! rectangles, capsules and polygons, Newton's method for superellipses.
 
 use glam::DVec2;
 
-use super::bracketed_root::bracketed_root;
 use super::obstacle::Obstacle;
 use super::shape::Shape;
 use super::superellipse::Superellipse;
 
-/// Tolerance of the superellipse hit, in the ray parameter (m for a unit direction).
+/// Newton's last step on a superellipse hit, in the ray parameter (m for a unit
+/// direction); convergence is quadratic, so the error left is far smaller.
 pub const SUPERELLIPSE_RAY_TOLERANCE: f64 = 1e-12;
 
 impl Obstacle {
@@ -123,10 +123,11 @@ fn polygon_entry(o: DVec2, d: DVec2, vertices: &[DVec2]) -> Option<f64> {
 
 /// First `t` in `[0, max_distance]` with `|x/a|^n + |y/b|^n = 1` on the ray.
 ///
-/// The level function `F(t)` along the ray is convex (the shape is convex), and at least
-/// 1 where the ray enters the bounding box. So the ray meets the shape iff `F` dips
-/// below 1 inside the box; the first crossing lies before the minimum of `F`, which is
-/// where `F'` (increasing) changes sign.
+/// The level function `F(t) - 1` along the ray is convex (the shape is convex) and at
+/// least 0 where the ray enters the bounding box. Newton's method from there never
+/// overshoots the first root of a convex function it approaches from the left (the
+/// tangent lies below the graph), so every iterate is outside the shape; the ray misses
+/// when an iterate finds the function rising, or leaves the box, before the root.
 fn superellipse_entry(s: &Superellipse, o: DVec2, d: DVec2, max_distance: f64) -> Option<f64> {
     let (t0, t1) = box_entry(o, d, s.semi_axes)?;
     let t1 = t1.min(max_distance);
@@ -136,41 +137,42 @@ fn superellipse_entry(s: &Superellipse, o: DVec2, d: DVec2, max_distance: f64) -
     let n = s.exponent;
     let z0 = o / s.semi_axes;
     let dz = d / s.semi_axes;
-    let level = |t: f64| {
-        let z = (z0 + t * dz).abs();
-        z.x.powf(n) + z.y.powf(n) - 1.0
-    };
-    let slope = |t: f64| {
+    // F(t) - 1 and F'(t), sharing the powers: |z|^n = |z|^(n-1) |z|.
+    let level_and_slope = |t: f64| {
         let z = z0 + t * dz;
         let a = z.abs();
-        n * (a.x.powf(n - 1.0).copysign(z.x) * dz.x + a.y.powf(n - 1.0).copysign(z.y) * dz.y)
+        let (px, py) = (a.x.powf(n - 1.0), a.y.powf(n - 1.0));
+        (
+            px * a.x + py * a.y - 1.0,
+            n * (px.copysign(z.x) * dz.x + py.copysign(z.y) * dz.y),
+        )
     };
-    let f0 = level(t0);
-    if f0 <= 0.0 {
-        return Some(t0);
+    let mut t = t0;
+    for _ in 0..SUPERELLIPSE_MAX_ITERATIONS {
+        let (f, slope) = level_and_slope(t);
+        if f <= 0.0 {
+            return Some(t);
+        }
+        if slope >= 0.0 {
+            return None; // the level rises from above the boundary: no root ahead
+        }
+        let step = -f / slope;
+        let next = t + step;
+        if next > t1 {
+            return None;
+        }
+        if step <= SUPERELLIPSE_RAY_TOLERANCE {
+            return Some(next);
+        }
+        t = next;
     }
-    let (s0, s1) = (slope(t0), slope(t1));
-    if s0 >= 0.0 {
-        return None; // F rises from above the boundary level
-    }
-    let t_min = if s1 <= 0.0 {
-        t1
-    } else {
-        bracketed_root(slope, t0, t1, s0, s1, SUPERELLIPSE_RAY_TOLERANCE)
-    };
-    let f_min = level(t_min);
-    if f_min > 0.0 {
-        return None;
-    }
-    Some(bracketed_root(
-        level,
-        t0,
-        t_min,
-        f0,
-        f_min,
-        SUPERELLIPSE_RAY_TOLERANCE,
-    ))
+    // Only a ray grazing the boundary converges this slowly (a double root): it touches.
+    Some(t)
 }
+
+/// Iteration cap of the superellipse hit: Newton converges quadratically except on a
+/// grazing ray, where it still gains a bit per pass.
+const SUPERELLIPSE_MAX_ITERATIONS: usize = 64;
 
 #[cfg(test)]
 mod tests {

@@ -49,7 +49,11 @@ impl RangeError<'_> {
         let p = self.params;
         let mut measured = range + self.bias;
         if p.range_sigma != 0.0 || p.range_sigma_rel != 0.0 {
-            let sigma = p.range_sigma.hypot(p.range_sigma_rel * range);
+            let sigma = if p.range_sigma_rel == 0.0 {
+                p.range_sigma
+            } else {
+                p.range_sigma.hypot(p.range_sigma_rel * range)
+            };
             measured += sigma * self.range.normal(robot, step, index);
         }
         let mut direction = direction;

@@ -48,6 +48,12 @@ pub struct BenchScenarioParams {
     pub steps: u64,
     /// Enclose the swarm and the field in a box arena.
     pub arena: bool,
+    /// Sense obstacles with a ray sensor of this many beams (random phase per robot)
+    /// instead of the exact sensor.
+    pub rays: Option<u32>,
+    /// Turn every noise source on, at [`BenchScenarioParams::NOISE`] (with the ray
+    /// sensor, without the exact sensor's detection probability and range bias).
+    pub noise: bool,
 }
 
 impl BenchScenarioParams {
@@ -93,7 +99,7 @@ robot_contacts = true
 radius = 0.1
 mass = 1.0
 sensing_range = 0.5
-
+{sensor_and_noise}
 [controller]
 k = 1.0
 k_r = 0.05
@@ -114,6 +120,7 @@ jitter = {jitter}
 "#,
             robots = self.robots,
             density = self.density.name(),
+            sensor_and_noise = self.sensor_and_noise(),
             spacing = 0.5 * pitch,
             jitter = 0.05 * pitch,
             inside = if self.arena {
@@ -151,6 +158,30 @@ wall_thickness = 0.5
                 low = -Self::ARENA_MARGIN,
                 high = side + Self::ARENA_MARGIN,
             );
+        }
+        text
+    }
+
+    /// The `[robot.noise]` of `noise = true`: moderate values of every source the ray
+    /// sensor and the exact sensor share, and latency.
+    pub const NOISE: &'static str = "range_sigma = 0.005\nrange_sigma_rel = 0.01\nbearing_sigma_deg = 1.0\nvelocity_sigma = 0.002\nvelocity_bias_sigma = 0.001\nvelocity_bias_walk = 0.0005\nforce_factor_sigma = 0.05\nforce_bias_sigma = 0.002\nlatency_steps = 2\n";
+
+    /// The exact sensor's own noise keys added under `noise = true`.
+    pub const EXACT_SENSOR_NOISE: &'static str =
+        "detection_probability = 0.95\nrange_bias_sigma = 0.002\n";
+
+    /// The `[robot]` sensor keys and the `[robot.noise]` table of the request.
+    fn sensor_and_noise(&self) -> String {
+        let mut text = String::new();
+        if let Some(beams) = self.rays {
+            text += &format!("sensor = \"rays\"\nrays = {beams}\nray_phase = \"random\"\n");
+        }
+        if self.noise {
+            text += "\n[robot.noise]\n";
+            text += Self::NOISE;
+            if self.rays.is_none() {
+                text += Self::EXACT_SENSOR_NOISE;
+            }
         }
         text
     }

@@ -21,9 +21,9 @@ const STACK_BEAMS: usize = 64;
 /// A beam reports the first obstacle it meets within `r + delta_c` of the robot's
 /// centre (nearer obstacles hide farther ones), with range and bearing noise drawn per
 /// beam. Each obstacle hit becomes one contact: its shortest noisy beam, the collision
-/// vector pointing back along that beam. Only obstacles the obstacle grid lists within
-/// the reach are cast against, and of those only beams within the angle their bounding
-/// disk subtends.
+/// vector pointing back along that beam. Only obstacles whose closest point is within
+/// the reach (those the exact sensor found) are cast against, and of those only beams
+/// within the angle their bounding disk subtends.
 #[derive(Resource, Clone, Debug)]
 pub struct RaySensor {
     beams: u32,
@@ -66,8 +66,9 @@ impl RaySensor {
         }
     }
 
-    /// Replaces the obstacle contacts of `contacts` (as the exact sensor measured them)
-    /// by what the beams of robot `id` at `q` see at `step`.
+    /// Replaces the obstacle contacts of `contacts` (as the exact sensor measured them,
+    /// with [`sense_contacts`](super::sense_contacts)) by what the beams of robot `id` at
+    /// `q` see at `step`.
     ///
     /// An obstacle that holds the robot's centre (a collision the controller could not
     /// prevent) keeps its exact contact: no beam leaves from inside it.
@@ -87,18 +88,33 @@ impl RaySensor {
     ) {
         let radius = params.radius;
         let reach = radius + params.sensing_range;
-        contacts.retain(|c| matches!(c.source, ContactSource::Robot(_)) || c.gap < -radius);
+        let seen =
+            |c: &SensedContact| matches!(c.source, ContactSource::Obstacle(_)) && c.gap >= -radius;
+        if !contacts.iter().any(seen) {
+            return; // nothing for a beam to meet: most robots, most steps
+        }
         let n = self.beams as usize;
         let mut stack = [(f64::INFINITY, u32::MAX); STACK_BEAMS];
         let mut heap = Vec::new();
         let mut any_hit = false;
-        let phase = self.phase(id);
-        let turn = DVec2::from_angle(phase);
+        let mut ring: Option<(f64, DVec2)> = None;
         let spacing = TAU / n as f64;
-        obstacles.for_each_near(q, reach, |index, obstacle| {
-            if obstacle.contains(q) {
-                return;
+        let all = obstacles.obstacles();
+        // A beam can meet an obstacle within the reach only if the obstacle's closest
+        // point is within it: exactly the obstacles the exact sensor found. Those that
+        // hold the centre (gap below -r) keep their exact contact.
+        for c in contacts.iter() {
+            let ContactSource::Obstacle(index) = c.source else {
+                continue;
+            };
+            if c.gap < -radius {
+                continue;
             }
+            let obstacle = &all[index as usize];
+            let (phase, turn) = *ring.get_or_insert_with(|| {
+                let phase = self.phase(id);
+                (phase, DVec2::from_angle(phase))
+            });
             if n > STACK_BEAMS && heap.is_empty() {
                 heap = vec![(f64::INFINITY, u32::MAX); n];
             }
@@ -120,7 +136,7 @@ impl RaySensor {
                 let lo = ((centre - half) / spacing).ceil();
                 let hi = ((centre + half) / spacing).floor();
                 if hi < lo {
-                    return;
+                    continue;
                 }
                 let count = ((hi - lo) as usize + 1).min(n);
                 (lo.rem_euclid(n as f64) as usize, count)
@@ -136,7 +152,8 @@ impl RaySensor {
                     any_hit = true;
                 }
             }
-        });
+        }
+        contacts.retain(|c| matches!(c.source, ContactSource::Robot(_)) || c.gap < -radius);
         if !any_hit {
             return;
         }
@@ -150,6 +167,7 @@ impl RaySensor {
             if index == u32::MAX {
                 continue;
             }
+            let turn = ring.map_or(DVec2::X, |(_, turn)| turn);
             let direction = turn.rotate(self.directions[j]);
             let (range, direction) = match noise {
                 Some(noise) if !noise.params.exact_range_and_bearing() => RangeError {

@@ -37,7 +37,7 @@ pub use components::{
     ContactSource, DesiredVelocity, ForceAccumulator, Kinematics, PaperTerms, Percept, Robot,
     SensedContact,
 };
-pub use counter_stream::CounterStream;
+pub use counter_stream::{CounterStream, inverse_normal_cdf};
 pub use csv_output::CsvOutput;
 pub use flat_summary::flatten_summary;
 pub use glam::DVec2;
