@@ -72,7 +72,7 @@ impl RaySensor {
     ///
     /// An obstacle that holds the robot's centre (a collision the controller could not
     /// prevent) keeps its exact contact: no beam leaves from inside it.
-    #[allow(
+    #[expect(
         clippy::too_many_arguments,
         reason = "one robot's measurement: who, where, when, with what"
     )]

@@ -62,7 +62,7 @@ pub fn rebuild_neighbor_grid(
 /// The record is updated in the same pass as the percept it reads: one walk over the
 /// robots instead of two. It and the nearest gaps are ground truth, so they are taken
 /// from the exact contacts before the beams replace them.
-#[allow(
+#[expect(
     clippy::type_complexity,
     reason = "one pass over every component the measurement touches"
 )]
