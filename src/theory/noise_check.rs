@@ -24,7 +24,9 @@ pub struct RangeErrorBound {
     /// Three standard deviations of the per-robot range bias.
     pub bias_3_sigma: f64,
     /// The ray sensor's largest overestimate of a flat face's distance at the sensing
-    /// boundary, `(r + dc) (1 / cos(pi / N) - 1)` (infinite below 3 beams).
+    /// boundary, `(r + dc) (1 / cos(pi / N) - 1)` (infinite below 3 beams). A boundary of
+    /// radius of curvature `R` is overestimated by about `(R + rho) / R` times more, a
+    /// corner to first order in the spacing: this term is the flat-face part only.
     pub ray_spacing: f64,
     /// Distance covered at `v0` during the latency, `latency_steps dt v0`.
     pub latency_travel: f64,

@@ -92,6 +92,7 @@ fn with_3600_beams_and_no_noise_ray_gaps_are_within_1e_3_of_the_exact_gaps() {
     let sensor = RaySensor::new(3600, false, 1);
     let mut checked = 0;
     let mut worst: f64 = 0.0;
+    let mut worst_by_obstacle = [0.0f64; 6];
     for ix in 0..240 {
         for iy in 0..120 {
             let q = DVec2::new(-1.0 + ix as f64 * 0.035, -1.0 + iy as f64 * 0.05);
@@ -110,6 +111,8 @@ fn with_3600_beams_and_no_noise_ray_gaps_are_within_1e_3_of_the_exact_gaps() {
                         // A beam is never shorter than the closest distance.
                         assert!(ray_gap >= gap - 1e-9, "{q}: {ray_gap} < {gap}");
                         worst = worst.max(ray_gap - gap);
+                        worst_by_obstacle[i as usize] =
+                            worst_by_obstacle[i as usize].max(ray_gap - gap);
                         assert!(
                             ray_gap - gap < 1e-3,
                             "{q}, obstacle {i}: {ray_gap} vs {gap}"
@@ -130,6 +133,10 @@ fn with_3600_beams_and_no_noise_ray_gaps_are_within_1e_3_of_the_exact_gaps() {
     }
     assert!(checked > 5000, "only {checked} contacts compared");
     assert!(worst < 1e-3, "{worst}");
+    // Second order in the beam spacing on smooth boundaries, first order at corners.
+    eprintln!(
+        "3600 beams: largest ray gap minus exact gap {worst:.3e} m over {checked} contacts; per obstacle (circle, ellipse, superellipse, box, segment, polygon) {worst_by_obstacle:?}"
+    );
 }
 
 #[test]
