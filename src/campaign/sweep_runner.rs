@@ -240,7 +240,14 @@ fn simulate(
     plugins: &[Box<dyn Plugin>],
 ) -> Result<RunSummary, String> {
     let scenario = plan.scenario(run).map_err(|e| e.to_string())?;
-    let mut sim = Simulation::new(&scenario, plugins, SimulationOptions { output_dir })
-        .map_err(|e| e.to_string())?;
+    let mut sim = Simulation::new(
+        &scenario,
+        plugins,
+        SimulationOptions {
+            output_dir,
+            ..SimulationOptions::default()
+        },
+    )
+    .map_err(|e| e.to_string())?;
     sim.run(|_| {}).map_err(|e| e.to_string())
 }

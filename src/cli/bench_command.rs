@@ -181,7 +181,7 @@ fn run_pipeline(
 ) -> Result<(f64, StageSplit, usize), String> {
     let mut plugins = crate::default_plugins();
     plugins.push(Box::new(StageTimingPlugin));
-    let mut sim = Simulation::new(scenario, &plugins, SimulationOptions { output_dir: None })
+    let mut sim = Simulation::new(scenario, &plugins, SimulationOptions::default())
         .map_err(|e| e.to_string())?;
     for _ in 0..warmup {
         sim.step().map_err(|e| e.to_string())?;

@@ -67,8 +67,10 @@ pub enum Command {
 /// Arguments of `swarmsim run`.
 #[derive(clap::Args, Debug, Clone)]
 pub struct RunArgs {
-    /// The scenario file (TOML).
-    pub scenario: PathBuf,
+    /// The scenario file (TOML); with `--resume RUN_DIR` it may be left out (the
+    /// checkpoint holds the scenario's text).
+    #[arg(required_unless_present = "resume")]
+    pub scenario: Option<PathBuf>,
     /// Output directory [default: runs/<scenario name>].
     #[arg(long)]
     pub out: Option<PathBuf>,
@@ -88,6 +90,11 @@ pub struct RunArgs {
     /// Overwrite a non-empty output directory.
     #[arg(long)]
     pub force: bool,
+    /// Continue a run from its last checkpoint: RUN_DIR is the run's output directory
+    /// (or its `.NAME.partial-PID` or `NAME.interrupted` directly); without RUN_DIR, the
+    /// output directory of SCENARIO (`--out` or runs/<scenario name>).
+    #[arg(long, value_name = "RUN_DIR", num_args = 0..=1)]
+    pub resume: Option<Option<PathBuf>>,
 }
 
 /// Parses `--seed`: a non-negative integer, with a message that says so for `-1`.

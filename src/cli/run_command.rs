@@ -9,9 +9,14 @@ use swarmsim_api::Plugin;
 use super::RunArgs;
 use super::interrupt_signal::InterruptSignal;
 use crate::expect::evaluate_summary;
-use crate::record::{RunDirectory, RunStatus, RunSummary};
-use crate::scenario::{Scenario, ScenarioOverrides, check_scenario_expectations, load_scenario};
-use crate::sim::{SimError, Simulation, SimulationOptions, capped_threads, init_thread_pool};
+use crate::record::{RunDirectory, RunStatus, RunSummary, find_resumable};
+use crate::scenario::{
+    Scenario, ScenarioOverrides, check_scenario_expectations, load_scenario, parse_scenario,
+};
+use crate::sim::{
+    CHECKPOINT_FILE, Checkpoint, CheckpointPlan, RunOrigin, SimError, Simulation,
+    SimulationOptions, capped_threads, init_thread_pool,
+};
 use crate::theory::run_warnings;
 
 /// What a run produced.
@@ -25,39 +30,157 @@ pub struct RunOutcome {
     pub interrupted: Option<i32>,
 }
 
-/// Runs the scenario with `plugins`; errors are returned as text for `main` to print.
+/// The hidden test hook: the process kills itself (SIGKILL) right after writing this many
+/// checkpoints, so tests can kill a run at a known point.
+const KILL_AFTER_CHECKPOINT_VAR: &str = "SWARMSIM_TEST_KILL_AFTER_CHECKPOINT";
+
+/// Runs the scenario with `plugins`, or continues a run (`--resume`); errors are returned
+/// as text for `main` to print.
 ///
 /// Warnings (those of `swarmsim check` that need no pair search, a capped thread count,
 /// stale staging directories) go to stderr as they are found.
 pub fn run_command(args: &RunArgs, plugins: &[Box<dyn Plugin>]) -> Result<RunOutcome, String> {
     let signal = InterruptSignal::install()
         .map_err(|e| format!("cannot install the SIGINT/SIGTERM handlers: {e}"))?;
+    let kill_after = std::env::var(KILL_AFTER_CHECKPOINT_VAR)
+        .ok()
+        .and_then(|v| v.parse().ok());
+    let progress = !args.quiet && std::io::stderr().is_terminal();
+    let interrupted = || signal.received();
     let overrides = ScenarioOverrides {
         duration: args.duration,
         seed: args.seed,
     };
-    let scenario = load_scenario(&args.scenario, overrides).map_err(|e| e.to_string())?;
-    // Before the run directory exists, so a mistyped key leaves nothing behind.
+    let Some(resume) = &args.resume else {
+        let path = args
+            .scenario
+            .as_ref()
+            .ok_or("a scenario file is required (or --resume RUN_DIR)")?;
+        let scenario = load_scenario(path, overrides).map_err(|e| e.to_string())?;
+        // Before the run directory exists, so a mistyped key leaves nothing behind.
+        check_scenario_expectations(&scenario, plugins).map_err(|e| e.to_string())?;
+        let target = args
+            .out
+            .clone()
+            .unwrap_or_else(|| default_target(&scenario));
+        let threads = threads_warned(args.threads);
+        let directory = RunDirectory::create(&target, args.force).map_err(|e| e.to_string())?;
+        let plan = CheckpointPlan {
+            origin: RunOrigin {
+                scenario_path: path.clone(),
+                source: scenario.source.clone(),
+                overrides,
+                threads: args.threads,
+                force: args.force,
+            },
+            kill_after,
+        };
+        let run = Run {
+            scenario: &scenario,
+            plugins,
+            threads,
+            progress,
+        };
+        return run
+            .execute(directory, interrupted, Some(plan), None)
+            .map_err(|e| e.to_string());
+    };
+    // The scenario given on the command line, if any, is checked against the checkpoint.
+    let given = match &args.scenario {
+        Some(path) => Some(load_scenario(path, overrides).map_err(|e| e.to_string())?),
+        None => None,
+    };
+    let run_dir = match (resume, &args.out, &given) {
+        (Some(_), Some(_), _) => {
+            return Err(
+                "--out and --resume RUN_DIR both name the run directory; give only one".into(),
+            );
+        }
+        (Some(dir), None, _) => dir.clone(),
+        (None, Some(out), _) => out.clone(),
+        (None, None, Some(scenario)) => default_target(scenario),
+        (None, None, None) => {
+            return Err("--resume needs RUN_DIR, or the SCENARIO of the run to resume".into());
+        }
+    };
+    let resumable = find_resumable(&run_dir).map_err(|e| e.to_string())?;
+    let checkpoint = Checkpoint::read(&resumable.dir).map_err(|e| e.to_string())?;
+    let file = resumable.dir.join(CHECKPOINT_FILE);
+    let version = env!("CARGO_PKG_VERSION");
+    if checkpoint.swarmsim_version != version {
+        return Err(format!(
+            "{} was written by swarmsim {}; this is swarmsim {version}, which may compute different numbers: resume it with the version that started it",
+            file.display(),
+            checkpoint.swarmsim_version
+        ));
+    }
+    let origin = checkpoint.origin.clone();
+    let scenario = match given {
+        Some(scenario) => scenario,
+        None => parse_scenario(
+            &origin.scenario_path,
+            origin.source.clone(),
+            ScenarioOverrides {
+                duration: args.duration.or(origin.overrides.duration),
+                seed: args.seed.or(origin.overrides.seed),
+            },
+        )
+        .map_err(|e| e.to_string())?,
+    };
+    if scenario.resolved_hash() != checkpoint.scenario_hash {
+        return Err(format!(
+            "the scenario differs from the one {} was written for ({}{}): a changed file, --duration or --seed would not continue the same run; resume with the scenario as it was, or start a new run",
+            file.display(),
+            origin.scenario_path.display(),
+            override_text(&origin.overrides)
+        ));
+    }
     check_scenario_expectations(&scenario, plugins).map_err(|e| e.to_string())?;
-    let target = args
-        .out
-        .clone()
-        .unwrap_or_else(|| PathBuf::from("runs").join(&scenario.name));
-    let (threads, capped) = capped_threads(args.threads);
+    let threads = threads_warned(args.threads.or(origin.threads));
+    let directory =
+        RunDirectory::adopt(&resumable, args.force || origin.force).map_err(|e| e.to_string())?;
+    eprintln!(
+        "resuming {} at t = {} s of {} s, from {}",
+        resumable.target.display(),
+        checkpoint.sim_time,
+        crate::record::step_time(scenario.steps, scenario.dt),
+        file.display()
+    );
+    let plan = CheckpointPlan { origin, kill_after };
+    let run = Run {
+        scenario: &scenario,
+        plugins,
+        threads,
+        progress,
+    };
+    run.execute(directory, interrupted, Some(plan), Some(&checkpoint))
+        .map_err(|e| e.to_string())
+}
+
+/// `runs/<scenario name>`.
+fn default_target(scenario: &Scenario) -> PathBuf {
+    PathBuf::from("runs").join(&scenario.name)
+}
+
+/// The thread count to use, with a warning on stderr when it was capped.
+fn threads_warned(requested: Option<usize>) -> Option<usize> {
+    let (threads, capped) = capped_threads(requested);
     if let Some(warning) = capped {
         eprintln!("warning: {warning}");
     }
-    let progress = !args.quiet && std::io::stderr().is_terminal();
-    run_into_directory(
-        &scenario,
-        plugins,
-        &target,
-        args.force,
-        threads,
-        progress,
-        || signal.received(),
-    )
-    .map_err(|e| e.to_string())
+    threads
+}
+
+/// `, --duration 5 --seed 3` for the overrides a run was started with.
+fn override_text(overrides: &ScenarioOverrides) -> String {
+    let mut text = String::new();
+    if let Some(d) = overrides.duration {
+        text += &format!(" --duration {d}");
+    }
+    if let Some(s) = overrides.seed {
+        text += &format!(" --seed {s}");
+    }
+    text
 }
 
 /// Why a run into a directory failed.
@@ -74,7 +197,7 @@ pub enum RunError {
 /// Runs a loaded scenario with `plugins` into the run directory `target` (refused when
 /// non-empty unless `force`), with a progress bar on stderr when `progress`. `interrupted` returns the
 /// signal that asks the run to stop, if one came; the partial run then goes to
-/// `<target>.interrupted`.
+/// `<target>.interrupted`. No checkpoints are written.
 pub fn run_into_directory(
     scenario: &Scenario,
     plugins: &[Box<dyn Plugin>],
@@ -86,73 +209,128 @@ pub fn run_into_directory(
 ) -> Result<RunOutcome, RunError> {
     let directory =
         RunDirectory::create(target, force).map_err(|e| RunError::Directory(e.to_string()))?;
-    for note in directory.notes() {
-        eprintln!("note: {note}");
-    }
-    init_thread_pool(threads);
-    let warnings = run_warnings(scenario);
-    for w in &warnings {
-        eprintln!("warning: {}", w.message);
-    }
-    let mut sim = Simulation::new(
+    let run = Run {
         scenario,
         plugins,
-        SimulationOptions {
+        threads,
+        progress,
+    };
+    run.execute(directory, interrupted, None, None)
+}
+
+/// A run about to start in its directory.
+struct Run<'a> {
+    scenario: &'a Scenario,
+    plugins: &'a [Box<dyn Plugin>],
+    threads: Option<usize>,
+    progress: bool,
+}
+
+impl Run<'_> {
+    /// Runs in `directory` (from the start, or from `resume_from`), writes the summary
+    /// and moves the directory into place.
+    fn execute(
+        &self,
+        directory: RunDirectory,
+        interrupted: impl Fn() -> Option<i32>,
+        checkpoints: Option<CheckpointPlan>,
+        resume_from: Option<&Checkpoint>,
+    ) -> Result<RunOutcome, RunError> {
+        let scenario = self.scenario;
+        for note in directory.notes() {
+            eprintln!("note: {note}");
+        }
+        init_thread_pool(self.threads);
+        let warnings = run_warnings(scenario);
+        for w in &warnings {
+            eprintln!("warning: {}", w.message);
+        }
+        let options = SimulationOptions {
             output_dir: Some(directory.path().to_path_buf()),
-        },
-    )?;
-    let bar = progress.then(|| {
-        let bar = ProgressBar::new(sim.steps());
-        bar.set_style(
-            ProgressStyle::with_template("{bar:40} {pos}/{len} steps  {per_sec}  eta {eta}")
-                .expect("valid template"),
+            checkpoints,
+        };
+        let mut sim = match resume_from {
+            None => Simulation::new(scenario, self.plugins, options)?,
+            Some(checkpoint) => Simulation::resume(scenario, self.plugins, options, checkpoint)?,
+        };
+        let first_step = resume_from.map_or(0, |c| c.step);
+        let bar = self.progress.then(|| {
+            let bar = ProgressBar::new(sim.steps());
+            bar.set_style(
+                ProgressStyle::with_template("{bar:40} {pos}/{len} steps  {per_sec}  eta {eta}")
+                    .expect("valid template"),
+            );
+            bar.set_position(first_step);
+            bar
+        });
+        let result = sim.run_until(
+            |step| {
+                if let Some(bar) = &bar
+                    && step % 64 == 0
+                {
+                    bar.set_position(step);
+                }
+            },
+            || interrupted().is_some(),
         );
-        bar
-    });
-    let result = sim.run_until(
-        |step| {
-            if let Some(bar) = &bar
-                && step % 64 == 0
-            {
-                bar.set_position(step);
+        if let Some(bar) = bar {
+            bar.finish_and_clear();
+        }
+        let mut summary = result?;
+        let stats = sim.checkpoint_stats();
+        if stats.written > 0 {
+            eprintln!(
+                "checkpoints: {} written, the last {} bytes; {:.3} s writing them",
+                stats.written, stats.last_bytes, stats.total_time_s
+            );
+        }
+        summary.warnings = warnings;
+        let interrupted = (summary.status == RunStatus::Interrupted)
+            .then(&interrupted)
+            .flatten();
+        summary.interrupted_by = interrupted.map(|s| InterruptSignal::name(s).to_string());
+        summary.expectations = evaluate_summary(&scenario.expectations, &summary);
+        let json = serde_json::to_string_pretty(&summary)
+            .map_err(|e| RunError::Directory(e.to_string()))?;
+        std::fs::write(directory.path().join("summary.json"), json + "\n")
+            .map_err(|e| RunError::Directory(format!("cannot write summary.json: {e}")))?;
+        if interrupted.is_none() {
+            // A finished run is not resumable: its checkpoint goes.
+            match std::fs::remove_file(directory.path().join(CHECKPOINT_FILE)) {
+                Err(e) if e.kind() != std::io::ErrorKind::NotFound => {
+                    return Err(RunError::Directory(format!(
+                        "cannot remove {CHECKPOINT_FILE}: {e}"
+                    )));
+                }
+                _ => {}
             }
-        },
-        || interrupted().is_some(),
-    );
-    if let Some(bar) = bar {
-        bar.finish_and_clear();
+        }
+        let out = if interrupted.is_some() {
+            directory.commit_interrupted()
+        } else {
+            directory.commit()
+        }
+        .map_err(|e| RunError::Directory(e.to_string()))?;
+        if let Some(s) = interrupted {
+            eprintln!(
+                "interrupted by {} at t = {} s of {} s; the partial run is in {}{}",
+                InterruptSignal::name(s),
+                summary.sim_time,
+                crate::record::step_time(sim.steps(), summary.dt),
+                out.display(),
+                if out.join(CHECKPOINT_FILE).is_file() {
+                    format!("; `swarmsim run --resume {}` continues it", out.display())
+                } else {
+                    String::new()
+                }
+            );
+        }
+        Ok(RunOutcome {
+            summary,
+            out,
+            interrupted,
+        })
     }
-    let mut summary = result?;
-    summary.warnings = warnings;
-    let interrupted = (summary.status == RunStatus::Interrupted)
-        .then(&interrupted)
-        .flatten();
-    summary.interrupted_by = interrupted.map(|s| InterruptSignal::name(s).to_string());
-    summary.expectations = evaluate_summary(&scenario.expectations, &summary);
-    let json =
-        serde_json::to_string_pretty(&summary).map_err(|e| RunError::Directory(e.to_string()))?;
-    std::fs::write(directory.path().join("summary.json"), json + "\n")
-        .map_err(|e| RunError::Directory(format!("cannot write summary.json: {e}")))?;
-    let out = if interrupted.is_some() {
-        directory.commit_interrupted()
-    } else {
-        directory.commit()
-    }
-    .map_err(|e| RunError::Directory(e.to_string()))?;
-    if let Some(s) = interrupted {
-        eprintln!(
-            "interrupted by {} at t = {} s of {} s; the partial run is in {}",
-            InterruptSignal::name(s),
-            summary.sim_time,
-            crate::record::step_time(sim.steps(), summary.dt),
-            out.display()
-        );
-    }
-    Ok(RunOutcome {
-        summary,
-        out,
-        interrupted,
-    })
 }
 
 /// The short human summary printed on stdout.

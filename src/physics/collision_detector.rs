@@ -10,7 +10,7 @@ use swarmsim_api::ContactThresholds;
 use super::physics_world::{ColliderOwner, ContactSample, PhysicsWorld};
 
 /// A pair the engine reports as near (inside the prediction distance).
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, serde::Serialize, serde::Deserialize)]
 struct NearPair {
     a: ColliderHandle,
     b: ColliderHandle,
@@ -38,7 +38,7 @@ pub struct CollisionStart {
 /// distance alone never reaches zero, yet the contact force is real; a near-miss gets
 /// no impulse. The collision lasts until the pair separates by more than the release
 /// distance with no impulse.
-#[derive(Resource)]
+#[derive(Resource, serde::Serialize, serde::Deserialize)]
 pub struct CollisionDetector {
     thresholds: ContactThresholds,
     near: BTreeMap<(ColliderOwner, ColliderOwner), NearPair>,

@@ -4,7 +4,7 @@ use glam::DVec2;
 use swarmsim_api::NeighborGrid;
 
 /// The per-robot state the physics stage keeps for every robot, in the engine or not.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct RobotState {
     /// Position (m).
     pub position: DVec2,

@@ -3,6 +3,7 @@
 mod collision_detector;
 mod engine_membership;
 mod physics_plugin;
+mod physics_snapshot;
 mod physics_systems;
 mod physics_world;
 

@@ -90,6 +90,14 @@ impl Plugin for PhysicsPlugin {
         ctx.world
             .insert_resource(CollisionDetector::new(thresholds));
         ctx.world.init_resource::<StepEvents>();
+        // `StepEvents` is not saved: each step's Physics fills it before Events reads it.
+        let mut snapshot = ctx.snapshot();
+        snapshot.custom(
+            "physics.engine",
+            |world| world.resource::<PhysicsWorld>().save_state(),
+            |world, bytes, _| world.resource_mut::<PhysicsWorld>().restore_state(bytes),
+        );
+        snapshot.resource::<CollisionDetector>("physics.collision_detector");
         ctx.step.add_systems(
             (apply_forces, apply_payload_forces)
                 .run_if(not_final_observation)

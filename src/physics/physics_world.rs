@@ -13,7 +13,9 @@ use crate::geometry::{CircumscribedPolygon, Ellipse, Obstacle, ObstacleIndex, Sh
 use swarmsim_api::map_chunks;
 
 /// What a collider's `user_data` says it belongs to.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+#[derive(
+    Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, serde::Serialize, serde::Deserialize,
+)]
 pub enum ColliderOwner {
     /// A robot, by id.
     Robot(u32),
@@ -135,35 +137,35 @@ pub struct ContactSample {
 /// payloads, or when asked, every robot stays in the engine.
 #[derive(Resource)]
 pub struct PhysicsWorld {
-    bodies: RigidBodySet,
-    colliders: ColliderSet,
-    islands: IslandManager,
-    broad_phase: BroadPhaseBvh,
-    narrow_phase: NarrowPhase,
-    impulse_joints: ImpulseJointSet,
-    multibody_joints: MultibodyJointSet,
-    soft_bodies: SoftBodySet,
+    pub(super) bodies: RigidBodySet,
+    pub(super) colliders: ColliderSet,
+    pub(super) islands: IslandManager,
+    pub(super) broad_phase: BroadPhaseBvh,
+    pub(super) narrow_phase: NarrowPhase,
+    pub(super) impulse_joints: ImpulseJointSet,
+    pub(super) multibody_joints: MultibodyJointSet,
+    pub(super) soft_bodies: SoftBodySet,
     ccd: CCDSolver,
     pipeline: PhysicsPipeline,
     integration: IntegrationParameters,
     events: EventCollector,
-    robots: Vec<RobotState>,
-    robot_bodies: Vec<RigidBodyHandle>,
+    pub(super) robots: Vec<RobotState>,
+    pub(super) robot_bodies: Vec<RigidBodyHandle>,
     /// Robots whose engine body is enabled, in id order.
-    engine_robots: Vec<u32>,
+    pub(super) engine_robots: Vec<u32>,
     /// Robots whose engine body was disabled at the start of the last step.
-    released: Vec<u32>,
+    pub(super) released: Vec<u32>,
     membership: EngineMembership,
-    every_robot_in_engine: bool,
+    pub(super) every_robot_in_engine: bool,
     robot_radius: f64,
     robot_mass: f64,
     robot_filter: Group,
-    payload_bodies: Vec<RigidBodyHandle>,
+    pub(super) payload_bodies: Vec<RigidBodyHandle>,
     obstacles: std::sync::Arc<ObstacleIndex>,
     /// Each obstacle's collider, and whether it has its true contact shape yet.
-    obstacle_colliders: Vec<(ColliderHandle, bool)>,
+    pub(super) obstacle_colliders: Vec<(ColliderHandle, bool)>,
     collider_tolerance: f64,
-    max_collider_deviation: f64,
+    pub(super) max_collider_deviation: f64,
 }
 
 /// What one chunk of the membership pass found: robots to move into the engine and

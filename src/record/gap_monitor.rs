@@ -5,7 +5,7 @@ use bevy_ecs::prelude::Component;
 use swarmsim_api::{ContactSource, ContactThresholds, Percept};
 
 /// What one robot has been through, updated from its exact percept every step.
-#[derive(Component, Clone, Debug, PartialEq)]
+#[derive(Component, Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct GapMonitor {
     /// Smallest exact gap to any obstacle so far (m); infinite if none was ever sensed.
     pub min_obstacle_gap: f64,

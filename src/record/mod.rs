@@ -11,7 +11,7 @@ mod trap_detector;
 pub use event_log::{EventLog, record_events};
 pub use gap_monitor::GapMonitor;
 pub use recording_plugin::RecordingPlugin;
-pub use run_directory::{RunDirectory, RunDirectoryError};
+pub use run_directory::{Resumable, RunDirectory, RunDirectoryError, find_resumable};
 pub use run_summary::{
     ArenaRecord, CollisionCounts, RunStatus, RunSummary, TrappedReport, TrappedRobot,
 };

@@ -4,7 +4,8 @@
 use bevy_ecs::prelude::{IntoScheduleConfigs, ResMut};
 use swarmsim_api::config_checks::{check_keys, table};
 use swarmsim_api::{
-    ActuateSystems, Plugin, PluginContext, PluginError, RunFailure, SenseSystems, StepSystems,
+    ActuateSystems, OutputPosition, Plugin, PluginContext, PluginError, RunFailure, SenseSystems,
+    StepSystems,
 };
 
 use super::event_log::{EventLog, record_events};
@@ -62,6 +63,38 @@ impl Plugin for RecordingPlugin {
             }
         }
         ctx.world.insert_resource(traps);
+        let mut snapshot = ctx.snapshot();
+        snapshot.resource::<TrapDetector>("recording.trap_detector");
+        snapshot.custom(
+            "recording.events",
+            |world| world.resource_mut::<EventLog>().save_state(),
+            |world, bytes, ctx| {
+                world
+                    .resource_mut::<EventLog>()
+                    .restore_state(bytes, ctx.output_dir)
+            },
+        );
+        snapshot.custom(
+            "recording.trajectory",
+            |world| match world.get_resource_mut::<TrajectoryWriter>() {
+                Some(mut w) => swarmsim_api::snapshot::encode(&Some(
+                    w.position()
+                        .map_err(|e| format!("cannot flush trajectory.csv: {e}"))?,
+                )),
+                None => swarmsim_api::snapshot::encode(&None::<OutputPosition>),
+            },
+            |world, bytes, ctx| {
+                let position: Option<OutputPosition> = swarmsim_api::snapshot::decode(bytes)?;
+                match (
+                    world.get_resource_mut::<TrajectoryWriter>(),
+                    position,
+                    ctx.output_dir,
+                ) {
+                    (Some(mut w), Some(position), Some(dir)) => w.resume(dir, &position),
+                    _ => Ok(()),
+                }
+            },
+        );
         ctx.step
             .add_systems(snapshot_for_traps.in_set(SenseSystems::Measure));
         ctx.step

@@ -69,6 +69,32 @@ pub enum RunDirectoryError {
         /// Where this run's files were moved instead.
         kept: PathBuf,
     },
+    /// `--resume` found no run to continue.
+    #[error("nothing to resume at {path}: {reason}")]
+    NothingToResume {
+        /// The directory named.
+        path: PathBuf,
+        /// What was looked for and not found.
+        reason: String,
+    },
+    /// `--resume` named a run that finished.
+    #[error(
+        "{0} is a completed run (summary.json says \"status\": \"completed\"); there is nothing to resume"
+    )]
+    Completed(PathBuf),
+    /// A run directory to resume holds no checkpoint.
+    #[error(
+        "{0} holds no checkpoint.bin: the run did not set [output] checkpoint_every and was not interrupted by SIGINT or SIGTERM, or it was killed before its first checkpoint"
+    )]
+    NoCheckpoint(PathBuf),
+    /// More than one run could be resumed.
+    #[error("more than one run to resume for {path}: {}; name the one to continue", .candidates.iter().map(|c| c.display().to_string()).collect::<Vec<_>>().join(", "))]
+    SeveralToResume {
+        /// The target.
+        path: PathBuf,
+        /// The directories holding a checkpoint.
+        candidates: Vec<PathBuf>,
+    },
     /// The final move failed.
     #[error("cannot move the run into {path}: {source}")]
     Move {
@@ -96,43 +122,10 @@ impl RunDirectory {
     /// Prepares to write into `target`: checks that the target can be created or replaced,
     /// takes the lock on it, and removes staging directories of dead earlier runs.
     pub fn create(target: &Path, force: bool) -> Result<Self, RunDirectoryError> {
-        let name = target
-            .file_name()
-            .map(|n| n.to_string_lossy().into_owned())
-            .ok_or_else(|| RunDirectoryError::NoName(target.to_path_buf(), target.join("run")))?;
-        let parent = parent_of(target);
-        if let Some(ancestor) = parent.ancestors().find(|a| a.exists())
-            && !ancestor.is_dir()
-        {
-            return Err(RunDirectoryError::UnderAFile {
-                path: target.to_path_buf(),
-                ancestor: ancestor.to_path_buf(),
-            });
-        }
-        let parent_unwritable = |source| RunDirectoryError::ParentUnwritable {
-            path: target.to_path_buf(),
-            parent: parent.clone(),
-            source,
-        };
-        std::fs::create_dir_all(&parent).map_err(parent_unwritable)?;
-        let lock = take_lock(target, &parent.join(format!(".{name}.lock")))
-            .map_err(|e| e.unwrap_or_else(&parent_unwritable))?;
-        let unwritable = |source| RunDirectoryError::Unwritable {
-            path: target.to_path_buf(),
-            source,
-        };
-        if target.exists() {
-            if !target.is_dir() {
-                return Err(unwritable(std::io::Error::other(
-                    "it exists and is not a directory",
-                )));
-            }
-            if !is_empty(target).map_err(unwritable)? && !force {
-                return Err(RunDirectoryError::NotEmpty(target.to_path_buf()));
-            }
-        }
-        let notes = remove_stale_staging(&parent, &name);
+        let prepared = Prepared::new(target, force)?;
+        let notes = remove_stale_staging(&prepared.parent, &prepared.name, None);
         let staging = sibling(target, "partial");
+        let parent_unwritable = |source| prepared.parent_unwritable(source);
         if staging.exists() {
             std::fs::remove_dir_all(&staging).map_err(parent_unwritable)?;
         }
@@ -140,14 +133,32 @@ impl RunDirectory {
         // Probe writability now rather than after a long run.
         std::fs::write(staging.join(".probe"), b"").map_err(parent_unwritable)?;
         std::fs::remove_file(staging.join(".probe")).map_err(parent_unwritable)?;
-        Ok(Self {
-            target: target.to_path_buf(),
-            staging,
-            force,
-            committed: false,
-            _lock: lock,
-            notes,
-        })
+        Ok(prepared.into_directory(staging, notes))
+    }
+
+    /// Prepares to continue the run in `source` (found by [`find_resumable`]) into its
+    /// target: the same checks and lock as [`Self::create`], then `source` itself
+    /// becomes the staging directory, its files kept. Its `summary.json`, if the run was
+    /// interrupted, is removed: it described the state the run is now leaving.
+    pub fn adopt(resumable: &Resumable, force: bool) -> Result<Self, RunDirectoryError> {
+        let target = &resumable.target;
+        let prepared = Prepared::new(target, force)?;
+        let notes = remove_stale_staging(&prepared.parent, &prepared.name, Some(&resumable.dir));
+        let staging = sibling(target, "partial");
+        let parent_unwritable = |source| prepared.parent_unwritable(source);
+        if staging != resumable.dir {
+            if staging.exists() {
+                std::fs::remove_dir_all(&staging).map_err(parent_unwritable)?;
+            }
+            std::fs::rename(&resumable.dir, &staging).map_err(parent_unwritable)?;
+        }
+        match std::fs::remove_file(staging.join("summary.json")) {
+            Err(e) if e.kind() != std::io::ErrorKind::NotFound => {
+                return Err(parent_unwritable(e));
+            }
+            _ => {}
+        }
+        Ok(prepared.into_directory(staging, notes))
     }
 
     /// Where files are written until the run succeeds.
@@ -237,6 +248,192 @@ impl RunDirectory {
     }
 }
 
+/// A target checked and locked, before its staging directory exists.
+struct Prepared {
+    target: PathBuf,
+    name: String,
+    parent: PathBuf,
+    force: bool,
+    lock: File,
+}
+
+impl Prepared {
+    /// Checks that `target` can be created or replaced and takes the lock on it.
+    fn new(target: &Path, force: bool) -> Result<Self, RunDirectoryError> {
+        let name = target
+            .file_name()
+            .map(|n| n.to_string_lossy().into_owned())
+            .ok_or_else(|| RunDirectoryError::NoName(target.to_path_buf(), target.join("run")))?;
+        let parent = parent_of(target);
+        if let Some(ancestor) = parent.ancestors().find(|a| a.exists())
+            && !ancestor.is_dir()
+        {
+            return Err(RunDirectoryError::UnderAFile {
+                path: target.to_path_buf(),
+                ancestor: ancestor.to_path_buf(),
+            });
+        }
+        let parent_unwritable = |source| RunDirectoryError::ParentUnwritable {
+            path: target.to_path_buf(),
+            parent: parent.clone(),
+            source,
+        };
+        std::fs::create_dir_all(&parent).map_err(parent_unwritable)?;
+        let lock = take_lock(target, &parent.join(format!(".{name}.lock")))
+            .map_err(|e| e.unwrap_or_else(&parent_unwritable))?;
+        let unwritable = |source| RunDirectoryError::Unwritable {
+            path: target.to_path_buf(),
+            source,
+        };
+        if target.exists() {
+            if !target.is_dir() {
+                return Err(unwritable(std::io::Error::other(
+                    "it exists and is not a directory",
+                )));
+            }
+            if !is_empty(target).map_err(unwritable)? && !force {
+                return Err(RunDirectoryError::NotEmpty(target.to_path_buf()));
+            }
+        }
+        Ok(Self {
+            target: target.to_path_buf(),
+            name,
+            parent,
+            force,
+            lock,
+        })
+    }
+
+    fn parent_unwritable(&self, source: std::io::Error) -> RunDirectoryError {
+        RunDirectoryError::ParentUnwritable {
+            path: self.target.clone(),
+            parent: self.parent.clone(),
+            source,
+        }
+    }
+
+    fn into_directory(self, staging: PathBuf, notes: Vec<String>) -> RunDirectory {
+        RunDirectory {
+            target: self.target,
+            staging,
+            force: self.force,
+            committed: false,
+            _lock: self.lock,
+            notes,
+        }
+    }
+}
+
+/// A run that `--resume` can continue: the directory holding its checkpoint (the staging
+/// directory a killed run left, or `<name>.interrupted`) and the target it belongs to.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Resumable {
+    /// Where the run goes when it finishes.
+    pub target: PathBuf,
+    /// The directory holding `checkpoint.bin` and the output files.
+    pub dir: PathBuf,
+}
+
+/// Finds the run to continue from `run_dir`: a staging directory `.<name>.partial-<pid>`
+/// or an interrupted run `<name>.interrupted` named directly, or a target, beside which
+/// exactly one of those must hold a checkpoint.
+pub fn find_resumable(run_dir: &Path) -> Result<Resumable, RunDirectoryError> {
+    let name = run_dir
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .ok_or_else(|| RunDirectoryError::NothingToResume {
+            path: run_dir.to_path_buf(),
+            reason: "name a run directory".into(),
+        })?;
+    let parent = parent_of(run_dir);
+    let has_checkpoint = |dir: &Path| dir.join(crate::sim::CHECKPOINT_FILE).is_file();
+    let named = |target_name: &str| {
+        let found = Resumable {
+            target: run_dir.with_file_name(target_name),
+            dir: run_dir.to_path_buf(),
+        };
+        if has_checkpoint(run_dir) {
+            Ok(found)
+        } else if run_dir.is_dir() {
+            Err(RunDirectoryError::NoCheckpoint(run_dir.to_path_buf()))
+        } else {
+            Err(RunDirectoryError::NothingToResume {
+                path: run_dir.to_path_buf(),
+                reason: "no such directory".into(),
+            })
+        }
+    };
+    if let Some((target_name, pid)) = name
+        .strip_prefix('.')
+        .and_then(|rest| rest.rsplit_once(".partial-"))
+        && pid.parse::<u32>().is_ok()
+    {
+        return named(target_name);
+    }
+    if let Some(target_name) = name.strip_suffix(".interrupted") {
+        return named(target_name);
+    }
+    let interrupted = run_dir.with_file_name(format!("{name}.interrupted"));
+    let prefix = format!(".{name}.partial-");
+    let mut staging: Vec<PathBuf> = std::fs::read_dir(&parent)
+        .map(|entries| {
+            entries
+                .filter_map(Result::ok)
+                .filter(|e| {
+                    e.file_name()
+                        .to_string_lossy()
+                        .strip_prefix(prefix.as_str())
+                        .is_some_and(|pid| pid.parse::<u32>().is_ok())
+                })
+                .map(|e| run_dir.with_file_name(e.file_name()))
+                .collect()
+        })
+        .unwrap_or_default();
+    staging.sort();
+    let found: Vec<PathBuf> = staging
+        .iter()
+        .chain(std::iter::once(&interrupted))
+        .filter(|d| has_checkpoint(d))
+        .cloned()
+        .collect();
+    match found.as_slice() {
+        [dir] => Ok(Resumable {
+            target: run_dir.to_path_buf(),
+            dir: dir.clone(),
+        }),
+        [] => {
+            let without = staging
+                .into_iter()
+                .chain(std::iter::once(interrupted).filter(|d| d.is_dir()))
+                .next();
+            if let Some(dir) = without {
+                Err(RunDirectoryError::NoCheckpoint(dir))
+            } else if is_completed(run_dir) {
+                Err(RunDirectoryError::Completed(run_dir.to_path_buf()))
+            } else {
+                Err(RunDirectoryError::NothingToResume {
+                    path: run_dir.to_path_buf(),
+                    reason: format!(
+                        "no staging directory of a killed run (.{name}.partial-<pid>) and no {name}.interrupted beside it"
+                    ),
+                })
+            }
+        }
+        _ => Err(RunDirectoryError::SeveralToResume {
+            path: run_dir.to_path_buf(),
+            candidates: found,
+        }),
+    }
+}
+
+/// Whether `dir` holds a finished run.
+fn is_completed(dir: &Path) -> bool {
+    std::fs::read_to_string(dir.join("summary.json"))
+        .ok()
+        .and_then(|text| serde_json::from_str::<serde_json::Value>(&text).ok())
+        .is_some_and(|summary| summary["status"] == "completed")
+}
+
 /// The directory holding `target`; `.` for a bare name.
 fn parent_of(target: &Path) -> PathBuf {
     match target.parent() {
@@ -284,7 +481,7 @@ fn take_lock(
 
 /// Removes `.<name>.partial-<pid>` and `.<name>.replaced-<pid>` directories whose process
 /// is gone (a run killed by SIGKILL leaves one); reports those whose process still runs.
-fn remove_stale_staging(parent: &Path, name: &str) -> Vec<String> {
+fn remove_stale_staging(parent: &Path, name: &str, keep: Option<&Path>) -> Vec<String> {
     let mut notes = Vec::new();
     let Ok(entries) = std::fs::read_dir(parent) else {
         return notes;
@@ -302,6 +499,7 @@ fn remove_stale_staging(parent: &Path, name: &str) -> Vec<String> {
             Some((entry.path(), pid))
         })
         .collect();
+    stale.retain(|(path, _)| Some(path.as_path()) != keep);
     stale.sort();
     for (path, pid) in stale {
         if pid != std::process::id() as i32 && process_is_alive(pid) {
@@ -310,9 +508,14 @@ fn remove_stale_staging(parent: &Path, name: &str) -> Vec<String> {
                 path.display()
             ));
         } else {
+            let lost = if path.join(crate::sim::CHECKPOINT_FILE).is_file() {
+                "; its checkpoint is gone with it (`swarmsim run --resume` continues such a run instead)"
+            } else {
+                ""
+            };
             match std::fs::remove_dir_all(&path) {
                 Ok(()) => notes.push(format!(
-                    "removed {}, left by run {pid}, which is no longer running",
+                    "removed {}, left by run {pid}, which is no longer running{lost}",
                     path.display()
                 )),
                 Err(e) => notes.push(format!(

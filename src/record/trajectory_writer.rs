@@ -6,6 +6,7 @@ use std::path::Path;
 
 use bevy_ecs::prelude::{Query, Res, ResMut, Resource};
 use serde::Serialize;
+use swarmsim_api::snapshot::{OutputPosition, csv_position, reopen_csv};
 pub use swarmsim_api::step_time;
 use swarmsim_api::{
     ContactSource, ForceAccumulator, Kinematics, Percept, Robot, RobotModel, SimClock,
@@ -44,21 +45,40 @@ pub struct TrajectoryRow {
 pub struct TrajectoryWriter {
     writer: csv::Writer<BufWriter<File>>,
     rows: Vec<Option<TrajectoryRow>>,
+    written: u64,
 }
 
 impl TrajectoryWriter {
+    /// The file name inside the run directory.
+    pub const FILE_NAME: &'static str = "trajectory.csv";
+    /// Write buffer (bytes): rows of every robot go out in large writes.
+    const BUFFER_BYTES: usize = 1 << 20;
+
     /// Creates `dir/trajectory.csv`.
     pub fn create(dir: &Path) -> std::io::Result<Self> {
-        let file = File::create(dir.join("trajectory.csv"))?;
+        let file = File::create(dir.join(Self::FILE_NAME))?;
         Ok(Self {
-            writer: csv::Writer::from_writer(BufWriter::with_capacity(1 << 20, file)),
+            writer: csv::Writer::from_writer(BufWriter::with_capacity(Self::BUFFER_BYTES, file)),
             rows: Vec::new(),
+            written: 0,
         })
     }
 
     /// Flushes buffered rows to disk.
     pub fn flush(&mut self) -> std::io::Result<()> {
         self.writer.flush()
+    }
+
+    /// Flushes, and returns how far the file has been written (for a checkpoint).
+    pub fn position(&mut self) -> std::io::Result<OutputPosition> {
+        csv_position(&mut self.writer, self.written)
+    }
+
+    /// Continues `dir/trajectory.csv` from a checkpoint's `position`.
+    pub fn resume(&mut self, dir: &Path, position: &OutputPosition) -> Result<(), String> {
+        self.writer = reopen_csv(&dir.join(Self::FILE_NAME), position, Self::BUFFER_BYTES)?;
+        self.written = position.rows;
+        Ok(())
     }
 }
 
@@ -103,5 +123,6 @@ pub fn record_trajectory(
             failure.fail(format!("cannot write trajectory.csv: {e}"));
             return;
         }
+        writer.written += 1;
     }
 }

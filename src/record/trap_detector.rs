@@ -9,7 +9,7 @@ use swarmsim_api::{Kinematics, Robot, SimClock};
 /// Displacement, not speed, decides: a robot chattering on a switching surface has speed
 /// spikes while it goes nowhere. Because the run length is known in advance, one snapshot
 /// at step `steps - trap_steps` is enough, whatever the number of robots.
-#[derive(Resource, Debug, Clone)]
+#[derive(Resource, Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct TrapDetector {
     snapshot_step: u64,
     /// Length of the window actually used (s): `min(trap_time, duration)`.

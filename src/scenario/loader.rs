@@ -27,7 +27,7 @@ use super::spawn::spawn_group;
 use super::validated_scenario::{ControllerParams, RobotInit, Scenario, SimulationParams};
 
 /// Command-line values that replace the file's.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct ScenarioOverrides {
     /// Replaces `simulation.duration`.
     pub duration: Option<f64>,
@@ -114,6 +114,7 @@ pub fn parse_scenario(
     }
     .resolve(file, source.clone())?;
     scenario.expectations = expectations;
+    scenario.overrides = overrides;
     Ok(scenario)
 }
 
@@ -612,6 +613,12 @@ impl Checker<'_> {
                 trap_speed: sim.trap_speed.unwrap_or(0.01 * controller.v_des.length()),
             },
             write_trajectory: file.output.trajectory,
+            checkpoint_every: file
+                .output
+                .checkpoint_every
+                .map(|s| self.positive("output.checkpoint_every", s))
+                .transpose()?,
+            overrides: ScenarioOverrides::default(),
             plugins: file.plugins,
             expectations: Vec::new(),
         })

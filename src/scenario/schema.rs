@@ -504,11 +504,18 @@ pub struct OutputSection {
     /// Write `trajectory.csv`; `false` keeps only the summary and events.
     #[serde(default = "default_true")]
     pub trajectory: bool,
+    /// Simulated seconds between checkpoints (`checkpoint.bin`, for `run --resume`);
+    /// none without the key.
+    #[serde(default)]
+    pub checkpoint_every: Option<f64>,
 }
 
 impl Default for OutputSection {
     fn default() -> Self {
-        Self { trajectory: true }
+        Self {
+            trajectory: true,
+            checkpoint_every: None,
+        }
     }
 }
 

@@ -103,6 +103,10 @@ pub struct Scenario {
     pub simulation: SimulationParams,
     /// `[output] trajectory`: write `trajectory.csv`.
     pub write_trajectory: bool,
+    /// `[output] checkpoint_every`: simulated seconds between checkpoints.
+    pub checkpoint_every: Option<f64>,
+    /// The command-line values that replaced the file's (`--duration`, `--seed`).
+    pub overrides: super::ScenarioOverrides,
     /// Each `[plugins.<name>]` table, by name, for its plugin to parse.
     pub plugins: BTreeMap<String, toml::Value>,
     /// The `[expect]` conditions, in file order; empty without the table.
@@ -148,6 +152,22 @@ impl Scenario {
             mass: self.robot_mass,
             sensing_range: self.sensing_range,
         }
+    }
+
+    /// Steps between checkpoints: `checkpoint_every / dt`, rounded, at least one.
+    pub fn checkpoint_steps(&self) -> Option<u64> {
+        self.checkpoint_every
+            .map(|s| ((s / self.dt).round() as u64).max(1))
+    }
+
+    /// A hash of everything the run is built from: the file's text, the overrides, and
+    /// every resolved value (generated robots and obstacles included), but not the path
+    /// it was read from. A checkpoint records it, so that a run is resumed only with the
+    /// scenario it was written for.
+    pub fn resolved_hash(&self) -> u64 {
+        let mut resolved = self.clone();
+        resolved.path = std::path::PathBuf::new();
+        twox_hash::XxHash64::oneshot(0, format!("{resolved:?}").as_bytes())
     }
 
     /// What plugins are told about the scenario.

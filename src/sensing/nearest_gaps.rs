@@ -9,7 +9,7 @@ use swarmsim_api::{ContactSource, SensedContact};
 /// The engine needs only robots near a contact; sensing has already measured every gap
 /// within the sensing range, so the physics stage reads them here instead of measuring
 /// again.
-#[derive(Component, Clone, Copy, Debug, PartialEq)]
+#[derive(Component, Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct NearestGaps {
     /// Smallest gap to an obstacle (m).
     pub obstacle: f64,

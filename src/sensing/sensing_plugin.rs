@@ -70,6 +70,11 @@ impl Plugin for SensingPlugin {
                 .entity_mut(entity)
                 .insert((NearestGaps::default(), GapMonitor::default()));
         }
+        // The neighbour grid is rebuilt at the start of every step; only what a robot
+        // carries over is saved.
+        let mut snapshot = ctx.snapshot();
+        snapshot.component::<NearestGaps>("sensing.nearest_gaps");
+        snapshot.component::<GapMonitor>("sensing.gap_monitor");
         ctx.step
             .add_systems(rebuild_neighbor_grid.in_set(SenseSystems::Index));
         ctx.step.add_systems(sense.in_set(SenseSystems::Measure));

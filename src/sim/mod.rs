@@ -1,5 +1,6 @@
 //! The world, the step schedule and the run loop.
 
+mod checkpoint;
 mod plugin_list;
 mod sim_error;
 mod simulation;
@@ -7,8 +8,9 @@ mod stage_timer;
 mod step_schedule;
 mod thread_pool;
 
+pub use checkpoint::{CHECKPOINT_FILE, CHECKPOINT_FORMAT, Checkpoint, CheckpointError, RunOrigin};
 pub use sim_error::SimError;
-pub use simulation::{Simulation, SimulationOptions};
+pub use simulation::{CheckpointPlan, CheckpointStats, Simulation, SimulationOptions};
 pub use stage_timer::{StageTimer, StageTimingPlugin};
 pub use step_schedule::{FinishSchedule, StepSchedule};
 pub use thread_pool::{capped_threads, core_count, init_thread_pool};

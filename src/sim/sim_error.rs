@@ -14,6 +14,9 @@ pub enum SimError {
     /// The run stopped (for example on a non-finite state).
     #[error("{0}")]
     Run(String),
+    /// A checkpoint could not be written or restored.
+    #[error("{0}")]
+    Checkpoint(String),
 }
 
 impl From<ScenarioError> for SimError {

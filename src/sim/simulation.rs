@@ -1,13 +1,14 @@
 //! A simulation: the world, the step schedule, and the run loop.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use bevy_ecs::message::MessageRegistry;
 use bevy_ecs::prelude::*;
 use swarmsim_api::{
-    CollisionStarted, DesiredVelocity, ForceAccumulator, Kinematics, Payload, PayloadForce,
-    PayloadState, Percept, Plugin, Robot, RobotSpawn, RunFailure, SimClock, SummaryExtras,
+    CollisionStarted, DesiredVelocity, ForceAccumulator, Kinematics, PaperTerms, Payload,
+    PayloadForce, PayloadState, Percept, Plugin, RestoreContext, Robot, RobotSpawn, RunFailure,
+    SimClock, SnapshotRegistry, SummaryExtras,
 };
 
 use crate::physics::PhysicsWorld;
@@ -17,6 +18,7 @@ use crate::record::{
 };
 use crate::scenario::Scenario;
 
+use super::checkpoint::{Checkpoint, RunOrigin};
 use super::plugin_list::PluginList;
 use super::sim_error::SimError;
 use super::stage_timer::StageTimer;
@@ -27,6 +29,30 @@ use super::step_schedule::step_schedules;
 pub struct SimulationOptions {
     /// Where to write files (the staging directory of a run); `None` writes nothing.
     pub output_dir: Option<PathBuf>,
+    /// Write checkpoints into `output_dir`: every `[output] checkpoint_every`, and when the
+    /// run is interrupted. `None` writes none.
+    pub checkpoints: Option<CheckpointPlan>,
+}
+
+/// What checkpoints record about the run besides its state.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CheckpointPlan {
+    /// How the run was started.
+    pub origin: RunOrigin,
+    /// For tests: the process kills itself (SIGKILL) right after writing this many
+    /// checkpoints, as an outside `kill -9` would.
+    pub kill_after: Option<u64>,
+}
+
+/// Checkpoints written by this process.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct CheckpointStats {
+    /// How many.
+    pub written: u64,
+    /// Size of the last one (bytes).
+    pub last_bytes: u64,
+    /// Wall-clock time spent writing them, from flushing the outputs to the rename (s).
+    pub total_time_s: f64,
 }
 
 /// A ready-to-run simulation of one scenario.
@@ -42,6 +68,11 @@ pub struct Simulation {
     force_law: String,
     wall_time_s: f64,
     has_payloads: bool,
+    output_dir: Option<PathBuf>,
+    checkpoint_steps: Option<u64>,
+    checkpoints: Option<CheckpointPlan>,
+    scenario_hash: u64,
+    checkpoint_stats: CheckpointStats,
 }
 
 impl Simulation {
@@ -70,6 +101,7 @@ impl Simulation {
             scenario, own, &robots, &info, &mut world, schedules, output_dir,
         )?;
         let has_payloads = register_payloads(&mut world);
+        let checkpoints = options.checkpoints.filter(|_| options.output_dir.is_some());
         Ok(Self {
             world,
             step,
@@ -82,7 +114,125 @@ impl Simulation {
             force_law: scenario.controller.force_law.name().to_string(),
             wall_time_s: 0.0,
             has_payloads,
+            scenario_hash: if checkpoints.is_some() {
+                scenario.resolved_hash()
+            } else {
+                0
+            },
+            checkpoint_steps: scenario.checkpoint_steps(),
+            checkpoints,
+            output_dir: options.output_dir,
+            checkpoint_stats: CheckpointStats::default(),
         })
+    }
+
+    /// Builds the simulation of `scenario` and puts it in the state `checkpoint` saved,
+    /// continuing the output files in `options.output_dir` from where the checkpoint
+    /// left them (rows written after it are dropped).
+    ///
+    /// The world is built as for a new run, with its fresh output files in a scratch
+    /// directory that is removed afterwards; then every registered state is restored
+    /// over it, the output files reopened at their recorded lengths.
+    pub fn resume(
+        scenario: &Scenario,
+        plugins: &[Box<dyn Plugin>],
+        options: SimulationOptions,
+        checkpoint: &Checkpoint,
+    ) -> Result<Self, SimError> {
+        let dir = options.output_dir.clone();
+        let scratch = dir.as_ref().map(|d| d.join(".rebuild"));
+        if let Some(scratch) = &scratch {
+            let fail = |e: std::io::Error| SimError::Output(format!("{}: {e}", scratch.display()));
+            if scratch.exists() {
+                std::fs::remove_dir_all(scratch).map_err(fail)?;
+            }
+            std::fs::create_dir(scratch).map_err(fail)?;
+        }
+        let built = Self::new(
+            scenario,
+            plugins,
+            SimulationOptions {
+                output_dir: scratch.clone(),
+                ..options
+            },
+        );
+        let restored = built.and_then(|mut sim| {
+            sim.output_dir = dir.clone();
+            sim.restore(checkpoint, dir.as_deref())?;
+            Ok(sim)
+        });
+        if let Some(scratch) = &scratch {
+            let _ = std::fs::remove_dir_all(scratch);
+        }
+        restored
+    }
+
+    /// Restores every registered state from `checkpoint`, output files from `dir`.
+    fn restore(&mut self, checkpoint: &Checkpoint, dir: Option<&Path>) -> Result<(), SimError> {
+        self.world
+            .resource_scope(|world, registry: Mut<SnapshotRegistry>| {
+                registry.restore_all(
+                    world,
+                    &checkpoint.entries,
+                    RestoreContext { output_dir: dir },
+                )
+            })
+            .map_err(|e| SimError::Checkpoint(format!("cannot restore the checkpoint: {e}")))?;
+        let step = self.world.resource::<SimClock>().step;
+        if step != checkpoint.step || step >= self.steps {
+            return Err(SimError::Checkpoint(format!(
+                "the checkpoint's clock is at step {step} (recorded {}), outside this run's {} steps",
+                checkpoint.step, self.steps
+            )));
+        }
+        self.wall_time_s = checkpoint.wall_time_s;
+        Ok(())
+    }
+
+    /// The state of the run as a checkpoint, the output files flushed.
+    pub fn checkpoint(
+        &mut self,
+        origin: RunOrigin,
+        wall_time_s: f64,
+    ) -> Result<Checkpoint, SimError> {
+        let entries = self
+            .world
+            .resource_scope(|world, registry: Mut<SnapshotRegistry>| registry.save_all(world))
+            .map_err(|e| SimError::Checkpoint(format!("cannot save a checkpoint: {e}")))?;
+        let clock = *self.world.resource::<SimClock>();
+        Ok(Checkpoint {
+            swarmsim_version: env!("CARGO_PKG_VERSION").to_string(),
+            scenario_hash: self.scenario_hash,
+            origin,
+            step: clock.step,
+            sim_time: crate::record::step_time(clock.step, clock.dt),
+            wall_time_s,
+            entries,
+        })
+    }
+
+    /// Writes `checkpoint.bin` into the output directory, if this run writes
+    /// checkpoints; `wall_time_s` is the stepping time so far.
+    fn write_checkpoint(&mut self, wall_time_s: f64) -> Result<(), SimError> {
+        let (Some(plan), Some(dir)) = (self.checkpoints.clone(), self.output_dir.clone()) else {
+            return Ok(());
+        };
+        let start = Instant::now();
+        let checkpoint = self.checkpoint(plan.origin, wall_time_s)?;
+        let bytes = checkpoint.write(&dir).map_err(SimError::Checkpoint)?;
+        let stats = &mut self.checkpoint_stats;
+        stats.written += 1;
+        stats.last_bytes = bytes;
+        stats.total_time_s += start.elapsed().as_secs_f64();
+        if plan.kill_after == Some(stats.written) {
+            let _ = nix::sys::signal::raise(nix::sys::signal::Signal::SIGKILL);
+        }
+        Ok(())
+    }
+
+    /// Checkpoints this process wrote.
+    pub fn checkpoint_stats(&self) -> CheckpointStats {
+        self.checkpoint_stats
     }
 
     /// Keeps every robot in the physics engine at every step, instead of only the robots a
@@ -136,15 +286,28 @@ impl Simulation {
     ) -> Result<RunSummary, SimError> {
         let mut status = RunStatus::Completed;
         let start = Instant::now();
+        let wall_before = self.wall_time_s;
         while self.world.resource::<SimClock>().step < self.steps {
             if stop() {
                 status = RunStatus::Interrupted;
                 break;
             }
             self.step()?;
-            progress(self.world.resource::<SimClock>().step);
+            let step = self.world.resource::<SimClock>().step;
+            progress(step);
+            if let Some(every) = self.checkpoint_steps
+                && step.is_multiple_of(every)
+                && step < self.steps
+            {
+                self.write_checkpoint(wall_before + start.elapsed().as_secs_f64())?;
+            }
         }
-        self.wall_time_s = start.elapsed().as_secs_f64();
+        self.wall_time_s = wall_before + start.elapsed().as_secs_f64();
+        if status == RunStatus::Interrupted {
+            // An interrupted run can always be resumed from where it stopped, before the
+            // final observation below writes its last rows.
+            self.write_checkpoint(self.wall_time_s)?;
+        }
         self.world.resource_mut::<SimClock>().final_observation = true;
         self.step.run(&mut self.world);
         if let Some(message) = self.world.resource::<RunFailure>().0.clone() {
@@ -274,6 +437,19 @@ fn spawn_world(world: &mut World, scenario: &Scenario, robots: &[RobotSpawn]) {
     world.insert_resource(scenario.clone());
     world.init_resource::<RunFailure>();
     world.init_resource::<SummaryExtras>();
+    // What every robot and payload carries; `Robot` and `Payload` themselves are fixed
+    // and name the entities. `RunFailure` is empty between steps and `SummaryExtras`
+    // is filled only when the run finishes.
+    let mut snapshot = SnapshotRegistry::default();
+    snapshot.resource::<SimClock>("core.clock");
+    snapshot.component::<Kinematics>("core.kinematics");
+    snapshot.component::<DesiredVelocity>("core.desired_velocity");
+    snapshot.component::<Percept>("core.percept");
+    snapshot.component::<ForceAccumulator>("core.force");
+    snapshot.component::<PaperTerms>("core.paper_terms");
+    snapshot.component::<PayloadState>("core.payload_state");
+    snapshot.component::<PayloadForce>("core.payload_force");
+    world.insert_resource(snapshot);
     MessageRegistry::register_message::<CollisionStarted>(world);
     let v_des = scenario.controller.v_des;
     world.spawn_batch(robots.iter().enumerate().map(|(id, r)| {

@@ -13,7 +13,7 @@ use glam::DVec2;
 /// A collision ends only when the bodies separate by more than `release`, so a robot
 /// sliding along a contact polygon, whose edges touch the true curve at their tangent
 /// points, is one collision, not one per edge.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct ContactThresholds {
     /// Separation (m) beyond which a collision is over.
     pub release: f64,

@@ -7,7 +7,7 @@ use glam::DVec2;
 ///
 /// Its radius, mass and sensing range are the run's [`RobotModel`](crate::RobotModel),
 /// the same for every robot.
-#[derive(Component, Clone, Copy, Debug, PartialEq)]
+#[derive(Component, Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Robot {
     /// Index of the robot in output files, from 0.
     pub id: u32,
@@ -15,7 +15,9 @@ pub struct Robot {
 
 /// Position and velocity of a robot's centre, written back from the physics engine
 /// after every step.
-#[derive(Component, Clone, Copy, Debug, Default, PartialEq)]
+#[derive(
+    Component, Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize,
+)]
 pub struct Kinematics {
     /// World position (m).
     pub position: DVec2,
@@ -24,11 +26,15 @@ pub struct Kinematics {
 }
 
 /// The velocity a robot regulates to (`v_des`).
-#[derive(Component, Clone, Copy, Debug, Default, PartialEq)]
+#[derive(
+    Component, Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize,
+)]
 pub struct DesiredVelocity(pub DVec2);
 
 /// What a sensed contact is: an obstacle (by file order) or another robot (by id).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+#[derive(
+    Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, serde::Serialize, serde::Deserialize,
+)]
 pub enum ContactSource {
     /// Obstacle index, from 0 in scenario file order.
     Obstacle(u32),
@@ -37,7 +43,7 @@ pub enum ContactSource {
 }
 
 /// One thing within sensing range: the paper's collision vector `d` and gap `delta`.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct SensedContact {
     /// `d = q - q_P`, from the closest boundary point to the robot's centre (m).
     pub collision_vector: DVec2,
@@ -56,7 +62,7 @@ impl SensedContact {
 
 /// Everything a robot's controller may know: its own velocity and the contacts within
 /// sensing range. Controllers see only this, never the world or the engine.
-#[derive(Component, Clone, Debug, Default, PartialEq)]
+#[derive(Component, Clone, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Percept {
     /// The robot's own measured velocity (m/s).
     pub velocity: DVec2,
@@ -87,7 +93,9 @@ fn by_gap_then_source(a: &SensedContact, b: &SensedContact) -> std::cmp::Orderin
 
 /// The force (N) a robot applies this step. Cleared before `Control`; every controller
 /// term adds to it; `Actuate` saturates it and hands it to the engine.
-#[derive(Component, Clone, Copy, Debug, Default, PartialEq)]
+#[derive(
+    Component, Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize,
+)]
 pub struct ForceAccumulator {
     /// Sum of the terms so far (N).
     pub force: DVec2,
@@ -107,7 +115,7 @@ impl ForceAccumulator {
 
 /// Which of the paper's terms the core applies to a robot. Robots without this component
 /// get both; a plugin that replaces the law for its robots inserts it.
-#[derive(Component, Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Component, Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub struct PaperTerms {
     /// `-k (v - v_des)`.
     pub regulation: bool,

@@ -6,7 +6,11 @@ use std::path::Path;
 
 use serde::Serialize;
 
+use crate::snapshot::{OutputPosition, csv_position, reopen_csv};
 use crate::{PluginError, RunFailure};
+
+/// Write buffer of a plugin's CSV file (bytes).
+const BUFFER_BYTES: usize = 8 << 10;
 
 /// An open CSV file in the run directory. The header comes from the first row's field
 /// names. A failed write is recorded in [`RunFailure`] (naming the file), which stops the
@@ -14,6 +18,7 @@ use crate::{PluginError, RunFailure};
 pub struct CsvOutput {
     file_name: &'static str,
     writer: csv::Writer<BufWriter<File>>,
+    rows: u64,
     failed: bool,
 }
 
@@ -25,7 +30,8 @@ impl CsvOutput {
             .map_err(|e| PluginError::Output(format!("cannot create {}: {e}", path.display())))?;
         Ok(Self {
             file_name,
-            writer: csv::Writer::from_writer(BufWriter::new(file)),
+            writer: csv::Writer::from_writer(BufWriter::with_capacity(BUFFER_BYTES, file)),
+            rows: 0,
             failed: false,
         })
     }
@@ -40,9 +46,26 @@ impl CsvOutput {
         if self.failed {
             return;
         }
-        if let Err(e) = self.writer.serialize(row) {
-            self.fail(e.to_string(), failure);
+        match self.writer.serialize(row) {
+            Ok(()) => self.rows += 1,
+            Err(e) => self.fail(e.to_string(), failure),
         }
+    }
+
+    /// Flushes, and returns how far the file has been written: what a checkpoint
+    /// records.
+    pub fn position(&mut self) -> Result<OutputPosition, String> {
+        csv_position(&mut self.writer, self.rows)
+            .map_err(|e| format!("cannot flush {}: {e}", self.file_name))
+    }
+
+    /// Continues `dir/<file name>` from `position` (see [`reopen_csv`]): what a resumed
+    /// run does instead of starting the file anew.
+    pub fn resume(&mut self, dir: &Path, position: &OutputPosition) -> Result<(), String> {
+        self.writer = reopen_csv(&dir.join(self.file_name), position, BUFFER_BYTES)?;
+        self.rows = position.rows;
+        self.failed = false;
+        Ok(())
     }
 
     /// Flushes to disk; a failure goes to `failure`.

@@ -12,6 +12,9 @@ pub use bevy_ecs;
 pub use rand;
 pub use rand_chacha;
 pub use rand_distr;
+// `#[derive(Serialize, Deserialize)]` for checkpointed state, with
+// `#[serde(crate = "swarmsim_api::serde")]`.
+pub use serde;
 pub use toml;
 
 mod collision;
@@ -29,6 +32,7 @@ mod robot_model;
 mod run_failure;
 mod seeded_rng;
 mod sim_clock;
+pub mod snapshot;
 mod step_systems;
 
 pub use collision::{CollisionKind, CollisionStarted, ContactThresholds};
@@ -51,4 +55,5 @@ pub use robot_model::RobotModel;
 pub use run_failure::RunFailure;
 pub use seeded_rng::{robot_rng, seeded_rng};
 pub use sim_clock::{SimClock, not_final_observation, step_time};
+pub use snapshot::{OutputPosition, RestoreContext, SnapshotError, SnapshotRegistry};
 pub use step_systems::{ActuateSystems, SenseSystems, StepSystems};

@@ -58,7 +58,9 @@ pub struct Payload {
 }
 
 /// Pose and velocity of a payload, written back from the engine after every step.
-#[derive(Component, Clone, Copy, Debug, Default, PartialEq)]
+#[derive(
+    Component, Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize,
+)]
 pub struct PayloadState {
     /// World position of the centre (m).
     pub position: DVec2,
@@ -72,7 +74,9 @@ pub struct PayloadState {
 
 /// External force and torque on a payload for the current step, such as drag. Set it in
 /// `Control`; the core hands it to the engine in `Actuate`.
-#[derive(Component, Clone, Copy, Debug, Default, PartialEq)]
+#[derive(
+    Component, Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize,
+)]
 pub struct PayloadForce {
     /// Force through the centre of mass (N).
     pub force: DVec2,

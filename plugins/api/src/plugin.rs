@@ -72,6 +72,14 @@ pub struct PluginContext<'a> {
     pub output_dir: Option<&'a Path>,
 }
 
+impl PluginContext<'_> {
+    /// The checkpoint registry: register here the state this plugin carries from one
+    /// step to the next (see [`crate::snapshot`]).
+    pub fn snapshot(&mut self) -> bevy_ecs::prelude::Mut<'_, crate::SnapshotRegistry> {
+        self.world.resource_mut::<crate::SnapshotRegistry>()
+    }
+}
+
 /// A configuration problem, reported against `plugins.<name>.<key>` in the scenario.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[error("{key}: {message}")]

@@ -3,7 +3,7 @@
 use bevy_ecs::prelude::Resource;
 
 /// Step counter and time step. `step` counts completed steps.
-#[derive(Resource, Clone, Copy, Debug, PartialEq)]
+#[derive(Resource, Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct SimClock {
     /// Completed steps.
     pub step: u64,

@@ -8,7 +8,7 @@ use swarmsim_api::config_checks::{Expected, check_keys, number_or, positive, tab
 use swarmsim_api::rand_distr::{Distribution, Normal};
 use swarmsim_api::{
     DVec2, Kinematics, NeighborGrid, Obstacles, Plugin, PluginConfigError, PluginContext,
-    PluginError, Robot, RobotModel, SenseSystems, bevy_ecs, for_each_robot, robot_rng, toml,
+    PluginError, Robot, RobotModel, SenseSystems, bevy_ecs, for_each_robot, robot_rng, serde, toml,
 };
 
 /// The sensor model, shared by every robot.
@@ -24,11 +24,13 @@ pub struct ProximityRing {
 
 /// One robot's readings this step: rim-to-surface distance per sector (m), noisy, within
 /// `[0, range]`.
-#[derive(Component, Clone, Debug, Default, PartialEq)]
+#[derive(Component, Clone, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(crate = "swarmsim_api::serde")]
 pub struct ProximityReadings(pub Vec<f64>);
 
 /// One robot's noise stream.
-#[derive(Component, Clone, Debug)]
+#[derive(Component, Clone, Debug, serde::Serialize, serde::Deserialize)]
+#[serde(crate = "swarmsim_api::serde")]
 pub struct RingNoise(pub swarmsim_api::rand_chacha::ChaCha8Rng);
 
 impl ProximityRing {
@@ -144,6 +146,11 @@ impl Plugin for ProximityRingPlugin {
                 .entity_mut(entity)
                 .insert((ProximityReadings::default(), RingNoise(rng)));
         }
+        // Each robot's noise stream carries over a checkpoint, so the draws after a resume
+        // are the ones the uninterrupted run makes.
+        let mut snapshot = ctx.snapshot();
+        snapshot.component::<ProximityReadings>("examples.proximity_readings");
+        snapshot.component::<RingNoise>("examples.ring_noise");
         ctx.step
             .add_systems(sense_proximity.in_set(SenseSystems::Measure));
         Ok(())

@@ -120,6 +120,13 @@ impl Plugin for FlockingPlugin {
             let writer = MetricsWriter::create(dir)?;
             world.insert_resource(writer);
         }
+        // The gains, the sensor model and the metrics set-up are built again from the
+        // scenario; the history, the percepts and the noise streams carry over.
+        let mut snapshot = world.resource_mut::<swarmsim_api::SnapshotRegistry>();
+        snapshot.resource::<FlockMetricsHistory>("flocking.metrics_history");
+        snapshot.component::<NeighborPercept>("flocking.neighbor_percept");
+        snapshot.component::<SensorNoiseStream>("flocking.noise_stream");
+        snapshot.csv_output::<MetricsWriter>(MetricsWriter::FILE_NAME, MetricsWriter::output);
         if config.control {
             world.insert_resource(RangeBearingSensor {
                 range: config.range,

@@ -8,7 +8,7 @@ use crate::neighbor_graph::{NeighborGraph, min_rim_gap};
 
 /// The metrics of one state, from true positions and velocities (not from the possibly
 /// noisy sensor). "Neighbours" are pairs whose centres are within the interaction range.
-#[derive(Serialize, Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Serialize, Clone, Copy, Debug, Default, PartialEq, serde::Deserialize)]
 pub struct FlockMetrics {
     /// Polarisation `||sum_i p_i|| / sum_i ||p_i||`, 1 when all move the same way; 0 when
     /// no robot moves.

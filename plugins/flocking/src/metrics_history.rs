@@ -21,7 +21,7 @@ pub struct MetricsSetup {
 }
 
 /// Every recorded row, plus extremes over every step.
-#[derive(Resource, Clone, Debug, Default, PartialEq)]
+#[derive(Resource, Clone, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct FlockMetricsHistory {
     /// `(t, metrics)` for each recorded step, in time order; the last is the final state.
     pub rows: Vec<(f64, FlockMetrics)>,

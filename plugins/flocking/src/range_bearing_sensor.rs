@@ -12,7 +12,7 @@ use crate::config::NoiseConfig;
 use swarmsim_api::for_each_robot;
 
 /// One neighbour as robot `i` measures it.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct SensedNeighbor {
     /// The neighbour's id (a range-and-bearing message identifies its sender).
     pub id: u32,
@@ -23,7 +23,7 @@ pub struct SensedNeighbor {
 }
 
 /// What a robot's range-and-bearing sensor reported this step.
-#[derive(Component, Clone, Debug, Default, PartialEq)]
+#[derive(Component, Clone, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct NeighborPercept {
     /// Every neighbour whose true centre distance is at most the range, in the neighbour
     /// grid's (deterministic) order.
@@ -31,7 +31,7 @@ pub struct NeighborPercept {
 }
 
 /// The random stream of one robot's sensor noise.
-#[derive(Component, Clone, Debug)]
+#[derive(Component, Clone, Debug, serde::Serialize, serde::Deserialize)]
 pub struct SensorNoiseStream(pub ChaCha8Rng);
 
 /// The sensor model, shared by every robot.

@@ -23,7 +23,7 @@ pub enum SensingCoverage {
 
 /// The closest sensed obstacle: the paper's `delta*` and `e_d*`, measured from the
 /// assembly part that is closest to it.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct AssemblyContact {
     /// Gap between the assembly part and the obstacle (m), `<= 0` in contact.
     pub gap: f64,

@@ -319,6 +319,14 @@ impl Plugin for TransportPlugin {
             let writer = PayloadWriter::create(dir)?;
             world.insert_resource(writer);
         }
+        // Geometry, gains and drag are built again from the scenario; the integrals,
+        // the last forces and the running measurements carry over (the payload's own
+        // state is the core's).
+        let mut snapshot = ctx.snapshot();
+        snapshot.component::<PiIntegral>("transport.pi_integral");
+        snapshot.component::<TransportForce>("transport.force");
+        snapshot.resource::<TransportMetrics>("transport.metrics");
+        snapshot.csv_output::<PayloadWriter>(PayloadWriter::FILE_NAME, PayloadWriter::output);
         ctx.step.add_systems(
             (apply_payload_drag, control_transport_robots).in_set(StepSystems::Control),
         );

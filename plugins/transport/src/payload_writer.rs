@@ -45,6 +45,11 @@ impl PayloadWriter {
         self.0.write(row, failure);
     }
 
+    /// The open file, for checkpoints.
+    pub fn output(&mut self) -> &mut CsvOutput {
+        &mut self.0
+    }
+
     /// Flushes to disk.
     pub fn flush(&mut self, failure: &mut RunFailure) {
         self.0.flush(failure);

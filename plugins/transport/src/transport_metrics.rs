@@ -9,7 +9,7 @@ use swarmsim_api::PayloadState;
 use crate::transport_robot::TransportForce;
 
 /// Running measurements of one transport run.
-#[derive(Resource, Clone, Debug, PartialEq)]
+#[derive(Resource, Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct TransportMetrics {
     /// The target velocity (m/s).
     pub v_des: DVec2,

@@ -17,11 +17,15 @@ pub struct TransportRobot {
 }
 
 /// The robot's own integral of its velocity error (m), clamped at `integral_limit`.
-#[derive(Component, Clone, Copy, Debug, Default, PartialEq)]
+#[derive(
+    Component, Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize,
+)]
 pub struct PiIntegral(pub DVec2);
 
 /// What the robot applied this step, by term (N).
-#[derive(Component, Clone, Copy, Debug, Default, PartialEq)]
+#[derive(
+    Component, Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize,
+)]
 pub struct TransportForce {
     /// The P or PI velocity term.
     pub regulation: DVec2,
