@@ -106,13 +106,16 @@ pub enum RunDirectoryError {
 }
 
 /// A staging directory beside the requested one; dropped without [`Self::commit`] or
-/// [`Self::commit_interrupted`], it is deleted.
+/// [`Self::commit_interrupted`], it is deleted (or, adopted from a run to resume, given
+/// back).
 #[derive(Debug)]
 pub struct RunDirectory {
     target: PathBuf,
     staging: PathBuf,
     force: bool,
     committed: bool,
+    /// Where an adopted directory goes back to if the run does not commit.
+    give_back_to: Option<PathBuf>,
     /// Held, and so locked, until the directory is dropped.
     _lock: File,
     notes: Vec<String>,
@@ -138,8 +141,8 @@ impl RunDirectory {
 
     /// Prepares to continue the run in `source` (found by [`find_resumable`]) into its
     /// target: the same checks and lock as [`Self::create`], then `source` itself
-    /// becomes the staging directory, its files kept. Its `summary.json`, if the run was
-    /// interrupted, is removed: it described the state the run is now leaving.
+    /// becomes the staging directory, its files kept. Dropped without a commit (the
+    /// resumed run failed), it goes back to where it was, still resumable.
     pub fn adopt(resumable: &Resumable, force: bool) -> Result<Self, RunDirectoryError> {
         let target = &resumable.target;
         let prepared = Prepared::new(target, force)?;
@@ -152,13 +155,9 @@ impl RunDirectory {
             }
             std::fs::rename(&resumable.dir, &staging).map_err(parent_unwritable)?;
         }
-        match std::fs::remove_file(staging.join("summary.json")) {
-            Err(e) if e.kind() != std::io::ErrorKind::NotFound => {
-                return Err(parent_unwritable(e));
-            }
-            _ => {}
-        }
-        Ok(prepared.into_directory(staging, notes))
+        let mut directory = prepared.into_directory(staging, notes);
+        directory.give_back_to = Some(resumable.dir.clone());
+        Ok(directory)
     }
 
     /// Where files are written until the run succeeds.
@@ -318,6 +317,7 @@ impl Prepared {
             staging,
             force: self.force,
             committed: false,
+            give_back_to: None,
             _lock: self.lock,
             notes,
         }
@@ -499,7 +499,8 @@ fn remove_stale_staging(parent: &Path, name: &str, keep: Option<&Path>) -> Vec<S
             Some((entry.path(), pid))
         })
         .collect();
-    stale.retain(|(path, _)| Some(path.as_path()) != keep);
+    // By name: both are beside the target, but one path may be spelt `./.x`, the other `.x`.
+    stale.retain(|(path, _)| keep.is_none_or(|k| path.file_name() != k.file_name()));
     stale.sort();
     for (path, pid) in stale {
         if pid != std::process::id() as i32 && process_is_alive(pid) {
@@ -550,7 +551,14 @@ fn sibling(target: &Path, purpose: &str) -> PathBuf {
 impl Drop for RunDirectory {
     fn drop(&mut self) {
         if !self.committed {
-            let _ = std::fs::remove_dir_all(&self.staging);
+            match &self.give_back_to {
+                Some(source) => {
+                    let _ = std::fs::rename(&self.staging, source);
+                }
+                None => {
+                    let _ = std::fs::remove_dir_all(&self.staging);
+                }
+            }
         }
     }
 }

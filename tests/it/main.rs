@@ -12,6 +12,7 @@ mod campaign_design;
 mod campaign_errors;
 mod campaign_slurm;
 mod campaign_sweep;
+mod checkpoint;
 mod collider_containment;
 mod collision_detection;
 mod determinism;
