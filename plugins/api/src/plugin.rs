@@ -59,7 +59,8 @@ pub struct PluginContext<'a> {
     /// The world; the robots are already spawned with [`crate::Robot`],
     /// [`crate::Kinematics`], [`crate::DesiredVelocity`], [`crate::Percept`] and
     /// [`crate::ForceAccumulator`]. It holds [`crate::SimClock`], [`crate::RobotModel`],
-    /// [`crate::RunFailure`], [`SummaryExtras`] and the core's resolved scenario, plus
+    /// [`crate::RunFailure`], [`SummaryExtras`], the [`crate::SnapshotRegistry`] and the
+    /// core's resolved scenario, plus
     /// whatever the plugins before this one installed.
     pub world: &'a mut World,
     /// The step schedule: add systems only into [`crate::StepSystems`] sets.
