@@ -13,7 +13,7 @@ use nix::sys::signal::{Signal, kill};
 use nix::unistd::Pid;
 use tempfile::TempDir;
 
-use crate::common::{repo_root, scenario_path};
+use crate::common::scenario_path;
 
 /// The test hook of `swarmsim run`: kill the process right after the k-th checkpoint.
 const KILL_AFTER: &str = "SWARMSIM_TEST_KILL_AFTER_CHECKPOINT";
@@ -249,7 +249,7 @@ fn interrupted_run_resumes_byte_identical() {
     assert!(out.status.success(), "{}", stderr(&out));
 
     let target = dir.path().join("stopped");
-    let mut child = Command::new(env!("CARGO_BIN_EXE_swarmsim"))
+    let child = Command::new(env!("CARGO_BIN_EXE_swarmsim"))
         .args([&["run", "s.toml", "--out", "stopped"][..], &args].concat())
         .current_dir(dir.path())
         .stderr(std::process::Stdio::piped())
@@ -347,7 +347,7 @@ checkpoint_every = 0.1
 
 /// Exit 1 and a message containing every one of `parts`.
 fn assert_error(out: &Output, parts: &[&str]) {
-    assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
+    assert_eq!(out.status.code(), Some(1), "{}", stderr(out));
     let text = stderr(out);
     for part in parts {
         assert!(text.contains(part), "{part:?} not in: {text}");
