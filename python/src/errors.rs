@@ -25,7 +25,7 @@ pub fn sim_error(error: SimError) -> PyErr {
     match &error {
         SimError::Scenario(e) => scenario_error(e),
         SimError::Output(_) => PyOSError::new_err(error.to_string()),
-        SimError::Run(_) => PyRuntimeError::new_err(error.to_string()),
+        SimError::Run(_) | SimError::Checkpoint(_) => PyRuntimeError::new_err(error.to_string()),
     }
 }
 

@@ -14,8 +14,8 @@ use crate::scenario::{
     Scenario, ScenarioOverrides, check_scenario_expectations, load_scenario, parse_scenario,
 };
 use crate::sim::{
-    CHECKPOINT_FILE, Checkpoint, CheckpointPlan, RunOrigin, SimError, Simulation,
-    SimulationOptions, capped_threads, init_thread_pool,
+    CHECKPOINT_FILE, CHECKPOINT_TEMPORARY, Checkpoint, CheckpointPlan, RunOrigin, SimError,
+    Simulation, SimulationOptions, capped_threads, init_thread_pool,
 };
 use crate::theory::run_warnings;
 
@@ -295,14 +295,15 @@ impl Run<'_> {
         std::fs::write(directory.path().join("summary.json"), json + "\n")
             .map_err(|e| RunError::Directory(format!("cannot write summary.json: {e}")))?;
         if interrupted.is_none() {
-            // A finished run is not resumable: its checkpoint goes.
-            match std::fs::remove_file(directory.path().join(CHECKPOINT_FILE)) {
-                Err(e) if e.kind() != std::io::ErrorKind::NotFound => {
-                    return Err(RunError::Directory(format!(
-                        "cannot remove {CHECKPOINT_FILE}: {e}"
-                    )));
+            // A finished run is not resumable: its checkpoint goes, and the temporary
+            // file a kill in the middle of a write may have left.
+            for file in [CHECKPOINT_FILE, CHECKPOINT_TEMPORARY] {
+                match std::fs::remove_file(directory.path().join(file)) {
+                    Err(e) if e.kind() != std::io::ErrorKind::NotFound => {
+                        return Err(RunError::Directory(format!("cannot remove {file}: {e}")));
+                    }
+                    _ => {}
                 }
-                _ => {}
             }
         }
         let out = if interrupted.is_some() {

@@ -66,7 +66,7 @@ impl Plugin for RecordingPlugin {
         let mut snapshot = ctx.snapshot();
         snapshot.resource::<TrapDetector>("recording.trap_detector");
         snapshot.custom(
-            "recording.events",
+            &swarmsim_api::snapshot::output_entry(EventLog::FILE_NAME),
             |world| world.resource_mut::<EventLog>().save_state(),
             |world, bytes, ctx| {
                 world
@@ -75,7 +75,7 @@ impl Plugin for RecordingPlugin {
             },
         );
         snapshot.custom(
-            "recording.trajectory",
+            &swarmsim_api::snapshot::output_entry(TrajectoryWriter::FILE_NAME),
             |world| match world.get_resource_mut::<TrajectoryWriter>() {
                 Some(mut w) => swarmsim_api::snapshot::encode(&Some(
                     w.position()

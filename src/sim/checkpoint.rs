@@ -15,6 +15,9 @@ use crate::scenario::ScenarioOverrides;
 /// The file name inside the run directory.
 pub const CHECKPOINT_FILE: &str = "checkpoint.bin";
 
+/// The temporary file a checkpoint is written to before the rename.
+pub const CHECKPOINT_TEMPORARY: &str = ".checkpoint.bin.tmp";
+
 /// The first bytes of every checkpoint.
 const MAGIC: &[u8; 8] = b"SWSMCKPT";
 
@@ -92,7 +95,7 @@ impl Checkpoint {
     pub fn write(&self, dir: &Path) -> Result<u64, String> {
         let bytes = self.to_bytes()?;
         let path = dir.join(CHECKPOINT_FILE);
-        let temporary = dir.join(format!(".{CHECKPOINT_FILE}.tmp"));
+        let temporary = dir.join(CHECKPOINT_TEMPORARY);
         let fail = |e: std::io::Error| format!("cannot write {}: {e}", path.display());
         let mut file = std::fs::File::create(&temporary).map_err(fail)?;
         file.write_all(&bytes).map_err(fail)?;

@@ -8,7 +8,10 @@ mod stage_timer;
 mod step_schedule;
 mod thread_pool;
 
-pub use checkpoint::{CHECKPOINT_FILE, CHECKPOINT_FORMAT, Checkpoint, CheckpointError, RunOrigin};
+pub use checkpoint::{
+    CHECKPOINT_FILE, CHECKPOINT_FORMAT, CHECKPOINT_TEMPORARY, Checkpoint, CheckpointError,
+    RunOrigin,
+};
 pub use sim_error::SimError;
 pub use simulation::{CheckpointPlan, CheckpointStats, Simulation, SimulationOptions};
 pub use stage_timer::{StageTimer, StageTimingPlugin};

@@ -157,6 +157,9 @@ impl Simulation {
             },
         );
         let restored = built.and_then(|mut sim| {
+            if let Some(scratch) = &scratch {
+                sim.check_outputs_resumable(scratch)?;
+            }
             sim.output_dir = dir.clone();
             sim.restore(checkpoint, dir.as_deref())?;
             Ok(sim)
@@ -165,6 +168,30 @@ impl Simulation {
             let _ = std::fs::remove_dir_all(scratch);
         }
         restored
+    }
+
+    /// Every file the build wrote into `scratch` must be continued by a registered
+    /// writer (or be `scenario.toml`, written whole at every build); a file no stage
+    /// can continue would be lost.
+    fn check_outputs_resumable(&self, scratch: &Path) -> Result<(), SimError> {
+        let names = self.world.resource::<SnapshotRegistry>().names();
+        let entries = std::fs::read_dir(scratch)
+            .map_err(|e| SimError::Output(format!("{}: {e}", scratch.display())))?;
+        let mut files: Vec<String> = entries
+            .filter_map(Result::ok)
+            .map(|e| e.file_name().to_string_lossy().into_owned())
+            .filter(|f| f != "scenario.toml")
+            .collect();
+        files.sort();
+        match files
+            .iter()
+            .find(|f| !names.contains(&swarmsim_api::snapshot::output_entry(f)))
+        {
+            Some(file) => Err(SimError::Checkpoint(format!(
+                "this run writes {file}, which the stage writing it cannot continue from a checkpoint; it cannot be resumed"
+            ))),
+            None => Ok(()),
+        }
     }
 
     /// Restores every registered state from `checkpoint`, output files from `dir`.

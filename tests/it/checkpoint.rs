@@ -85,10 +85,12 @@ fn assert_same_results(a: &Path, b: &Path, case: &str) {
         summary_without_wall_time(b),
         "{case}: summary.json differs"
     );
-    assert!(
-        !b.join("checkpoint.bin").exists(),
-        "{case}: a completed run keeps no checkpoint"
-    );
+    for file in ["checkpoint.bin", ".checkpoint.bin.tmp"] {
+        assert!(
+            !b.join(file).exists(),
+            "{case}: a completed run keeps no {file}"
+        );
+    }
 }
 
 /// The staging directories `.<name>.partial-<pid>` beside `target`.
@@ -513,4 +515,130 @@ fn several_resumable_runs_must_be_named() {
     let out = s.run(&["run", "--resume", ".two.partial-4194001", "--quiet"]);
     assert!(out.status.success(), "{}", stderr(&out));
     assert!(s.path().join("two/summary.json").is_file());
+}
+
+/// A plugin that writes `extra.csv` and, if `register`, registers it for checkpoints.
+struct ExtraFile {
+    register: bool,
+}
+
+#[derive(bevy_ecs::prelude::Resource)]
+struct ExtraWriter(swarmsim_api::CsvOutput);
+
+impl swarmsim_api::Plugin for ExtraFile {
+    fn name(&self) -> &'static str {
+        "extra_file"
+    }
+    fn summary(&self) -> &'static str {
+        "writes extra.csv"
+    }
+    fn example_config(&self) -> &'static str {
+        ""
+    }
+    fn always_built(&self) -> bool {
+        true
+    }
+    fn build(
+        &self,
+        _config: toml::Value,
+        ctx: &mut swarmsim_api::PluginContext<'_>,
+    ) -> Result<(), swarmsim_api::PluginError> {
+        if let Some(dir) = ctx.output_dir {
+            let writer = swarmsim_api::CsvOutput::create(dir, "extra.csv")?;
+            ctx.world.insert_resource(ExtraWriter(writer));
+            if self.register {
+                ctx.snapshot()
+                    .csv_output::<ExtraWriter>("extra.csv", |w| &mut w.0);
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Builds `Small` with `plugins` into `dir`, steps 10 times and checkpoints.
+fn checkpoint_with(
+    plugins: &[Box<dyn swarmsim_api::Plugin>],
+    dir: &Path,
+) -> (swarmsim::scenario::Scenario, swarmsim::sim::Checkpoint) {
+    use swarmsim::sim::{RunOrigin, Simulation, SimulationOptions};
+    let scenario = crate::common::parse(Small::TEXT);
+    fs::create_dir_all(dir).unwrap();
+    let options = SimulationOptions {
+        output_dir: Some(dir.to_path_buf()),
+        checkpoints: None,
+    };
+    let mut sim = Simulation::new(&scenario, plugins, options).unwrap();
+    for _ in 0..10 {
+        sim.step().unwrap();
+    }
+    let origin = RunOrigin {
+        scenario_path: "inline.toml".into(),
+        source: scenario.source.clone(),
+        overrides: Default::default(),
+        threads: None,
+        force: false,
+    };
+    let checkpoint = sim.checkpoint(origin, 0.0).unwrap();
+    (scenario, checkpoint)
+}
+
+fn resume_error(
+    scenario: &swarmsim::scenario::Scenario,
+    plugins: &[Box<dyn swarmsim_api::Plugin>],
+    dir: &Path,
+    checkpoint: &swarmsim::sim::Checkpoint,
+) -> String {
+    use swarmsim::sim::{Simulation, SimulationOptions};
+    let options = SimulationOptions {
+        output_dir: Some(dir.to_path_buf()),
+        checkpoints: None,
+    };
+    match Simulation::resume(scenario, plugins, options, checkpoint) {
+        Ok(_) => panic!("the resume was expected to fail"),
+        Err(e) => e.to_string(),
+    }
+}
+
+/// An output file whose writer registers no checkpoint support (a new output format, a
+/// plugin that did not opt in) makes a resume an error instead of losing the file.
+#[test]
+fn an_output_file_without_checkpoint_support_cannot_be_resumed() {
+    let dir = TempDir::new().unwrap();
+    let mut plugins = swarmsim::default_plugins();
+    plugins.push(Box::new(ExtraFile { register: false }));
+    let (scenario, checkpoint) = checkpoint_with(&plugins, dir.path());
+    let error = resume_error(&scenario, &plugins, dir.path(), &checkpoint);
+    assert!(
+        error.contains("this run writes extra.csv, which the stage writing it cannot continue"),
+        "{error}"
+    );
+}
+
+/// State saved by a plugin the resuming binary lacks, or lacking state a plugin of the
+/// resuming binary registers, is an error naming the entry.
+#[test]
+fn the_plugin_list_must_match_the_checkpoint() {
+    let dir = TempDir::new().unwrap();
+    let mut with_extra = swarmsim::default_plugins();
+    with_extra.push(Box::new(ExtraFile { register: true }));
+    let (scenario, checkpoint) = checkpoint_with(&with_extra, dir.path());
+    let error = resume_error(
+        &scenario,
+        &swarmsim::default_plugins(),
+        dir.path(),
+        &checkpoint,
+    );
+    assert!(
+        error.contains("output:extra.csv: the checkpoint holds this state, but no stage of this run registers it"),
+        "{error}"
+    );
+    let plain = TempDir::new().unwrap();
+    let (scenario, checkpoint) = checkpoint_with(&swarmsim::default_plugins(), plain.path());
+    let error = resume_error(&scenario, &with_extra, plain.path(), &checkpoint);
+    assert!(
+        error.contains(
+            "output:extra.csv: this run registers the state, but the checkpoint lacks it"
+        ),
+        "{error}"
+    );
 }

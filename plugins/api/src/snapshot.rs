@@ -140,7 +140,8 @@ impl SnapshotRegistry {
     }
 
     /// Registers state with its own save and restore: for state that is not a plain
-    /// serialisable resource or component (open files, engine sets).
+    /// serialisable resource or component (open files, engine sets). The writer of an
+    /// output file registers under [`output_entry`] of its file name.
     pub fn custom(
         &mut self,
         name: &str,
@@ -170,7 +171,7 @@ impl SnapshotRegistry {
         access: fn(&mut R) -> &mut crate::CsvOutput,
     ) {
         self.custom(
-            &format!("output:{file_name}"),
+            &output_entry(file_name),
             move |world| match world.get_resource_mut::<R>() {
                 Some(mut r) => encode(&Some(access(&mut r).position()?)),
                 None => encode(&None::<OutputPosition>),
@@ -243,6 +244,13 @@ impl SnapshotRegistry {
         }
         Ok(())
     }
+}
+
+/// The entry name under which the writer of the output file `file_name` registers:
+/// `output:<file name>`. A resumed run refuses a run directory with an output file
+/// that no entry of this name covers, since it could not continue it.
+pub fn output_entry(file_name: &str) -> String {
+    format!("output:{file_name}")
 }
 
 /// What a robot or payload entity is, for [`EntityKey`].
