@@ -59,7 +59,8 @@ pub struct PluginContext<'a> {
     /// The world; the robots are already spawned with [`crate::Robot`],
     /// [`crate::Kinematics`], [`crate::DesiredVelocity`], [`crate::Percept`] and
     /// [`crate::ForceAccumulator`]. It holds [`crate::SimClock`], [`crate::RobotModel`],
-    /// [`crate::RunFailure`], [`SummaryExtras`] and the core's resolved scenario, plus
+    /// [`crate::RunFailure`], [`SummaryExtras`], the [`crate::SnapshotRegistry`] and the
+    /// core's resolved scenario, plus
     /// whatever the plugins before this one installed.
     pub world: &'a mut World,
     /// The step schedule: add systems only into [`crate::StepSystems`] sets.
@@ -70,6 +71,14 @@ pub struct PluginContext<'a> {
     pub scenario: &'a ScenarioInfo,
     /// Where the run writes its files; `None` when nothing is written (benchmarks).
     pub output_dir: Option<&'a Path>,
+}
+
+impl PluginContext<'_> {
+    /// The checkpoint registry: register here the state this plugin carries from one
+    /// step to the next (see [`crate::snapshot`]).
+    pub fn snapshot(&mut self) -> bevy_ecs::prelude::Mut<'_, crate::SnapshotRegistry> {
+        self.world.resource_mut::<crate::SnapshotRegistry>()
+    }
 }
 
 /// A configuration problem, reported against `plugins.<name>.<key>` in the scenario.
