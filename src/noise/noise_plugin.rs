@@ -80,6 +80,12 @@ impl Plugin for NoisePlugin {
         world.insert_resource(PerceptNoiseScope {
             obstacles: sensor == SensorModel::Exact,
         });
+        // The per-step draws are stateless; the random-walk bias and the delay line are
+        // the only noise state, and a resumed run must continue them. `RobotNoise` is
+        // drawn again from step 0's streams, identically, when the world is rebuilt.
+        let mut snapshot = ctx.snapshot();
+        snapshot.component::<VelocityBias>("noise.velocity_bias");
+        snapshot.component::<PerceptDelay>("noise.percept_delay");
         let percept_noise = table
             .all()
             .any(|p| !(p.exact_obstacle_sensing() && p.exact_odometry()));

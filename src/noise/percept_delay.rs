@@ -9,7 +9,7 @@ use swarmsim_api::{Percept, for_each_robot};
 /// does no work. Before `k` percepts have been taken, the line holds copies of the
 /// first one (a sensor that has reported once holds that report). It lives on the
 /// robot's entity, so a saved world carries it.
-#[derive(Component, Clone, Debug, Default, PartialEq)]
+#[derive(Component, Clone, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct PerceptDelay {
     latency: usize,
     line: Vec<Percept>,

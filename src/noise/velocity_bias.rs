@@ -12,7 +12,9 @@ use super::robot_noise::normal_vector;
 /// State, not a draw: with `velocity_bias_walk > 0` it moves by a Gaussian step of
 /// standard deviation `velocity_bias_walk sqrt(dt)` per component after every
 /// measurement. It lives on the robot's entity so that a saved world carries it.
-#[derive(Component, Clone, Copy, Debug, Default, PartialEq)]
+#[derive(
+    Component, Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize,
+)]
 pub struct VelocityBias(pub DVec2);
 
 impl VelocityBias {

@@ -217,6 +217,27 @@ fn flocking_noise_streams_resume_byte_identical() {
     );
 }
 
+/// Every noise source of `[robot.noise]` with the ray sensor: the odometry bias's random
+/// walk and the latency's delay line cross the checkpoint; the per-step draws are
+/// functions of the step and need nothing.
+#[test]
+fn robot_noise_rays_and_latency_resume_byte_identical() {
+    kill_and_resume(
+        "paper/fig12_four_convex.toml",
+        Some((
+            "sensing_range = 0.5\n",
+            "sensing_range = 0.5\nsensor = \"rays\"\nrays = 32\nray_phase = \"random\"\n\n\
+             [robot.noise]\nrange_sigma = 0.002\nbearing_sigma_deg = 1.0\n\
+             velocity_sigma = 0.002\nvelocity_bias_sigma = 0.001\nvelocity_bias_walk = 0.001\n\
+             force_factor_sigma = 0.02\nforce_bias_sigma = 0.001\nlatency_steps = 3\n",
+        )),
+        "60",
+        10.0,
+        4,
+        "2",
+    );
+}
+
 /// A payload on fixed joints past obstacles: joints, the payload body, the PI integrals
 /// and `payload.csv` cross the checkpoint.
 #[test]
