@@ -7,8 +7,8 @@ use clap::Parser;
 use swarmsim_api::Plugin;
 
 use super::{
-    Cli, Command, InterruptSignal, bench_command, check_command, human_summary, plot_command,
-    plugins_command, replay_command, run_command, write_stdout,
+    Cli, Command, InterruptSignal, bench_command, check_command, convert_command, human_summary,
+    plot_command, plugins_command, replay_command, run_command, write_stdout,
 };
 
 /// Parses the command line and runs it with `plugins` (for example
@@ -42,6 +42,7 @@ pub fn main_with(plugins: Vec<Box<dyn Plugin>>) -> ExitCode {
         Command::Bench(args) => finish(bench_command(&args)),
         Command::Plot(args) => finish(plot_command(&args)),
         Command::Replay(args) => finish(replay_command(&args)),
+        Command::Convert(args) => finish(convert_command(&args)),
         Command::Plugins => finish(plugins_command(&plugins)),
     }
 }

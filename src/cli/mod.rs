@@ -1,7 +1,8 @@
-//! The command line: `run`, `check`, `bench`, `plot`, `replay`, `plugins`.
+//! The command line: `run`, `check`, `bench`, `plot`, `replay`, `convert`, `plugins`.
 
 mod bench_command;
 mod check_command;
+mod convert_command;
 mod entry_point;
 mod interrupt_signal;
 mod plot_command;
@@ -16,6 +17,7 @@ use clap::{Parser, Subcommand};
 
 pub use bench_command::{BenchArgs, bench_command};
 pub use check_command::{CheckArgs, check_command};
+pub use convert_command::{ConvertArgs, convert_command};
 pub use entry_point::main_with;
 pub use interrupt_signal::InterruptSignal;
 pub use plot_command::{PlotArgs, plot_command};
@@ -36,7 +38,8 @@ pub struct Cli {
 /// The subcommands.
 #[derive(Subcommand, Debug)]
 pub enum Command {
-    /// Run a scenario and write trajectory.csv, events.csv, summary.json, scenario.toml.
+    /// Run a scenario and write trajectory and events (CSV or Parquet), summary.json and
+    /// scenario.toml.
     Run(RunArgs),
     /// Evaluate the paper's guarantees (equilibrium gap, Assumption 2.4, no-trap bound,
     /// head-on clearance, force bound) for a scenario.
@@ -47,6 +50,8 @@ pub enum Command {
     Plot(PlotArgs),
     /// Write a self-contained HTML replay of a run directory.
     Replay(ReplayArgs),
+    /// Rewrite a run directory's trajectory and events in another format (CSV, Parquet).
+    Convert(ConvertArgs),
     /// List the available plugins with an example configuration each.
     Plugins,
 }
@@ -75,6 +80,9 @@ pub struct RunArgs {
     /// Overwrite a non-empty output directory.
     #[arg(long)]
     pub force: bool,
+    /// Format of trajectory and events [default: the scenario's `output.format`, csv].
+    #[arg(long, value_enum)]
+    pub format: Option<crate::record::RecordFormat>,
 }
 
 /// Parses `--seed`: a non-negative integer, with a message that says so for `-1`.

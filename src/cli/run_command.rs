@@ -35,7 +35,10 @@ pub fn run_command(args: &RunArgs, plugins: &[Box<dyn Plugin>]) -> Result<RunOut
         duration: args.duration,
         seed: args.seed,
     };
-    let scenario = load_scenario(&args.scenario, overrides).map_err(|e| e.to_string())?;
+    let mut scenario = load_scenario(&args.scenario, overrides).map_err(|e| e.to_string())?;
+    if let Some(format) = args.format {
+        scenario.record_format = format;
+    }
     let target = args
         .out
         .clone()
@@ -82,7 +85,10 @@ pub fn run_command(args: &RunArgs, plugins: &[Box<dyn Plugin>]) -> Result<RunOut
     if let Some(bar) = bar {
         bar.finish_and_clear();
     }
-    let mut summary = result.map_err(|e| e.to_string())?;
+    let mut summary = match result {
+        Ok(summary) => summary,
+        Err(e) => return Err(keep_incomplete(sim, directory, &e.to_string())),
+    };
     summary.warnings = warnings;
     let interrupted = (summary.status == RunStatus::Interrupted)
         .then(|| signal.received())
@@ -111,6 +117,25 @@ pub fn run_command(args: &RunArgs, plugins: &[Box<dyn Plugin>]) -> Result<RunOut
         out,
         interrupted,
     })
+}
+
+/// A run that stopped early: its records are closed (a Parquet file gets its footer) and
+/// the directory is kept as `<target>.incomplete`, without `summary.json`, so the rows
+/// recorded before the failure can be read but nothing poses as a finished result.
+fn keep_incomplete(mut sim: Simulation, directory: RunDirectory, failure: &str) -> String {
+    let closed = sim.finish_records();
+    drop(sim);
+    let closed = match closed {
+        Ok(()) => String::new(),
+        Err(e) => format!(" ({e})"),
+    };
+    match directory.keep_incomplete(failure) {
+        Ok(kept) => format!(
+            "{failure}\nthe rows recorded before the failure are in {}{closed}",
+            kept.display()
+        ),
+        Err(e) => format!("{failure}\n(the rows recorded could not be kept: {e})"),
+    }
 }
 
 /// The short human summary printed on stdout.

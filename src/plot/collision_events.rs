@@ -1,8 +1,9 @@
-//! `events.csv` read back: when and where collisions started.
-
-use std::path::Path;
+//! The event record read back: when and where collisions started.
 
 use serde::Deserialize;
+use serde::de::value::StrDeserializer;
+
+use crate::record::{EventRow, RecordReadError, RecordReader};
 
 use super::plot_error::PlotError;
 
@@ -16,7 +17,7 @@ pub enum CollisionEventKind {
     RobotRobot,
 }
 
-/// One row of `events.csv`.
+/// One row of the event record.
 #[derive(Clone, Copy, Debug, PartialEq, Deserialize)]
 pub struct CollisionEvent {
     /// Time (s).
@@ -35,31 +36,26 @@ pub struct CollisionEvent {
     pub depth: f64,
 }
 
-/// Reads every event of `path`, in file (time) order.
-///
-/// A line that repeats the header is skipped: the simulator's event log has written
-/// its header twice, and such files should still plot.
-pub fn read_collision_events(path: &Path) -> Result<Vec<CollisionEvent>, PlotError> {
-    let read_error = |e: csv::Error| PlotError::Read {
-        path: path.to_path_buf(),
-        message: e.to_string(),
-    };
-    let mut reader = csv::Reader::from_path(path).map_err(read_error)?;
-    let header = reader.headers().map_err(read_error)?.clone();
-    let mut events = Vec::new();
-    for (row, record) in reader.records().enumerate() {
-        let record = record.map_err(read_error)?;
-        if record == header {
-            continue;
-        }
-        let event = record
-            .deserialize(Some(&header))
-            .map_err(|e| PlotError::Format {
-                path: path.to_path_buf(),
-                line: row as u64 + 2,
-                message: e.to_string(),
-            })?;
-        events.push(event);
-    }
-    Ok(events)
+/// Reads every event of `rows`, in file (time) order.
+pub fn read_collision_events(
+    rows: RecordReader<EventRow>,
+) -> Result<Vec<CollisionEvent>, PlotError> {
+    let path = rows.path().to_path_buf();
+    rows.map(|row| {
+        let (location, row) = row?;
+        let kind = CollisionEventKind::deserialize(
+            StrDeserializer::<serde::de::value::Error>::new(&row.kind),
+        )
+        .map_err(|e| RecordReadError::new(&path, Some(location), e))?;
+        Ok(CollisionEvent {
+            t: row.t,
+            kind,
+            robot: row.robot,
+            other: row.other,
+            x: row.x,
+            y: row.y,
+            depth: row.depth,
+        })
+    })
+    .collect()
 }

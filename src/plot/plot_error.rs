@@ -23,6 +23,9 @@ pub enum PlotError {
         /// What is wrong.
         message: String,
     },
+    /// A trajectory or event record is unreadable or has a row that does not fit.
+    #[error(transparent)]
+    Record(#[from] crate::record::RecordReadError),
     /// The `--robots` list is malformed or names robots the run does not have.
     #[error("--robots: {0}")]
     Selection(String),

@@ -4,6 +4,7 @@ use std::path::{Path, PathBuf};
 
 use serde::Deserialize;
 
+use crate::record::{EventRow, RecordReader, TrajectoryRow};
 use crate::scenario::{Scenario, ScenarioOverrides, parse_scenario};
 
 use super::collision_events::{CollisionEvent, CollisionEventKind, read_collision_events};
@@ -114,17 +115,15 @@ impl RunRecord {
                 message: e.to_string(),
             }
         })?;
-        let trajectory_path = dir.join("trajectory.csv");
-        let trajectory = if trajectory_path.exists() {
-            Some(TrajectoryTable::read(
-                &trajectory_path,
-                scenario.robots.len(),
-            )?)
-        } else {
-            None
-        };
-        let events_path = dir.join("events.csv");
-        let collisions = read_collision_events(&events_path)?;
+        let trajectory = RecordReader::<TrajectoryRow>::find(dir)?
+            .map(|rows| TrajectoryTable::from_rows(rows, scenario.robots.len()))
+            .transpose()?;
+        let events = RecordReader::<EventRow>::find(dir)?.ok_or_else(|| PlotError::Read {
+            path: dir.join("events.csv"),
+            message: "no events.csv or events.parquet in the run directory".to_string(),
+        })?;
+        let events_path = events.path().to_path_buf();
+        let collisions = read_collision_events(events)?;
         check_event_ids(&events_path, &collisions, &scenario)?;
         Ok(Self {
             dir: dir.to_path_buf(),

@@ -1,6 +1,9 @@
-//! `trajectory.csv` read back into frames: every robot's state at every recorded time.
+//! The trajectory record read back into frames: every robot's state at every recorded
+//! time.
 
 use std::path::Path;
+
+use crate::record::{RecordFormat, RecordReadError, RecordReader, TrajectoryRow};
 
 use super::plot_error::PlotError;
 
@@ -52,82 +55,57 @@ pub struct TrajectoryTable {
     pub samples: Vec<RobotSample>,
 }
 
-/// Column positions in the header.
-struct Columns {
-    t: usize,
-    robot: usize,
-    x: usize,
-    y: usize,
-    vx: usize,
-    vy: usize,
-    gap: usize,
-    obstacle: usize,
-}
-
 impl TrajectoryTable {
-    /// Reads `path`, which holds rows for robots `0..robots`.
+    /// Reads the trajectory record at `path` (CSV or Parquet, by its extension), which
+    /// holds rows for robots `0..robots`.
     pub fn read(path: &Path, robots: usize) -> Result<Self, PlotError> {
-        let read_error = |message: String| PlotError::Read {
-            path: path.to_path_buf(),
-            message,
+        let format = if path.extension().is_some_and(|e| e == "parquet") {
+            RecordFormat::Parquet
+        } else {
+            RecordFormat::Csv
         };
-        let mut reader = csv::ReaderBuilder::new()
-            .has_headers(true)
-            .from_path(path)
-            .map_err(|e| read_error(e.to_string()))?;
-        let header = reader
-            .byte_headers()
-            .map_err(|e| read_error(e.to_string()))?
-            .clone();
-        let column = |name: &str| {
-            header
-                .iter()
-                .position(|h| h == name.as_bytes())
-                .ok_or_else(|| PlotError::Format {
-                    path: path.to_path_buf(),
-                    line: 1,
-                    message: format!("no `{name}` column"),
-                })
-        };
-        let columns = Columns {
-            t: column("t")?,
-            robot: column("robot")?,
-            x: column("x")?,
-            y: column("y")?,
-            vx: column("vx")?,
-            vy: column("vy")?,
-            gap: column("gap")?,
-            obstacle: column("obstacle")?,
-        };
+        Self::from_rows(RecordReader::<TrajectoryRow>::open(path, format)?, robots)
+    }
+
+    /// Groups `rows`, in file order, into frames of robots `0..robots`.
+    pub fn from_rows(rows: RecordReader<TrajectoryRow>, robots: usize) -> Result<Self, PlotError> {
+        let path = rows.path().to_path_buf();
         let mut table = TrajectoryTable {
             times: Vec::new(),
             robots,
             samples: Vec::new(),
         };
-        let mut record = csv::ByteRecord::new();
-        let mut line = 1u64;
-        loop {
-            match reader.read_byte_record(&mut record) {
-                Ok(false) => break,
-                Ok(true) => {}
-                Err(e) => return Err(read_error(e.to_string())),
+        for row in rows {
+            let (location, row) = row?;
+            let format_error =
+                |message: String| RecordReadError::new(&path, Some(location), message);
+            let robot = row.robot as usize;
+            // The simulator never writes NaN or infinity.
+            let values = [
+                ("t", row.t),
+                ("x", row.x),
+                ("y", row.y),
+                ("vx", row.vx),
+                ("vy", row.vy),
+                ("ux", row.ux),
+                ("uy", row.uy),
+                ("gap", row.gap.unwrap_or(0.0)),
+            ];
+            if let Some((name, value)) = values.iter().find(|(_, v)| !v.is_finite()) {
+                return Err(
+                    format_error(format!("{name} is `{value}`, not a finite number")).into(),
+                );
             }
-            line += 1;
-            let format_error = |message: String| PlotError::Format {
-                path: path.to_path_buf(),
-                line,
-                message,
-            };
-            let t = finite(&record, columns.t).map_err(&format_error)?;
-            let robot = robot_id(&record, columns.robot).map_err(&format_error)?;
             if robot >= robots {
                 return Err(format_error(format!(
                     "robot {robot}, but the scenario has {robots} robots"
-                )));
+                ))
+                .into());
             }
+            let t = row.t;
             if table.times.last() != Some(&t) {
                 if table.times.last().is_some_and(|&last| t < last) {
-                    return Err(format_error(format!("time {t} goes backwards")));
+                    return Err(format_error(format!("time {t} goes backwards")).into());
                 }
                 table.times.push(t);
                 table
@@ -136,22 +114,12 @@ impl TrajectoryTable {
             }
             let frame = table.times.len() - 1;
             table.samples[frame * robots + robot] = RobotSample {
-                x: finite(&record, columns.x).map_err(&format_error)? as f32,
-                y: finite(&record, columns.y).map_err(&format_error)? as f32,
-                vx: finite(&record, columns.vx).map_err(&format_error)? as f32,
-                vy: finite(&record, columns.vy).map_err(&format_error)? as f32,
-                gap: optional_number(&record, columns.gap)
-                    .map_err(&format_error)?
-                    .map_or(f32::NAN, |g| g as f32),
-                obstacle: if field(&record, columns.obstacle)
-                    .map_err(&format_error)?
-                    .trim()
-                    .is_empty()
-                {
-                    None
-                } else {
-                    Some(robot_id(&record, columns.obstacle).map_err(&format_error)? as u32)
-                },
+                x: row.x as f32,
+                y: row.y as f32,
+                vx: row.vx as f32,
+                vy: row.vy as f32,
+                gap: row.gap.map_or(f32::NAN, |g| g as f32),
+                obstacle: row.obstacle,
             };
         }
         Ok(table)
@@ -192,53 +160,6 @@ impl TrajectoryTable {
             Some(&next) if next - t < t - self.times[before] => after,
             _ => before,
         }
-    }
-}
-
-fn field(record: &csv::ByteRecord, index: usize) -> Result<&str, String> {
-    let bytes = record
-        .get(index)
-        .ok_or_else(|| format!("only {} fields", record.len()))?;
-    std::str::from_utf8(bytes).map_err(|_| format!("field {} is not UTF-8", index + 1))
-}
-
-fn number(record: &csv::ByteRecord, index: usize) -> Result<f64, String> {
-    let text = field(record, index)?;
-    text.trim()
-        .parse()
-        .map_err(|_| format!("field {} is `{text}`, not a number", index + 1))
-}
-
-/// A number that must be finite: the simulator never writes NaN or infinity.
-fn finite(record: &csv::ByteRecord, index: usize) -> Result<f64, String> {
-    let value = number(record, index)?;
-    if value.is_finite() {
-        Ok(value)
-    } else {
-        Err(format!(
-            "field {} is `{value}`, not a finite number",
-            index + 1
-        ))
-    }
-}
-
-/// A robot id or obstacle index: a whole number from 0.
-fn robot_id(record: &csv::ByteRecord, index: usize) -> Result<usize, String> {
-    let text = field(record, index)?.trim();
-    text.parse::<u32>().map(|v| v as usize).map_err(|_| {
-        format!(
-            "field {} is `{text}`, not an id (a whole number from 0)",
-            index + 1
-        )
-    })
-}
-
-fn optional_number(record: &csv::ByteRecord, index: usize) -> Result<Option<f64>, String> {
-    let text = field(record, index)?.trim();
-    if text.is_empty() {
-        Ok(None)
-    } else {
-        finite(record, index).map(Some)
     }
 }
 

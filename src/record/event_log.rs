@@ -1,30 +1,19 @@
-//! `events.csv` and the collision counts of the summary.
+//! The event record (`events.csv` or `events.parquet`) and the collision counts of the
+//! summary.
 
-use std::fs::File;
-use std::io::BufWriter;
 use std::path::Path;
 
 use bevy_ecs::prelude::{MessageReader, ResMut, Resource};
-use serde::Serialize;
-use swarmsim_api::{CollisionKind, CollisionStarted};
+use swarmsim_api::{CollisionKind, CollisionStarted, RunFailure};
 
-use swarmsim_api::RunFailure;
+use super::event_row::EventRow;
+use super::record_format::RecordFormat;
+use super::record_sink::{RecordMetadata, RecordSink, RecordWriteError, create_sink};
 
-#[derive(Serialize)]
-struct EventRow<'a> {
-    t: f64,
-    kind: &'a str,
-    robot: u32,
-    other: u32,
-    x: f64,
-    y: f64,
-    depth: f64,
-}
-
-/// Collision counts, and the open `events.csv` when the run writes files.
+/// Collision counts, and the open event record when the run writes files.
 #[derive(Resource, Default)]
 pub struct EventLog {
-    writer: Option<csv::Writer<BufWriter<File>>>,
+    sink: Option<Box<dyn RecordSink<EventRow>>>,
     /// Robot-obstacle collisions so far.
     pub robot_obstacle: u64,
     /// Robot-robot collisions so far.
@@ -36,31 +25,32 @@ pub struct EventLog {
 }
 
 impl EventLog {
-    /// Creates `dir/events.csv` with its header.
-    pub fn create(dir: &Path) -> std::io::Result<Self> {
-        let file = File::create(dir.join("events.csv"))?;
-        // The header is written explicitly so it is there even when no collision happens;
-        // serialize must then not write it again.
-        let mut writer = csv::WriterBuilder::new()
-            .has_headers(false)
-            .from_writer(BufWriter::new(file));
-        writer.write_record(["t", "kind", "robot", "other", "x", "y", "depth"])?;
+    /// Creates `dir/events.<format>` with its header.
+    pub fn create(
+        dir: &Path,
+        format: RecordFormat,
+        metadata: &RecordMetadata,
+    ) -> Result<Self, RecordWriteError> {
         Ok(Self {
-            writer: Some(writer),
+            sink: Some(create_sink(
+                &format.path(dir, EventRow::STEM),
+                format,
+                metadata,
+            )?),
             ..Self::default()
         })
     }
 
-    /// Flushes buffered rows to disk.
-    pub fn flush(&mut self) -> std::io::Result<()> {
-        match &mut self.writer {
-            Some(w) => w.flush(),
+    /// Writes buffered rows and closes the file.
+    pub fn finish(&mut self) -> Result<(), RecordWriteError> {
+        match &mut self.sink {
+            Some(sink) => sink.finish(),
             None => Ok(()),
         }
     }
 }
 
-/// Counts this step's collisions and appends them to `events.csv`.
+/// Counts this step's collisions and appends them to the event record.
 pub fn record_events(
     mut messages: MessageReader<CollisionStarted>,
     mut log: ResMut<EventLog>,
@@ -73,18 +63,18 @@ pub fn record_events(
             CollisionKind::PayloadObstacle => log.payload_obstacle += 1,
             CollisionKind::RobotPayload => log.robot_payload += 1,
         }
-        if let Some(writer) = &mut log.writer {
+        if let Some(sink) = &mut log.sink {
             let row = EventRow {
                 t: m.time,
-                kind: m.kind.name(),
+                kind: m.kind.name().to_string(),
                 robot: m.robot,
                 other: m.other,
                 x: m.point.x,
                 y: m.point.y,
                 depth: m.depth,
             };
-            if let Err(e) = writer.serialize(row) {
-                failure.fail(format!("cannot write events.csv: {e}"));
+            if let Err(e) = sink.write(std::slice::from_ref(&row)) {
+                failure.fail(e.to_string());
             }
         }
     }

@@ -1,20 +1,22 @@
-//! The recording set-up: the run directory's `scenario.toml`, `trajectory.csv` and
-//! `events.csv`, and the trap detector.
+//! The recording set-up: the run directory's `scenario.toml`, the trajectory and event
+//! records (CSV or Parquet), and the trap detector.
 
-use bevy_ecs::prelude::{IntoScheduleConfigs, ResMut};
+use bevy_ecs::prelude::{IntoScheduleConfigs, World};
 use swarmsim_api::config_checks::{check_keys, table};
 use swarmsim_api::{
     ActuateSystems, Plugin, PluginContext, PluginError, RunFailure, SenseSystems, StepSystems,
 };
 
 use super::event_log::{EventLog, record_events};
+use super::record_sink::{RecordMetadata, RecordWriteError};
 use super::trajectory_writer::{TrajectoryWriter, record_trajectory};
 use super::trap_detector::{TrapDetector, snapshot_for_traps};
 use crate::scenario::Scenario;
 
-/// The core's output: `trajectory.csv` rows in [`ActuateSystems::Sample`], `events.csv`
-/// rows in [`StepSystems::Record`], trap snapshots in [`SenseSystems::Measure`]; both
-/// files are flushed when the run finishes, and a failed write stops the run.
+/// The core's output: trajectory rows in [`ActuateSystems::Sample`], event rows in
+/// [`StepSystems::Record`] (both as `.csv` or `.parquet`, after the scenario's record
+/// format), trap snapshots in [`SenseSystems::Measure`]; both records are closed when the
+/// run finishes, and a failed write stops the run.
 #[derive(Debug, Default, Clone, Copy)]
 pub struct RecordingPlugin;
 
@@ -24,7 +26,7 @@ impl Plugin for RecordingPlugin {
     }
 
     fn summary(&self) -> &'static str {
-        "trajectory.csv, events.csv, scenario.toml, collision counts and trap detection (core stage, always built)"
+        "trajectory and events (.csv or .parquet), scenario.toml, collision counts and trap detection (core stage, always built)"
     }
 
     fn example_config(&self) -> &'static str {
@@ -45,17 +47,25 @@ impl Plugin for RecordingPlugin {
             scenario.trap_speed(),
         );
         let write_trajectory = scenario.write_trajectory;
+        let format = scenario.record_format;
         let source = scenario.source.clone();
+        let metadata = RecordMetadata {
+            scenario: scenario.name.clone(),
+            seed: scenario.seed,
+            swarmsim_version: env!("CARGO_PKG_VERSION").to_string(),
+        };
         match ctx.output_dir {
             Some(dir) => {
                 let io = |e: std::io::Error| PluginError::Output(format!("{}: {e}", dir.display()));
+                let record = |e: RecordWriteError| PluginError::Output(e.to_string());
                 std::fs::write(dir.join("scenario.toml"), source).map_err(io)?;
                 if write_trajectory {
-                    let writer = TrajectoryWriter::create(dir).map_err(io)?;
+                    let writer =
+                        TrajectoryWriter::create(dir, format, &metadata).map_err(record)?;
                     ctx.world.insert_resource(writer);
                 }
                 ctx.world
-                    .insert_resource(EventLog::create(dir).map_err(io)?);
+                    .insert_resource(EventLog::create(dir, format, &metadata).map_err(record)?);
             }
             None => {
                 ctx.world.init_resource::<EventLog>();
@@ -68,21 +78,29 @@ impl Plugin for RecordingPlugin {
             .add_systems(record_trajectory.in_set(ActuateSystems::Sample));
         ctx.step
             .add_systems(record_events.in_set(StepSystems::Record));
-        ctx.finish.add_systems(flush_outputs);
+        ctx.finish.add_systems(close_records);
         Ok(())
     }
 }
 
-/// Flushes `trajectory.csv` and `events.csv`; a failure stops the run.
-fn flush_outputs(
-    trajectory: Option<ResMut<TrajectoryWriter>>,
-    mut events: ResMut<EventLog>,
-    mut failure: ResMut<RunFailure>,
-) {
-    let result = trajectory
-        .map_or(Ok(()), |mut w| w.flush())
-        .and_then(|()| events.flush());
-    if let Err(e) = result {
-        failure.fail(format!("cannot write output: {e}"));
+/// Closes the trajectory and event records (a Parquet file gets its footer); a failure
+/// stops the run.
+fn close_records(world: &mut World) {
+    if let Err(e) = finish_records(world) {
+        world
+            .resource_mut::<RunFailure>()
+            .fail(format!("cannot write output: {e}"));
+    }
+}
+
+/// Writes what the trajectory and event records still buffer and closes them (a Parquet
+/// file gets its footer); closing twice is harmless.
+pub fn finish_records(world: &mut World) -> Result<(), RecordWriteError> {
+    if let Some(mut trajectory) = world.get_resource_mut::<TrajectoryWriter>() {
+        trajectory.finish()?;
+    }
+    match world.get_resource_mut::<EventLog>() {
+        Some(mut events) => events.finish(),
+        None => Ok(()),
     }
 }

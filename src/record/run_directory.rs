@@ -217,6 +217,11 @@ impl RunDirectory {
         if let Some(aside) = &replaced {
             std::fs::remove_dir_all(aside).map_err(moved)?;
         }
+        // An earlier failed run's leftovers would now contradict the result.
+        let stale = incomplete_path(&self.target);
+        if stale.is_dir() {
+            std::fs::remove_dir_all(&stale).map_err(moved)?;
+        }
         Ok(self.target.clone())
     }
 
@@ -234,6 +239,23 @@ impl RunDirectory {
         std::fs::rename(&self.staging, &path).map_err(moved)?;
         self.committed = true;
         Ok(path)
+    }
+
+    /// Keeps what a run that stopped early wrote, as `<target>.incomplete` (replacing an
+    /// older one), with `incomplete.txt` saying why. The target itself is not touched:
+    /// nothing there poses as a finished result.
+    pub fn keep_incomplete(mut self, failure: &str) -> std::io::Result<PathBuf> {
+        let kept = incomplete_path(&self.target);
+        std::fs::write(
+            self.staging.join("incomplete.txt"),
+            format!("the run stopped early: {failure}\n"),
+        )?;
+        if kept.exists() {
+            std::fs::remove_dir_all(&kept)?;
+        }
+        std::fs::rename(&self.staging, &kept)?;
+        self.committed = true;
+        Ok(kept)
     }
 }
 
@@ -332,6 +354,16 @@ fn process_is_alive(pid: i32) -> bool {
     use nix::sys::signal::kill;
     use nix::unistd::Pid;
     pid > 0 && !matches!(kill(Pid::from_raw(pid), None), Err(Errno::ESRCH))
+}
+
+/// `<target>.incomplete`: where a run that stopped early leaves its records.
+pub fn incomplete_path(target: &Path) -> PathBuf {
+    let mut name = target
+        .file_name()
+        .map(|n| n.to_os_string())
+        .unwrap_or_else(|| "run".into());
+    name.push(".incomplete");
+    target.with_file_name(name)
 }
 
 /// A hidden directory beside `target`, `.<name>.<purpose>-<pid>`, on the same file

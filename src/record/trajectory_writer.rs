@@ -1,64 +1,56 @@
-//! `trajectory.csv`: one row per robot every `record_every` steps.
+//! The trajectory record: one row per robot every `record_every` steps, handed to the
+//! sink of the run's [`RecordFormat`](super::RecordFormat).
 
-use std::fs::File;
-use std::io::BufWriter;
 use std::path::Path;
 
 use bevy_ecs::prelude::{Query, Res, ResMut, Resource};
-use serde::Serialize;
 pub use swarmsim_api::step_time;
 use swarmsim_api::{
-    ContactSource, ForceAccumulator, Kinematics, Percept, Robot, RobotModel, SimClock,
+    ContactSource, ForceAccumulator, Kinematics, Percept, Robot, RobotModel, RunFailure, SimClock,
 };
 
-use swarmsim_api::RunFailure;
+use super::record_format::RecordFormat;
+use super::record_sink::{RecordMetadata, RecordSink, RecordWriteError, create_sink};
+use super::trajectory_row::TrajectoryRow;
 
-/// One row: the state at `t`, the control applied over `[t, t + dt]`, and the closest
-/// sensed obstacle at `t` (both empty when nothing is sensed).
-#[derive(Serialize, Clone, Copy, Debug, PartialEq)]
-pub struct TrajectoryRow {
-    /// Time (s).
-    pub t: f64,
-    /// Robot id.
-    pub robot: u32,
-    /// Position x (m).
-    pub x: f64,
-    /// Position y (m).
-    pub y: f64,
-    /// Velocity x (m/s).
-    pub vx: f64,
-    /// Velocity y (m/s).
-    pub vy: f64,
-    /// Applied acceleration x, `F_x / m` (m/s^2).
-    pub ux: f64,
-    /// Applied acceleration y (m/s^2).
-    pub uy: f64,
-    /// Gap to the closest sensed obstacle (m).
-    pub gap: Option<f64>,
-    /// Index of that obstacle.
-    pub obstacle: Option<u32>,
-}
-
-/// The open trajectory file, and a buffer that puts rows in robot-id order.
+/// The open trajectory file, and a buffer that puts rows in robot-id order (robot ids
+/// are `0..robots`, so every slot is filled).
 #[derive(Resource)]
 pub struct TrajectoryWriter {
-    writer: csv::Writer<BufWriter<File>>,
-    rows: Vec<Option<TrajectoryRow>>,
+    sink: Box<dyn RecordSink<TrajectoryRow>>,
+    rows: Vec<TrajectoryRow>,
 }
 
+/// A slot of the id-order buffer before its robot fills it.
+const UNFILLED: TrajectoryRow = TrajectoryRow {
+    t: 0.0,
+    robot: 0,
+    x: 0.0,
+    y: 0.0,
+    vx: 0.0,
+    vy: 0.0,
+    ux: 0.0,
+    uy: 0.0,
+    gap: None,
+    obstacle: None,
+};
+
 impl TrajectoryWriter {
-    /// Creates `dir/trajectory.csv`.
-    pub fn create(dir: &Path) -> std::io::Result<Self> {
-        let file = File::create(dir.join("trajectory.csv"))?;
+    /// Creates `dir/trajectory.<format>`.
+    pub fn create(
+        dir: &Path,
+        format: RecordFormat,
+        metadata: &RecordMetadata,
+    ) -> Result<Self, RecordWriteError> {
         Ok(Self {
-            writer: csv::Writer::from_writer(BufWriter::with_capacity(1 << 20, file)),
+            sink: create_sink(&format.path(dir, TrajectoryRow::STEM), format, metadata)?,
             rows: Vec::new(),
         })
     }
 
-    /// Flushes buffered rows to disk.
-    pub fn flush(&mut self) -> std::io::Result<()> {
-        self.writer.flush()
+    /// Writes buffered rows and closes the file.
+    pub fn finish(&mut self) -> Result<(), RecordWriteError> {
+        self.sink.finish()
     }
 }
 
@@ -78,11 +70,11 @@ pub fn record_trajectory(
     let t = step_time(clock.step, clock.dt);
     let writer = &mut *writer;
     writer.rows.clear();
-    writer.rows.resize(robots.iter().len(), None);
+    writer.rows.resize(robots.iter().len(), UNFILLED);
     for (robot, k, percept, force) in &robots {
         let closest = percept.closest_obstacle();
         let u = force.force / model.mass;
-        writer.rows[robot.id as usize] = Some(TrajectoryRow {
+        writer.rows[robot.id as usize] = TrajectoryRow {
             t,
             robot: robot.id,
             x: k.position.x,
@@ -96,12 +88,9 @@ pub fn record_trajectory(
                 ContactSource::Obstacle(i) => Some(i),
                 ContactSource::Robot(_) => None,
             }),
-        });
+        };
     }
-    for row in writer.rows.iter().flatten() {
-        if let Err(e) = writer.writer.serialize(row) {
-            failure.fail(format!("cannot write trajectory.csv: {e}"));
-            return;
-        }
+    if let Err(e) = writer.sink.write(&writer.rows) {
+        failure.fail(e.to_string());
     }
 }

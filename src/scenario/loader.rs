@@ -544,6 +544,7 @@ impl Checker<'_> {
                 trap_speed: sim.trap_speed.unwrap_or(0.01 * controller.v_des.length()),
             },
             write_trajectory: file.output.trajectory,
+            record_format: file.output.format,
             plugins: file.plugins,
         })
     }

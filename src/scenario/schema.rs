@@ -397,14 +397,20 @@ pub struct ObstacleFieldEntry {
 #[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct OutputSection {
-    /// Write `trajectory.csv`; `false` keeps only the summary and events.
+    /// Write the trajectory record; `false` keeps only the summary and events.
     #[serde(default = "default_true")]
     pub trajectory: bool,
+    /// File format of the trajectory and event records; `--format` replaces it.
+    #[serde(default)]
+    pub format: crate::record::RecordFormat,
 }
 
 impl Default for OutputSection {
     fn default() -> Self {
-        Self { trajectory: true }
+        Self {
+            trajectory: true,
+            format: crate::record::RecordFormat::default(),
+        }
     }
 }
 

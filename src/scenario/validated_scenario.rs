@@ -98,8 +98,11 @@ pub struct Scenario {
     pub seed: u64,
     /// `[simulation]` parameters of the stages.
     pub simulation: SimulationParams,
-    /// `[output] trajectory`: write `trajectory.csv`.
+    /// `[output] trajectory`: write the trajectory record.
     pub write_trajectory: bool,
+    /// `[output] format` (or `run --format`): the file format of the trajectory and
+    /// event records.
+    pub record_format: crate::record::RecordFormat,
     /// Each `[plugins.<name>]` table, by name, for its plugin to parse.
     pub plugins: BTreeMap<String, toml::Value>,
 }

@@ -156,6 +156,13 @@ impl Simulation {
         })
     }
 
+    /// Writes what the trajectory and event records still buffer and closes them (a
+    /// Parquet file gets its footer). A finished run has done it; after a run that
+    /// stopped early, it makes the rows recorded so far readable.
+    pub fn finish_records(&mut self) -> Result<(), SimError> {
+        crate::record::finish_records(&mut self.world).map_err(|e| SimError::Output(e.to_string()))
+    }
+
     /// Per-stage timing, when the plugin list had a
     /// [`StageTimingPlugin`](super::StageTimingPlugin).
     pub fn stage_timer(&self) -> Option<&StageTimer> {

@@ -15,6 +15,7 @@ mod flocking_split_rejoin;
 mod flocking_through_obstacles;
 mod geometry_closest_point;
 mod paper_scenarios;
+mod parquet_output;
 mod plot_outputs;
 mod precision;
 mod reference_integrator;

@@ -1,0 +1,57 @@
+//! Rows as CSV: a header line, then one line per row, floats in shortest round-trip form
+//! (the `csv` crate formats them with `ryu`), empty fields for absent values.
+
+use std::fs::File;
+use std::io::BufWriter;
+use std::marker::PhantomData;
+use std::path::{Path, PathBuf};
+
+use super::record_sink::{RecordRow, RecordSink, RecordWriteError};
+
+/// A CSV file of `R` rows.
+pub struct CsvSink<R> {
+    path: PathBuf,
+    writer: Option<csv::Writer<BufWriter<File>>>,
+    rows: PhantomData<fn(R)>,
+}
+
+impl<R: RecordRow> CsvSink<R> {
+    /// Creates `path` with its header. The header is written explicitly so it is there
+    /// even when no row is ever written.
+    pub fn create(path: &Path) -> Result<Self, RecordWriteError> {
+        let error = |e: &dyn std::fmt::Display| RecordWriteError::new(path, e);
+        let file = File::create(path).map_err(|e| error(&e))?;
+        let mut writer = csv::WriterBuilder::new()
+            .has_headers(false)
+            .from_writer(BufWriter::with_capacity(1 << 20, file));
+        writer.write_record(R::COLUMNS).map_err(|e| error(&e))?;
+        Ok(Self {
+            path: path.to_path_buf(),
+            writer: Some(writer),
+            rows: PhantomData,
+        })
+    }
+}
+
+impl<R: RecordRow> RecordSink<R> for CsvSink<R> {
+    fn write(&mut self, rows: &[R]) -> Result<(), RecordWriteError> {
+        let Some(writer) = &mut self.writer else {
+            return Err(RecordWriteError::new(&self.path, "already finished"));
+        };
+        for row in rows {
+            writer
+                .serialize(row)
+                .map_err(|e| RecordWriteError::new(&self.path, e))?;
+        }
+        Ok(())
+    }
+
+    fn finish(&mut self) -> Result<(), RecordWriteError> {
+        match self.writer.take() {
+            Some(mut writer) => writer
+                .flush()
+                .map_err(|e| RecordWriteError::new(&self.path, e)),
+            None => Ok(()),
+        }
+    }
+}

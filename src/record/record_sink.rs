@@ -1,0 +1,115 @@
+//! Where recorded rows go: one trait, a CSV and a Parquet implementation, chosen by
+//! [`RecordFormat`]. The recording systems produce each row once and hand it to a sink.
+
+use std::path::{Path, PathBuf};
+
+use serde::Serialize;
+
+use super::csv_sink::CsvSink;
+use super::record_format::RecordFormat;
+
+/// Provenance written into formats that carry metadata (Parquet key-value metadata).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct RecordMetadata {
+    /// Scenario name.
+    pub scenario: String,
+    /// The seed the run used.
+    pub seed: u64,
+    /// The swarmsim version that produced the rows.
+    pub swarmsim_version: String,
+}
+
+impl RecordMetadata {
+    /// The `(key, value)` pairs, with the keys `summary.json` uses.
+    pub fn pairs(&self) -> [(&'static str, String); 3] {
+        [
+            ("scenario", self.scenario.clone()),
+            ("seed", self.seed.to_string()),
+            ("swarmsim_version", self.swarmsim_version.clone()),
+        ]
+    }
+}
+
+/// A record file could not be written.
+#[derive(Debug, thiserror::Error)]
+#[error("cannot write {path}: {message}")]
+pub struct RecordWriteError {
+    /// The file.
+    pub path: PathBuf,
+    /// What failed.
+    pub message: String,
+}
+
+impl RecordWriteError {
+    /// An error about `path`.
+    pub fn new(path: &Path, message: impl std::fmt::Display) -> Self {
+        Self {
+            path: path.to_path_buf(),
+            message: message.to_string(),
+        }
+    }
+}
+
+/// A destination for rows of type `R`, written in the order given.
+pub trait RecordSink<R>: Send + Sync {
+    /// Appends `rows`.
+    fn write(&mut self, rows: &[R]) -> Result<(), RecordWriteError>;
+
+    /// Writes everything buffered and closes the file (for Parquet, the footer that
+    /// makes it readable). Later calls do nothing.
+    fn finish(&mut self) -> Result<(), RecordWriteError>;
+}
+
+/// The columnar form a row needs when Parquet is built in.
+#[cfg(feature = "parquet")]
+pub use super::columnar_row::ColumnarRow as ColumnarWhenEnabled;
+
+/// Without the `parquet` feature, rows need no columnar form.
+#[cfg(not(feature = "parquet"))]
+pub trait ColumnarWhenEnabled {}
+#[cfg(not(feature = "parquet"))]
+impl<T> ColumnarWhenEnabled for T {}
+
+/// A row type the record files hold: its file stem and columns, and (with Parquet) its
+/// typed columnar form.
+pub trait RecordRow:
+    Serialize + serde::de::DeserializeOwned + ColumnarWhenEnabled + Clone + Send + Sync + 'static
+{
+    /// File stem: `<stem>.csv`, `<stem>.parquet`.
+    const STEM: &'static str;
+    /// Column names, in file order.
+    const COLUMNS: &'static [&'static str];
+}
+
+impl RecordRow for super::TrajectoryRow {
+    const STEM: &'static str = super::TrajectoryRow::STEM;
+    const COLUMNS: &'static [&'static str] = &super::TrajectoryRow::COLUMNS;
+}
+
+impl RecordRow for super::EventRow {
+    const STEM: &'static str = super::EventRow::STEM;
+    const COLUMNS: &'static [&'static str] = &super::EventRow::COLUMNS;
+}
+
+/// Creates `path`, a file of `format`, and returns its sink.
+pub fn create_sink<R: RecordRow>(
+    path: &Path,
+    format: RecordFormat,
+    metadata: &RecordMetadata,
+) -> Result<Box<dyn RecordSink<R>>, RecordWriteError> {
+    match format {
+        RecordFormat::Csv => Ok(Box::new(CsvSink::<R>::create(path)?)),
+        #[cfg(feature = "parquet")]
+        RecordFormat::Parquet => Ok(Box::new(super::parquet_sink::ParquetSink::<R>::create(
+            path, metadata,
+        )?)),
+        #[cfg(not(feature = "parquet"))]
+        RecordFormat::Parquet => {
+            let _ = metadata;
+            Err(RecordWriteError::new(
+                path,
+                "this swarmsim was built without the `parquet` feature",
+            ))
+        }
+    }
+}

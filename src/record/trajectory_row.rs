@@ -1,0 +1,65 @@
+//! One row of the trajectory record.
+
+use serde::{Deserialize, Serialize};
+
+/// One row: the state at `t`, the control applied over `[t, t + dt]`, and the closest
+/// sensed obstacle at `t` (both empty when nothing is sensed).
+#[derive(Serialize, Deserialize, Clone, Copy, Debug, PartialEq)]
+pub struct TrajectoryRow {
+    /// Time (s).
+    pub t: f64,
+    /// Robot id.
+    #[serde(deserialize_with = "id_from_text")]
+    pub robot: u32,
+    /// Position x (m).
+    pub x: f64,
+    /// Position y (m).
+    pub y: f64,
+    /// Velocity x (m/s).
+    pub vx: f64,
+    /// Velocity y (m/s).
+    pub vy: f64,
+    /// Applied acceleration x, `F_x / m` (m/s^2).
+    pub ux: f64,
+    /// Applied acceleration y (m/s^2).
+    pub uy: f64,
+    /// Gap to the closest sensed obstacle (m).
+    pub gap: Option<f64>,
+    /// Index of that obstacle.
+    #[serde(deserialize_with = "optional_id_from_text")]
+    pub obstacle: Option<u32>,
+}
+
+/// A robot id or obstacle index read from text: a whole number from 0, with a message
+/// that says so (`-1`, `2.5`).
+fn id_from_text<'de, D: serde::Deserializer<'de>>(deserializer: D) -> Result<u32, D::Error> {
+    let text = std::borrow::Cow::<str>::deserialize(deserializer)?;
+    parse_id(&text).map_err(serde::de::Error::custom)
+}
+
+fn optional_id_from_text<'de, D: serde::Deserializer<'de>>(
+    deserializer: D,
+) -> Result<Option<u32>, D::Error> {
+    let text = std::borrow::Cow::<str>::deserialize(deserializer)?;
+    let text = text.trim();
+    if text.is_empty() {
+        Ok(None)
+    } else {
+        parse_id(text).map(Some).map_err(serde::de::Error::custom)
+    }
+}
+
+fn parse_id(text: &str) -> Result<u32, String> {
+    text.trim()
+        .parse()
+        .map_err(|_| format!("`{text}`, not an id (a whole number from 0)"))
+}
+
+impl TrajectoryRow {
+    /// The file stem: `trajectory.csv`, `trajectory.parquet`.
+    pub const STEM: &'static str = "trajectory";
+    /// Column names, in file order.
+    pub const COLUMNS: [&'static str; 10] = [
+        "t", "robot", "x", "y", "vx", "vy", "ux", "uy", "gap", "obstacle",
+    ];
+}

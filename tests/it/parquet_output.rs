@@ -1,0 +1,340 @@
+//! Parquet records: `--format` and `[output] format`, conversion both ways bit for bit,
+//! the footer of a run that stopped early, plot and replay of a Parquet run, and the
+//! error for a format that does not exist.
+
+use std::fs;
+use std::path::{Path, PathBuf};
+
+use swarmsim::record::{
+    EventRow, RecordFormat, RecordReader, RecordRow, TrajectoryRow, convert_run,
+};
+
+use crate::common::{scenario_path, swarmsim};
+
+/// Fig. 12's single robot for 30 s: a few hundred rows with gaps both empty and set.
+const DURATION: &str = "30";
+
+/// Two swarm robots that meet head-on, so the run has events to carry.
+const COLLIDING: &str = r#"
+name = "parquet-collisions"
+[simulation]
+dt = 0.01
+duration = 4.0
+record_every = 5
+[controller]
+v_des = [0.0, 0.0]
+[[robots]]
+position = [0.0, 0.0]
+velocity = [0.5, 0.0]
+[[robots]]
+position = [1.0, 0.0]
+velocity = [-0.5, 0.0]
+[[obstacles]]
+shape = "circle"
+center = [0.5, 2.0]
+radius = 0.5
+"#;
+
+fn run_into(scenario: &Path, out: &Path, extra: &[&str]) {
+    let mut args = vec![
+        "run",
+        scenario.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+        "--quiet",
+    ];
+    args.extend_from_slice(extra);
+    let (ok, _, stderr) = swarmsim(&args);
+    assert!(ok, "swarmsim run {}: {stderr}", scenario.display());
+}
+
+fn rows<R: RecordRow>(dir: &Path) -> Vec<R> {
+    RecordReader::<R>::find(dir)
+        .unwrap()
+        .unwrap_or_else(|| panic!("{} has no {} record", dir.display(), R::STEM))
+        .map(|r| r.unwrap().1)
+        .collect()
+}
+
+fn fig12_run(dir: &Path, format: &str) -> PathBuf {
+    let out = dir.join(format!("fig12-{format}"));
+    run_into(
+        &scenario_path("paper/fig12_four_convex.toml"),
+        &out,
+        &["--duration", DURATION, "--format", format],
+    );
+    out
+}
+
+fn colliding_run(dir: &Path, format: &str) -> PathBuf {
+    let scenario = dir.join("colliding.toml");
+    fs::write(&scenario, COLLIDING).unwrap();
+    let out = dir.join(format!("colliding-{format}"));
+    run_into(&scenario, &out, &["--format", format]);
+    out
+}
+
+/// Copies the files of a run directory (not its subdirectories).
+fn copy_run(from: &Path, to: &Path) {
+    fs::create_dir_all(to).unwrap();
+    for entry in fs::read_dir(from).unwrap() {
+        let entry = entry.unwrap();
+        if entry.file_type().unwrap().is_file() {
+            fs::copy(entry.path(), to.join(entry.file_name())).unwrap();
+        }
+    }
+}
+
+#[test]
+fn parquet_run_holds_the_same_rows_as_the_csv_run_bit_for_bit() {
+    let dir = tempfile::tempdir().unwrap();
+    let csv = fig12_run(dir.path(), "csv");
+    let parquet = fig12_run(dir.path(), "parquet");
+    assert!(parquet.join("trajectory.parquet").is_file());
+    assert!(parquet.join("events.parquet").is_file());
+    assert!(!parquet.join("trajectory.csv").exists());
+    let from_csv: Vec<TrajectoryRow> = rows(&csv);
+    let from_parquet: Vec<TrajectoryRow> = rows(&parquet);
+    assert!(from_csv.len() > 300, "{} rows", from_csv.len());
+    assert!(from_csv.iter().any(|r| r.gap.is_some()) && from_csv.iter().any(|r| r.gap.is_none()));
+    let bits = |r: &TrajectoryRow| {
+        [
+            r.t,
+            r.x,
+            r.y,
+            r.vx,
+            r.vy,
+            r.ux,
+            r.uy,
+            r.gap.unwrap_or(f64::NAN),
+        ]
+        .map(f64::to_bits)
+    };
+    assert_eq!(from_csv.len(), from_parquet.len());
+    for (a, b) in from_csv.iter().zip(&from_parquet) {
+        assert_eq!(bits(a), bits(b), "{a:?} vs {b:?}");
+        assert_eq!((a.robot, a.obstacle), (b.robot, b.obstacle));
+    }
+
+    let colliding_csv = colliding_run(dir.path(), "csv");
+    let colliding_parquet = colliding_run(dir.path(), "parquet");
+    let events: Vec<EventRow> = rows(&colliding_csv);
+    assert!(!events.is_empty(), "the robots must collide");
+    assert_eq!(events, rows::<EventRow>(&colliding_parquet));
+}
+
+#[test]
+fn output_format_key_selects_parquet() {
+    let dir = tempfile::tempdir().unwrap();
+    let scenario = dir.path().join("keyed.toml");
+    fs::write(
+        &scenario,
+        format!("{COLLIDING}\n[output]\nformat = \"parquet\"\n"),
+    )
+    .unwrap();
+    let out = dir.path().join("keyed");
+    run_into(&scenario, &out, &[]);
+    assert!(out.join("trajectory.parquet").is_file() && out.join("events.parquet").is_file());
+    // `--format` replaces the key.
+    let csv = dir.path().join("keyed-csv");
+    run_into(&scenario, &csv, &["--format", "csv"]);
+    assert!(csv.join("trajectory.csv").is_file() && !csv.join("trajectory.parquet").exists());
+}
+
+#[test]
+fn csv_to_parquet_to_csv_is_byte_identical() {
+    let dir = tempfile::tempdir().unwrap();
+    for original in [
+        fig12_run(dir.path(), "csv"),
+        colliding_run(dir.path(), "csv"),
+    ] {
+        let copy = dir.path().join(format!(
+            "{}-converted",
+            original.file_name().unwrap().to_string_lossy()
+        ));
+        copy_run(&original, &copy);
+        let (ok, stdout, stderr) =
+            swarmsim(&["convert", copy.to_str().unwrap(), "--to", "parquet"]);
+        assert!(ok, "convert to parquet: {stderr}");
+        assert!(stdout.contains("trajectory.parquet"), "{stdout}");
+        assert!(copy.join("trajectory.parquet").is_file() && !copy.join("trajectory.csv").exists());
+        assert!(copy.join("events.parquet").is_file() && !copy.join("events.csv").exists());
+        let (ok, _, stderr) = swarmsim(&["convert", copy.to_str().unwrap(), "--to", "csv"]);
+        assert!(ok, "convert back to csv: {stderr}");
+        for file in ["trajectory.csv", "events.csv"] {
+            assert_eq!(
+                fs::read(original.join(file)).unwrap(),
+                fs::read(copy.join(file)).unwrap(),
+                "{file} changed in the round trip"
+            );
+        }
+        assert!(!copy.join("trajectory.parquet").exists());
+        // Converting to the format it already has changes nothing.
+        let converted = convert_run(&copy, RecordFormat::Csv).unwrap();
+        assert!(converted.is_empty());
+    }
+}
+
+#[test]
+fn parquet_to_csv_matches_the_csv_run() {
+    let dir = tempfile::tempdir().unwrap();
+    let csv = fig12_run(dir.path(), "csv");
+    let parquet = fig12_run(dir.path(), "parquet");
+    convert_run(&parquet, RecordFormat::Csv).unwrap();
+    for file in ["trajectory.csv", "events.csv"] {
+        assert_eq!(
+            fs::read(csv.join(file)).unwrap(),
+            fs::read(parquet.join(file)).unwrap(),
+            "{file}"
+        );
+    }
+}
+
+#[test]
+fn run_that_stops_early_leaves_a_readable_parquet_file_and_no_result() {
+    // A robot so fast that its position overflows to infinity after a few steps.
+    let text = r#"
+name = "runaway"
+[simulation]
+dt = 0.01
+duration = 10.0
+record_every = 1
+[controller]
+v_des = [1e307, 0.0]
+[[robots]]
+position = [0.0, 0.0]
+velocity = [1e307, 0.0]
+"#;
+    let dir = tempfile::tempdir().unwrap();
+    let scenario = dir.path().join("runaway.toml");
+    fs::write(&scenario, text).unwrap();
+    let out = dir.path().join("runaway");
+    let (ok, _, stderr) = swarmsim(&[
+        "run",
+        scenario.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+        "--quiet",
+        "--format",
+        "parquet",
+    ]);
+    assert!(!ok, "the run must fail");
+    assert!(stderr.contains("non-finite"), "{stderr}");
+    assert!(
+        !out.exists(),
+        "a failed run must not leave {}",
+        out.display()
+    );
+    let kept = dir.path().join("runaway.incomplete");
+    assert!(stderr.contains(&kept.display().to_string()), "{stderr}");
+    assert!(!kept.join("summary.json").exists());
+    assert!(
+        fs::read_to_string(kept.join("incomplete.txt"))
+            .unwrap()
+            .contains("non-finite")
+    );
+    let recorded: Vec<TrajectoryRow> = rows(&kept);
+    assert!(
+        !recorded.is_empty(),
+        "the rows before the failure are there"
+    );
+    assert!(recorded.iter().all(|r| r.x.is_finite() && r.vx.is_finite()));
+    assert!(recorded.windows(2).all(|w| w[0].t < w[1].t));
+    assert!(rows::<EventRow>(&kept).is_empty());
+
+    // A later successful run into the same target removes the leftovers.
+    let fine = text.replace("1e307", "0.1");
+    fs::write(&scenario, fine).unwrap();
+    run_into(&scenario, &out, &["--duration", "0.5"]);
+    assert!(out.join("summary.json").is_file());
+    assert!(
+        !kept.exists(),
+        "stale {} left beside a result",
+        kept.display()
+    );
+}
+
+#[test]
+fn plot_and_replay_read_a_parquet_run() {
+    let dir = tempfile::tempdir().unwrap();
+    let run = colliding_run(dir.path(), "parquet");
+    let plots = dir.path().join("plots");
+    let (ok, stdout, stderr) = swarmsim(&[
+        "plot",
+        run.to_str().unwrap(),
+        "--out",
+        plots.to_str().unwrap(),
+    ]);
+    assert!(ok, "plot: {stderr}");
+    assert!(stdout.contains("trajectory.png"), "{stdout}");
+    let html = dir.path().join("replay.html");
+    let (ok, stdout, stderr) = swarmsim(&[
+        "replay",
+        run.to_str().unwrap(),
+        "--out",
+        html.to_str().unwrap(),
+    ]);
+    assert!(ok, "replay: {stderr}");
+    assert!(stdout.contains("2 robots"), "{stdout}");
+
+    // The same pictures and page as from the CSV run.
+    let csv_run = colliding_run(dir.path(), "csv");
+    let csv_html = dir.path().join("replay-csv.html");
+    let (ok, _, stderr) = swarmsim(&[
+        "replay",
+        csv_run.to_str().unwrap(),
+        "--out",
+        csv_html.to_str().unwrap(),
+    ]);
+    assert!(ok, "{stderr}");
+    assert_eq!(fs::read(&html).unwrap(), fs::read(&csv_html).unwrap());
+    let record = swarmsim::plot::RunRecord::load(&run).unwrap();
+    assert!(!record.collisions.is_empty());
+    assert!(record.trajectory.unwrap().frames() > 10);
+}
+
+#[test]
+fn bad_format_value_is_an_error() {
+    let dir = tempfile::tempdir().unwrap();
+    let scenario = dir.path().join("s.toml");
+    fs::write(&scenario, COLLIDING).unwrap();
+    let out = dir.path().join("out");
+    let (ok, _, stderr) = swarmsim(&[
+        "run",
+        scenario.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+        "--format",
+        "xlsx",
+    ]);
+    assert!(!ok);
+    assert!(
+        stderr.contains("xlsx") && stderr.contains("--format"),
+        "{stderr}"
+    );
+    assert!(
+        stderr.contains("parquet") && stderr.contains("csv"),
+        "{stderr}"
+    );
+    assert!(!out.exists());
+
+    let keyed = dir.path().join("keyed.toml");
+    let text = format!("{COLLIDING}\n[output]\nformat = \"xlsx\"\n");
+    fs::write(&keyed, &text).unwrap();
+    let (ok, _, stderr) = swarmsim(&[
+        "run",
+        keyed.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(!ok);
+    let line = text.lines().position(|l| l.starts_with("format")).unwrap() + 1;
+    assert!(
+        stderr.contains(&format!("{}:{line}:", keyed.display())) && stderr.contains("xlsx"),
+        "{stderr}"
+    );
+    assert!(!out.exists());
+
+    let (ok, _, stderr) = swarmsim(&["convert", dir.path().to_str().unwrap(), "--to", "xlsx"]);
+    assert!(!ok && stderr.contains("xlsx"), "{stderr}");
+}
