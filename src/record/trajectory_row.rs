@@ -62,4 +62,19 @@ impl TrajectoryRow {
     pub const COLUMNS: [&'static str; 10] = [
         "t", "robot", "x", "y", "vx", "vy", "ux", "uy", "gap", "obstacle",
     ];
+
+    /// What in the row is not a finite number (`"state"`, `"force"` or `"gap"`), if
+    /// anything is.
+    pub fn non_finite(&self) -> Option<&'static str> {
+        let finite = |values: &[f64]| values.iter().all(|v| v.is_finite());
+        if !finite(&[self.x, self.y, self.vx, self.vy]) {
+            Some("state")
+        } else if !finite(&[self.ux, self.uy]) {
+            Some("force")
+        } else if !self.gap.is_none_or(f64::is_finite) {
+            Some("gap")
+        } else {
+            None
+        }
+    }
 }

@@ -55,7 +55,9 @@ impl TrajectoryWriter {
 }
 
 /// Writes the rows of a record step. Runs at the end of `Actuate`, when the state, the
-/// percept and the saturated force all describe the same instant.
+/// percept and the saturated force all describe the same instant. A step with a
+/// non-finite value is not written, so the record of a run that stops on it ends at the
+/// last finite step; the run stops.
 pub fn record_trajectory(
     clock: Res<SimClock>,
     writer: Option<ResMut<TrajectoryWriter>>,
@@ -89,6 +91,17 @@ pub fn record_trajectory(
                 ContactSource::Robot(_) => None,
             }),
         };
+    }
+    if let Some((row, what)) = writer
+        .rows
+        .iter()
+        .find_map(|row| row.non_finite().map(|what| (row, what)))
+    {
+        failure.fail(format!(
+            "robot {} has a non-finite {what} at t = {t} s; the run is stopped",
+            row.robot
+        ));
+        return;
     }
     if let Err(e) = writer.sink.write(&writer.rows) {
         failure.fail(e.to_string());

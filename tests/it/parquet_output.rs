@@ -22,6 +22,9 @@ dt = 0.01
 duration = 4.0
 record_every = 5
 [controller]
+k = 1.0
+k_r = 0.05
+p = 0.4
 v_des = [0.0, 0.0]
 [[robots]]
 position = [0.0, 0.0]
@@ -192,18 +195,30 @@ fn parquet_to_csv_matches_the_csv_run() {
 
 #[test]
 fn run_that_stops_early_leaves_a_readable_parquet_file_and_no_result() {
-    // A robot so fast that its position overflows to infinity after a few steps.
+    // p = 1000 overflows (dc / delta)^(p + 1) below a gap of about 0.25 m. At 30 m/s the
+    // robot first senses the obstacle at a gap of 0.22 m, 21 steps in: the force is
+    // non-finite and the run stops.
     let text = r#"
 name = "runaway"
 [simulation]
 dt = 0.01
 duration = 10.0
 record_every = 1
+[robot]
+radius = 0.1
+sensing_range = 0.5
 [controller]
-v_des = [1e307, 0.0]
+k = 1.0
+k_r = 0.05
+p = 1000
+v_des = [30.0, 0.0]
 [[robots]]
-position = [0.0, 0.0]
-velocity = [1e307, 0.0]
+position = [-7.62, 0.05]
+velocity = [30.0, 0.0]
+[[obstacles]]
+shape = "circle"
+center = [0.0, 0.0]
+radius = 1.0
 "#;
     let dir = tempfile::tempdir().unwrap();
     let scenario = dir.path().join("runaway.toml");
@@ -234,16 +249,14 @@ velocity = [1e307, 0.0]
             .contains("non-finite")
     );
     let recorded: Vec<TrajectoryRow> = rows(&kept);
-    assert!(
-        !recorded.is_empty(),
-        "the rows before the failure are there"
-    );
-    assert!(recorded.iter().all(|r| r.x.is_finite() && r.vx.is_finite()));
+    // Steps 0 to 20; step 21's non-finite force is not written.
+    assert_eq!(recorded.len(), 21, "the rows before the failure are there");
+    assert!(recorded.iter().all(|r| r.non_finite().is_none()));
     assert!(recorded.windows(2).all(|w| w[0].t < w[1].t));
     assert!(rows::<EventRow>(&kept).is_empty());
 
     // A later successful run into the same target removes the leftovers.
-    let fine = text.replace("1e307", "0.1");
+    let fine = text.replace("p = 1000", "p = 0.4");
     fs::write(&scenario, fine).unwrap();
     run_into(&scenario, &out, &["--duration", "0.5"]);
     assert!(out.join("summary.json").is_file());
