@@ -1,4 +1,5 @@
-//! The command line: `run`, `check`, `bench`, `plot`, `replay`, `convert`, `plugins`.
+//! The command line: `run`, `check`, `bench`, `plot`, `replay`, `convert`, `sweep`, `test`,
+//! `plugins`.
 
 mod bench_command;
 mod check_command;
@@ -10,6 +11,9 @@ mod plugins_command;
 mod replay_command;
 mod run_command;
 mod stdout_text;
+mod sweep_command;
+mod sweep_plot_command;
+mod test_command;
 
 use std::path::PathBuf;
 
@@ -23,8 +27,13 @@ pub use interrupt_signal::InterruptSignal;
 pub use plot_command::{PlotArgs, plot_command};
 pub use plugins_command::plugins_command;
 pub use replay_command::{ReplayArgs, replay_command};
-pub use run_command::{RunOutcome, human_summary, run_command};
+pub use run_command::{RunError, RunOutcome, human_summary, run_command, run_into_directory};
 pub use stdout_text::write_stdout;
+pub use sweep_command::{
+    SweepAction, SweepArgs, SweepMergeArgs, SweepPlanArgs, SweepRunArgs, sweep_command,
+};
+pub use sweep_plot_command::SweepPlotArgs;
+pub use test_command::{TestReport, result_lines, test_command};
 
 /// swarmsim: potential-field navigation of disk robots among strictly convex obstacles.
 #[derive(Parser, Debug)]
@@ -52,8 +61,13 @@ pub enum Command {
     Replay(ReplayArgs),
     /// Rewrite a run directory's trajectory and events in another format (CSV, Parquet).
     Convert(ConvertArgs),
+    /// Run a campaign (parameter sweep with replicates); plan, merge and plot it.
+    Sweep(SweepArgs),
     /// List the available plugins with an example configuration each.
     Plugins,
+    /// Run every scenario with an `[expect]` table under PATH... and check its conditions;
+    /// exits 0 only if all pass.
+    Test(TestArgs),
 }
 
 /// Arguments of `swarmsim run`.
@@ -107,4 +121,24 @@ pub fn threads_arg(text: &str) -> Result<usize, String> {
             "`{text}` is not a thread count (a whole number, at least 1)"
         )),
     }
+}
+
+/// Arguments of `swarmsim test`.
+#[derive(clap::Args, Debug, Clone)]
+pub struct TestArgs {
+    /// Scenario files, or directories searched recursively for `*.toml`.
+    #[arg(required = true)]
+    pub paths: Vec<PathBuf>,
+    /// Also write a JUnit XML report to FILE.
+    #[arg(long, value_name = "FILE")]
+    pub junit: Option<PathBuf>,
+    /// Scenarios run side by side, each on one thread [default: all cores].
+    #[arg(long, value_name = "N")]
+    pub jobs: Option<usize>,
+    /// Rewrite each `[expect]` table to the measured values (in place; prints a diff).
+    #[arg(long)]
+    pub bless: bool,
+    /// Only scenarios whose path or name contains TEXT.
+    #[arg(long, value_name = "TEXT")]
+    pub filter: Option<String>,
 }

@@ -1,16 +1,17 @@
 //! `swarmsim run`: one scenario, start to finish, into a run directory.
 
 use std::io::IsTerminal;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use indicatif::{ProgressBar, ProgressStyle};
 use swarmsim_api::Plugin;
 
 use super::RunArgs;
 use super::interrupt_signal::InterruptSignal;
+use crate::expect::evaluate_summary;
 use crate::record::{RunDirectory, RunStatus, RunSummary};
-use crate::scenario::{ScenarioOverrides, load_scenario};
-use crate::sim::{Simulation, SimulationOptions, capped_threads, init_thread_pool};
+use crate::scenario::{Scenario, ScenarioOverrides, check_scenario_expectations, load_scenario};
+use crate::sim::{SimError, Simulation, SimulationOptions, capped_threads, init_thread_pool};
 use crate::theory::run_warnings;
 
 /// What a run produced.
@@ -39,6 +40,8 @@ pub fn run_command(args: &RunArgs, plugins: &[Box<dyn Plugin>]) -> Result<RunOut
     if let Some(format) = args.format {
         scenario.record_format = format;
     }
+    // Before the run directory exists, so a mistyped key leaves nothing behind.
+    check_scenario_expectations(&scenario, plugins).map_err(|e| e.to_string())?;
     let target = args
         .out
         .clone()
@@ -47,24 +50,70 @@ pub fn run_command(args: &RunArgs, plugins: &[Box<dyn Plugin>]) -> Result<RunOut
     if let Some(warning) = capped {
         eprintln!("warning: {warning}");
     }
-    let directory = RunDirectory::create(&target, args.force).map_err(|e| e.to_string())?;
+    let progress = !args.quiet && std::io::stderr().is_terminal();
+    run_into_directory(
+        &scenario,
+        plugins,
+        &target,
+        args.force,
+        threads,
+        progress,
+        || signal.received(),
+    )
+    .map_err(|e| e.to_string())
+}
+
+/// Why a run into a directory failed.
+#[derive(Debug, thiserror::Error)]
+pub enum RunError {
+    /// The simulation could not be built or run.
+    #[error(transparent)]
+    Sim(#[from] SimError),
+    /// The run directory could not be prepared, written or moved into place.
+    #[error("{0}")]
+    Directory(String),
+    /// The run stopped during its steps; what it recorded was closed and kept (`kept` says
+    /// where, or why it could not be).
+    #[error("{source}\n{kept}")]
+    Stopped {
+        /// Why the run stopped.
+        source: SimError,
+        /// Where the rows recorded before the failure are, as a sentence.
+        kept: String,
+    },
+}
+
+/// Runs a loaded scenario with `plugins` into the run directory `target` (refused when
+/// non-empty unless `force`), with a progress bar on stderr when `progress`. `interrupted` returns the
+/// signal that asks the run to stop, if one came; the partial run then goes to
+/// `<target>.interrupted`.
+pub fn run_into_directory(
+    scenario: &Scenario,
+    plugins: &[Box<dyn Plugin>],
+    target: &Path,
+    force: bool,
+    threads: Option<usize>,
+    progress: bool,
+    interrupted: impl Fn() -> Option<i32>,
+) -> Result<RunOutcome, RunError> {
+    let directory =
+        RunDirectory::create(target, force).map_err(|e| RunError::Directory(e.to_string()))?;
     for note in directory.notes() {
         eprintln!("note: {note}");
     }
     init_thread_pool(threads);
-    let warnings = run_warnings(&scenario);
+    let warnings = run_warnings(scenario);
     for w in &warnings {
         eprintln!("warning: {}", w.message);
     }
     let mut sim = Simulation::new(
-        &scenario,
+        scenario,
         plugins,
         SimulationOptions {
             output_dir: Some(directory.path().to_path_buf()),
         },
-    )
-    .map_err(|e| e.to_string())?;
-    let bar = (!args.quiet && std::io::stderr().is_terminal()).then(|| {
+    )?;
+    let bar = progress.then(|| {
         let bar = ProgressBar::new(sim.steps());
         bar.set_style(
             ProgressStyle::with_template("{bar:40} {pos}/{len} steps  {per_sec}  eta {eta}")
@@ -80,29 +129,34 @@ pub fn run_command(args: &RunArgs, plugins: &[Box<dyn Plugin>]) -> Result<RunOut
                 bar.set_position(step);
             }
         },
-        || signal.received().is_some(),
+        || interrupted().is_some(),
     );
     if let Some(bar) = bar {
         bar.finish_and_clear();
     }
     let mut summary = match result {
         Ok(summary) => summary,
-        Err(e) => return Err(keep_incomplete(sim, directory, &e.to_string())),
+        Err(source) => {
+            let kept = keep_incomplete(sim, directory, &source);
+            return Err(RunError::Stopped { source, kept });
+        }
     };
     summary.warnings = warnings;
     let interrupted = (summary.status == RunStatus::Interrupted)
-        .then(|| signal.received())
+        .then(&interrupted)
         .flatten();
     summary.interrupted_by = interrupted.map(|s| InterruptSignal::name(s).to_string());
-    let json = serde_json::to_string_pretty(&summary).map_err(|e| e.to_string())?;
+    summary.expectations = evaluate_summary(&scenario.expectations, &summary);
+    let json =
+        serde_json::to_string_pretty(&summary).map_err(|e| RunError::Directory(e.to_string()))?;
     std::fs::write(directory.path().join("summary.json"), json + "\n")
-        .map_err(|e| format!("cannot write summary.json: {e}"))?;
+        .map_err(|e| RunError::Directory(format!("cannot write summary.json: {e}")))?;
     let out = if interrupted.is_some() {
         directory.commit_interrupted()
     } else {
         directory.commit()
     }
-    .map_err(|e| e.to_string())?;
+    .map_err(|e| RunError::Directory(e.to_string()))?;
     if let Some(s) = interrupted {
         eprintln!(
             "interrupted by {} at t = {} s of {} s; the partial run is in {}",
@@ -122,19 +176,20 @@ pub fn run_command(args: &RunArgs, plugins: &[Box<dyn Plugin>]) -> Result<RunOut
 /// A run that stopped early: its records are closed (a Parquet file gets its footer) and
 /// the directory is kept as `<target>.incomplete`, without `summary.json`, so the rows
 /// recorded before the failure can be read but nothing poses as a finished result.
-fn keep_incomplete(mut sim: Simulation, directory: RunDirectory, failure: &str) -> String {
+/// Returns the sentence saying where they are.
+fn keep_incomplete(mut sim: Simulation, directory: RunDirectory, failure: &SimError) -> String {
     let closed = sim.finish_records();
     drop(sim);
     let closed = match closed {
         Ok(()) => String::new(),
         Err(e) => format!(" ({e})"),
     };
-    match directory.keep_incomplete(failure) {
+    match directory.keep_incomplete(&failure.to_string()) {
         Ok(kept) => format!(
-            "{failure}\nthe rows recorded before the failure are in {}{closed}",
+            "the rows recorded before the failure are in {}{closed}",
             kept.display()
         ),
-        Err(e) => format!("{failure}\n(the rows recorded could not be kept: {e})"),
+        Err(e) => format!("(the rows recorded could not be kept: {e})"),
     }
 }
 
@@ -182,6 +237,24 @@ pub fn human_summary(summary: &RunSummary, out: &std::path::Path) -> String {
             "status: interrupted by {} at t = {} s\n",
             summary.interrupted_by.as_deref().unwrap_or("a signal"),
             summary.sim_time
+        );
+    }
+    if !summary.expectations.is_empty() {
+        let failed: Vec<&str> = summary
+            .expectations
+            .iter()
+            .filter(|e| !e.pass)
+            .map(|e| e.key.as_str())
+            .collect();
+        text += &format!(
+            "expectations: {} of {} hold{}\n",
+            summary.expectations.len() - failed.len(),
+            summary.expectations.len(),
+            if failed.is_empty() {
+                String::new()
+            } else {
+                format!(" (failed: {})", failed.join(", "))
+            }
         );
     }
     text + &format!("output: {}\n", out.display())

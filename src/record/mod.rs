@@ -38,7 +38,9 @@ pub use record_reader::{LocatedRow, RecordLocation, RecordReadError, RecordReade
 pub use record_sink::{RecordMetadata, RecordRow, RecordSink, RecordWriteError, create_sink};
 pub use recording_plugin::{RecordingPlugin, finish_records};
 pub use run_directory::{RunDirectory, RunDirectoryError, incomplete_path};
-pub use run_summary::{CollisionCounts, RunStatus, RunSummary, TrappedReport, TrappedRobot};
+pub use run_summary::{
+    ArenaRecord, CollisionCounts, RunStatus, RunSummary, TrappedReport, TrappedRobot,
+};
 pub use trajectory_row::TrajectoryRow;
 pub use trajectory_writer::{TrajectoryWriter, record_trajectory, step_time};
 pub use trap_detector::{TrapDetector, snapshot_for_traps};

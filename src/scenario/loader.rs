@@ -7,9 +7,11 @@ use glam::DVec2;
 use swarmsim_api::ContactThresholds;
 
 use crate::geometry::{
-    Circle, CircumscribedPolygon, Ellipse, Obstacle, ObstacleIndex, Shape, Superellipse,
+    BoxArena, Capsule, Circle, CircumscribedPolygon, ConvexPolygon, Ellipse, Obstacle,
+    ObstacleIndex, PolygonError, Rectangle, Shape, Superellipse, WALL_NAMES,
 };
 
+use super::expect_table::read_expect_table;
 use super::key_locator::{key_at, line_column, locate, written_value};
 use super::numeric_limits::{
     BYTES_PER_OBSTACLE, BYTES_PER_ROBOT, MAX_COORDINATE, MAX_LENGTH, MAX_SCENARIO_BYTES, MAX_SPEED,
@@ -18,7 +20,9 @@ use super::numeric_limits::{
 };
 use super::obstacle_field::{generate_obstacle_fields, requested_count};
 use super::scenario_error::ScenarioError;
-use super::schema::{ObstacleEntry, ObstacleFieldEntry, ScenarioFile, SpawnEntry, SpawnKind};
+use super::schema::{
+    ArenaSection, ObstacleEntry, ObstacleFieldEntry, ScenarioFile, ShapeKind, SpawnEntry, SpawnKind,
+};
 use super::spawn::spawn_group;
 use super::validated_scenario::{ControllerParams, RobotInit, Scenario, SimulationParams};
 
@@ -36,6 +40,12 @@ pub struct ScenarioOverrides {
 /// Files larger than [`MAX_SCENARIO_BYTES`] are refused without being read whole, so a
 /// device such as `/dev/zero` cannot exhaust memory.
 pub fn load_scenario(path: &Path, overrides: ScenarioOverrides) -> Result<Scenario, ScenarioError> {
+    parse_scenario(path, read_scenario_source(path)?, overrides)
+}
+
+/// The text of the scenario file at `path`, refused when larger than
+/// [`MAX_SCENARIO_BYTES`] or not UTF-8.
+pub fn read_scenario_source(path: &Path) -> Result<String, ScenarioError> {
     use std::io::Read;
     let cannot_read = |e: std::io::Error| {
         ScenarioError::new(path, "", format!("cannot read the scenario file: {e}"))
@@ -74,7 +84,7 @@ pub fn load_scenario(path: &Path, overrides: ScenarioOverrides) -> Result<Scenar
             ),
         )
     })?;
-    parse_scenario(path, source, overrides)
+    Ok(source)
 }
 
 /// Parses and validates scenario text; `path` is used in messages and for provenance.
@@ -85,6 +95,9 @@ pub fn parse_scenario(
 ) -> Result<Scenario, ScenarioError> {
     let mut file: ScenarioFile =
         toml::from_str(&source).map_err(|e| parse_error(path, &source, &e))?;
+    // Read before the generators run, so a malformed condition is reported at once; the
+    // keys are checked against the plugins before the run is built.
+    let expectations = read_expect_table(path, &source)?;
     let mut overridden = Vec::new();
     if let Some(duration) = overrides.duration {
         file.simulation.duration = duration;
@@ -94,16 +107,18 @@ pub fn parse_scenario(
         file.simulation.seed = seed;
         overridden.push(("simulation.seed", "--seed"));
     }
-    Checker {
+    let mut scenario = Checker {
         path,
         source: &source,
         overridden: &overridden,
     }
-    .resolve(file, source.clone())
+    .resolve(file, source.clone())?;
+    scenario.expectations = expectations;
+    Ok(scenario)
 }
 
 /// A toml error names only a span; this finds the key and the value written there.
-fn parse_error(path: &Path, source: &str, error: &toml::de::Error) -> ScenarioError {
+pub(crate) fn parse_error(path: &Path, source: &str, error: &toml::de::Error) -> ScenarioError {
     let message = error.message();
     let named_field = field_named_in(message);
     let Some(span) = error.span() else {
@@ -150,9 +165,12 @@ const MAX_STEPS: f64 = 1e12;
 /// Each obstacle's contact-polygon deviation (0 for circles), computed on every core for
 /// large fields: building the polygons is most of the time it takes to load one.
 fn collider_deviations(obstacles: &[Obstacle], tolerance: f64) -> Vec<f64> {
-    let deviation = |o: &Obstacle| match o.shape {
-        Shape::Circle(_) => 0.0,
-        _ => CircumscribedPolygon::around(o, tolerance).deviation,
+    let deviation = |o: &Obstacle| {
+        if o.shape.has_exact_collider() {
+            0.0
+        } else {
+            CircumscribedPolygon::around(o, tolerance).deviation
+        }
     };
     let threads = bevy_tasks::ComputeTaskPool::try_get()
         .map(|pool| pool.thread_num())
@@ -179,6 +197,8 @@ fn collider_deviations(obstacles: &[Obstacle], tolerance: f64) -> Vec<f64> {
 struct ObstacleNames {
     listed: usize,
     field_counts: Vec<usize>,
+    /// Index of the first arena wall; the walls are the last obstacles.
+    first_wall: Option<usize>,
 }
 
 impl ObstacleNames {
@@ -194,8 +214,17 @@ impl ObstacleNames {
             .filter(|_| i >= self.listed)
     }
 
+    /// Which wall of the arena obstacle `i` is, if it is one.
+    fn wall_of(&self, i: usize) -> Option<&'static str> {
+        let first = self.first_wall?;
+        (i >= first).then(|| WALL_NAMES[(i - first).min(3)])
+    }
+
     /// The scenario key to blame for obstacle `i`.
     fn key(&self, i: usize) -> String {
+        if self.wall_of(i).is_some() {
+            return "arena".to_string();
+        }
         match self.field_of(i) {
             Some(f) => format!("obstacle_field[{f}]"),
             None => format!("obstacles[{i}]"),
@@ -204,10 +233,32 @@ impl ObstacleNames {
 
     /// Obstacle `i` as messages name it.
     fn label(&self, i: usize) -> String {
+        if let Some(wall) = self.wall_of(i) {
+            return format!("obstacle {i} (the arena's {wall} wall)");
+        }
         match self.field_of(i) {
             Some(f) => format!("obstacle {i} (generated by obstacle_field[{f}])"),
             None => format!("obstacle {i} (obstacles[{i}])"),
         }
+    }
+}
+
+/// The key to blame for robot `i` of `count`, and how to tell the reader which robot it
+/// is: listed robots come first, then the spawn `groups`.
+fn robot_origin(i: usize, count: usize, groups: &[Range<usize>]) -> (String, String) {
+    let listed = groups.first().map_or(count, |g| g.start);
+    if i < listed {
+        (
+            format!("robots[{i}].position"),
+            format!("robot {i} (robots[{i}])"),
+        )
+    } else {
+        let g = groups.iter().position(|g| g.contains(&i)).unwrap_or(0);
+        let nth = i - groups.get(g).map_or(0, |g| g.start);
+        (
+            format!("spawn[{g}]"),
+            format!("robot {i} (spawn[{g}], number {nth} of the group)"),
+        )
     }
 }
 
@@ -442,11 +493,21 @@ impl Checker<'_> {
             self.spawn_entry(i, group, radius)?;
         }
         self.memory_fits(&file, robots.len(), obstacles.len())?;
+        let arena = file
+            .arena
+            .as_ref()
+            .map(|a| self.arena(a, radius))
+            .transpose()?;
+        let walls = arena.map(|a| a.walls());
         let listed_obstacles = obstacles.len();
+        // Generated obstacles keep their gap from the walls as from listed obstacles,
+        // though the walls are numbered after them.
+        let mut before_fields = obstacles.clone();
+        before_fields.extend(walls.iter().flatten().cloned());
         let mut field_rng = crate::seeded_rng(sim.seed, "obstacle_field");
         let generated = generate_obstacle_fields(
             &file.obstacle_field,
-            &obstacles,
+            &before_fields,
             &robots,
             radius,
             &mut field_rng,
@@ -460,9 +521,12 @@ impl Checker<'_> {
             )
         })?;
         obstacles.extend(generated);
+        let first_wall = walls.is_some().then_some(obstacles.len());
+        obstacles.extend(walls.into_iter().flatten());
         let names = ObstacleNames {
             listed: listed_obstacles,
             field_counts: file.obstacle_field.iter().map(requested_count).collect(),
+            first_wall,
         };
         let deviations = collider_deviations(&obstacles, tolerance);
         // Refinement stops at a vertex cap; a shape it cannot follow closely enough would
@@ -510,6 +574,9 @@ impl Checker<'_> {
             groups.push(robots.len()..robots.len() + placed.len());
             robots.extend(placed);
         }
+        if let Some(arena) = &arena {
+            self.check_inside_arena(arena, &robots, radius, &groups)?;
+        }
         self.check_clearances(&robots, radius, &index, &deviations, &groups, &names)?;
         self.check_resolution(
             &robots,
@@ -528,6 +595,7 @@ impl Checker<'_> {
             robot_mass: mass,
             sensing_range,
             obstacles: index,
+            arena,
             max_collider_deviation: max_deviation,
             controller,
             dt,
@@ -546,12 +614,60 @@ impl Checker<'_> {
             write_trajectory: file.output.trajectory,
             record_format: file.output.format,
             plugins: file.plugins,
+            expectations: Vec::new(),
         })
     }
 
     fn obstacle(&self, i: usize, entry: &ObstacleEntry) -> Result<Obstacle, ScenarioError> {
         let key = |field: &str| format!("obstacles[{i}].{field}");
         Ok(match *entry {
+            ObstacleEntry::Box {
+                center,
+                size,
+                rotation_deg,
+            } => {
+                if !size.iter().all(|v| v.is_finite() && *v > 0.0) {
+                    return Err(self.error(
+                        &key("size"),
+                        format!("{size:?}"),
+                        "both side lengths must be finite and greater than zero",
+                    ));
+                }
+                Obstacle::new(
+                    Shape::Rectangle(Rectangle {
+                        half_extents: 0.5 * DVec2::from(size),
+                    }),
+                    self.vector(&key("center"), center)?,
+                    self.finite(&key("rotation_deg"), rotation_deg)?
+                        .to_radians(),
+                )
+            }
+            ObstacleEntry::Segment {
+                from,
+                to,
+                thickness,
+            } => {
+                let a = self.vector(&key("from"), from)?;
+                let b = self.vector(&key("to"), to)?;
+                let thickness = self.positive(&key("thickness"), thickness)?;
+                let length = a.distance(b);
+                if length <= 0.0 {
+                    return Err(self.error(
+                        &key("to"),
+                        format!("{to:?}"),
+                        "equals `from`: a segment must have a length greater than zero (use a circle for a round post)",
+                    ));
+                }
+                Obstacle::new(
+                    Shape::Capsule(Capsule {
+                        half_length: 0.5 * length,
+                        radius: 0.5 * thickness,
+                    }),
+                    0.5 * (a + b),
+                    (b - a).to_angle(),
+                )
+            }
+            ObstacleEntry::Polygon { ref vertices } => self.polygon(i, vertices)?,
             ObstacleEntry::Circle { center, radius } => Obstacle::new(
                 Shape::Circle(Circle {
                     radius: self.length(&key("radius"), radius)?,
@@ -595,6 +711,104 @@ impl Checker<'_> {
                 )
             }
         })
+    }
+
+    /// A `polygon` obstacle: every vertex a finite pair, the whole convex.
+    fn polygon(&self, i: usize, vertices: &[Vec<f64>]) -> Result<Obstacle, ScenarioError> {
+        let key = format!("obstacles[{i}].vertices");
+        let mut points = Vec::with_capacity(vertices.len());
+        for (j, v) in vertices.iter().enumerate() {
+            let vertex_key = format!("{key}[{j}]");
+            let pair = <[f64; 2]>::try_from(v.as_slice()).map_err(|_| {
+                self.error(
+                    &vertex_key,
+                    format!("{v:?}"),
+                    "must be a pair [x, y] of two numbers",
+                )
+            })?;
+            points.push(self.vector(&vertex_key, pair)?);
+        }
+        let (polygon, center) = ConvexPolygon::from_world_vertices(&points).map_err(|e| {
+            let at = match e {
+                PolygonError::TooFewVertices(_) => key.clone(),
+                PolygonError::RepeatedVertex(j)
+                | PolygonError::Collinear(j)
+                | PolygonError::NotConvex(j)
+                | PolygonError::SelfIntersecting(j) => format!("{key}[{j}]"),
+            };
+            let written = match e {
+                PolygonError::TooFewVertices(_) => format!("{vertices:?}"),
+                _ => "…".to_string(),
+            };
+            self.error(&at, written, &format!("not a convex polygon: {e}"))
+        })?;
+        Ok(Obstacle::new(Shape::Polygon(polygon), center, 0.0))
+    }
+
+    /// `[arena]`: the free space must hold a robot with room to spare.
+    fn arena(&self, arena: &ArenaSection, radius: f64) -> Result<BoxArena, ScenarioError> {
+        let min = self.vector("arena.min", arena.min)?;
+        let max = self.vector("arena.max", arena.max)?;
+        let wall_thickness = self.positive("arena.wall_thickness", arena.wall_thickness)?;
+        let size = max - min;
+        let needed = 2.0 * (radius + ContactThresholds::TOUCH);
+        if !(size.x > needed && size.y > needed) {
+            return Err(self.error(
+                "arena.max",
+                format!("[{}, {}]", max.x, max.y),
+                &format!(
+                    "leaves a free space of {} m x {} m from `min` = [{}, {}]; a robot of diameter {} m needs more than {needed:e} m in both directions",
+                    size.x,
+                    size.y,
+                    min.x,
+                    min.y,
+                    2.0 * radius
+                ),
+            ));
+        }
+        Ok(BoxArena {
+            min,
+            max,
+            wall_thickness,
+        })
+    }
+
+    /// Every robot must start inside the arena's free space, clear of the walls.
+    fn check_inside_arena(
+        &self,
+        arena: &BoxArena,
+        robots: &[RobotInit],
+        radius: f64,
+        groups: &[Range<usize>],
+    ) -> Result<(), ScenarioError> {
+        for (i, r) in robots.iter().enumerate() {
+            let clearance = arena.clearance(r.position, radius);
+            if clearance > ContactThresholds::TOUCH {
+                continue;
+            }
+            let (key, who) = robot_origin(i, robots.len(), groups);
+            let outside = r.position.cmplt(arena.min).any() || r.position.cmpgt(arena.max).any();
+            let how = if outside {
+                "outside the arena"
+            } else if clearance < 0.0 {
+                "crossing an arena wall"
+            } else {
+                "touching an arena wall"
+            };
+            return Err(self.error(
+                &key,
+                format!("[{}, {}]", r.position.x, r.position.y),
+                &format!(
+                    "{who} starts {how}: the free space is [{}, {}] x [{}, {}] and the robot's rim must stay more than {:e} m inside it (its gap is {clearance:.3e} m)",
+                    arena.min.x,
+                    arena.max.x,
+                    arena.min.y,
+                    arena.max.y,
+                    ContactThresholds::TOUCH
+                ),
+            ));
+        }
+        Ok(())
     }
 
     fn semi_axes(&self, key: &str, value: [f64; 2]) -> Result<DVec2, ScenarioError> {
@@ -669,6 +883,21 @@ impl Checker<'_> {
         self.length(&key("min_gap"), field.min_gap)?;
         if field.shapes.is_empty() {
             return Err(self.error(&key("shapes"), "[]", "must list at least one shape"));
+        }
+        if field.shapes.contains(&ShapeKind::Segment) {
+            return Err(self.error(
+                &key("shapes"),
+                "…",
+                "cannot generate `segment`s; list them under [[obstacles]] (fields place circles, ellipses, superellipses, boxes and polygons)",
+            ));
+        }
+        let [fewest, most] = field.sides;
+        if !(3..=most).contains(&fewest) {
+            return Err(self.error(
+                &key("sides"),
+                format!("[{fewest}, {most}]"),
+                "must be [low, high] with 3 <= low <= high",
+            ));
         }
         let range = |name: &str, [lo, hi]: [f64; 2], valid: &dyn Fn(f64) -> bool, rule: &str| {
             if valid(lo) && valid(hi) && lo <= hi {
@@ -910,23 +1139,7 @@ impl Checker<'_> {
         groups: &[Range<usize>],
         names: &ObstacleNames,
     ) -> Result<(), ScenarioError> {
-        let listed = groups.first().map_or(robots.len(), |g| g.start);
-        // The key to blame for robot `i`, and how to tell the reader which robot it is.
-        let origin = |i: usize| -> (String, String) {
-            if i < listed {
-                (
-                    format!("robots[{i}].position"),
-                    format!("robot {i} (robots[{i}])"),
-                )
-            } else {
-                let g = groups.iter().position(|g| g.contains(&i)).unwrap_or(0);
-                let nth = i - groups.get(g).map_or(0, |g| g.start);
-                (
-                    format!("spawn[{g}]"),
-                    format!("robot {i} (spawn[{g}], number {nth} of the group)"),
-                )
-            }
-        };
+        let origin = |i: usize| robot_origin(i, robots.len(), groups);
         let position = |r: &RobotInit| format!("[{}, {}]", r.position.x, r.position.y);
         let reach =
             radius + deviations.iter().copied().fold(0.0, f64::max) + ContactThresholds::TOUCH;

@@ -1,7 +1,9 @@
 //! Scenario files: the TOML schema, validation with clear errors, and generators.
 
 mod bench_scenario;
+mod expect_table;
 mod key_locator;
+mod key_override;
 mod loader;
 pub mod numeric_limits;
 mod obstacle_field;
@@ -12,8 +14,14 @@ mod spawn;
 mod validated_scenario;
 
 pub use bench_scenario::{BenchDensity, BenchScenarioParams};
+pub use expect_table::{
+    CONDITION_KEYS, check_expectation_keys, check_scenario_expectations, expectations_for,
+    is_condition_table, read_expect_table,
+};
 pub use key_locator::locate as locate_key;
-pub use loader::{ScenarioOverrides, load_scenario, parse_scenario};
+pub use key_override::{KeyOverrideError, override_text};
+pub(crate) use loader::parse_error;
+pub use loader::{ScenarioOverrides, load_scenario, parse_scenario, read_scenario_source};
 pub use scenario_error::ScenarioError;
 pub use schema::{
     ControllerSection, EngineBodies, ObstacleEntry, ObstacleFieldEntry, ObstacleFields,

@@ -37,6 +37,7 @@ pub struct Simulation {
     steps: u64,
     scenario_name: String,
     obstacle_count: usize,
+    arena: Option<crate::record::ArenaRecord>,
     seed: u64,
     force_law: String,
     wall_time_s: f64,
@@ -55,7 +56,9 @@ impl Simulation {
     ) -> Result<Self, SimError> {
         // Tools that did not size the pool get one thread per core.
         super::thread_pool::init_thread_pool(None);
-        let plugins = PluginList::select(scenario, plugins)?;
+        let selected = PluginList::select(scenario, plugins)?;
+        crate::scenario::check_scenario_expectations(scenario, plugins)?;
+        let plugins = selected;
         let info = scenario.plugin_info();
         let (robots, own) = plugins.robots(scenario, &info)?;
         let mut world = World::new();
@@ -74,6 +77,7 @@ impl Simulation {
             steps: scenario.steps,
             scenario_name: scenario.name.clone(),
             obstacle_count: scenario.obstacles.len(),
+            arena: crate::record::ArenaRecord::of(scenario),
             seed: scenario.seed,
             force_law: scenario.controller.force_law.name().to_string(),
             wall_time_s: 0.0,
@@ -221,6 +225,7 @@ impl Simulation {
             warnings: Vec::new(),
             robots,
             obstacles: self.obstacle_count,
+            arena: self.arena.clone(),
             steps,
             dt: clock.dt,
             sim_time: crate::record::step_time(steps, clock.dt),
@@ -256,6 +261,7 @@ impl Simulation {
                 .max_collider_deviation(),
             seed: self.seed,
             swarmsim_version: env!("CARGO_PKG_VERSION").to_string(),
+            expectations: Vec::new(),
             extras: self.world.resource::<SummaryExtras>().0.clone(),
         }
     }

@@ -34,6 +34,9 @@ pub enum GapMethod {
     Projection,
     /// Two non-circular shapes: the boundary search of [`boundary_gap`].
     BoundarySearch,
+    /// Two shapes with flat sides (boxes, polygons, segments): exact, from the vertices
+    /// of their cores ([`core_gap`]).
+    Vertices,
 }
 
 /// The gap between two obstacles and where it is attained.
@@ -65,7 +68,7 @@ pub fn obstacle_gap(ia: u32, a: &Obstacle, ib: u32, b: &Obstacle) -> ObstacleGap
         point_b,
         method,
     };
-    match (a.shape, b.shape) {
+    match (&a.shape, &b.shape) {
         (Shape::Circle(ca), Shape::Circle(cb)) => {
             let axis = (b.center - a.center).normalize_or(DVec2::X);
             make(
@@ -82,6 +85,10 @@ pub fn obstacle_gap(ia: u32, a: &Obstacle, ib: u32, b: &Obstacle) -> ObstacleGap
         (_, Shape::Circle(c)) => {
             let (gap, on_circle, on_other) = circle_gap(b.center, c.radius, a);
             make(gap, on_other, on_circle, GapMethod::Projection)
+        }
+        _ if a.polygonal_core().is_some() && b.polygonal_core().is_some() => {
+            let (gap, pa, pb) = core_gap(a, b);
+            make(gap, pa, pb, GapMethod::Vertices)
         }
         _ => {
             let (gap_ab, pa, pb) = boundary_gap(a, b);
@@ -110,6 +117,61 @@ fn circle_gap(center: DVec2, radius: f64, other: &Obstacle) -> (f64, DVec2, DVec
         center + toward * radius,
         projection.point,
     )
+}
+
+/// The gap between two shapes with flat sides, with the closest points.
+///
+/// Each is a convex core (polygon or segment) grown by a rounding radius. Two disjoint
+/// convex polygons are closest at a vertex of one of them, so the smallest distance from
+/// any core vertex to the other core, minus both roundings, is the exact gap. When the
+/// shapes overlap, the result is negative (a vertex of one is inside the other), a lower
+/// bound on neither the depth nor its sign beyond "they overlap".
+pub fn core_gap(a: &Obstacle, b: &Obstacle) -> (f64, DVec2, DVec2) {
+    let ((core_a, round_a), (core_b, round_b)) = (
+        a.polygonal_core().expect("a has flat sides"),
+        b.polygonal_core().expect("b has flat sides"),
+    );
+    let mut best = (f64::INFINITY, DVec2::ZERO, DVec2::ZERO);
+    for (from, onto, flip) in [(&core_a, &core_b, false), (&core_b, &core_a, true)] {
+        for &v in from {
+            let (distance, foot) = distance_to_core(v, onto);
+            if distance < best.0 {
+                best = if flip {
+                    (distance, foot, v)
+                } else {
+                    (distance, v, foot)
+                };
+            }
+        }
+    }
+    let (distance, on_a, on_b) = best;
+    // Move the core points out to the rounded boundaries along the line joining them.
+    let axis = (on_b - on_a).normalize_or(DVec2::X);
+    (
+        distance - round_a - round_b,
+        on_a + axis * round_a,
+        on_b - axis * round_b,
+    )
+}
+
+/// Signed distance from `q` to the convex hull of `core` (a segment or a convex polygon,
+/// counter-clockwise), negative inside, with the closest point of the hull's boundary.
+fn distance_to_core(q: DVec2, core: &[DVec2]) -> (f64, DVec2) {
+    let n = core.len();
+    let mut best = (f64::INFINITY, core[0]);
+    let mut inside = n >= 3;
+    for i in 0..n {
+        let (a, b) = (core[i], core[(i + 1) % n]);
+        let edge = b - a;
+        let along = (q - a).dot(edge) / edge.length_squared();
+        let foot = a + edge * along.clamp(0.0, 1.0);
+        let d = q.distance(foot);
+        if d < best.0 {
+            best = (d, foot);
+        }
+        inside &= edge.perp_dot(q - a) > 0.0;
+    }
+    if inside { (-best.0, best.1) } else { best }
 }
 
 /// The smallest signed distance from a boundary point of `from` to `to`, with the point
@@ -168,13 +230,22 @@ fn golden_section_minimum(f: &impl Fn(f64) -> f64, mut lo: f64, mut hi: f64) -> 
 
 /// Every pair of obstacles with a gap of at most `reach`, ordered by `(a, b)`.
 pub fn gaps_within(index: &ObstacleIndex, reach: f64) -> Vec<ObstacleGap> {
+    gaps_within_where(index, reach, &|_, _| true)
+}
+
+/// [`gaps_within`] for the pairs `(a, b)`, `a < b`, that `keep` accepts.
+pub fn gaps_within_where(
+    index: &ObstacleIndex,
+    reach: f64,
+    keep: &dyn Fn(u32, u32) -> bool,
+) -> Vec<ObstacleGap> {
     let obstacles = index.obstacles();
     let mut pairs = Vec::new();
     for (i, a) in obstacles.iter().enumerate() {
         let ra = a.shape.bounding_radius();
         // Any point of a shape within `reach` of `a` lies within `ra + reach` of a's centre.
         index.for_each_near(a.center, ra + reach, |j, b| {
-            if j as usize <= i {
+            if j as usize <= i || !keep(i as u32, j) {
                 return;
             }
             let lower_bound = (b.center - a.center).length() - ra - b.shape.bounding_radius();
@@ -195,8 +266,19 @@ pub fn gaps_within(index: &ObstacleIndex, reach: f64) -> Vec<ObstacleGap> {
 /// Searches within a reach that doubles until a pair turns up, so only nearby pairs are
 /// ever measured exactly.
 pub fn closest_pair(index: &ObstacleIndex, initial_reach: f64) -> Option<ObstacleGap> {
+    closest_pair_where(index, initial_reach, &|_, _| true)
+}
+
+/// [`closest_pair`] among the pairs `(a, b)`, `a < b`, that `keep` accepts; `None` when
+/// it accepts none.
+pub fn closest_pair_where(
+    index: &ObstacleIndex,
+    initial_reach: f64,
+    keep: &dyn Fn(u32, u32) -> bool,
+) -> Option<ObstacleGap> {
     let obstacles = index.obstacles();
-    if obstacles.len() < 2 {
+    let n = obstacles.len() as u32;
+    if !(0..n).any(|a| (a + 1..n).any(|b| keep(a, b))) {
         return None;
     }
     let extent = obstacles
@@ -205,7 +287,7 @@ pub fn closest_pair(index: &ObstacleIndex, initial_reach: f64) -> Option<Obstacl
         .fold(0.0, f64::max);
     let mut reach = initial_reach.max(1e-3);
     loop {
-        let pairs = gaps_within(index, reach);
+        let pairs = gaps_within_where(index, reach, keep);
         if let Some(closest) = pairs.into_iter().min_by(|x, y| x.gap.total_cmp(&y.gap)) {
             return Some(closest);
         }
@@ -285,7 +367,7 @@ mod tests {
             DVec2::ZERO,
             0.0,
         );
-        let sb = Obstacle::new(sa.shape, DVec2::new(0.0, 1.25), 0.0);
+        let sb = Obstacle::new(sa.shape.clone(), DVec2::new(0.0, 1.25), 0.0);
         let g = obstacle_gap(0, &sa, 1, &sb);
         assert!((g.gap - 0.25).abs() < GAP_TOLERANCE, "{}", g.gap);
     }
@@ -324,5 +406,71 @@ mod tests {
         assert_eq!((g.a, g.b), (1, 2));
         assert!((g.gap - 5.0).abs() < 1e-12);
         assert!(gaps_within(&index, 0.2).is_empty());
+    }
+
+    #[test]
+    fn flat_shapes_have_exact_vertex_gaps() {
+        use crate::geometry::{Capsule, Rectangle};
+        let square = |center: DVec2, rotation: f64| {
+            Obstacle::new(
+                Shape::Rectangle(Rectangle {
+                    half_extents: DVec2::splat(0.5),
+                }),
+                center,
+                rotation,
+            )
+        };
+        // A square turned 45 degrees, its corner pointing at an upright square's side.
+        let g = obstacle_gap(
+            0,
+            &square(DVec2::ZERO, 0.0),
+            1,
+            &square(DVec2::new(2.0, 0.1), std::f64::consts::FRAC_PI_4),
+        );
+        assert_eq!(g.method, GapMethod::Vertices);
+        assert!((g.gap - (1.5 - 0.5 * 2f64.sqrt())).abs() < 1e-12, "{g:?}");
+        // A capsule across from a square's side: the core's distance minus its radius.
+        let capsule = Obstacle::new(
+            Shape::Capsule(Capsule {
+                half_length: 1.0,
+                radius: 0.2,
+            }),
+            DVec2::new(0.0, 1.5),
+            0.3,
+        );
+        let g = obstacle_gap(0, &square(DVec2::ZERO, 0.0), 1, &capsule);
+        // The square's corner (-0.5, 0.5) is nearest, at its perpendicular distance from
+        // the tilted core line (the foot lies inside the core).
+        let axis = DVec2::from_angle(0.3);
+        let corner = DVec2::new(-0.5, 0.5) - DVec2::new(0.0, 1.5);
+        assert!(corner.dot(axis).abs() < 1.0);
+        let expected = corner.perp_dot(axis).abs() - 0.2;
+        assert!((g.gap - expected).abs() < 1e-12, "{g:?} vs {expected}");
+        // Walls that touch have gap 0.
+        let g = obstacle_gap(
+            0,
+            &square(DVec2::ZERO, 0.0),
+            1,
+            &square(DVec2::new(1.0, 0.3), 0.0),
+        );
+        assert!(g.gap.abs() < 1e-15, "{g:?}");
+    }
+
+    #[test]
+    fn curved_and_flat_shapes_meet_by_boundary_search() {
+        use crate::geometry::Rectangle;
+        let wall = Obstacle::new(
+            Shape::Rectangle(Rectangle {
+                half_extents: DVec2::new(3.0, 0.25),
+            }),
+            DVec2::new(0.0, -0.25),
+            0.0,
+        );
+        // An ellipse whose lowest point is 0.3 m above the wall's top face.
+        let e = ellipse(DVec2::new(0.4, 0.8), 1.0, 0.5, 0.0);
+        let g = obstacle_gap(0, &e, 1, &wall);
+        assert_eq!(g.method, GapMethod::BoundarySearch);
+        assert!((g.gap - 0.3).abs() < GAP_TOLERANCE, "{g:?}");
+        assert!(g.gap.is_finite() && g.point_a.is_finite() && g.point_b.is_finite());
     }
 }
