@@ -91,12 +91,15 @@ pub struct AxisEntry {
 #[derive(Deserialize, Debug, Clone, Copy, Default, PartialEq, Eq)]
 #[serde(deny_unknown_fields)]
 pub struct CampaignOutput {
-    /// Keep `trajectory.csv`.
+    /// Keep the trajectory record (`trajectory.csv` or `.parquet`).
     #[serde(default)]
     pub trajectory: bool,
-    /// Keep `events.csv` (and plugin metric files).
+    /// Keep the event record (`events.csv` or `.parquet`) and plugin metric files.
     #[serde(default)]
     pub events: bool,
+    /// Format of the kept records; the base scenario's `[output] format` when absent.
+    #[serde(default)]
+    pub format: Option<crate::record::RecordFormat>,
     /// Keep the run's resolved `scenario.toml`.
     #[serde(default)]
     pub scenario: bool,

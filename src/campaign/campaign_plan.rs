@@ -118,6 +118,12 @@ pub fn plan_campaign(
             "output.trajectory".into(),
             toml::Value::Boolean(output.trajectory),
         ));
+        if let Some(format) = output.format {
+            overrides.push((
+                "output.format".into(),
+                toml::Value::String(format.extension().into()),
+            ));
+        }
         let text = override_text(&campaign.scenario_source, &overrides)
             .map_err(|e| key_error(&campaign, &e))?;
         points.push(DesignPoint {

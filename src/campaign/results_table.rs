@@ -3,6 +3,8 @@
 use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
 
+use swarmsim_api::flatten_summary;
+
 use super::atomic_file::write_atomically;
 use super::campaign_error::CampaignError;
 use super::campaign_manifest::CampaignManifest;
@@ -113,9 +115,7 @@ pub fn merge_results(dir: &Path) -> Result<MergeReport, CampaignError> {
                     .and_then(|s| s.as_str())
                     .unwrap_or(COMPLETED)
                     .to_string();
-                let mut metrics = BTreeMap::new();
-                flatten("", &summary, &mut metrics);
-                (status, metrics)
+                (status, summary_cells(&summary))
             }
         };
         metric_keys.extend(metrics.keys().filter(|k| *k != "error").cloned());
@@ -165,31 +165,22 @@ fn read_summary(dir: &Path) -> Result<serde_json::Value, CampaignError> {
         .map_err(|e| CampaignError::Io(format!("{}: not a summary: {e}", path.display())))
 }
 
-/// Numeric (and boolean, as 0/1) leaves of `value` under dotted keys; `null` is an
-/// empty cell; strings and lists are left out. `seed` is a leading column already.
-fn flatten(prefix: &str, value: &serde_json::Value, out: &mut BTreeMap<String, String>) {
-    match value {
-        serde_json::Value::Object(map) => {
-            for (k, v) in map {
-                let key = if prefix.is_empty() {
-                    k.clone()
-                } else {
-                    format!("{prefix}.{k}")
-                };
-                if !(prefix.is_empty() && LEADING.contains(&k.as_str())) {
-                    flatten(&key, v, out);
-                }
-            }
-        }
-        serde_json::Value::Number(n) => {
-            out.insert(prefix.to_string(), n.to_string());
-        }
-        serde_json::Value::Bool(b) => {
-            out.insert(prefix.to_string(), u8::from(*b).to_string());
-        }
-        serde_json::Value::Null => {
-            out.insert(prefix.to_string(), String::new());
-        }
-        _ => {}
-    }
+/// The summary's cells under the dotted keys `[expect]` uses
+/// ([`swarmsim_api::flatten_summary`]): numbers as JSON writes them, booleans as 0/1,
+/// `null` as an empty cell; strings, lists and empty sections are left out. `run`,
+/// `status` and `seed` are leading columns already.
+fn summary_cells(summary: &serde_json::Value) -> BTreeMap<String, String> {
+    flatten_summary(summary)
+        .into_iter()
+        .filter(|(key, _)| !LEADING.contains(&key.as_str()))
+        .filter_map(|(key, leaf)| {
+            let cell = match leaf {
+                serde_json::Value::Number(n) => n.to_string(),
+                serde_json::Value::Bool(b) => u8::from(b).to_string(),
+                serde_json::Value::Null => String::new(),
+                _ => return None,
+            };
+            Some((key, cell))
+        })
+        .collect()
 }

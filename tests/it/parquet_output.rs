@@ -1,6 +1,6 @@
 //! Parquet records: `--format` and `[output] format`, conversion both ways bit for bit,
 //! the footer of a run that stopped early, plot and replay of a Parquet run, and the
-//! error for a format that does not exist.
+//! error for a format that does not exist; campaigns that keep Parquet records.
 
 use std::fs;
 use std::path::{Path, PathBuf};
@@ -9,6 +9,7 @@ use swarmsim::record::{
     EventRow, RecordFormat, RecordReader, RecordRow, TrajectoryRow, convert_run,
 };
 
+use crate::campaign_fixture::{CampaignFolder, column, table_without_wall_time};
 use crate::common::{scenario_path, swarmsim};
 
 /// Fig. 12's single robot for 30 s: a few hundred rows with gaps both empty and set.
@@ -350,4 +351,51 @@ fn bad_format_value_is_an_error() {
 
     let (ok, _, stderr) = swarmsim(&["convert", dir.path().to_str().unwrap(), "--to", "xlsx"]);
     assert!(!ok && stderr.contains("xlsx"), "{stderr}");
+}
+
+/// A campaign over [`COLLIDING`] that keeps its records in `format`.
+fn colliding_campaign(format: &str) -> CampaignFolder {
+    let campaign = format!(
+        r#"
+scenario = "base.toml"
+seed = 3
+replicates = 2
+[[axis]]
+key = "controller.k_r"
+values = [0.05, 0.1]
+[output]
+trajectory = true
+events = true
+format = "{format}"
+"#
+    );
+    CampaignFolder::new(&campaign, Some(COLLIDING))
+}
+
+#[test]
+fn sweep_keeps_parquet_records_and_merges_them_as_it_merges_csv_runs() {
+    let parquet = colliding_campaign("parquet");
+    let (ok, stdout, stderr) = parquet.sweep("out", &["--jobs", "2"]);
+    assert!(ok, "{stdout}{stderr}");
+    let csv = colliding_campaign("csv");
+    let (ok, stdout, stderr) = csv.sweep("out", &["--jobs", "2"]);
+    assert!(ok, "{stdout}{stderr}");
+    for run in ["r00000", "r00001", "r00002", "r00003"] {
+        let parquet_run = parquet.out("out").join("runs").join(run);
+        let csv_run = csv.out("out").join("runs").join(run);
+        assert!(parquet_run.join("trajectory.parquet").is_file(), "{run}");
+        assert!(!parquet_run.join("trajectory.csv").exists(), "{run}");
+        assert_eq!(
+            rows::<TrajectoryRow>(&parquet_run),
+            rows::<TrajectoryRow>(&csv_run),
+            "{run}"
+        );
+        let events = rows::<EventRow>(&parquet_run);
+        assert!(!events.is_empty(), "{run}: the robots must collide");
+        assert_eq!(events, rows::<EventRow>(&csv_run), "{run}");
+    }
+    let merged = table_without_wall_time(&parquet.out("out"));
+    assert_eq!(merged.len(), 1 + 4);
+    assert_eq!(column(&merged, "status"), ["completed"; 4]);
+    assert_eq!(merged, table_without_wall_time(&csv.out("out")));
 }
