@@ -6,12 +6,13 @@
 
 use std::fs::File;
 use std::path::{Path, PathBuf};
-use std::sync::mpsc::{SyncSender, sync_channel};
+use std::sync::Mutex;
+use std::sync::mpsc::{Receiver, SyncSender, sync_channel};
 use std::thread::JoinHandle;
 
 use arrow_array::RecordBatch;
 use parquet::arrow::ArrowWriter;
-use parquet::basic::{Compression, ZstdLevel};
+use parquet::basic::Compression;
 use parquet::file::metadata::KeyValue;
 use parquet::file::properties::WriterProperties;
 
@@ -31,6 +32,10 @@ const QUEUED_BATCHES: usize = 2;
 pub struct ParquetSink<R: RecordRow> {
     path: PathBuf,
     batches: Option<SyncSender<Vec<R>>>,
+    /// Row buffers the writer thread has emptied, for reuse: a buffer that keeps its
+    /// pages costs no page faults and no growth copies when it is filled again.
+    /// (In a mutex only because sinks are shared resources, which must be `Sync`.)
+    spare: Mutex<Receiver<Vec<R>>>,
     writer: Option<JoinHandle<Result<(), String>>>,
     pending: Vec<R>,
 }
@@ -47,9 +52,11 @@ impl<R: RecordRow> ParquetSink<R> {
             .collect();
         let properties = R::column_encodings(
             WriterProperties::builder()
-                // zstd at its default level (1): the files are several times smaller than
-                // the CSV at a compression cost the README's measurements show.
-                .set_compression(Compression::ZSTD(ZstdLevel::default()))
+                // Snappy, chosen by measurement (README, Parquet output): recording every
+                // step of 10k robots, zstd level 1 made files 25% smaller (22.3 against
+                // 29.8 bytes a row; CSV 108) but cost a quarter more CPU time to record;
+                // zstd level -3 was no faster than level 1 and larger.
+                .set_compression(Compression::SNAPPY)
                 .set_max_row_group_row_count(Some(ROW_GROUP_ROWS))
                 .set_key_value_metadata(Some(key_values)),
         )
@@ -57,13 +64,18 @@ impl<R: RecordRow> ParquetSink<R> {
         let mut writer =
             ArrowWriter::try_new(file, R::schema(), Some(properties)).map_err(|e| error(&e))?;
         let (batches, received) = sync_channel::<Vec<R>>(QUEUED_BATCHES);
+        let (emptied, spare) = sync_channel::<Vec<R>>(QUEUED_BATCHES + 1);
         // One thread per file, batches in order: the bytes do not depend on timing.
         let writer = std::thread::Builder::new()
             .name(format!("{}-parquet", R::STEM))
             .spawn(move || {
-                for rows in received {
+                for mut rows in received {
                     let batch: RecordBatch = R::to_batch(&rows).map_err(|e| e.to_string())?;
                     writer.write(&batch).map_err(|e| e.to_string())?;
+                    rows.clear();
+                    // When the simulation has not taken the earlier ones back, this one
+                    // is freed instead.
+                    let _ = emptied.try_send(rows);
                 }
                 writer.close().map(drop).map_err(|e| e.to_string())
             })
@@ -71,8 +83,9 @@ impl<R: RecordRow> ParquetSink<R> {
         Ok(Self {
             path: path.to_path_buf(),
             batches: Some(batches),
+            spare: Mutex::new(spare),
             writer: Some(writer),
-            pending: Vec::new(),
+            pending: Vec::with_capacity(BATCH_ROWS),
         })
     }
 
@@ -94,7 +107,13 @@ impl<R: RecordRow> ParquetSink<R> {
         if self.pending.is_empty() {
             return Ok(());
         }
-        let pending = std::mem::replace(&mut self.pending, Vec::with_capacity(BATCH_ROWS));
+        let next = self
+            .spare
+            .get_mut()
+            .ok()
+            .and_then(|spare| spare.try_recv().ok())
+            .unwrap_or_else(|| Vec::with_capacity(BATCH_ROWS));
+        let pending = std::mem::replace(&mut self.pending, next);
         self.send(pending)
     }
 
@@ -114,6 +133,11 @@ impl<R: RecordRow> ParquetSink<R> {
 
 impl<R: RecordRow> RecordSink<R> for ParquetSink<R> {
     fn write(&mut self, rows: &[R]) -> Result<(), RecordWriteError> {
+        // Batches stay within the buffer's capacity (a record step larger than a batch is
+        // one batch), so the buffer never grows by copying.
+        if !self.pending.is_empty() && self.pending.len() + rows.len() > BATCH_ROWS {
+            self.send_pending()?;
+        }
         self.pending.extend_from_slice(rows);
         if self.pending.len() >= BATCH_ROWS {
             self.send_pending()?;

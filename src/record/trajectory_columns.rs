@@ -3,6 +3,7 @@
 
 use std::sync::Arc;
 
+use arrow_array::builder::NullBufferBuilder;
 use arrow_array::{Array, ArrayRef, Float64Array, RecordBatch, UInt32Array};
 use arrow_schema::{ArrowError, DataType, SchemaRef};
 use parquet::file::properties::WriterPropertiesBuilder;
@@ -28,20 +29,42 @@ impl ColumnarRow for TrajectoryRow {
     }
 
     fn to_batch(rows: &[Self]) -> Result<RecordBatch, ArrowError> {
-        let f64_column = |value: fn(&Self) -> f64| -> ArrayRef {
-            Arc::new(Float64Array::from_iter_values(rows.iter().map(value)))
-        };
+        // One pass over the rows, appending to plain vectors that become the arrays'
+        // buffers without a copy: a pass per column would read every row ten times.
+        let n = rows.len();
+        let mut floats: [Vec<f64>; 7] = std::array::from_fn(|_| Vec::with_capacity(n));
+        let mut robot = Vec::with_capacity(n);
+        let mut gap = Vec::with_capacity(n);
+        let mut gap_valid = NullBufferBuilder::new(n);
+        let mut obstacle = Vec::with_capacity(n);
+        let mut obstacle_valid = NullBufferBuilder::new(n);
+        for row in rows {
+            for (column, value) in floats
+                .iter_mut()
+                .zip([row.t, row.x, row.y, row.vx, row.vy, row.ux, row.uy])
+            {
+                column.push(value);
+            }
+            robot.push(row.robot);
+            gap.push(row.gap.unwrap_or_default());
+            gap_valid.append(row.gap.is_some());
+            obstacle.push(row.obstacle.unwrap_or_default());
+            obstacle_valid.append(row.obstacle.is_some());
+        }
+        let [t, x, y, vx, vy, ux, uy] = floats.map(|v| Arc::new(Float64Array::from(v)) as ArrayRef);
+        let gap = Float64Array::new(gap.into(), gap_valid.finish());
+        let obstacle = UInt32Array::new(obstacle.into(), obstacle_valid.finish());
         let columns: Vec<ArrayRef> = vec![
-            f64_column(|r| r.t),
-            Arc::new(UInt32Array::from_iter_values(rows.iter().map(|r| r.robot))),
-            f64_column(|r| r.x),
-            f64_column(|r| r.y),
-            f64_column(|r| r.vx),
-            f64_column(|r| r.vy),
-            f64_column(|r| r.ux),
-            f64_column(|r| r.uy),
-            Arc::new(rows.iter().map(|r| r.gap).collect::<Float64Array>()),
-            Arc::new(rows.iter().map(|r| r.obstacle).collect::<UInt32Array>()),
+            t,
+            Arc::new(UInt32Array::from(robot)),
+            x,
+            y,
+            vx,
+            vy,
+            ux,
+            uy,
+            Arc::new(gap),
+            Arc::new(obstacle),
         ];
         RecordBatch::try_new(Self::schema(), columns)
     }
