@@ -38,8 +38,11 @@ pub fn run<'py>(
                 let mut sim = Simulation::new(&scenario, &plugins, SimulationOptions::default())
                     .map_err(sim_error)?;
                 let mut summary = sim.run(|_| {}).map_err(sim_error)?;
-                // The same warnings as summary.json of `swarmsim run`.
+                // The same warnings and expectation outcomes as summary.json of
+                // `swarmsim run`.
                 summary.warnings = swarmsim_core::theory::run_warnings(&scenario);
+                summary.expectations =
+                    swarmsim_core::expect::evaluate_summary(&scenario.expectations, &summary);
                 Ok(summary)
             }
             Some(dir) => {
