@@ -74,7 +74,9 @@ def run(
     text before it is validated. The GIL is released while the run goes.
 
     Raises ScenarioError for a bad scenario, OSError when the output cannot be written,
-    RuntimeError when the run stops (a non-finite state).
+    RuntimeError when the run stops (a non-finite state); with `out`, the records written
+    until then are kept in ``OUT.incomplete`` (as ``swarmsim run`` keeps them), and the
+    message says where.
     """
 
 class Simulation:

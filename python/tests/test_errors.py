@@ -76,3 +76,40 @@ def test_stepping_past_the_duration_and_bad_threads():
         sim.step()
     with pytest.raises(ValueError, match="at least 1"):
         swarmsim.Simulation(FIG08, threads=0)
+
+
+# p = 1000 overflows the obstacle term once the robot senses the obstacle (about 21 steps
+# in): the run stops on a non-finite force.
+RUNAWAY = """
+name = "runaway"
+[simulation]
+dt = 0.01
+duration = 10.0
+record_every = 1
+[robot]
+radius = 0.1
+sensing_range = 0.5
+[controller]
+k = 1.0
+k_r = 0.05
+p = 1000
+v_des = [30.0, 0.0]
+[[robots]]
+position = [-7.62, 0.05]
+velocity = [30.0, 0.0]
+[[obstacles]]
+shape = "circle"
+center = [0.0, 0.0]
+radius = 1.0
+"""
+
+
+def test_a_run_that_stops_keeps_its_records_as_incomplete_and_says_where(tmp_path):
+    out = tmp_path / "runaway"
+    with pytest.raises(RuntimeError, match="non-finite") as stopped:
+        swarmsim.run(RUNAWAY, out=str(out))
+    kept = tmp_path / "runaway.incomplete"
+    assert str(kept) in str(stopped.value)
+    assert not out.exists()
+    assert (kept / "trajectory.csv").is_file()
+    assert not (kept / "summary.json").exists()
