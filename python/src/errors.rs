@@ -29,6 +29,17 @@ pub fn sim_error(error: SimError) -> PyErr {
     }
 }
 
+/// A run that stopped during its steps as the exception of its cause, whose message also
+/// says where the rows recorded before the failure were kept (`kept`).
+pub fn stopped_error(error: SimError, kept: &str) -> PyErr {
+    let message = format!("{error}\n{kept}");
+    match &error {
+        SimError::Scenario(e) => scenario_error(e),
+        SimError::Output(_) => PyOSError::new_err(message),
+        SimError::Run(_) => PyRuntimeError::new_err(message),
+    }
+}
+
 /// Runs `f`, turning a panic into a `RuntimeError`, so that no panic reaches Python.
 pub fn without_panic<T>(f: impl FnOnce() -> PyResult<T>) -> PyResult<T> {
     catch_unwind(AssertUnwindSafe(f)).unwrap_or_else(|payload| {

@@ -11,7 +11,7 @@ use swarmsim_core::expect::evaluate_summary;
 use swarmsim_core::scenario::check_scenario_expectations;
 use swarmsim_core::sim::{Simulation, SimulationOptions};
 
-use crate::errors::{scenario_error, sim_error, without_panic};
+use crate::errors::{scenario_error, sim_error, stopped_error, without_panic};
 use crate::json_value::to_python;
 use crate::scenario_input::load;
 use crate::thread_count::pool_with;
@@ -51,6 +51,7 @@ pub fn run<'py>(
                 match run_into_directory(&scenario, &plugins, dir, force, threads, false, || None) {
                     Ok(outcome) => Ok(outcome.summary),
                     Err(RunError::Sim(e)) => Err(sim_error(e)),
+                    Err(RunError::Stopped { source, kept }) => Err(stopped_error(source, &kept)),
                     Err(e @ RunError::Directory(_)) => Err(PyOSError::new_err(e.to_string())),
                 }
             }

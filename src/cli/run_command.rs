@@ -9,7 +9,7 @@ use swarmsim_api::Plugin;
 use super::RunArgs;
 use super::interrupt_signal::InterruptSignal;
 use crate::expect::evaluate_summary;
-use crate::record::{RunDirectory, RunStatus, RunSummary, find_resumable};
+use crate::record::{RecordFormat, RunDirectory, RunStatus, RunSummary, find_resumable};
 use crate::scenario::{
     Scenario, ScenarioOverrides, check_scenario_expectations, load_scenario, parse_scenario,
 };
@@ -56,7 +56,11 @@ pub fn run_command(args: &RunArgs, plugins: &[Box<dyn Plugin>]) -> Result<RunOut
             .scenario
             .as_ref()
             .ok_or("a scenario file is required (or --resume RUN_DIR)")?;
-        let scenario = load_scenario(path, overrides).map_err(|e| e.to_string())?;
+        let mut scenario = load_scenario(path, overrides).map_err(|e| e.to_string())?;
+        if let Some(format) = args.format {
+            scenario.record_format = format;
+        }
+        refuse_parquet_checkpoints(&scenario)?;
         // Before the run directory exists, so a mistyped key leaves nothing behind.
         check_scenario_expectations(&scenario, plugins).map_err(|e| e.to_string())?;
         let target = args
@@ -65,7 +69,9 @@ pub fn run_command(args: &RunArgs, plugins: &[Box<dyn Plugin>]) -> Result<RunOut
             .unwrap_or_else(|| default_target(&scenario));
         let threads = threads_warned(args.threads);
         let directory = RunDirectory::create(&target, args.force).map_err(|e| e.to_string())?;
-        let plan = CheckpointPlan {
+        // A Parquet file is written once, footer last: it cannot be continued, so such a
+        // run writes no checkpoint, not even when interrupted.
+        let plan = (scenario.record_format == RecordFormat::Csv).then(|| CheckpointPlan {
             origin: RunOrigin {
                 scenario_path: path.clone(),
                 source: scenario.source.clone(),
@@ -74,7 +80,7 @@ pub fn run_command(args: &RunArgs, plugins: &[Box<dyn Plugin>]) -> Result<RunOut
                 force: args.force,
             },
             kill_after,
-        };
+        });
         let run = Run {
             scenario: &scenario,
             plugins,
@@ -82,7 +88,7 @@ pub fn run_command(args: &RunArgs, plugins: &[Box<dyn Plugin>]) -> Result<RunOut
             progress,
         };
         return run
-            .execute(directory, interrupted, Some(plan), None)
+            .execute(directory, interrupted, plan, None)
             .map_err(|e| e.to_string());
     };
     // The scenario given on the command line, if any, is checked against the checkpoint.
@@ -103,6 +109,9 @@ pub fn run_command(args: &RunArgs, plugins: &[Box<dyn Plugin>]) -> Result<RunOut
             return Err("--resume needs RUN_DIR, or the SCENARIO of the run to resume".into());
         }
     };
+    if args.format.is_some() {
+        return Err("--format cannot change the format of a run being resumed".into());
+    }
     let resumable = find_resumable(&run_dir).map_err(|e| e.to_string())?;
     let checkpoint = Checkpoint::read(&resumable.dir).map_err(|e| e.to_string())?;
     let file = resumable.dir.join(CHECKPOINT_FILE);
@@ -157,6 +166,17 @@ pub fn run_command(args: &RunArgs, plugins: &[Box<dyn Plugin>]) -> Result<RunOut
         .map_err(|e| e.to_string())
 }
 
+/// Checkpoints continue CSV files only: a Parquet file gets its footer once, at the end.
+fn refuse_parquet_checkpoints(scenario: &Scenario) -> Result<(), String> {
+    match scenario.checkpoint_every {
+        Some(every) if scenario.record_format == RecordFormat::Parquet => Err(format!(
+            "{}: `output.checkpoint_every` = {every} needs CSV records, but the run writes Parquet (`output.format` or --format): a Parquet file is closed once, at the end, and cannot be continued after a resume",
+            scenario.path.display()
+        )),
+        _ => Ok(()),
+    }
+}
+
 /// `runs/<scenario name>`.
 fn default_target(scenario: &Scenario) -> PathBuf {
     PathBuf::from("runs").join(&scenario.name)
@@ -192,6 +212,15 @@ pub enum RunError {
     /// The run directory could not be prepared, written or moved into place.
     #[error("{0}")]
     Directory(String),
+    /// The run stopped during its steps; what it recorded was closed and kept (`kept` says
+    /// where, or why it could not be).
+    #[error("{source}\n{kept}")]
+    Stopped {
+        /// Why the run stopped.
+        source: SimError,
+        /// Where the rows recorded before the failure are, as a sentence.
+        kept: String,
+    },
 }
 
 /// Runs a loaded scenario with `plugins` into the run directory `target` (refused when
@@ -276,7 +305,13 @@ impl Run<'_> {
         if let Some(bar) = bar {
             bar.finish_and_clear();
         }
-        let mut summary = result?;
+        let mut summary = match result {
+            Ok(summary) => summary,
+            Err(source) => {
+                let kept = keep_incomplete(sim, directory, &source);
+                return Err(RunError::Stopped { source, kept });
+            }
+        };
         let stats = sim.checkpoint_stats();
         if stats.written > 0 {
             eprintln!(
@@ -331,6 +366,26 @@ impl Run<'_> {
             out,
             interrupted,
         })
+    }
+}
+
+/// A run that stopped early: its records are closed (a Parquet file gets its footer) and
+/// the directory is kept as `<target>.incomplete`, without `summary.json`, so the rows
+/// recorded before the failure can be read but nothing poses as a finished result.
+/// Returns the sentence saying where they are.
+fn keep_incomplete(mut sim: Simulation, directory: RunDirectory, failure: &SimError) -> String {
+    let closed = sim.finish_records();
+    drop(sim);
+    let closed = match closed {
+        Ok(()) => String::new(),
+        Err(e) => format!(" ({e})"),
+    };
+    match directory.keep_incomplete(&failure.to_string()) {
+        Ok(kept) => format!(
+            "the rows recorded before the failure are in {}{closed}",
+            kept.display()
+        ),
+        Err(e) => format!("(the rows recorded could not be kept: {e})"),
     }
 }
 

@@ -1,32 +1,20 @@
-//! `events.csv` and the collision counts of the summary.
+//! The event record (`events.csv` or `events.parquet`) and the collision counts of the
+//! summary.
 
-use std::fs::File;
-use std::io::BufWriter;
 use std::path::Path;
 
 use bevy_ecs::prelude::{MessageReader, ResMut, Resource};
-use serde::Serialize;
-use swarmsim_api::snapshot::{OutputPosition, csv_position, reopen_csv};
-use swarmsim_api::{CollisionKind, CollisionStarted};
+use swarmsim_api::snapshot::OutputPosition;
+use swarmsim_api::{CollisionKind, CollisionStarted, RunFailure};
 
-use swarmsim_api::RunFailure;
+use super::event_row::EventRow;
+use super::record_format::RecordFormat;
+use super::record_sink::{RecordMetadata, RecordSink, RecordWriteError, create_sink};
 
-#[derive(Serialize)]
-struct EventRow<'a> {
-    t: f64,
-    kind: &'a str,
-    robot: u32,
-    other: u32,
-    x: f64,
-    y: f64,
-    depth: f64,
-}
-
-/// Collision counts, and the open `events.csv` when the run writes files.
+/// Collision counts, and the open event record when the run writes files.
 #[derive(Resource, Default)]
 pub struct EventLog {
-    writer: Option<csv::Writer<BufWriter<File>>>,
-    rows: u64,
+    sink: Option<Box<dyn RecordSink<EventRow>>>,
     /// Robot-obstacle collisions so far.
     pub robot_obstacle: u64,
     /// Robot-robot collisions so far.
@@ -37,49 +25,42 @@ pub struct EventLog {
     pub robot_payload: u64,
 }
 
-/// What a checkpoint keeps of the log: the counts, and how far `events.csv` was written.
-#[derive(Serialize, serde::Deserialize)]
+/// What a checkpoint keeps of the log: the counts, and how far its file was written.
+#[derive(serde::Serialize, serde::Deserialize)]
 struct SavedEventLog {
     counts: [u64; 4],
     file: Option<OutputPosition>,
 }
 
 impl EventLog {
-    /// The file name inside the run directory.
-    pub const FILE_NAME: &'static str = "events.csv";
-    /// Write buffer (bytes).
-    const BUFFER_BYTES: usize = 8 << 10;
-
-    /// Creates `dir/events.csv` with its header.
-    pub fn create(dir: &Path) -> std::io::Result<Self> {
-        let file = File::create(dir.join(Self::FILE_NAME))?;
-        // The header is written explicitly so it is there even when no collision happens;
-        // serialize must then not write it again.
-        let mut writer = csv::WriterBuilder::new()
-            .has_headers(false)
-            .from_writer(BufWriter::with_capacity(Self::BUFFER_BYTES, file));
-        writer.write_record(["t", "kind", "robot", "other", "x", "y", "depth"])?;
+    /// Creates `dir/events.<format>` with its header.
+    pub fn create(
+        dir: &Path,
+        format: RecordFormat,
+        metadata: &RecordMetadata,
+    ) -> Result<Self, RecordWriteError> {
         Ok(Self {
-            writer: Some(writer),
+            sink: Some(create_sink(
+                &format.path(dir, EventRow::STEM),
+                format,
+                metadata,
+            )?),
             ..Self::default()
         })
     }
 
-    /// Flushes buffered rows to disk.
-    pub fn flush(&mut self) -> std::io::Result<()> {
-        match &mut self.writer {
-            Some(w) => w.flush(),
+    /// Writes buffered rows and closes the file.
+    pub fn finish(&mut self) -> Result<(), RecordWriteError> {
+        match &mut self.sink {
+            Some(sink) => sink.finish(),
             None => Ok(()),
         }
     }
 
-    /// The counts and the file's position, flushed, encoded for a checkpoint.
+    /// The counts and the record's position, flushed, encoded for a checkpoint.
     pub fn save_state(&mut self) -> Result<Vec<u8>, String> {
-        let file = match &mut self.writer {
-            Some(w) => Some(
-                csv_position(w, self.rows)
-                    .map_err(|e| format!("cannot flush {}: {e}", Self::FILE_NAME))?,
-            ),
+        let file = match &mut self.sink {
+            Some(sink) => sink.position().map_err(|e| e.to_string())?,
             None => None,
         };
         swarmsim_api::snapshot::encode(&SavedEventLog {
@@ -93,9 +74,14 @@ impl EventLog {
         })
     }
 
-    /// Restores what [`Self::save_state`] saved, continuing `dir/events.csv` from the
+    /// Restores what [`Self::save_state`] saved, continuing the event record from the
     /// recorded position.
-    pub fn restore_state(&mut self, bytes: &[u8], dir: Option<&Path>) -> Result<(), String> {
+    pub fn restore_state(
+        &mut self,
+        bytes: &[u8],
+        dir: Option<&Path>,
+        format: RecordFormat,
+    ) -> Result<(), String> {
         let saved: SavedEventLog = swarmsim_api::snapshot::decode(bytes)?;
         [
             self.robot_obstacle,
@@ -103,19 +89,14 @@ impl EventLog {
             self.payload_obstacle,
             self.robot_payload,
         ] = saved.counts;
-        if let (Some(position), Some(dir), Some(_)) = (&saved.file, dir, &self.writer) {
-            self.writer = Some(reopen_csv(
-                &dir.join(Self::FILE_NAME),
-                position,
-                Self::BUFFER_BYTES,
-            )?);
-            self.rows = position.rows;
+        if let (Some(position), Some(sink), Some(dir)) = (&saved.file, &mut self.sink, dir) {
+            sink.resume(&format.path(dir, EventRow::STEM), position)?;
         }
         Ok(())
     }
 }
 
-/// Counts this step's collisions and appends them to `events.csv`.
+/// Counts this step's collisions and appends them to the event record.
 pub fn record_events(
     mut messages: MessageReader<CollisionStarted>,
     mut log: ResMut<EventLog>,
@@ -128,19 +109,18 @@ pub fn record_events(
             CollisionKind::PayloadObstacle => log.payload_obstacle += 1,
             CollisionKind::RobotPayload => log.robot_payload += 1,
         }
-        if let Some(writer) = &mut log.writer {
+        if let Some(sink) = &mut log.sink {
             let row = EventRow {
                 t: m.time,
-                kind: m.kind.name(),
+                kind: m.kind.name().to_string(),
                 robot: m.robot,
                 other: m.other,
                 x: m.point.x,
                 y: m.point.y,
                 depth: m.depth,
             };
-            match writer.serialize(row) {
-                Ok(()) => log.rows += 1,
-                Err(e) => failure.fail(format!("cannot write events.csv: {e}")),
+            if let Err(e) = sink.write(std::slice::from_ref(&row)) {
+                failure.fail(e.to_string());
             }
         }
     }

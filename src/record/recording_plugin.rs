@@ -1,21 +1,28 @@
-//! The recording set-up: the run directory's `scenario.toml`, `trajectory.csv` and
-//! `events.csv`, and the trap detector.
+//! The recording set-up: the run directory's `scenario.toml`, the trajectory and event
+//! records (CSV or Parquet), and the trap detector.
 
-use bevy_ecs::prelude::{IntoScheduleConfigs, ResMut};
+use bevy_ecs::prelude::{IntoScheduleConfigs, World};
 use swarmsim_api::config_checks::{check_keys, table};
 use swarmsim_api::{
     ActuateSystems, OutputPosition, Plugin, PluginContext, PluginError, RunFailure, SenseSystems,
     StepSystems,
 };
 
+use swarmsim_api::snapshot::{decode, encode, output_entry};
+
 use super::event_log::{EventLog, record_events};
+use super::event_row::EventRow;
+use super::record_format::RecordFormat;
+use super::record_sink::{RecordMetadata, RecordWriteError};
+use super::trajectory_row::TrajectoryRow;
 use super::trajectory_writer::{TrajectoryWriter, record_trajectory};
 use super::trap_detector::{TrapDetector, snapshot_for_traps};
 use crate::scenario::Scenario;
 
-/// The core's output: `trajectory.csv` rows in [`ActuateSystems::Sample`], `events.csv`
-/// rows in [`StepSystems::Record`], trap snapshots in [`SenseSystems::Measure`]; both
-/// files are flushed when the run finishes, and a failed write stops the run.
+/// The core's output: trajectory rows in [`ActuateSystems::Sample`], event rows in
+/// [`StepSystems::Record`] (both as `.csv` or `.parquet`, after the scenario's record
+/// format), trap snapshots in [`SenseSystems::Measure`]; both records are closed when the
+/// run finishes, and a failed write stops the run.
 #[derive(Debug, Default, Clone, Copy)]
 pub struct RecordingPlugin;
 
@@ -25,7 +32,7 @@ impl Plugin for RecordingPlugin {
     }
 
     fn summary(&self) -> &'static str {
-        "trajectory.csv, events.csv, scenario.toml, collision counts and trap detection (core stage, always built)"
+        "trajectory and events (.csv or .parquet), scenario.toml, collision counts and trap detection (core stage, always built)"
     }
 
     fn example_config(&self) -> &'static str {
@@ -46,17 +53,25 @@ impl Plugin for RecordingPlugin {
             scenario.trap_speed(),
         );
         let write_trajectory = scenario.write_trajectory;
+        let format = scenario.record_format;
         let source = scenario.source.clone();
+        let metadata = RecordMetadata {
+            scenario: scenario.name.clone(),
+            seed: scenario.seed,
+            swarmsim_version: env!("CARGO_PKG_VERSION").to_string(),
+        };
         match ctx.output_dir {
             Some(dir) => {
                 let io = |e: std::io::Error| PluginError::Output(format!("{}: {e}", dir.display()));
+                let record = |e: RecordWriteError| PluginError::Output(e.to_string());
                 std::fs::write(dir.join("scenario.toml"), source).map_err(io)?;
                 if write_trajectory {
-                    let writer = TrajectoryWriter::create(dir).map_err(io)?;
+                    let writer =
+                        TrajectoryWriter::create(dir, format, &metadata).map_err(record)?;
                     ctx.world.insert_resource(writer);
                 }
                 ctx.world
-                    .insert_resource(EventLog::create(dir).map_err(io)?);
+                    .insert_resource(EventLog::create(dir, format, &metadata).map_err(record)?);
             }
             None => {
                 ctx.world.init_resource::<EventLog>();
@@ -65,57 +80,71 @@ impl Plugin for RecordingPlugin {
         ctx.world.insert_resource(traps);
         let mut snapshot = ctx.snapshot();
         snapshot.resource::<TrapDetector>("recording.trap_detector");
-        snapshot.custom(
-            &swarmsim_api::snapshot::output_entry(EventLog::FILE_NAME),
-            |world| world.resource_mut::<EventLog>().save_state(),
-            |world, bytes, ctx| {
-                world
-                    .resource_mut::<EventLog>()
-                    .restore_state(bytes, ctx.output_dir)
-            },
-        );
-        snapshot.custom(
-            &swarmsim_api::snapshot::output_entry(TrajectoryWriter::FILE_NAME),
-            |world| match world.get_resource_mut::<TrajectoryWriter>() {
-                Some(mut w) => swarmsim_api::snapshot::encode(&Some(
-                    w.position()
-                        .map_err(|e| format!("cannot flush trajectory.csv: {e}"))?,
-                )),
-                None => swarmsim_api::snapshot::encode(&None::<OutputPosition>),
-            },
-            |world, bytes, ctx| {
-                let position: Option<OutputPosition> = swarmsim_api::snapshot::decode(bytes)?;
-                match (
-                    world.get_resource_mut::<TrajectoryWriter>(),
-                    position,
-                    ctx.output_dir,
-                ) {
-                    (Some(mut w), Some(position), Some(dir)) => w.resume(dir, &position),
-                    _ => Ok(()),
-                }
-            },
-        );
+        // Only CSV records can be continued after a resume; a Parquet run registers none,
+        // so a resume refuses its files instead of losing them.
+        if format == RecordFormat::Csv {
+            snapshot.custom(
+                &output_entry(&format.file_name(EventRow::STEM)),
+                |world| world.resource_mut::<EventLog>().save_state(),
+                move |world, bytes, ctx| {
+                    world
+                        .resource_mut::<EventLog>()
+                        .restore_state(bytes, ctx.output_dir, format)
+                },
+            );
+            snapshot.custom(
+                &output_entry(&format.file_name(TrajectoryRow::STEM)),
+                |world| {
+                    let position = match world.get_resource_mut::<TrajectoryWriter>() {
+                        Some(mut w) => w.position().map_err(|e| e.to_string())?,
+                        None => None,
+                    };
+                    encode(&position)
+                },
+                move |world, bytes, ctx| {
+                    let position: Option<OutputPosition> = decode(bytes)?;
+                    match (
+                        world.get_resource_mut::<TrajectoryWriter>(),
+                        position,
+                        ctx.output_dir,
+                    ) {
+                        (Some(mut w), Some(position), Some(dir)) => {
+                            w.resume(dir, format, &position)
+                        }
+                        _ => Ok(()),
+                    }
+                },
+            );
+        }
         ctx.step
             .add_systems(snapshot_for_traps.in_set(SenseSystems::Measure));
         ctx.step
             .add_systems(record_trajectory.in_set(ActuateSystems::Sample));
         ctx.step
             .add_systems(record_events.in_set(StepSystems::Record));
-        ctx.finish.add_systems(flush_outputs);
+        ctx.finish.add_systems(close_records);
         Ok(())
     }
 }
 
-/// Flushes `trajectory.csv` and `events.csv`; a failure stops the run.
-fn flush_outputs(
-    trajectory: Option<ResMut<TrajectoryWriter>>,
-    mut events: ResMut<EventLog>,
-    mut failure: ResMut<RunFailure>,
-) {
-    let result = trajectory
-        .map_or(Ok(()), |mut w| w.flush())
-        .and_then(|()| events.flush());
-    if let Err(e) = result {
-        failure.fail(format!("cannot write output: {e}"));
+/// Closes the trajectory and event records (a Parquet file gets its footer); a failure
+/// stops the run.
+fn close_records(world: &mut World) {
+    if let Err(e) = finish_records(world) {
+        world
+            .resource_mut::<RunFailure>()
+            .fail(format!("cannot write output: {e}"));
+    }
+}
+
+/// Writes what the trajectory and event records still buffer and closes them (a Parquet
+/// file gets its footer); closing twice is harmless.
+pub fn finish_records(world: &mut World) -> Result<(), RecordWriteError> {
+    if let Some(mut trajectory) = world.get_resource_mut::<TrajectoryWriter>() {
+        trajectory.finish()?;
+    }
+    match world.get_resource_mut::<EventLog>() {
+        Some(mut events) => events.finish(),
+        None => Ok(()),
     }
 }

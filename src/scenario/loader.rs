@@ -663,6 +663,7 @@ impl Checker<'_> {
                 .map(|s| self.positive("output.checkpoint_every", s))
                 .transpose()?,
             overrides: ScenarioOverrides::default(),
+            record_format: file.output.format,
             plugins: file.plugins,
             expectations: Vec::new(),
         })

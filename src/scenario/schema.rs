@@ -593,13 +593,16 @@ pub enum ArenaKind {
 #[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct OutputSection {
-    /// Write `trajectory.csv`; `false` keeps only the summary and events.
+    /// Write the trajectory record; `false` keeps only the summary and events.
     #[serde(default = "default_true")]
     pub trajectory: bool,
     /// Simulated seconds between checkpoints (`checkpoint.bin`, for `run --resume`);
     /// none without the key.
     #[serde(default)]
     pub checkpoint_every: Option<f64>,
+    /// File format of the trajectory and event records; `--format` replaces it.
+    #[serde(default)]
+    pub format: crate::record::RecordFormat,
 }
 
 impl Default for OutputSection {
@@ -607,6 +610,7 @@ impl Default for OutputSection {
         Self {
             trajectory: true,
             checkpoint_every: None,
+            format: crate::record::RecordFormat::default(),
         }
     }
 }

@@ -106,12 +106,15 @@ pub struct Scenario {
     pub seed: u64,
     /// `[simulation]` parameters of the stages.
     pub simulation: SimulationParams,
-    /// `[output] trajectory`: write `trajectory.csv`.
+    /// `[output] trajectory`: write the trajectory record.
     pub write_trajectory: bool,
     /// `[output] checkpoint_every`: simulated seconds between checkpoints.
     pub checkpoint_every: Option<f64>,
     /// The command-line values that replaced the file's (`--duration`, `--seed`).
     pub overrides: super::ScenarioOverrides,
+    /// `[output] format` (or `run --format`): the file format of the trajectory and
+    /// event records.
+    pub record_format: crate::record::RecordFormat,
     /// Each `[plugins.<name>]` table, by name, for its plugin to parse.
     pub plugins: BTreeMap<String, toml::Value>,
     /// The `[expect]` conditions, in file order; empty without the table.

@@ -459,6 +459,32 @@ fn checkpoint_every_must_be_positive_and_finite() {
     assert!(!s.path().join("runs").exists(), "nothing was written");
 }
 
+/// A Parquet file is closed once, at the end: checkpoints with Parquet records are
+/// refused before anything is written, and a resume cannot switch formats.
+#[test]
+fn checkpoints_need_csv_records() {
+    let s = Small::new();
+    let out = s.run(&[
+        "run", "s.toml", "--out", "p", "--format", "parquet", "--quiet",
+    ]);
+    assert_error(
+        &out,
+        &["output.checkpoint_every", "needs CSV records", "Parquet"],
+    );
+    let parquet = Small::TEXT.replace(
+        "checkpoint_every = 0.1",
+        "checkpoint_every = 0.1\nformat = \"parquet\"",
+    );
+    fs::write(s.path().join("p.toml"), parquet).unwrap();
+    let out = s.run(&["run", "p.toml", "--out", "p", "--quiet"]);
+    assert_error(&out, &["needs CSV records"]);
+    assert!(!s.path().join("p").exists(), "nothing was written");
+    assert!(staging_dirs(&s.path().join("p")).is_empty());
+    s.killed("c");
+    let out = s.run(&["run", "--resume", "c", "--format", "parquet"]);
+    assert_error(&out, &["--format cannot change the format"]);
+}
+
 #[test]
 fn damaged_checkpoints_and_outputs_are_errors() {
     let s = Small::new();

@@ -19,9 +19,14 @@ fn every_shipped_scenario_meets_its_expect_table() {
     let mut shipped = Vec::new();
     collect(&common::repo_root().join("scenarios"), &mut shipped);
     // Campaign files name a scenario rather than being one; `test` skips them as files
-    // without an [expect] table.
+    // without an [expect] table. The base scenarios beside them are scenarios.
     let campaigns = common::repo_root().join("scenarios/campaigns");
-    shipped.retain(|path| !path.starts_with(&campaigns));
+    shipped.retain(|path| {
+        !path.starts_with(&campaigns)
+            || std::fs::read_to_string(path)
+                .expect("scenario")
+                .contains("\n[simulation]\n")
+    });
     assert!(shipped.len() >= 16, "{shipped:?}");
     for path in &shipped {
         let text = std::fs::read_to_string(path).expect("scenario");

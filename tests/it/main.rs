@@ -31,6 +31,7 @@ mod noise_check;
 mod noise_distributions;
 mod noise_sensing;
 mod paper_scenarios;
+mod parquet_output;
 mod plot_outputs;
 mod precision;
 mod reference_integrator;
