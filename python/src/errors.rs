@@ -36,7 +36,7 @@ pub fn stopped_error(error: SimError, kept: &str) -> PyErr {
     match &error {
         SimError::Scenario(e) => scenario_error(e),
         SimError::Output(_) => PyOSError::new_err(message),
-        SimError::Run(_) => PyRuntimeError::new_err(message),
+        SimError::Run(_) | SimError::Checkpoint(_) => PyRuntimeError::new_err(message),
     }
 }
 
