@@ -132,6 +132,9 @@ fn run_chromium(binary: &Path, url: &str, extra: &[String]) -> (String, String) 
         .arg(format!("--user-data-dir={}", profile.path().display()))
         .arg(format!("--window-size={},{}", WINDOW.0, WINDOW.1))
         .arg("--virtual-time-budget=6000")
+        // Compositor frames in step with virtual time, so the animation gets its frames
+        // however slowly a loaded machine renders them.
+        .arg("--run-all-compositor-stages-before-draw")
         .args(extra)
         .arg(url)
         .stdin(Stdio::null())
@@ -190,7 +193,24 @@ fn replay_plays_in_headless_chromium_without_errors() {
     let html = replay(dir.path());
     let url = format!("file://{}", html.display());
 
-    let (dom, stderr) = run_chromium(&binary, &url, &["--dump-dom".to_string()]);
+    // rAF frames in headless Chromium come from the compositor in real time while the
+    // virtual-time budget runs down: on a machine loaded by the rest of the suite a
+    // launch has been seen to end after one frame. The page is what is under test, so
+    // the browser gets up to three launches to show that it animates.
+    let mut attempt = 0;
+    let (dom, stderr) = loop {
+        attempt += 1;
+        let (dom, stderr) = run_chromium(&binary, &url, &["--dump-dom".to_string()]);
+        let frames = attribute(&dom, "data-frames-drawn").and_then(|f| f.parse::<u64>().ok());
+        if attempt == 3 || frames.is_some_and(|f| f >= 2) {
+            break (dom, stderr);
+        }
+        writeln!(
+            std::io::stderr(),
+            "replay_browser: launch {attempt} drew {frames:?} frames; launching again"
+        )
+        .ok();
+    };
     assert!(
         dom.contains("swarmsim replay"),
         "no page in the dump:\n{dom}\n{stderr}"
