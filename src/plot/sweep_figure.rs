@@ -14,6 +14,7 @@ use super::figure_header::{draw_header, label_font};
 use super::figure_output::{DrawFailure, Figure};
 use super::palette::{REFERENCE, SECOND_REFERENCE, density_colour, robot_colour};
 use super::sweep_series::SweepSeries;
+use super::time_chart::draw_legend;
 
 /// Pixel size of the campaign figure.
 pub const SWEEP_SIZE: (u32, u32) = (1200, 850);
@@ -180,14 +181,7 @@ impl SweepFigure {
                     });
             }
         }
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::UpperRight)
-            .background_style(WHITE.mix(0.85))
-            .border_style(RGBColor(180, 180, 180))
-            .label_font(label_font())
-            .draw()?;
-        Ok(())
+        draw_legend(&mut chart)
     }
 
     fn draw_heat_map<DB: DrawingBackend>(

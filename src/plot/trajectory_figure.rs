@@ -6,19 +6,20 @@ use glam::DVec2;
 use plotters::coord::Shift;
 use plotters::prelude::{
     Circle, Cross, DashedLineSeries, DrawingArea, DrawingBackend, EmptyElement, LineSeries,
-    PathElement, Polygon, SeriesLabelPosition, Text, WHITE,
+    PathElement, Polygon, Text,
 };
 use plotters::style::{Color, IntoFont, RGBColor};
 
 use super::equal_aspect::WorldBox;
 use super::figure_font::FONT_FAMILY;
-use super::figure_header::{draw_header, label_font};
+use super::figure_header::draw_header;
 use super::figure_output::{DrawFailure, Figure};
 use super::figure_size::TRAJECTORY_SIZE;
 use super::marked_times::MarkedTime;
 use super::obstacle_outline::circle_outline;
 use super::palette::{COLLISION_RED, TRAPPED_MARK, robot_colour};
 use super::run_record::RunRecord;
+use super::time_chart::draw_legend;
 use super::world_chart::{WorldChart, build_world_chart, draw_obstacles, obstacles_box};
 
 /// Colour of paths of robots that are drawn but not singled out.
@@ -75,14 +76,7 @@ impl Figure for TrajectoryFigure<'_> {
         self.draw_paths(&mut chart)?;
         self.draw_robot_marks(&mut chart, metres_per_pixel)?;
         self.draw_events(&mut chart)?;
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::UpperRight)
-            .background_style(WHITE.mix(0.85))
-            .border_style(RGBColor(180, 180, 180))
-            .label_font(label_font())
-            .draw()?;
-        Ok(())
+        draw_legend(&mut chart)
     }
 }
 
