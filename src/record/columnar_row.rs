@@ -1,5 +1,9 @@
 //! How a row type maps to typed Arrow columns, both ways, and which Parquet encoding
 //! suits each column.
+//!
+//! Rows go into column buffers as they are written, while the simulation still has them
+//! in cache, so the writer thread receives columns it can encode as they are and no copy
+//! of the rows is kept; after encoding, the buffers go back to be filled again.
 
 use std::sync::Arc;
 
@@ -8,22 +12,61 @@ use arrow_array::types::{Float64Type, Int32Type, UInt32Type};
 use arrow_array::{Array, ArrayRef, RecordBatch};
 use arrow_schema::{ArrowError, DataType, Field, Schema, SchemaRef};
 use parquet::basic::Encoding;
-use parquet::file::properties::WriterPropertiesBuilder;
+use parquet::file::properties::{EnabledStatistics, WriterPropertiesBuilder};
 use parquet::schema::types::ColumnPath;
 
 /// A row type with a typed columnar form.
 pub trait ColumnarRow: Sized {
+    /// The buffers rows are appended to before they become one batch.
+    type Columns: ColumnBuffers<Self>;
+
     /// The Arrow schema: names, types and nullability, in file order.
     fn schema() -> SchemaRef;
-
-    /// `rows` as one batch of `schema()`.
-    fn to_batch(rows: &[Self]) -> Result<RecordBatch, ArrowError>;
 
     /// Rows back from a batch read from a file; the error names the column at fault.
     fn from_batch(batch: &RecordBatch) -> Result<Vec<Self>, String>;
 
     /// Sets the encodings that fit this row type's columns.
     fn column_encodings(builder: WriterPropertiesBuilder) -> WriterPropertiesBuilder;
+}
+
+/// Column buffers of a row type `R`, filled a slice of rows at a time.
+pub trait ColumnBuffers<R>: Send + Sync + 'static {
+    /// Empty buffers with room for `rows` rows.
+    fn with_capacity(rows: usize) -> Self;
+
+    /// Appends `rows`, in order.
+    fn append(&mut self, rows: &[R]);
+
+    /// Rows appended so far.
+    fn len(&self) -> usize;
+
+    /// No row appended yet.
+    fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// The buffers as one batch of `R::schema()`; values move into it without a copy.
+    fn into_batch(self) -> Result<RecordBatch, ArrowError>;
+
+    /// The value buffers of a written `batch` back, empty, for the next rows; `None` when
+    /// they are still shared and cannot be.
+    fn reclaim(batch: RecordBatch) -> Option<Self>
+    where
+        Self: Sized;
+}
+
+/// The values of a primitive column that nothing else holds, back as an empty vector that
+/// keeps its allocation (its pages stay mapped: filling it again costs no page faults).
+pub(super) fn reclaim_values<T: arrow_array::ArrowPrimitiveType>(
+    column: ArrayRef,
+) -> Option<Vec<T::Native>> {
+    let values = column.as_primitive_opt::<T>()?.values().clone();
+    // The batch's handle goes first, so that `values` is the buffer's only owner.
+    drop(column);
+    let mut values = values.into_inner().into_vec::<T::Native>().ok()?;
+    values.clear();
+    Some(values)
 }
 
 /// A schema from `(name, type, nullable)` triples.
@@ -44,6 +87,10 @@ pub(super) fn string_dictionary() -> DataType {
 /// Floats that change smoothly from row to row compress far better when their bytes are
 /// split into streams (exponents together, mantissas together) than as a dictionary;
 /// integer ids that count up are nearly free as deltas.
+///
+/// The split float columns keep no min/max statistics: a query filters a trajectory by
+/// `t` and `robot`, which keep theirs, and computing them for every state value cost a
+/// tenth of the writer thread's time.
 pub(super) fn set_encodings(
     mut builder: WriterPropertiesBuilder,
     byte_stream_split: &[&str],
@@ -59,6 +106,10 @@ pub(super) fn set_encodings(
                 .set_column_dictionary_enabled(path.clone(), false)
                 .set_column_encoding(path, encoding);
         }
+    }
+    for name in byte_stream_split {
+        builder =
+            builder.set_column_statistics_enabled(ColumnPath::from(*name), EnabledStatistics::None);
     }
     builder
 }

@@ -8,27 +8,31 @@ use arrow_array::{ArrayRef, DictionaryArray, Float64Array, RecordBatch, UInt32Ar
 use arrow_schema::{ArrowError, DataType, SchemaRef};
 use parquet::file::properties::WriterPropertiesBuilder;
 
-use super::columnar_row::{BatchColumns, ColumnarRow, schema_of, string_dictionary};
+use super::columnar_row::{BatchColumns, ColumnBuffers, ColumnarRow, schema_of, string_dictionary};
 use super::event_row::EventRow;
 
-impl ColumnarRow for EventRow {
-    fn schema() -> SchemaRef {
-        schema_of(&[
-            ("t", DataType::Float64, false),
-            ("kind", string_dictionary(), false),
-            ("robot", DataType::UInt32, false),
-            ("other", DataType::UInt32, false),
-            ("x", DataType::Float64, false),
-            ("y", DataType::Float64, false),
-            ("depth", DataType::Float64, false),
-        ])
+/// Event rows as they came: a few a collision, turned into columns only when written.
+pub struct EventColumns(Vec<EventRow>);
+
+impl ColumnBuffers<EventRow> for EventColumns {
+    fn with_capacity(rows: usize) -> Self {
+        Self(Vec::with_capacity(rows))
     }
 
-    fn to_batch(rows: &[Self]) -> Result<RecordBatch, ArrowError> {
-        let f64_column = |value: fn(&Self) -> f64| -> ArrayRef {
+    fn append(&mut self, rows: &[EventRow]) {
+        self.0.extend_from_slice(rows);
+    }
+
+    fn len(&self) -> usize {
+        self.0.len()
+    }
+
+    fn into_batch(self) -> Result<RecordBatch, ArrowError> {
+        let rows = &self.0;
+        let f64_column = |value: fn(&EventRow) -> f64| -> ArrayRef {
             Arc::new(Float64Array::from_iter_values(rows.iter().map(value)))
         };
-        let u32_column = |value: fn(&Self) -> u32| -> ArrayRef {
+        let u32_column = |value: fn(&EventRow) -> u32| -> ArrayRef {
             Arc::new(UInt32Array::from_iter_values(rows.iter().map(value)))
         };
         let kind: DictionaryArray<Int32Type> = rows.iter().map(|r| r.kind.as_str()).collect();
@@ -41,7 +45,28 @@ impl ColumnarRow for EventRow {
             f64_column(|r| r.y),
             f64_column(|r| r.depth),
         ];
-        RecordBatch::try_new(Self::schema(), columns)
+        RecordBatch::try_new(EventRow::schema(), columns)
+    }
+
+    fn reclaim(_: RecordBatch) -> Option<Self> {
+        // Too few rows to be worth keeping buffers for.
+        None
+    }
+}
+
+impl ColumnarRow for EventRow {
+    type Columns = EventColumns;
+
+    fn schema() -> SchemaRef {
+        schema_of(&[
+            ("t", DataType::Float64, false),
+            ("kind", string_dictionary(), false),
+            ("robot", DataType::UInt32, false),
+            ("other", DataType::UInt32, false),
+            ("x", DataType::Float64, false),
+            ("y", DataType::Float64, false),
+            ("depth", DataType::Float64, false),
+        ])
     }
 
     fn from_batch(batch: &RecordBatch) -> Result<Vec<Self>, String> {

@@ -1,8 +1,8 @@
-//! Rows as Parquet, streamed: rows are gathered on the simulation thread and turned into
-//! Arrow batches, encoded and compressed on a writer thread, which flushes a row group to
-//! disk every [`ROW_GROUP_ROWS`] rows, so memory stays bounded by one row group (and two
-//! queued batches) whatever the length of the run. The footer is written by
-//! [`RecordSink::finish`], or on drop when a run stops early.
+//! Rows as Parquet, streamed: rows are appended to column buffers on the simulation
+//! thread, and the filled buffers become Arrow batches, encoded and compressed on a writer
+//! thread, which flushes a row group to disk every [`ROW_GROUP_ROWS`] rows, so memory
+//! stays bounded by one row group (and two queued batches) whatever the length of the
+//! run. The footer is written by [`RecordSink::finish`], or on drop when a run stops early.
 
 use std::fs::File;
 use std::path::{Path, PathBuf};
@@ -16,28 +16,31 @@ use parquet::basic::Compression;
 use parquet::file::metadata::KeyValue;
 use parquet::file::properties::WriterProperties;
 
+use super::columnar_row::{ColumnBuffers, ColumnarRow};
 use super::record_sink::{RecordMetadata, RecordRow, RecordSink, RecordWriteError};
 
 /// Rows per row group: large enough for good compression and fast scans, small enough
 /// that the group being encoded stays a few tens of megabytes.
 pub const ROW_GROUP_ROWS: usize = 1 << 20;
 
-/// Rows gathered before they are converted to one Arrow batch.
+/// Rows gathered before they become one Arrow batch.
 const BATCH_ROWS: usize = 1 << 16;
 
 /// Batches that may wait for the writer thread before the simulation waits for it.
 const QUEUED_BATCHES: usize = 2;
 
+type Columns<R> = <R as ColumnarRow>::Columns;
+
 /// A Parquet file of `R` rows.
 pub struct ParquetSink<R: RecordRow> {
     path: PathBuf,
-    batches: Option<SyncSender<Vec<R>>>,
-    /// Row buffers the writer thread has emptied, for reuse: a buffer that keeps its
+    batches: Option<SyncSender<Columns<R>>>,
+    /// Column buffers the writer thread has emptied, for reuse: a buffer that keeps its
     /// pages costs no page faults and no growth copies when it is filled again.
     /// (In a mutex only because sinks are shared resources, which must be `Sync`.)
-    spare: Mutex<Receiver<Vec<R>>>,
+    spare: Mutex<Receiver<Columns<R>>>,
     writer: Option<JoinHandle<Result<(), String>>>,
-    pending: Vec<R>,
+    pending: Columns<R>,
 }
 
 impl<R: RecordRow> ParquetSink<R> {
@@ -63,19 +66,20 @@ impl<R: RecordRow> ParquetSink<R> {
         .build();
         let mut writer =
             ArrowWriter::try_new(file, R::schema(), Some(properties)).map_err(|e| error(&e))?;
-        let (batches, received) = sync_channel::<Vec<R>>(QUEUED_BATCHES);
-        let (emptied, spare) = sync_channel::<Vec<R>>(QUEUED_BATCHES + 1);
+        let (batches, received) = sync_channel::<Columns<R>>(QUEUED_BATCHES);
+        let (emptied, spare) = sync_channel::<Columns<R>>(QUEUED_BATCHES + 1);
         // One thread per file, batches in order: the bytes do not depend on timing.
         let writer = std::thread::Builder::new()
             .name(format!("{}-parquet", R::STEM))
             .spawn(move || {
-                for mut rows in received {
-                    let batch: RecordBatch = R::to_batch(&rows).map_err(|e| e.to_string())?;
+                for columns in received {
+                    let batch: RecordBatch = columns.into_batch().map_err(|e| e.to_string())?;
                     writer.write(&batch).map_err(|e| e.to_string())?;
-                    rows.clear();
-                    // When the simulation has not taken the earlier ones back, this one
-                    // is freed instead.
-                    let _ = emptied.try_send(rows);
+                    // When the simulation has not taken the earlier ones back, these
+                    // are freed instead.
+                    if let Some(emptied_columns) = Columns::<R>::reclaim(batch) {
+                        let _ = emptied.try_send(emptied_columns);
+                    }
                 }
                 writer.close().map(drop).map_err(|e| e.to_string())
             })
@@ -85,16 +89,16 @@ impl<R: RecordRow> ParquetSink<R> {
             batches: Some(batches),
             spare: Mutex::new(spare),
             writer: Some(writer),
-            pending: Vec::with_capacity(BATCH_ROWS),
+            pending: Columns::<R>::with_capacity(BATCH_ROWS),
         })
     }
 
-    /// Hands `rows` to the writer thread.
-    fn send(&mut self, rows: Vec<R>) -> Result<(), RecordWriteError> {
+    /// Hands `columns` to the writer thread.
+    fn send(&mut self, columns: Columns<R>) -> Result<(), RecordWriteError> {
         let Some(batches) = &self.batches else {
             return Err(RecordWriteError::new(&self.path, "already finished"));
         };
-        if batches.send(rows).is_err() {
+        if batches.send(columns).is_err() {
             // The writer thread stopped on an error; it says which.
             return Err(self.join_writer().err().unwrap_or_else(|| {
                 RecordWriteError::new(&self.path, "the writer thread stopped")
@@ -112,7 +116,7 @@ impl<R: RecordRow> ParquetSink<R> {
             .get_mut()
             .ok()
             .and_then(|spare| spare.try_recv().ok())
-            .unwrap_or_else(|| Vec::with_capacity(BATCH_ROWS));
+            .unwrap_or_else(|| Columns::<R>::with_capacity(BATCH_ROWS));
         let pending = std::mem::replace(&mut self.pending, next);
         self.send(pending)
     }
@@ -138,7 +142,7 @@ impl<R: RecordRow> RecordSink<R> for ParquetSink<R> {
         if !self.pending.is_empty() && self.pending.len() + rows.len() > BATCH_ROWS {
             self.send_pending()?;
         }
-        self.pending.extend_from_slice(rows);
+        self.pending.append(rows);
         if self.pending.len() >= BATCH_ROWS {
             self.send_pending()?;
         }

@@ -3,15 +3,111 @@
 
 use std::sync::Arc;
 
-use arrow_array::builder::NullBufferBuilder;
+use arrow_array::types::{Float64Type, UInt32Type};
 use arrow_array::{Array, ArrayRef, Float64Array, RecordBatch, UInt32Array};
 use arrow_schema::{ArrowError, DataType, SchemaRef};
 use parquet::file::properties::WriterPropertiesBuilder;
 
-use super::columnar_row::{BatchColumns, ColumnarRow, schema_of, set_encodings};
+use super::columnar_row::{
+    BatchColumns, ColumnBuffers, ColumnarRow, reclaim_values, schema_of, set_encodings,
+};
 use super::trajectory_row::TrajectoryRow;
 
+/// Trajectory rows as the buffers of their columns: the float columns in file order
+/// (`t`, `x`, `y`, `vx`, `vy`, `ux`, `uy`), ids, and the nullable pair with validity bits.
+pub struct TrajectoryColumns {
+    floats: [Vec<f64>; 7],
+    robot: Vec<u32>,
+    gap: Vec<f64>,
+    gap_valid: Vec<bool>,
+    obstacle: Vec<u32>,
+    obstacle_valid: Vec<bool>,
+}
+
+impl ColumnBuffers<TrajectoryRow> for TrajectoryColumns {
+    fn with_capacity(rows: usize) -> Self {
+        Self {
+            floats: std::array::from_fn(|_| Vec::with_capacity(rows)),
+            robot: Vec::with_capacity(rows),
+            gap: Vec::with_capacity(rows),
+            gap_valid: Vec::with_capacity(rows),
+            obstacle: Vec::with_capacity(rows),
+            obstacle_valid: Vec::with_capacity(rows),
+        }
+    }
+
+    fn append(&mut self, rows: &[TrajectoryRow]) {
+        // A pass per column: each is a tight loop over rows the simulation has just
+        // written, still in cache, where one pass feeding ten columns was twice as slow.
+        let [t, x, y, vx, vy, ux, uy] = &mut self.floats;
+        t.extend(rows.iter().map(|r| r.t));
+        x.extend(rows.iter().map(|r| r.x));
+        y.extend(rows.iter().map(|r| r.y));
+        vx.extend(rows.iter().map(|r| r.vx));
+        vy.extend(rows.iter().map(|r| r.vy));
+        ux.extend(rows.iter().map(|r| r.ux));
+        uy.extend(rows.iter().map(|r| r.uy));
+        self.robot.extend(rows.iter().map(|r| r.robot));
+        self.gap
+            .extend(rows.iter().map(|r| r.gap.unwrap_or_default()));
+        self.gap_valid.extend(rows.iter().map(|r| r.gap.is_some()));
+        self.obstacle
+            .extend(rows.iter().map(|r| r.obstacle.unwrap_or_default()));
+        self.obstacle_valid
+            .extend(rows.iter().map(|r| r.obstacle.is_some()));
+    }
+
+    fn len(&self) -> usize {
+        self.robot.len()
+    }
+
+    fn into_batch(self) -> Result<RecordBatch, ArrowError> {
+        let [t, x, y, vx, vy, ux, uy] = self
+            .floats
+            .map(|v| Arc::new(Float64Array::from(v)) as ArrayRef);
+        let gap = Float64Array::new(self.gap.into(), Some(self.gap_valid.as_slice().into()));
+        let obstacle = UInt32Array::new(
+            self.obstacle.into(),
+            Some(self.obstacle_valid.as_slice().into()),
+        );
+        let columns: Vec<ArrayRef> = vec![
+            t,
+            Arc::new(UInt32Array::from(self.robot)),
+            x,
+            y,
+            vx,
+            vy,
+            ux,
+            uy,
+            Arc::new(gap),
+            Arc::new(obstacle),
+        ];
+        RecordBatch::try_new(TrajectoryRow::schema(), columns)
+    }
+
+    fn reclaim(batch: RecordBatch) -> Option<Self> {
+        let rows = batch.num_rows();
+        let (_, columns, _) = batch.into_parts();
+        let [t, robot, x, y, vx, vy, ux, uy, gap, obstacle] =
+            <[ArrayRef; 10]>::try_from(columns).ok()?;
+        let mut floats = Vec::with_capacity(7);
+        for column in [t, x, y, vx, vy, ux, uy] {
+            floats.push(reclaim_values::<Float64Type>(column)?);
+        }
+        Some(Self {
+            floats: floats.try_into().ok()?,
+            robot: reclaim_values::<UInt32Type>(robot)?,
+            gap: reclaim_values::<Float64Type>(gap)?,
+            gap_valid: Vec::with_capacity(rows),
+            obstacle: reclaim_values::<UInt32Type>(obstacle)?,
+            obstacle_valid: Vec::with_capacity(rows),
+        })
+    }
+}
+
 impl ColumnarRow for TrajectoryRow {
+    type Columns = TrajectoryColumns;
+
     fn schema() -> SchemaRef {
         let f64_column = |name| (name, DataType::Float64, false);
         schema_of(&[
@@ -26,47 +122,6 @@ impl ColumnarRow for TrajectoryRow {
             ("gap", DataType::Float64, true),
             ("obstacle", DataType::UInt32, true),
         ])
-    }
-
-    fn to_batch(rows: &[Self]) -> Result<RecordBatch, ArrowError> {
-        // One pass over the rows, appending to plain vectors that become the arrays'
-        // buffers without a copy: a pass per column would read every row ten times.
-        let n = rows.len();
-        let mut floats: [Vec<f64>; 7] = std::array::from_fn(|_| Vec::with_capacity(n));
-        let mut robot = Vec::with_capacity(n);
-        let mut gap = Vec::with_capacity(n);
-        let mut gap_valid = NullBufferBuilder::new(n);
-        let mut obstacle = Vec::with_capacity(n);
-        let mut obstacle_valid = NullBufferBuilder::new(n);
-        for row in rows {
-            for (column, value) in floats
-                .iter_mut()
-                .zip([row.t, row.x, row.y, row.vx, row.vy, row.ux, row.uy])
-            {
-                column.push(value);
-            }
-            robot.push(row.robot);
-            gap.push(row.gap.unwrap_or_default());
-            gap_valid.append(row.gap.is_some());
-            obstacle.push(row.obstacle.unwrap_or_default());
-            obstacle_valid.append(row.obstacle.is_some());
-        }
-        let [t, x, y, vx, vy, ux, uy] = floats.map(|v| Arc::new(Float64Array::from(v)) as ArrayRef);
-        let gap = Float64Array::new(gap.into(), gap_valid.finish());
-        let obstacle = UInt32Array::new(obstacle.into(), obstacle_valid.finish());
-        let columns: Vec<ArrayRef> = vec![
-            t,
-            Arc::new(UInt32Array::from(robot)),
-            x,
-            y,
-            vx,
-            vy,
-            ux,
-            uy,
-            Arc::new(gap),
-            Arc::new(obstacle),
-        ];
-        RecordBatch::try_new(Self::schema(), columns)
     }
 
     fn from_batch(batch: &RecordBatch) -> Result<Vec<Self>, String> {
@@ -105,5 +160,62 @@ impl ColumnarRow for TrajectoryRow {
             &["x", "y", "vx", "vy", "ux", "uy", "gap"],
             &["robot"],
         )
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn row(i: u32) -> TrajectoryRow {
+        let f = f64::from(i);
+        TrajectoryRow {
+            t: 0.01 * f,
+            robot: i,
+            x: f,
+            y: -f,
+            vx: 0.1 * f,
+            vy: 0.2,
+            ux: 1e-3 * f,
+            uy: 0.0,
+            gap: i.is_multiple_of(3).then_some(0.5 * f),
+            obstacle: i.is_multiple_of(2).then_some(i / 2),
+        }
+    }
+
+    #[test]
+    fn rows_appended_in_slices_come_back_from_their_batch_unchanged() {
+        let rows: Vec<TrajectoryRow> = (0..1000).map(row).collect();
+        let mut columns = TrajectoryColumns::with_capacity(16);
+        for part in rows.chunks(333) {
+            columns.append(part);
+        }
+        assert_eq!(columns.len(), rows.len());
+        let batch = columns.into_batch().expect("the columns fit the schema");
+        assert_eq!(TrajectoryRow::from_batch(&batch), Ok(rows));
+    }
+
+    #[test]
+    fn a_written_batch_gives_its_buffers_back_empty_with_their_capacity() {
+        let rows: Vec<TrajectoryRow> = (0..500).map(row).collect();
+        let mut columns = TrajectoryColumns::with_capacity(rows.len());
+        columns.append(&rows);
+        let batch = columns.into_batch().expect("the columns fit the schema");
+        let reclaimed = TrajectoryColumns::reclaim(batch).expect("nothing else holds the batch");
+        assert!(reclaimed.is_empty());
+        assert!(reclaimed.floats.iter().all(|c| c.capacity() >= rows.len()));
+        assert!(reclaimed.robot.capacity() >= rows.len());
+        assert!(reclaimed.gap.capacity() >= rows.len());
+        assert!(reclaimed.obstacle.capacity() >= rows.len());
+    }
+
+    #[test]
+    fn a_batch_still_shared_is_not_reclaimed() {
+        let mut columns = TrajectoryColumns::with_capacity(4);
+        columns.append(&[row(0), row(1)]);
+        let batch = columns.into_batch().expect("the columns fit the schema");
+        let kept = batch.column(3).clone();
+        assert!(TrajectoryColumns::reclaim(batch).is_none());
+        assert_eq!(kept.len(), 2);
     }
 }
