@@ -1,8 +1,9 @@
-//! Rows as Parquet, streamed: rows are appended to column buffers on the simulation
-//! thread, and the filled buffers become Arrow batches, encoded and compressed on a writer
-//! thread, which flushes a row group to disk every [`ROW_GROUP_ROWS`] rows, so memory
-//! stays bounded by one row group (and two queued batches) whatever the length of the
-//! run. The footer is written by [`RecordSink::finish`], or on drop when a run stops early.
+//! Rows as Parquet, streamed: the simulation hands each record step's rows over without
+//! copying them, and a writer thread appends them to column buffers, encodes and
+//! compresses them, and flushes a row group to disk every [`ROW_GROUP_ROWS`] rows, so
+//! memory stays bounded by one row group (and about two batches of queued rows) whatever
+//! the length of the run. The footer is written by [`RecordSink::finish`], or on drop
+//! when a run stops early.
 
 use std::fs::File;
 use std::path::{Path, PathBuf};
@@ -10,7 +11,6 @@ use std::sync::Mutex;
 use std::sync::mpsc::{Receiver, SyncSender, sync_channel};
 use std::thread::JoinHandle;
 
-use arrow_array::RecordBatch;
 use parquet::arrow::ArrowWriter;
 use parquet::basic::Compression;
 use parquet::file::metadata::KeyValue;
@@ -26,21 +26,23 @@ pub const ROW_GROUP_ROWS: usize = 1 << 20;
 /// Rows gathered before they become one Arrow batch.
 const BATCH_ROWS: usize = 1 << 16;
 
-/// Batches that may wait for the writer thread before the simulation waits for it.
-const QUEUED_BATCHES: usize = 2;
+/// Rows that may wait for the writer thread before the simulation waits for it.
+const QUEUED_ROWS: usize = 2 * BATCH_ROWS;
 
 type Columns<R> = <R as ColumnarRow>::Columns;
 
 /// A Parquet file of `R` rows.
 pub struct ParquetSink<R: RecordRow> {
     path: PathBuf,
-    batches: Option<SyncSender<Columns<R>>>,
-    /// Column buffers the writer thread has emptied, for reuse: a buffer that keeps its
+    /// The file's writer until the first rows arrive: the queue to the writer thread is
+    /// sized by how many rows a write brings. (In a mutex only because sinks are shared
+    /// resources, which must be `Sync`.)
+    unstarted: Mutex<Option<ArrowWriter<File>>>,
+    frames: Option<SyncSender<Vec<R>>>,
+    /// Row buffers the writer thread has emptied, for reuse: a buffer that keeps its
     /// pages costs no page faults and no growth copies when it is filled again.
-    /// (In a mutex only because sinks are shared resources, which must be `Sync`.)
-    spare: Mutex<Receiver<Columns<R>>>,
+    spare: Mutex<Option<Receiver<Vec<R>>>>,
     writer: Option<JoinHandle<Result<(), String>>>,
-    pending: Columns<R>,
 }
 
 impl<R: RecordRow> ParquetSink<R> {
@@ -64,41 +66,67 @@ impl<R: RecordRow> ParquetSink<R> {
                 .set_key_value_metadata(Some(key_values)),
         )
         .build();
-        let mut writer =
+        let writer =
             ArrowWriter::try_new(file, R::schema(), Some(properties)).map_err(|e| error(&e))?;
-        let (batches, received) = sync_channel::<Columns<R>>(QUEUED_BATCHES);
-        let (emptied, spare) = sync_channel::<Columns<R>>(QUEUED_BATCHES + 1);
-        // One thread per file, batches in order: the bytes do not depend on timing.
-        let writer = std::thread::Builder::new()
-            .name(format!("{}-parquet", R::STEM))
-            .spawn(move || {
-                for columns in received {
-                    let batch: RecordBatch = columns.into_batch().map_err(|e| e.to_string())?;
-                    writer.write(&batch).map_err(|e| e.to_string())?;
-                    // When the simulation has not taken the earlier ones back, these
-                    // are freed instead.
-                    if let Some(emptied_columns) = Columns::<R>::reclaim(batch) {
-                        let _ = emptied.try_send(emptied_columns);
-                    }
-                }
-                writer.close().map(drop).map_err(|e| e.to_string())
-            })
-            .map_err(|e| error(&e))?;
         Ok(Self {
             path: path.to_path_buf(),
-            batches: Some(batches),
-            spare: Mutex::new(spare),
-            writer: Some(writer),
-            pending: Columns::<R>::with_capacity(BATCH_ROWS),
+            unstarted: Mutex::new(Some(writer)),
+            frames: None,
+            spare: Mutex::new(None),
+            writer: None,
         })
     }
 
-    /// Hands `columns` to the writer thread.
-    fn send(&mut self, columns: Columns<R>) -> Result<(), RecordWriteError> {
-        let Some(batches) = &self.batches else {
+    /// Starts the writer thread, with a queue of about [`QUEUED_ROWS`] rows in writes of
+    /// `rows_per_write`.
+    fn start(&mut self, rows_per_write: usize) -> Result<(), RecordWriteError> {
+        let Some(mut writer) = self.unstarted.get_mut().ok().and_then(Option::take) else {
+            return Ok(());
+        };
+        let queued = (QUEUED_ROWS / rows_per_write.max(1)).max(1);
+        let (frames, received) = sync_channel::<Vec<R>>(queued);
+        let (emptied, spare) = sync_channel::<Vec<R>>(queued + 1);
+        // One thread per file, rows in order, batches cut by row count: the bytes do not
+        // depend on timing.
+        let thread = std::thread::Builder::new()
+            .name(format!("{}-parquet", R::STEM))
+            .spawn(move || {
+                let mut columns = Columns::<R>::with_capacity(BATCH_ROWS);
+                let mut write_batch = |columns: Columns<R>| -> Result<Columns<R>, String> {
+                    let batch = columns.into_batch().map_err(|e| e.to_string())?;
+                    writer.write(&batch).map_err(|e| e.to_string())?;
+                    Ok(Columns::<R>::reclaim(batch)
+                        .unwrap_or_else(|| Columns::<R>::with_capacity(BATCH_ROWS)))
+                };
+                for mut rows in received {
+                    columns.append(&rows);
+                    rows.clear();
+                    // When the simulation has not taken the earlier ones back, this one
+                    // is freed instead.
+                    let _ = emptied.try_send(rows);
+                    if columns.len() >= BATCH_ROWS {
+                        columns = write_batch(columns)?;
+                    }
+                }
+                if !columns.is_empty() {
+                    write_batch(columns)?;
+                }
+                writer.close().map(drop).map_err(|e| e.to_string())
+            })
+            .map_err(|e| RecordWriteError::new(&self.path, e))?;
+        self.frames = Some(frames);
+        self.spare = Mutex::new(Some(spare));
+        self.writer = Some(thread);
+        Ok(())
+    }
+
+    /// Hands `rows` to the writer thread.
+    fn send(&mut self, rows: Vec<R>) -> Result<(), RecordWriteError> {
+        self.start(rows.len())?;
+        let Some(frames) = &self.frames else {
             return Err(RecordWriteError::new(&self.path, "already finished"));
         };
-        if batches.send(columns).is_err() {
+        if frames.send(rows).is_err() {
             // The writer thread stopped on an error; it says which.
             return Err(self.join_writer().err().unwrap_or_else(|| {
                 RecordWriteError::new(&self.path, "the writer thread stopped")
@@ -107,23 +135,15 @@ impl<R: RecordRow> ParquetSink<R> {
         Ok(())
     }
 
-    fn send_pending(&mut self) -> Result<(), RecordWriteError> {
-        if self.pending.is_empty() {
-            return Ok(());
-        }
-        let next = self
-            .spare
-            .get_mut()
-            .ok()
-            .and_then(|spare| spare.try_recv().ok())
-            .unwrap_or_else(|| Columns::<R>::with_capacity(BATCH_ROWS));
-        let pending = std::mem::replace(&mut self.pending, next);
-        self.send(pending)
+    /// An emptied row buffer back from the writer thread, if one is waiting.
+    fn spare_buffer(&mut self) -> Option<Vec<R>> {
+        let spare = self.spare.get_mut().ok()?.as_ref()?;
+        spare.try_recv().ok()
     }
 
     /// Lets the writer thread write what is queued and the footer, and waits for it.
     fn join_writer(&mut self) -> Result<(), RecordWriteError> {
-        self.batches = None;
+        self.frames = None;
         match self.writer.take().map(JoinHandle::join) {
             None | Some(Ok(Ok(()))) => Ok(()),
             Some(Ok(Err(message))) => Err(RecordWriteError::new(&self.path, message)),
@@ -137,26 +157,37 @@ impl<R: RecordRow> ParquetSink<R> {
 
 impl<R: RecordRow> RecordSink<R> for ParquetSink<R> {
     fn write(&mut self, rows: &[R]) -> Result<(), RecordWriteError> {
-        // Batches stay within the buffer's capacity (a record step larger than a batch is
-        // one batch), so the buffer never grows by copying.
-        if !self.pending.is_empty() && self.pending.len() + rows.len() > BATCH_ROWS {
-            self.send_pending()?;
+        if rows.is_empty() {
+            return Ok(());
         }
-        self.pending.append(rows);
-        if self.pending.len() >= BATCH_ROWS {
-            self.send_pending()?;
+        let mut buffer = self.spare_buffer().unwrap_or_default();
+        buffer.extend_from_slice(rows);
+        self.send(buffer)
+    }
+
+    fn write_owned(&mut self, rows: &mut Vec<R>) -> Result<(), RecordWriteError> {
+        if rows.is_empty() {
+            return Ok(());
         }
-        Ok(())
+        let next = self
+            .spare_buffer()
+            .unwrap_or_else(|| Vec::with_capacity(rows.len()));
+        let full = std::mem::replace(rows, next);
+        self.send(full)
     }
 
     fn finish(&mut self) -> Result<(), RecordWriteError> {
-        let written = if self.batches.is_some() {
-            self.send_pending()
-        } else {
-            Ok(())
+        // A file no row reached still gets its footer, from here.
+        let unstarted = self.unstarted.get_mut().ok().and_then(Option::take);
+        let closed_unstarted = match unstarted {
+            Some(writer) => writer
+                .close()
+                .map(drop)
+                .map_err(|e| RecordWriteError::new(&self.path, e)),
+            None => Ok(()),
         };
-        let closed = self.join_writer();
-        written.and(closed)
+        let joined = self.join_writer();
+        closed_unstarted.and(joined)
     }
 }
 

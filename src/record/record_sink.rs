@@ -56,6 +56,14 @@ pub trait RecordSink<R>: Send + Sync {
     /// Appends `rows`.
     fn write(&mut self, rows: &[R]) -> Result<(), RecordWriteError>;
 
+    /// Appends `rows`, which the sink may take instead of copying (a Parquet sink hands
+    /// them to its writer thread); `rows` is left empty, possibly another buffer.
+    fn write_owned(&mut self, rows: &mut Vec<R>) -> Result<(), RecordWriteError> {
+        self.write(rows)?;
+        rows.clear();
+        Ok(())
+    }
+
     /// Writes everything buffered and closes the file (for Parquet, the footer that
     /// makes it readable). Later calls do nothing.
     fn finish(&mut self) -> Result<(), RecordWriteError>;

@@ -121,7 +121,7 @@ pub fn record_trajectory(
         ));
         return;
     }
-    if let Err(e) = writer.sink.write(&writer.rows) {
+    if let Err(e) = writer.sink.write_owned(&mut writer.rows) {
         failure.fail(e.to_string());
     }
 }
