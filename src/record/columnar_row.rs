@@ -26,8 +26,12 @@ pub trait ColumnarRow: Sized {
     /// Rows back from a batch read from a file; the error names the column at fault.
     fn from_batch(batch: &RecordBatch) -> Result<Vec<Self>, String>;
 
-    /// Sets the encodings that fit this row type's columns.
-    fn column_encodings(builder: WriterPropertiesBuilder) -> WriterPropertiesBuilder;
+    /// Sets the encodings that fit this row type's columns; `first` is the file's first
+    /// batch (empty for a file without rows), for choices made by measurement.
+    fn column_encodings(
+        builder: WriterPropertiesBuilder,
+        first: &RecordBatch,
+    ) -> WriterPropertiesBuilder;
 }
 
 /// Column buffers of a row type `R`, filled a slice of rows at a time.
@@ -84,34 +88,40 @@ pub(super) fn string_dictionary() -> DataType {
     DataType::Dictionary(Box::new(DataType::Int32), Box::new(DataType::Utf8))
 }
 
-/// Floats that change smoothly from row to row compress far better when their bytes are
-/// split into streams (exponents together, mantissas together) than as a dictionary;
-/// integer ids that count up are nearly free as deltas.
-///
-/// The split float columns keep no min/max statistics: a query filters a trajectory by
-/// `t` and `robot`, which keep theirs, and computing them for every state value cost a
-/// tenth of the writer thread's time.
+/// Float columns get `floats`' encodings (plain or byte-stream split, see
+/// [`smaller_float_encoding`](super::float_encoding::smaller_float_encoding)), not a
+/// dictionary, and no min/max statistics: a query filters a trajectory by `t` and
+/// `robot`, which keep theirs, and computing them for every state value cost a tenth of
+/// the writer thread's time. Integer ids that count up are nearly free as deltas.
 pub(super) fn set_encodings(
     mut builder: WriterPropertiesBuilder,
-    byte_stream_split: &[&str],
+    floats: &[(&str, Encoding)],
     delta: &[&str],
 ) -> WriterPropertiesBuilder {
-    for (names, encoding) in [
-        (byte_stream_split, Encoding::BYTE_STREAM_SPLIT),
-        (delta, Encoding::DELTA_BINARY_PACKED),
-    ] {
-        for name in names {
-            let path = ColumnPath::from(*name);
-            builder = builder
-                .set_column_dictionary_enabled(path.clone(), false)
-                .set_column_encoding(path, encoding);
-        }
+    for &(name, encoding) in floats {
+        let path = ColumnPath::from(name);
+        builder = builder
+            .set_column_dictionary_enabled(path.clone(), false)
+            .set_column_encoding(path.clone(), encoding)
+            .set_column_statistics_enabled(path, EnabledStatistics::None);
     }
-    for name in byte_stream_split {
-        builder =
-            builder.set_column_statistics_enabled(ColumnPath::from(*name), EnabledStatistics::None);
+    for name in delta {
+        let path = ColumnPath::from(*name);
+        builder = builder
+            .set_column_dictionary_enabled(path.clone(), false)
+            .set_column_encoding(path, Encoding::DELTA_BINARY_PACKED);
     }
     builder
+}
+
+/// The valid values of the float column `name` of `batch` (none when it has no such
+/// column).
+pub(super) fn valid_f64_values(batch: &RecordBatch, name: &str) -> Vec<f64> {
+    batch
+        .column_by_name(name)
+        .and_then(|column| column.as_primitive_opt::<Float64Type>())
+        .map(|values| values.iter().flatten().collect())
+        .unwrap_or_default()
 }
 
 /// Typed access to a batch's columns by name, with errors naming the column.

@@ -93,7 +93,10 @@ impl ColumnarRow for EventRow {
             .collect())
     }
 
-    fn column_encodings(builder: WriterPropertiesBuilder) -> WriterPropertiesBuilder {
+    fn column_encodings(
+        builder: WriterPropertiesBuilder,
+        _first: &RecordBatch,
+    ) -> WriterPropertiesBuilder {
         // A few rows per collision: the defaults (dictionary, falling back to plain) are
         // as good as any.
         builder

@@ -8,6 +8,8 @@ mod csv_sink;
 mod event_columns;
 mod event_log;
 mod event_row;
+#[cfg(feature = "parquet")]
+mod float_encoding;
 mod gap_monitor;
 #[cfg(feature = "parquet")]
 mod parquet_sink;

@@ -11,6 +11,7 @@ use std::sync::Mutex;
 use std::sync::mpsc::{Receiver, SyncSender, sync_channel};
 use std::thread::JoinHandle;
 
+use arrow_array::RecordBatch;
 use parquet::arrow::ArrowWriter;
 use parquet::basic::Compression;
 use parquet::file::metadata::KeyValue;
@@ -34,10 +35,10 @@ type Columns<R> = <R as ColumnarRow>::Columns;
 /// A Parquet file of `R` rows.
 pub struct ParquetSink<R: RecordRow> {
     path: PathBuf,
-    /// The file's writer until the first rows arrive: the queue to the writer thread is
-    /// sized by how many rows a write brings. (In a mutex only because sinks are shared
-    /// resources, which must be `Sync`.)
-    unstarted: Mutex<Option<ArrowWriter<File>>>,
+    /// The file until the first rows arrive: the queue to the writer thread is sized by
+    /// how many rows a write brings. (In a mutex only because sinks are shared resources,
+    /// which must be `Sync`.)
+    unstarted: Mutex<Option<UnopenedWriter>>,
     frames: Option<SyncSender<Vec<R>>>,
     /// Row buffers the writer thread has emptied, for reuse: a buffer that keeps its
     /// pages costs no page faults and no growth copies when it is filled again.
@@ -45,16 +46,15 @@ pub struct ParquetSink<R: RecordRow> {
     writer: Option<JoinHandle<Result<(), String>>>,
 }
 
-impl<R: RecordRow> ParquetSink<R> {
-    /// Creates `path`; `metadata` goes into the file's key-value metadata.
-    pub fn create(path: &Path, metadata: &RecordMetadata) -> Result<Self, RecordWriteError> {
-        let error = |e: &dyn std::fmt::Display| RecordWriteError::new(path, e);
-        let file = File::create(path).map_err(|e| error(&e))?;
-        let key_values = metadata
-            .pairs()
-            .into_iter()
-            .map(|(key, value)| KeyValue::new(key.to_string(), value))
-            .collect();
+/// A created file and its metadata, whose Parquet writer is opened with the first batch:
+/// some column encodings are chosen by measuring it.
+struct UnopenedWriter {
+    file: File,
+    key_values: Vec<KeyValue>,
+}
+
+impl UnopenedWriter {
+    fn open<R: RecordRow>(self, first: &RecordBatch) -> Result<ArrowWriter<File>, String> {
         let properties = R::column_encodings(
             WriterProperties::builder()
                 // Snappy, chosen by measurement (README, Parquet output): recording every
@@ -63,14 +63,26 @@ impl<R: RecordRow> ParquetSink<R> {
                 // zstd level -3 was no faster than level 1 and larger.
                 .set_compression(Compression::SNAPPY)
                 .set_max_row_group_row_count(Some(ROW_GROUP_ROWS))
-                .set_key_value_metadata(Some(key_values)),
+                .set_key_value_metadata(Some(self.key_values)),
+            first,
         )
         .build();
-        let writer =
-            ArrowWriter::try_new(file, R::schema(), Some(properties)).map_err(|e| error(&e))?;
+        ArrowWriter::try_new(self.file, R::schema(), Some(properties)).map_err(|e| e.to_string())
+    }
+}
+
+impl<R: RecordRow> ParquetSink<R> {
+    /// Creates `path`; `metadata` goes into the file's key-value metadata.
+    pub fn create(path: &Path, metadata: &RecordMetadata) -> Result<Self, RecordWriteError> {
+        let file = File::create(path).map_err(|e| RecordWriteError::new(path, e))?;
+        let key_values = metadata
+            .pairs()
+            .into_iter()
+            .map(|(key, value)| KeyValue::new(key.to_string(), value))
+            .collect();
         Ok(Self {
             path: path.to_path_buf(),
-            unstarted: Mutex::new(Some(writer)),
+            unstarted: Mutex::new(Some(UnopenedWriter { file, key_values })),
             frames: None,
             spare: Mutex::new(None),
             writer: None,
@@ -80,7 +92,7 @@ impl<R: RecordRow> ParquetSink<R> {
     /// Starts the writer thread, with a queue of about [`QUEUED_ROWS`] rows in writes of
     /// `rows_per_write`.
     fn start(&mut self, rows_per_write: usize) -> Result<(), RecordWriteError> {
-        let Some(mut writer) = self.unstarted.get_mut().ok().and_then(Option::take) else {
+        let Some(unopened) = self.unstarted.get_mut().ok().and_then(Option::take) else {
             return Ok(());
         };
         let queued = (QUEUED_ROWS / rows_per_write.max(1)).max(1);
@@ -91,9 +103,16 @@ impl<R: RecordRow> ParquetSink<R> {
         let thread = std::thread::Builder::new()
             .name(format!("{}-parquet", R::STEM))
             .spawn(move || {
+                let mut unopened = Some(unopened);
+                let mut writer: Option<ArrowWriter<File>> = None;
                 let mut columns = Columns::<R>::with_capacity(BATCH_ROWS);
                 let mut write_batch = |columns: Columns<R>| -> Result<Columns<R>, String> {
                     let batch = columns.into_batch().map_err(|e| e.to_string())?;
+                    let writer = match (&mut writer, unopened.take()) {
+                        (Some(writer), _) => writer,
+                        (None, Some(unopened)) => writer.insert(unopened.open::<R>(&batch)?),
+                        (None, None) => return Err("the writer was not opened".to_string()),
+                    };
                     writer.write(&batch).map_err(|e| e.to_string())?;
                     Ok(Columns::<R>::reclaim(batch)
                         .unwrap_or_else(|| Columns::<R>::with_capacity(BATCH_ROWS)))
@@ -111,7 +130,10 @@ impl<R: RecordRow> ParquetSink<R> {
                 if !columns.is_empty() {
                     write_batch(columns)?;
                 }
-                writer.close().map(drop).map_err(|e| e.to_string())
+                match writer {
+                    Some(writer) => writer.close().map(drop).map_err(|e| e.to_string()),
+                    None => Err("no rows reached the writer".to_string()),
+                }
             })
             .map_err(|e| RecordWriteError::new(&self.path, e))?;
         self.frames = Some(frames);
@@ -180,9 +202,9 @@ impl<R: RecordRow> RecordSink<R> for ParquetSink<R> {
         // A file no row reached still gets its footer, from here.
         let unstarted = self.unstarted.get_mut().ok().and_then(Option::take);
         let closed_unstarted = match unstarted {
-            Some(writer) => writer
-                .close()
-                .map(drop)
+            Some(unopened) => unopened
+                .open::<R>(&RecordBatch::new_empty(R::schema()))
+                .and_then(|writer| writer.close().map(drop).map_err(|e| e.to_string()))
                 .map_err(|e| RecordWriteError::new(&self.path, e)),
             None => Ok(()),
         };

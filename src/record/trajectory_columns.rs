@@ -10,7 +10,9 @@ use parquet::file::properties::WriterPropertiesBuilder;
 
 use super::columnar_row::{
     BatchColumns, ColumnBuffers, ColumnarRow, reclaim_values, schema_of, set_encodings,
+    valid_f64_values,
 };
+use super::float_encoding::smaller_float_encoding;
 use super::trajectory_row::TrajectoryRow;
 
 /// Trajectory rows as the buffers of their columns: the float columns in file order
@@ -152,14 +154,15 @@ impl ColumnarRow for TrajectoryRow {
             .collect())
     }
 
-    fn column_encodings(builder: WriterPropertiesBuilder) -> WriterPropertiesBuilder {
+    fn column_encodings(
+        builder: WriterPropertiesBuilder,
+        first: &RecordBatch,
+    ) -> WriterPropertiesBuilder {
         // `t` repeats for every robot of a frame and `obstacle` takes few values: both
         // keep the default dictionary.
-        set_encodings(
-            builder,
-            &["x", "y", "vx", "vy", "ux", "uy", "gap"],
-            &["robot"],
-        )
+        let floats = ["x", "y", "vx", "vy", "ux", "uy", "gap"]
+            .map(|name| (name, smaller_float_encoding(&valid_f64_values(first, name))));
+        set_encodings(builder, &floats, &["robot"])
     }
 }
 
