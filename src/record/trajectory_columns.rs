@@ -15,6 +15,9 @@ use super::columnar_row::{
 use super::float_encoding::smaller_float_encoding;
 use super::trajectory_row::TrajectoryRow;
 
+/// Rows appended a pass per column at a time: 20 kB of rows.
+const APPEND_BLOCK_ROWS: usize = 256;
+
 /// Trajectory rows as the buffers of their columns: the float columns in file order
 /// (`t`, `x`, `y`, `vx`, `vy`, `ux`, `uy`), ids, and the nullable pair with validity bits.
 pub struct TrajectoryColumns {
@@ -39,24 +42,27 @@ impl ColumnBuffers<TrajectoryRow> for TrajectoryColumns {
     }
 
     fn append(&mut self, rows: &[TrajectoryRow]) {
-        // A pass per column: each is a tight loop over rows the simulation has just
-        // written, still in cache, where one pass feeding ten columns was twice as slow.
+        // A pass per column over blocks of rows small enough to stay in the first-level
+        // cache across the twelve passes: tight loops that read cached rows, where one
+        // pass feeding every column, or passes over the whole step, were slower.
         let [t, x, y, vx, vy, ux, uy] = &mut self.floats;
-        t.extend(rows.iter().map(|r| r.t));
-        x.extend(rows.iter().map(|r| r.x));
-        y.extend(rows.iter().map(|r| r.y));
-        vx.extend(rows.iter().map(|r| r.vx));
-        vy.extend(rows.iter().map(|r| r.vy));
-        ux.extend(rows.iter().map(|r| r.ux));
-        uy.extend(rows.iter().map(|r| r.uy));
-        self.robot.extend(rows.iter().map(|r| r.robot));
-        self.gap
-            .extend(rows.iter().map(|r| r.gap.unwrap_or_default()));
-        self.gap_valid.extend(rows.iter().map(|r| r.gap.is_some()));
-        self.obstacle
-            .extend(rows.iter().map(|r| r.obstacle.unwrap_or_default()));
-        self.obstacle_valid
-            .extend(rows.iter().map(|r| r.obstacle.is_some()));
+        for block in rows.chunks(APPEND_BLOCK_ROWS) {
+            t.extend(block.iter().map(|r| r.t));
+            x.extend(block.iter().map(|r| r.x));
+            y.extend(block.iter().map(|r| r.y));
+            vx.extend(block.iter().map(|r| r.vx));
+            vy.extend(block.iter().map(|r| r.vy));
+            ux.extend(block.iter().map(|r| r.ux));
+            uy.extend(block.iter().map(|r| r.uy));
+            self.robot.extend(block.iter().map(|r| r.robot));
+            self.gap
+                .extend(block.iter().map(|r| r.gap.unwrap_or_default()));
+            self.gap_valid.extend(block.iter().map(|r| r.gap.is_some()));
+            self.obstacle
+                .extend(block.iter().map(|r| r.obstacle.unwrap_or_default()));
+            self.obstacle_valid
+                .extend(block.iter().map(|r| r.obstacle.is_some()));
+        }
     }
 
     fn len(&self) -> usize {
