@@ -14,27 +14,13 @@ use super::record_format::RecordFormat;
 use super::record_sink::{RecordMetadata, RecordSink, RecordWriteError, create_sink};
 use super::trajectory_row::TrajectoryRow;
 
-/// The open trajectory file, and a buffer that puts rows in robot-id order (robot ids
-/// are `0..robots`, so every slot is filled).
+/// The open trajectory file, and the buffer a record step's rows are gathered in, in
+/// robot-id order.
 #[derive(Resource)]
 pub struct TrajectoryWriter {
     sink: Box<dyn RecordSink<TrajectoryRow>>,
     rows: Vec<TrajectoryRow>,
 }
-
-/// A slot of the id-order buffer before its robot fills it.
-const UNFILLED: TrajectoryRow = TrajectoryRow {
-    t: 0.0,
-    robot: 0,
-    x: 0.0,
-    y: 0.0,
-    vx: 0.0,
-    vy: 0.0,
-    ux: 0.0,
-    uy: 0.0,
-    gap: None,
-    obstacle: None,
-};
 
 impl TrajectoryWriter {
     /// Creates `dir/trajectory.<format>`.
@@ -90,25 +76,30 @@ pub fn record_trajectory(
     let t = step_time(clock.step, clock.dt);
     let writer = &mut *writer;
     writer.rows.clear();
-    writer.rows.resize(robots.iter().len(), UNFILLED);
-    for (robot, k, percept, force) in &robots {
-        let closest = percept.closest_obstacle();
-        let u = force.force / model.mass;
-        writer.rows[robot.id as usize] = TrajectoryRow {
-            t,
-            robot: robot.id,
-            x: k.position.x,
-            y: k.position.y,
-            vx: k.velocity.x,
-            vy: k.velocity.y,
-            ux: u.x,
-            uy: u.y,
-            gap: closest.map(|c| c.gap),
-            obstacle: closest.and_then(|c| match c.source {
-                ContactSource::Obstacle(i) => Some(i),
-                ContactSource::Robot(_) => None,
-            }),
-        };
+    writer
+        .rows
+        .extend(robots.iter().map(|(robot, k, percept, force)| {
+            let closest = percept.closest_obstacle();
+            let u = force.force / model.mass;
+            TrajectoryRow {
+                t,
+                robot: robot.id,
+                x: k.position.x,
+                y: k.position.y,
+                vx: k.velocity.x,
+                vy: k.velocity.y,
+                ux: u.x,
+                uy: u.y,
+                gap: closest.map(|c| c.gap),
+                obstacle: closest.and_then(|c| match c.source {
+                    ContactSource::Obstacle(i) => Some(i),
+                    ContactSource::Robot(_) => None,
+                }),
+            }
+        }));
+    // Robots are usually visited in id order; the record is always in it.
+    if !writer.rows.is_sorted_by_key(|row| row.robot) {
+        writer.rows.sort_unstable_by_key(|row| row.robot);
     }
     if let Some((row, what)) = writer
         .rows
