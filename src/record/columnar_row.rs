@@ -91,7 +91,7 @@ pub(super) fn string_dictionary() -> DataType {
 /// Float columns get `floats`' encodings (plain or byte-stream split, see
 /// [`smaller_float_encoding`](super::float_encoding::smaller_float_encoding)), not a
 /// dictionary, and no min/max statistics: a query filters a trajectory by `t` and
-/// `robot`, which keep theirs, and computing them for every state value cost a tenth of
+/// `robot`, which keep theirs, and computing them for every state value cost about 5% of
 /// the writer thread's time. Integer ids that count up are nearly free as deltas.
 pub(super) fn set_encodings(
     mut builder: WriterPropertiesBuilder,
