@@ -30,6 +30,11 @@ const BATCH_ROWS: usize = 1 << 16;
 /// Rows that may wait for the writer thread before the simulation waits for it.
 const QUEUED_ROWS: usize = 2 * BATCH_ROWS;
 
+/// Writes of fewer rows (events, small swarms) are gathered into one buffer of at least
+/// this many before it goes to the writer thread, so that the queue, sized by the first
+/// buffer sent, stays within a few [`QUEUED_ROWS`] and few buffers cross threads.
+const MIN_SEND_ROWS: usize = 1 << 12;
+
 type Columns<R> = <R as ColumnarRow>::Columns;
 
 /// A Parquet file of `R` rows.
@@ -44,6 +49,8 @@ pub struct ParquetSink<R: RecordRow> {
     /// pages costs no page faults and no growth copies when it is filled again.
     spare: Mutex<Option<Receiver<Vec<R>>>>,
     writer: Option<JoinHandle<Result<(), String>>>,
+    /// Rows of small writes, gathered until there are [`MIN_SEND_ROWS`].
+    pending: Vec<R>,
 }
 
 /// A created file and its metadata, whose Parquet writer is opened with the first batch:
@@ -86,6 +93,7 @@ impl<R: RecordRow> ParquetSink<R> {
             frames: None,
             spare: Mutex::new(None),
             writer: None,
+            pending: Vec::new(),
         })
     }
 
@@ -157,6 +165,16 @@ impl<R: RecordRow> ParquetSink<R> {
         Ok(())
     }
 
+    /// Sends the gathered rows of small writes, if any.
+    fn send_pending(&mut self) -> Result<(), RecordWriteError> {
+        if self.pending.is_empty() {
+            return Ok(());
+        }
+        let next = self.spare_buffer().unwrap_or_default();
+        let pending = std::mem::replace(&mut self.pending, next);
+        self.send(pending)
+    }
+
     /// An emptied row buffer back from the writer thread, if one is waiting.
     fn spare_buffer(&mut self) -> Option<Vec<R>> {
         let spare = self.spare.get_mut().ok()?.as_ref()?;
@@ -179,16 +197,18 @@ impl<R: RecordRow> ParquetSink<R> {
 
 impl<R: RecordRow> RecordSink<R> for ParquetSink<R> {
     fn write(&mut self, rows: &[R]) -> Result<(), RecordWriteError> {
-        if rows.is_empty() {
-            return Ok(());
+        self.pending.extend_from_slice(rows);
+        if self.pending.len() >= MIN_SEND_ROWS {
+            self.send_pending()?;
         }
-        let mut buffer = self.spare_buffer().unwrap_or_default();
-        buffer.extend_from_slice(rows);
-        self.send(buffer)
+        Ok(())
     }
 
     fn write_owned(&mut self, rows: &mut Vec<R>) -> Result<(), RecordWriteError> {
-        if rows.is_empty() {
+        // Rows stay in order: behind gathered ones, or too few, they are gathered too.
+        if !self.pending.is_empty() || rows.len() < MIN_SEND_ROWS {
+            self.write(rows)?;
+            rows.clear();
             return Ok(());
         }
         let next = self
@@ -199,6 +219,7 @@ impl<R: RecordRow> RecordSink<R> for ParquetSink<R> {
     }
 
     fn finish(&mut self) -> Result<(), RecordWriteError> {
+        let sent = self.send_pending();
         // A file no row reached still gets its footer, from here.
         let unstarted = self.unstarted.get_mut().ok().and_then(Option::take);
         let closed_unstarted = match unstarted {
@@ -209,7 +230,7 @@ impl<R: RecordRow> RecordSink<R> for ParquetSink<R> {
             None => Ok(()),
         };
         let joined = self.join_writer();
-        closed_unstarted.and(joined)
+        sent.and(closed_unstarted).and(joined)
     }
 }
 
@@ -218,5 +239,79 @@ impl<R: RecordRow> Drop for ParquetSink<R> {
         // A run that stops early still leaves a readable file of what it recorded,
         // closed with its footer; there is no one left to report an error to.
         let _ = self.finish();
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::record::{RecordFormat, RecordReader, TrajectoryRow};
+
+    fn rows(from: u32, count: u32) -> Vec<TrajectoryRow> {
+        (from..from + count)
+            .map(|i| TrajectoryRow {
+                t: f64::from(i) * 0.01,
+                robot: i,
+                x: f64::from(i).sqrt(),
+                y: 0.5,
+                vx: 0.1,
+                vy: 0.0,
+                ux: 0.0,
+                uy: -f64::from(i),
+                gap: i.is_multiple_of(7).then_some(0.25),
+                obstacle: i.is_multiple_of(3).then_some(i),
+            })
+            .collect()
+    }
+
+    fn metadata() -> RecordMetadata {
+        RecordMetadata {
+            scenario: "sink-test".to_string(),
+            seed: 3,
+            swarmsim_version: "test".to_string(),
+        }
+    }
+
+    fn read_back(path: &Path) -> Vec<TrajectoryRow> {
+        RecordReader::<TrajectoryRow>::open(path, RecordFormat::Parquet)
+            .expect("the file opens")
+            .map(|row| row.expect("every row reads").1)
+            .collect()
+    }
+
+    #[test]
+    fn small_gathered_and_large_handed_over_writes_keep_their_order() {
+        let dir = tempfile::tempdir().expect("a temporary directory");
+        let path = dir.path().join("trajectory.parquet");
+        let mut sink = ParquetSink::<TrajectoryRow>::create(&path, &metadata()).expect("created");
+        let mut expected = Vec::new();
+        let mut next = 0;
+        // Small writes gather, a large one behind them is gathered too, a large one on
+        // its own is handed over, and a small one after it gathers again.
+        for (count, owned) in [(3, false), (5000, true), (10, true), (7000, false)]
+            .into_iter()
+            .chain([(70_000, true), (9, true), (1, false)])
+        {
+            let mut part = rows(next, count);
+            next += count;
+            expected.extend_from_slice(&part);
+            if owned {
+                sink.write_owned(&mut part).expect("written");
+                assert!(part.is_empty());
+            } else {
+                sink.write(&part).expect("written");
+            }
+        }
+        sink.finish().expect("closed");
+        assert_eq!(read_back(&path), expected);
+    }
+
+    #[test]
+    fn a_sink_without_rows_still_writes_a_readable_file() {
+        let dir = tempfile::tempdir().expect("a temporary directory");
+        let path = dir.path().join("empty.parquet");
+        let sink = ParquetSink::<TrajectoryRow>::create(&path, &metadata()).expect("created");
+        drop(sink);
+        assert!(read_back(&path).is_empty());
     }
 }
