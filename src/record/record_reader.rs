@@ -68,7 +68,15 @@ pub struct RecordReader<R> {
     path: PathBuf,
     source: Source,
     /// Rows of the Parquet batch being handed out, and the number of the next one.
+    #[cfg_attr(
+        not(feature = "parquet"),
+        expect(dead_code, reason = "only Parquet files are read in batches")
+    )]
     decoded: std::vec::IntoIter<R>,
+    #[cfg_attr(
+        not(feature = "parquet"),
+        expect(dead_code, reason = "only Parquet files are read in batches")
+    )]
     next_row: u64,
 }
 
