@@ -35,7 +35,7 @@ pub trait ColumnarRow: Sized {
 }
 
 /// Column buffers of a row type `R`, filled a slice of rows at a time.
-pub trait ColumnBuffers<R>: Send + Sync + 'static {
+pub trait ColumnBuffers<R>: Sized + Send + Sync + 'static {
     /// Empty buffers with room for `rows` rows.
     fn with_capacity(rows: usize) -> Self;
 
@@ -55,9 +55,7 @@ pub trait ColumnBuffers<R>: Send + Sync + 'static {
 
     /// The value buffers of a written `batch` back, empty, for the next rows; `None` when
     /// they are still shared and cannot be.
-    fn reclaim(batch: RecordBatch) -> Option<Self>
-    where
-        Self: Sized;
+    fn reclaim(batch: RecordBatch) -> Option<Self>;
 }
 
 /// The values of a primitive column that nothing else holds, back as an empty vector that
@@ -117,9 +115,8 @@ pub(super) fn set_encodings(
 /// The valid values of the float column `name` of `batch` (none when it has no such
 /// column).
 pub(super) fn valid_f64_values(batch: &RecordBatch, name: &str) -> Vec<f64> {
-    batch
-        .column_by_name(name)
-        .and_then(|column| column.as_primitive_opt::<Float64Type>())
+    BatchColumns::new(batch)
+        .f64(name, false)
         .map(|values| values.iter().flatten().collect())
         .unwrap_or_default()
 }
@@ -154,12 +151,7 @@ impl<'a> BatchColumns<'a> {
         name: &str,
         required: bool,
     ) -> Result<&'a arrow_array::Float64Array, String> {
-        let array = self.column(name)?;
-        let values = array
-            .as_primitive_opt::<Float64Type>()
-            .ok_or_else(|| Self::wrong_type(name, array, "double"))?;
-        Self::check_nulls(name, values, required)?;
-        Ok(values)
+        self.primitive::<Float64Type>(name, required, "double")
     }
 
     /// A `u32` column; `required` rejects nulls.
@@ -168,10 +160,19 @@ impl<'a> BatchColumns<'a> {
         name: &str,
         required: bool,
     ) -> Result<&'a arrow_array::UInt32Array, String> {
+        self.primitive::<UInt32Type>(name, required, "uint32")
+    }
+
+    fn primitive<T: arrow_array::ArrowPrimitiveType>(
+        &self,
+        name: &str,
+        required: bool,
+        expected: &str,
+    ) -> Result<&'a arrow_array::PrimitiveArray<T>, String> {
         let array = self.column(name)?;
         let values = array
-            .as_primitive_opt::<UInt32Type>()
-            .ok_or_else(|| Self::wrong_type(name, array, "uint32"))?;
+            .as_primitive_opt::<T>()
+            .ok_or_else(|| Self::wrong_type(name, array, expected))?;
         Self::check_nulls(name, values, required)?;
         Ok(values)
     }
