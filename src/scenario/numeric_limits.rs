@@ -8,6 +8,12 @@ pub const MAX_COORDINATE: f64 = 1e9;
 /// Largest allowed length (m): radii, semi-axes, sensing range, spacings, gaps.
 pub const MAX_LENGTH: f64 = 1e6;
 
+/// Most beams a ray sensor may have: ten per degree is far finer than any range sensor.
+pub const MAX_RAYS: u32 = 36_000;
+
+/// Longest latency (steps): each robot keeps this many percepts.
+pub const MAX_LATENCY_STEPS: usize = 10_000;
+
 /// Largest allowed speed (m/s): `v_des`, initial velocities, speed limits.
 pub const MAX_SPEED: f64 = 1e6;
 

@@ -15,6 +15,7 @@ mod campaign_sweep;
 mod checkpoint;
 mod collider_containment;
 mod collision_detection;
+mod coordinate_bounds;
 mod determinism;
 mod expect_cli;
 mod expect_junit;
