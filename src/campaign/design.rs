@@ -81,7 +81,10 @@ fn sampled_columns(axes: &[Axis], design: DesignKind, seed: u64) -> Vec<Vec<f64>
                         .map(|s| (s as f64 + rng.random::<f64>()) / samples as f64)
                         .collect()
                 }
-                _ => (0..samples).map(|_| rng.random::<f64>()).collect(),
+                DesignKind::Random => (0..samples).map(|_| rng.random::<f64>()).collect(),
+                DesignKind::Grid => {
+                    unreachable!("the campaign loader refuses sampled axes in a grid design")
+                }
             };
             fractions
                 .into_iter()

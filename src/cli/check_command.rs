@@ -3,7 +3,7 @@
 use std::fmt::Write as _;
 
 use crate::scenario::{ScenarioOverrides, load_scenario};
-use crate::theory::CheckReport;
+use crate::theory::{ArenaCheck, CheckReport};
 
 /// Arguments of `swarmsim check`.
 #[derive(clap::Args, Debug, Clone)]
@@ -67,8 +67,52 @@ fn yes_no(ok: bool) -> &'static str {
     if ok { "yes" } else { "NO" }
 }
 
-/// The human-readable table: one row per quantity, naming the equation it comes from.
+/// The human-readable table: one row per quantity, naming the equation it comes from,
+/// then the sensed obstacle pairs, the arena and the warnings.
 pub fn check_table(report: &CheckReport) -> String {
+    let rows = quantity_rows(report);
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        "swarmsim check: {} ({} law; k = {}, k_R = {}, p = {}, dc = {} m, r = {} m, |v_des| = {} m/s)",
+        report.scenario,
+        report.force_law,
+        report.k,
+        report.k_r,
+        report.p,
+        report.sensing_range,
+        report.robot_radius,
+        report.v_des
+    );
+    let widths = rows
+        .iter()
+        .fold((8, 5), |(a, b), r| (a.max(r.0.len()), b.max(r.1.len())));
+    let _ = writeln!(
+        out,
+        "{:<w0$}  {:<w1$}  from",
+        "quantity",
+        "value",
+        w0 = widths.0,
+        w1 = widths.1
+    );
+    for (name, value, source) in &rows {
+        let _ = writeln!(
+            out,
+            "{name:<w0$}  {value:<w1$}  {source}",
+            w0 = widths.0,
+            w1 = widths.1
+        );
+    }
+    write_obstacle_pairs(&mut out, report);
+    if let Some(arena) = &report.arena {
+        write_arena(&mut out, arena);
+    }
+    write_warnings(&mut out, report);
+    out
+}
+
+/// `(quantity, value, source)` for every bound and check the report holds.
+fn quantity_rows(report: &CheckReport) -> Vec<(String, String, String)> {
     let mut rows: Vec<(String, String, String)> = Vec::new();
     let mut row =
         |name: &str, value: String, source: &str| rows.push((name.into(), value, source.into()));
@@ -182,39 +226,11 @@ pub fn check_table(report: &CheckReport) -> String {
             "Eq. (26) with every gap reported that much too large",
         );
     }
+    rows
+}
 
-    let mut out = String::new();
-    let _ = writeln!(
-        out,
-        "swarmsim check: {} ({} law; k = {}, k_R = {}, p = {}, dc = {} m, r = {} m, |v_des| = {} m/s)",
-        report.scenario,
-        report.force_law,
-        report.k,
-        report.k_r,
-        report.p,
-        report.sensing_range,
-        report.robot_radius,
-        report.v_des
-    );
-    let widths = rows
-        .iter()
-        .fold((8, 5), |(a, b), r| (a.max(r.0.len()), b.max(r.1.len())));
-    let _ = writeln!(
-        out,
-        "{:<w0$}  {:<w1$}  from",
-        "quantity",
-        "value",
-        w0 = widths.0,
-        w1 = widths.1
-    );
-    for (name, value, source) in &rows {
-        let _ = writeln!(
-            out,
-            "{name:<w0$}  {value:<w1$}  {source}",
-            w0 = widths.0,
-            w1 = widths.1
-        );
-    }
+/// The obstacle pairs sensed together, with their own bound on `p`.
+fn write_obstacle_pairs(out: &mut String, report: &CheckReport) {
     if !report.obstacle_pairs.is_empty() {
         let _ = writeln!(out, "\nobstacle pairs sensed together (gap <= 2 (r + dc)):");
         for b in &report.obstacle_pairs {
@@ -231,46 +247,47 @@ pub fn check_table(report: &CheckReport) -> String {
             );
         }
     }
-    if let Some(arena) = &report.arena {
+}
+
+/// The arena's facing walls and its corners.
+fn write_arena(out: &mut String, arena: &ArenaCheck) {
+    let _ = writeln!(
+        out,
+        "\narena walls facing each other (Theorem 5.1 at g/2 - r):"
+    );
+    for f in &arena.facing_walls {
         let _ = writeln!(
             out,
-            "\narena walls facing each other (Theorem 5.1 at g/2 - r):"
+            "  {}-{}: g = {:.6} m, delta_s = {:.6} m, p max = {}, p ok: {}",
+            f.walls[0],
+            f.walls[1],
+            f.gap,
+            f.delta_s,
+            bound(f.p_max),
+            yes_no(f.p_ok)
         );
-        for f in &arena.facing_walls {
-            let _ = writeln!(
-                out,
-                "  {}-{}: g = {:.6} m, delta_s = {:.6} m, p max = {}, p ok: {}",
-                f.walls[0],
-                f.walls[1],
-                f.gap,
-                f.delta_s,
-                bound(f.p_max),
-                yes_no(f.p_ok)
-            );
-        }
-        let _ = writeln!(
-            out,
-            "arena corners (walls touch: Assumption 2.4 and Theorem 5.1 do not apply):"
-        );
-        for c in &arena.corners {
-            let rest = match (c.rest_gap, c.rest_position) {
-                (Some(gap), Some([x, y])) => format!(
-                    "v_des points into it: rest on the bisector at gap {gap:.6} m to both walls, centre [{x:.6}, {y:.6}]"
-                ),
-                _ => "v_des does not point into it: no rest point there".to_string(),
-            };
-            let _ = writeln!(
-                out,
-                "  {} [{}, {}] (walls {}-{}, {} deg): {rest}",
-                c.corner,
-                c.position[0],
-                c.position[1],
-                c.walls[0],
-                c.walls[1],
-                c.interior_angle_deg
-            );
-        }
     }
+    let _ = writeln!(
+        out,
+        "arena corners (walls touch: Assumption 2.4 and Theorem 5.1 do not apply):"
+    );
+    for c in &arena.corners {
+        let rest = match (c.rest_gap, c.rest_position) {
+            (Some(gap), Some([x, y])) => format!(
+                "v_des points into it: rest on the bisector at gap {gap:.6} m to both walls, centre [{x:.6}, {y:.6}]"
+            ),
+            _ => "v_des does not point into it: no rest point there".to_string(),
+        };
+        let _ = writeln!(
+            out,
+            "  {} [{}, {}] (walls {}-{}, {} deg): {rest}",
+            c.corner, c.position[0], c.position[1], c.walls[0], c.walls[1], c.interior_angle_deg
+        );
+    }
+}
+
+/// The warnings and any failed preconditions.
+fn write_warnings(out: &mut String, report: &CheckReport) {
     if report.warnings.is_empty() {
         let _ = writeln!(out, "\nno warnings");
     } else {
@@ -286,5 +303,4 @@ pub fn check_table(report: &CheckReport) -> String {
             report.preconditions_failed.join(", ")
         );
     }
-    out
 }

@@ -1,12 +1,12 @@
 //! The paper's controller's set-up: its law in Control, the actuator limits in Actuate.
 
 use bevy_ecs::prelude::IntoScheduleConfigs;
-use swarmsim_api::config_checks::{check_keys, table};
 use swarmsim_api::{ActuateSystems, Plugin, PluginContext, PluginError, StepSystems};
 
 use super::actuator_limits::ActuatorLimits;
 use super::control_systems::{PaperControl, accumulate_paper_control, saturate_forces};
 use super::paper_controller::PaperController;
+use crate::model::{core_stage_identity, refuse_stage_keys};
 use crate::scenario::Scenario;
 
 /// The paper's law `u = -k (v - v_des) - k_R phi'(delta*) e_d*` from each robot's
@@ -18,24 +18,13 @@ use crate::scenario::Scenario;
 pub struct PaperControlPlugin;
 
 impl Plugin for PaperControlPlugin {
-    fn name(&self) -> &'static str {
-        "paper_controller"
-    }
-
-    fn summary(&self) -> &'static str {
-        "the paper's velocity regulation and obstacle term, actuator limits (core stage, always built)"
-    }
-
-    fn example_config(&self) -> &'static str {
-        ""
-    }
-
-    fn always_built(&self) -> bool {
-        true
-    }
+    core_stage_identity!(
+        "paper_controller",
+        "the paper's velocity regulation and obstacle term, actuator limits (core stage, always built)",
+    );
 
     fn build(&self, config: toml::Value, ctx: &mut PluginContext<'_>) -> Result<(), PluginError> {
-        check_keys("", table("", &config)?, &[])?;
+        refuse_stage_keys(&config)?;
         let scenario = ctx.world.resource::<Scenario>();
         let c = scenario.controller;
         let control = PaperControl {

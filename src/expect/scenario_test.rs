@@ -5,7 +5,8 @@ use std::time::Instant;
 
 use serde_json::Value;
 
-use super::expectation::{ExpectationOutcome, evaluate};
+use super::expectation::evaluate;
+use crate::model::ExpectationOutcome;
 use swarmsim_api::Plugin;
 
 use crate::scenario::{Scenario, ScenarioOverrides, load_scenario};

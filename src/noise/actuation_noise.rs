@@ -3,8 +3,7 @@
 use bevy_ecs::prelude::{Query, Res};
 use swarmsim_api::{ForceAccumulator, Robot, SimClock, for_each_robot};
 
-use super::noise_streams::NoiseStreams;
-use super::robot_noise::RobotNoise;
+use crate::model::{NoiseStreams, RobotNoise};
 
 /// `F = f F_cmd + b`: the commanded force scaled by a per-step Gaussian factor `f`
 /// around 1 and shifted by the robot's constant bias `b`. Runs in

@@ -3,21 +3,17 @@
 //! index.
 
 mod actuation_noise;
-mod noise_params;
 mod noise_plugin;
-mod noise_streams;
 mod percept_delay;
 mod percept_noise;
-mod range_error;
-mod robot_noise;
 mod velocity_bias;
 
+pub use crate::model::NoiseStreams;
+pub use crate::model::{MIN_MEASURED_RANGE, RangeError, contact_key};
+pub use crate::model::{NoiseParams, NoiseTable, SensorModel};
+pub use crate::model::{RobotNoise, normal_vector};
 pub use actuation_noise::perturb_forces;
-pub use noise_params::{NoiseParams, NoiseTable, SensorModel};
 pub use noise_plugin::NoisePlugin;
-pub use noise_streams::NoiseStreams;
 pub use percept_delay::{PerceptDelay, delay_percepts};
 pub use percept_noise::{PerceptNoiseScope, perturb_percepts};
-pub use range_error::{MIN_MEASURED_RANGE, RangeError, contact_key};
-pub use robot_noise::{RobotNoise, normal_vector};
 pub use velocity_bias::VelocityBias;

@@ -1,19 +1,17 @@
 //! The imperfect robot's set-up: sensing, odometry and actuation noise, and latency.
 
-use bevy_ecs::prelude::{Entity, IntoScheduleConfigs};
-use swarmsim_api::config_checks::{check_keys, table};
+use bevy_ecs::prelude::IntoScheduleConfigs;
 use swarmsim_api::{
-    ActuateSystems, Plugin, PluginContext, PluginError, Robot, SenseSystems, SummaryExtras,
+    ActuateSystems, Plugin, PluginContext, PluginError, SenseSystems, SummaryExtras,
+    for_every_robot_entity,
 };
 
 use super::actuation_noise::perturb_forces;
-use super::noise_params::SensorModel;
-use super::noise_streams::NoiseStreams;
 use super::percept_delay::{PerceptDelay, delay_percepts};
 use super::percept_noise::{PerceptNoiseScope, perturb_percepts};
-use super::robot_noise::RobotNoise;
 use super::velocity_bias::VelocityBias;
 use crate::control::saturate_forces;
+use crate::model::{NoiseStreams, RobotNoise, SensorModel, core_stage_identity, refuse_stage_keys};
 use crate::scenario::Scenario;
 use crate::sensing::sense;
 
@@ -30,24 +28,13 @@ use crate::sensing::sense;
 pub struct NoisePlugin;
 
 impl Plugin for NoisePlugin {
-    fn name(&self) -> &'static str {
-        "noise"
-    }
-
-    fn summary(&self) -> &'static str {
-        "sensing, odometry and actuation noise and latency from [robot.noise] (core stage, always built)"
-    }
-
-    fn example_config(&self) -> &'static str {
-        ""
-    }
-
-    fn always_built(&self) -> bool {
-        true
-    }
+    core_stage_identity!(
+        "noise",
+        "sensing, odometry and actuation noise and latency from [robot.noise] (core stage, always built)",
+    );
 
     fn build(&self, config: toml::Value, ctx: &mut PluginContext<'_>) -> Result<(), PluginError> {
-        check_keys("", table("", &config)?, &[])?;
+        refuse_stage_keys(&config)?;
         let world = &mut *ctx.world;
         let scenario = world.resource::<Scenario>();
         let table = scenario.noise.clone();
@@ -60,14 +47,8 @@ impl Plugin for NoisePlugin {
             .resource_mut::<SummaryExtras>()
             .0
             .insert("noise".to_string(), noise_summary(sensor, &table));
-        let robots: Vec<(Entity, u32)> = world
-            .query::<(Entity, &Robot)>()
-            .iter(world)
-            .map(|(e, r)| (e, r.id))
-            .collect();
-        for (entity, id) in robots {
+        for_every_robot_entity(world, |id, mut robot| {
             let params = *table.for_robot(id);
-            let mut robot = world.entity_mut(entity);
             robot.insert((
                 RobotNoise::draw(id, params, &streams),
                 VelocityBias::initial(id, &params, &streams),
@@ -75,7 +56,7 @@ impl Plugin for NoisePlugin {
             if params.latency_steps > 0 {
                 robot.insert(PerceptDelay::new(params.latency_steps));
             }
-        }
+        });
         world.insert_resource(streams);
         world.insert_resource(PerceptNoiseScope {
             obstacles: sensor == SensorModel::Exact,

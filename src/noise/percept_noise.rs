@@ -4,10 +4,8 @@
 use bevy_ecs::prelude::{Query, Res, Resource};
 use swarmsim_api::{ContactSource, Percept, Robot, SimClock, for_each_robot};
 
-use super::noise_streams::NoiseStreams;
-use super::range_error::{RangeError, contact_key};
-use super::robot_noise::{RobotNoise, normal_vector};
 use super::velocity_bias::VelocityBias;
+use crate::model::{NoiseStreams, RangeError, RobotNoise, contact_key, normal_vector};
 
 /// Which contacts the percept noise acts on.
 #[derive(Resource, Clone, Copy, Debug, PartialEq, Eq)]

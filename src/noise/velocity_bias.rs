@@ -3,9 +3,7 @@
 use bevy_ecs::prelude::Component;
 use glam::DVec2;
 
-use super::noise_params::NoiseParams;
-use super::noise_streams::NoiseStreams;
-use super::robot_noise::normal_vector;
+use crate::model::{NoiseParams, NoiseStreams, normal_vector};
 
 /// The bias of a robot's measured velocity (m/s), per component.
 ///

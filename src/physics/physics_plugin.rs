@@ -2,7 +2,6 @@
 //! and contact events.
 
 use bevy_ecs::prelude::IntoScheduleConfigs;
-use swarmsim_api::config_checks::{check_keys, table};
 use swarmsim_api::{
     ActuateSystems, Plugin, PluginContext, PluginError, StepSystems, not_final_observation,
 };
@@ -14,6 +13,7 @@ use super::physics_systems::{
     step_physics, write_back, write_back_payloads,
 };
 use super::physics_world::{PhysicsParams, PhysicsWorld, RobotBody};
+use crate::model::{core_stage_identity, refuse_stage_keys};
 use crate::scenario::{EngineBodies, Scenario};
 
 /// Whether this pass is the final observation after the last step.
@@ -34,24 +34,13 @@ fn is_final_observation(clock: bevy_ecs::prelude::Res<swarmsim_api::SimClock>) -
 pub struct PhysicsPlugin;
 
 impl Plugin for PhysicsPlugin {
-    fn name(&self) -> &'static str {
-        "physics"
-    }
-
-    fn summary(&self) -> &'static str {
-        "rapier bodies, colliders and joints; the engine step; contacts as collision events (core stage, always built)"
-    }
-
-    fn example_config(&self) -> &'static str {
-        ""
-    }
-
-    fn always_built(&self) -> bool {
-        true
-    }
+    core_stage_identity!(
+        "physics",
+        "rapier bodies, colliders and joints; the engine step; contacts as collision events (core stage, always built)",
+    );
 
     fn build(&self, config: toml::Value, ctx: &mut PluginContext<'_>) -> Result<(), PluginError> {
-        check_keys("", table("", &config)?, &[])?;
+        refuse_stage_keys(&config)?;
         let scenario = ctx.world.resource::<Scenario>();
         let sim = scenario.simulation;
         let thresholds = scenario.contact_thresholds();

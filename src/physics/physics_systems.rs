@@ -10,7 +10,7 @@ use swarmsim_api::{
     PayloadForce, PayloadState, Robot, SimClock,
 };
 
-use crate::sensing::NearestGaps;
+use crate::model::NearestGaps;
 use swarmsim_api::for_each_robot;
 
 use super::collision_detector::CollisionDetector;
@@ -119,7 +119,7 @@ pub fn detect_collisions(
 ) {
     // Manifolds are computed at the start of the engine step, so they describe the state
     // at the time the step started.
-    let time = crate::record::step_time(clock.step, clock.dt);
+    let time = swarmsim_api::step_time(clock.step, clock.dt);
     for start in detector.update(&physics, &events.0) {
         let (kind, robot, other) = match start.owners {
             (ColliderOwner::Robot(a), ColliderOwner::Robot(b)) => (CollisionKind::RobotRobot, a, b),

@@ -7,9 +7,10 @@ use bevy_ecs::prelude::{MessageReader, ResMut, Resource};
 use swarmsim_api::snapshot::OutputPosition;
 use swarmsim_api::{CollisionKind, CollisionStarted, RunFailure};
 
+use super::create_sink::create_sink;
 use super::event_row::EventRow;
-use super::record_format::RecordFormat;
-use super::record_sink::{RecordMetadata, RecordSink, RecordWriteError, create_sink};
+use super::record_sink::{RecordMetadata, RecordSink, RecordWriteError};
+use crate::model::RecordFormat;
 
 /// Collision counts, and the open event record when the run writes files.
 #[derive(Resource, Default)]

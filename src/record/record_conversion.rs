@@ -5,11 +5,12 @@ use std::path::{Path, PathBuf};
 
 use serde::Deserialize;
 
+use super::create_sink::create_sink;
 use super::event_row::EventRow;
-use super::record_format::RecordFormat;
 use super::record_reader::RecordReader;
-use super::record_sink::{RecordMetadata, RecordRow, create_sink};
+use super::record_sink::{RecordMetadata, RecordRow};
 use super::trajectory_row::TrajectoryRow;
+use crate::model::RecordFormat;
 
 /// Rows handed to the new file at once.
 const CHUNK_ROWS: usize = 1 << 16;

@@ -4,8 +4,8 @@
 use std::fs::File;
 use std::path::{Path, PathBuf};
 
-use super::record_format::RecordFormat;
 use super::record_sink::RecordRow;
+use crate::model::RecordFormat;
 
 /// Where a row sits in its file.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

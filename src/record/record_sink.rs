@@ -1,13 +1,11 @@
-//! Where recorded rows go: one trait, a CSV and a Parquet implementation, chosen by
-//! [`RecordFormat`]. The recording systems produce each row once and hand it to a sink.
+//! Where recorded rows go: one trait, implemented for CSV and Parquet and chosen by
+//! the record format in `create_sink`. The recording systems produce each row once and
+//! hand it to a sink.
 
 use std::path::{Path, PathBuf};
 
 use serde::Serialize;
 use swarmsim_api::snapshot::OutputPosition;
-
-use super::csv_sink::CsvSink;
-use super::record_format::RecordFormat;
 
 /// Provenance written into formats that carry metadata (Parquet key-value metadata).
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -112,27 +110,4 @@ impl RecordRow for super::TrajectoryRow {
 impl RecordRow for super::EventRow {
     const STEM: &'static str = super::EventRow::STEM;
     const COLUMNS: &'static [&'static str] = &super::EventRow::COLUMNS;
-}
-
-/// Creates `path`, a file of `format`, and returns its sink.
-pub fn create_sink<R: RecordRow>(
-    path: &Path,
-    format: RecordFormat,
-    metadata: &RecordMetadata,
-) -> Result<Box<dyn RecordSink<R>>, RecordWriteError> {
-    match format {
-        RecordFormat::Csv => Ok(Box::new(CsvSink::<R>::create(path)?)),
-        #[cfg(feature = "parquet")]
-        RecordFormat::Parquet => Ok(Box::new(super::parquet_sink::ParquetSink::<R>::create(
-            path, metadata,
-        )?)),
-        #[cfg(not(feature = "parquet"))]
-        RecordFormat::Parquet => {
-            let _ = metadata;
-            Err(RecordWriteError::new(
-                path,
-                "this swarmsim was built without the `parquet` feature",
-            ))
-        }
-    }
 }

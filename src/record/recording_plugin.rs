@@ -2,7 +2,6 @@
 //! records (CSV or Parquet), and the trap detector.
 
 use bevy_ecs::prelude::{IntoScheduleConfigs, World};
-use swarmsim_api::config_checks::{check_keys, table};
 use swarmsim_api::{
     ActuateSystems, OutputPosition, Plugin, PluginContext, PluginError, RunFailure, SenseSystems,
     StepSystems,
@@ -12,11 +11,11 @@ use swarmsim_api::snapshot::{decode, encode, output_entry};
 
 use super::event_log::{EventLog, record_events};
 use super::event_row::EventRow;
-use super::record_format::RecordFormat;
 use super::record_sink::{RecordMetadata, RecordWriteError};
 use super::trajectory_row::TrajectoryRow;
 use super::trajectory_writer::{TrajectoryWriter, record_trajectory};
 use super::trap_detector::{TrapDetector, snapshot_for_traps};
+use crate::model::{RecordFormat, core_stage_identity, refuse_stage_keys};
 use crate::scenario::Scenario;
 
 /// The core's output: trajectory rows in [`ActuateSystems::Sample`], event rows in
@@ -27,24 +26,13 @@ use crate::scenario::Scenario;
 pub struct RecordingPlugin;
 
 impl Plugin for RecordingPlugin {
-    fn name(&self) -> &'static str {
-        "recording"
-    }
-
-    fn summary(&self) -> &'static str {
-        "trajectory and events (.csv or .parquet), scenario.toml, collision counts and trap detection (core stage, always built)"
-    }
-
-    fn example_config(&self) -> &'static str {
-        ""
-    }
-
-    fn always_built(&self) -> bool {
-        true
-    }
+    core_stage_identity!(
+        "recording",
+        "trajectory and events (.csv or .parquet), scenario.toml, collision counts and trap detection (core stage, always built)",
+    );
 
     fn build(&self, config: toml::Value, ctx: &mut PluginContext<'_>) -> Result<(), PluginError> {
-        check_keys("", table("", &config)?, &[])?;
+        refuse_stage_keys(&config)?;
         let scenario = ctx.world.resource::<Scenario>();
         let traps = TrapDetector::new(
             scenario.steps,

@@ -10,6 +10,9 @@ use std::fs::{File, OpenOptions, TryLockError};
 use std::io::{Read, Seek, Write};
 use std::path::{Path, PathBuf};
 
+/// The checkpoint file inside a run directory (`run --resume` continues from it).
+pub const CHECKPOINT_FILE: &str = "checkpoint.bin";
+
 /// Why a run directory cannot be used.
 #[derive(Debug, thiserror::Error)]
 pub enum RunDirectoryError {
@@ -368,7 +371,7 @@ pub fn find_resumable(run_dir: &Path) -> Result<Resumable, RunDirectoryError> {
             reason: "name a run directory".into(),
         })?;
     let parent = parent_of(run_dir);
-    let has_checkpoint = |dir: &Path| dir.join(crate::sim::CHECKPOINT_FILE).is_file();
+    let has_checkpoint = |dir: &Path| dir.join(CHECKPOINT_FILE).is_file();
     let named = |target_name: &str| {
         let found = Resumable {
             target: run_dir.with_file_name(target_name),
@@ -531,7 +534,7 @@ fn remove_stale_staging(parent: &Path, name: &str, keep: Option<&Path>) -> Vec<S
                 path.display()
             ));
         } else {
-            let lost = if path.join(crate::sim::CHECKPOINT_FILE).is_file() {
+            let lost = if path.join(CHECKPOINT_FILE).is_file() {
                 "; its checkpoint is gone with it (`swarmsim run --resume` continues such a run instead)"
             } else {
                 ""

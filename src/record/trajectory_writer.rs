@@ -10,9 +10,10 @@ use swarmsim_api::{
     ContactSource, ForceAccumulator, Kinematics, Percept, Robot, RobotModel, RunFailure, SimClock,
 };
 
-use super::record_format::RecordFormat;
-use super::record_sink::{RecordMetadata, RecordSink, RecordWriteError, create_sink};
+use super::create_sink::create_sink;
+use super::record_sink::{RecordMetadata, RecordSink, RecordWriteError};
 use super::trajectory_row::TrajectoryRow;
+use crate::model::RecordFormat;
 
 /// The open trajectory file, and the buffer a record step's rows are gathered in, in
 /// robot-id order.

@@ -11,7 +11,7 @@ use super::scenario_error::ScenarioError;
 use swarmsim_api::Plugin;
 
 use super::validated_scenario::Scenario;
-use crate::expect::{Condition, ExactValue, Expectation, SummaryKeys};
+use crate::model::{Condition, ExactValue, Expectation, SummaryKeys};
 
 /// The keys a condition table may hold.
 pub const CONDITION_KEYS: [&str; 5] = ["min", "max", "value", "abs", "rel"];

@@ -1,5 +1,6 @@
 //! Scenario files: the TOML schema, validation with clear errors, and generators.
 
+mod arena_record;
 mod bench_scenario;
 mod expect_table;
 mod key_locator;

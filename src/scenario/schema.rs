@@ -602,7 +602,7 @@ pub struct OutputSection {
     pub checkpoint_every: Option<f64>,
     /// File format of the trajectory and event records; `--format` replaces it.
     #[serde(default)]
-    pub format: crate::record::RecordFormat,
+    pub format: crate::model::RecordFormat,
 }
 
 impl Default for OutputSection {
@@ -610,7 +610,7 @@ impl Default for OutputSection {
         Self {
             trajectory: true,
             checkpoint_every: None,
-            format: crate::record::RecordFormat::default(),
+            format: crate::model::RecordFormat::default(),
         }
     }
 }

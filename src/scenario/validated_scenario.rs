@@ -9,7 +9,7 @@ use glam::DVec2;
 use swarmsim_api::{ContactThresholds, ForceLaw, PotentialField, RobotModel, ScenarioInfo};
 
 use crate::geometry::{BoxArena, ObstacleIndex};
-use crate::noise::{NoiseTable, SensorModel};
+use crate::model::{NoiseTable, SensorModel};
 
 use super::schema::EngineBodies;
 
@@ -114,11 +114,11 @@ pub struct Scenario {
     pub overrides: super::ScenarioOverrides,
     /// `[output] format` (or `run --format`): the file format of the trajectory and
     /// event records.
-    pub record_format: crate::record::RecordFormat,
+    pub record_format: crate::model::RecordFormat,
     /// Each `[plugins.<name>]` table, by name, for its plugin to parse.
     pub plugins: BTreeMap<String, toml::Value>,
     /// The `[expect]` conditions, in file order; empty without the table.
-    pub expectations: Vec<crate::expect::Expectation>,
+    pub expectations: Vec<crate::model::Expectation>,
 }
 
 impl Scenario {

@@ -1,14 +1,15 @@
 //! Sensing: exact collision vectors to obstacles (and robots) within range.
 
 mod contact_sensor;
-mod nearest_gaps;
+mod gap_monitor;
 mod obstacle_grid;
 mod ray_sensor;
 mod sensing_plugin;
 mod sensing_systems;
 
+pub use crate::model::NearestGaps;
 pub use contact_sensor::{SensorParams, sense_contacts};
-pub use nearest_gaps::NearestGaps;
+pub use gap_monitor::GapMonitor;
 pub use obstacle_grid::ObstacleGrid;
 pub use ray_sensor::RaySensor;
 pub use sensing_plugin::SensingPlugin;

@@ -8,7 +8,7 @@ use swarmsim_api::{ContactSource, CounterStream, SensedContact};
 
 use super::contact_sensor::SensorParams;
 use super::obstacle_grid::ObstacleGrid;
-use crate::noise::{NoiseStreams, RangeError, RobotNoise};
+use crate::model::{NoiseStreams, RangeError, RobotNoise};
 
 /// Beams per robot a percept keeps on the stack; more take one allocation per robot
 /// that has an obstacle in range.

@@ -1,19 +1,19 @@
 //! The Sense stage's set-up: the obstacle grid, the robot neighbour grid, the paper's
 //! contact sensor.
 
-use bevy_ecs::prelude::{Entity, IntoScheduleConfigs, With};
-use swarmsim_api::config_checks::{check_keys, table};
+use bevy_ecs::prelude::IntoScheduleConfigs;
 use swarmsim_api::{
-    NeighborGrid, Obstacles, Plugin, PluginContext, PluginError, Robot, SenseSystems,
+    NeighborGrid, Obstacles, Plugin, PluginContext, PluginError, SenseSystems,
+    for_every_robot_entity,
 };
 
-use super::nearest_gaps::NearestGaps;
+use crate::model::{NearestGaps, SensorModel, core_stage_identity, refuse_stage_keys};
+
+use super::gap_monitor::GapMonitor;
 use super::obstacle_grid::ObstacleGrid;
 use super::ray_sensor::RaySensor;
 use super::sensing_systems::{SensingConfig, rebuild_neighbor_grid, sense};
-use crate::noise::SensorModel;
 use crate::physics::PhysicsWorld;
-use crate::record::GapMonitor;
 use crate::scenario::Scenario;
 
 /// The paper's sensor: every robot's collision vectors to the obstacles (and, with
@@ -27,24 +27,13 @@ use crate::scenario::Scenario;
 pub struct SensingPlugin;
 
 impl Plugin for SensingPlugin {
-    fn name(&self) -> &'static str {
-        "sensing"
-    }
-
-    fn summary(&self) -> &'static str {
-        "the paper's sensor: collision vectors within the sensing range, the neighbour grid (core stage, always built)"
-    }
-
-    fn example_config(&self) -> &'static str {
-        ""
-    }
-
-    fn always_built(&self) -> bool {
-        true
-    }
+    core_stage_identity!(
+        "sensing",
+        "the paper's sensor: collision vectors within the sensing range, the neighbour grid (core stage, always built)",
+    );
 
     fn build(&self, config: toml::Value, ctx: &mut PluginContext<'_>) -> Result<(), PluginError> {
-        check_keys("", table("", &config)?, &[])?;
+        refuse_stage_keys(&config)?;
         let world = &mut *ctx.world;
         let scenario = world.resource::<Scenario>();
         let index = scenario.obstacles.clone();
@@ -73,15 +62,9 @@ impl Plugin for SensingPlugin {
         world.insert_resource(Obstacles(index));
         world.insert_resource(sensing);
         world.init_resource::<NeighborGrid>();
-        let robots: Vec<Entity> = world
-            .query_filtered::<Entity, With<Robot>>()
-            .iter(world)
-            .collect();
-        for entity in robots {
-            world
-                .entity_mut(entity)
-                .insert((NearestGaps::default(), GapMonitor::default()));
-        }
+        for_every_robot_entity(world, |_, mut robot| {
+            robot.insert((NearestGaps::default(), GapMonitor::default()));
+        });
         // The neighbour grid is rebuilt at the start of every step; only what a robot
         // carries over is saved.
         let mut snapshot = ctx.snapshot();

@@ -6,11 +6,11 @@ use swarmsim_api::for_each_robot;
 use swarmsim_api::{ForceAccumulator, Kinematics, NeighborGrid, Percept, Robot, SimClock};
 
 use super::contact_sensor::{SensorParams, sense_contacts};
-use super::nearest_gaps::NearestGaps;
 use super::obstacle_grid::ObstacleGrid;
 use super::ray_sensor::RaySensor;
-use crate::noise::RobotNoise;
-use crate::record::GapMonitor;
+use crate::model::{NearestGaps, RobotNoise};
+
+use super::gap_monitor::GapMonitor;
 
 /// How robots sense.
 #[derive(Resource, Clone, Copy, Debug, PartialEq)]

@@ -12,8 +12,8 @@ use serde::{Deserialize, Serialize};
 
 use crate::scenario::ScenarioOverrides;
 
-/// The file name inside the run directory.
-pub const CHECKPOINT_FILE: &str = "checkpoint.bin";
+/// The file name inside the run directory; the run directory owns the name.
+pub use crate::record::CHECKPOINT_FILE;
 
 /// The temporary file a checkpoint is written to before the rename.
 pub const CHECKPOINT_TEMPORARY: &str = ".checkpoint.bin.tmp";

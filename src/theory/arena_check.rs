@@ -7,9 +7,9 @@ use serde::Serialize;
 
 use crate::geometry::{BoxArena, WALL_NAMES};
 
-use super::check_warning::{CheckWarning, WarningKind};
 use super::no_trap_bound::{geometric_delta_s, largest_admissible_p};
 use super::theory_params::TheoryParams;
+use crate::model::{CheckWarning, WarningKind};
 
 /// One corner of the free space.
 #[derive(Clone, Debug, PartialEq, Serialize)]

@@ -6,7 +6,6 @@ use serde::Serialize;
 use crate::scenario::Scenario;
 
 use super::arena_check::ArenaCheck;
-use super::check_warning::{CheckWarning, WarningKind};
 use super::equilibrium::EquilibriumGap;
 use super::headon_clearance::{HeadOnClearance, headon_clearance};
 use super::no_trap_bound::{geometric_delta_s, largest_admissible_p, theorem_delta_s};
@@ -17,6 +16,7 @@ use super::shape_regularity::shape_warnings;
 use super::stopping_distance::stopping_warnings;
 use super::theory_params::TheoryParams;
 use super::time_step_stiffness::LocalStiffness;
+use crate::model::{CheckWarning, WarningKind};
 
 /// Theorem 5.1 for one pair of obstacles that a robot can sense at the same time.
 #[derive(Clone, Debug, PartialEq, Serialize)]

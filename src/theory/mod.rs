@@ -4,7 +4,6 @@
 
 mod arena_check;
 mod check_report;
-mod check_warning;
 mod dormand_prince;
 mod equilibrium;
 mod headon_clearance;
@@ -17,9 +16,9 @@ mod stopping_distance;
 mod theory_params;
 mod time_step_stiffness;
 
+pub use crate::model::{CheckWarning, WarningKind};
 pub use arena_check::{ArenaCheck, CornerCheck, FacingWalls, corner_rest_gap};
 pub use check_report::{CheckReport, PairBound};
-pub use check_warning::{CheckWarning, WarningKind};
 pub use dormand_prince::{Event, Stop, Tolerances, integrate_until};
 pub use equilibrium::EquilibriumGap;
 pub use headon_clearance::{

@@ -3,10 +3,9 @@
 
 use serde::Serialize;
 
-use crate::noise::{NoiseParams, SensorModel};
+use crate::model::{CheckWarning, NoiseParams, SensorModel, WarningKind};
 use crate::scenario::Scenario;
 
-use super::check_warning::{CheckWarning, WarningKind};
 use super::headon_clearance::{HeadOnClearance, headon_clearance_under_range_error};
 use super::theory_params::TheoryParams;
 

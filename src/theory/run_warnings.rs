@@ -6,12 +6,12 @@ use swarmsim_api::PotentialField;
 use crate::scenario::Scenario;
 use crate::scenario::numeric_limits::{ROUNDING_WARN_FRACTION, rounding_fraction, rounding_step};
 
-use super::check_warning::{CheckWarning, WarningKind};
 use super::equilibrium::EquilibriumGap;
 use super::headon_clearance::{HeadOnClearance, headon_clearance};
 use super::noise_check::noise_check;
 use super::theory_params::TheoryParams;
 use super::time_step_stiffness::LocalStiffness;
+use crate::model::{CheckWarning, WarningKind};
 
 /// The fastest entry any robot of the scenario can make into an obstacle's range: the
 /// larger of every initial speed and `|v_des|` (velocity regulation never drives a robot

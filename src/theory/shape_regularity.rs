@@ -5,7 +5,7 @@ use std::f64::consts::FRAC_PI_2;
 
 use crate::geometry::{Obstacle, Shape};
 
-use super::check_warning::{CheckWarning, WarningKind};
+use crate::model::{CheckWarning, WarningKind};
 
 /// A boundary that stays within this distance of a straight line (m) is flat for every
 /// purpose of the simulator: it is far below the contact polygons' tolerance.
@@ -80,7 +80,7 @@ pub fn shape_warnings(index: usize, obstacle: &Obstacle, r: f64) -> Vec<CheckWar
         } else {
             "corners"
         }),
-        _ => None,
+        Shape::Circle(_) | Shape::Ellipse(_) | Shape::Superellipse(_) | Shape::Capsule(_) => None,
     };
     if let Some(corners) = corners {
         warnings.push(CheckWarning::new(

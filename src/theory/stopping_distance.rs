@@ -3,8 +3,8 @@
 
 use swarmsim_api::PotentialField;
 
-use super::check_warning::{CheckWarning, WarningKind};
 use super::headon_clearance::HeadOnClearance;
+use crate::model::{CheckWarning, WarningKind};
 
 /// Warnings for a robot of mass `mass` entering the range `dc` as in `headon`, with the
 /// repulsive acceleration `max_repulsion` of Eq. (39) at the clearance and the

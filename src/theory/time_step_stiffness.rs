@@ -3,8 +3,8 @@
 
 use serde::Serialize;
 
-use super::check_warning::{CheckWarning, WarningKind};
 use super::theory_params::TheoryParams;
+use crate::model::{CheckWarning, WarningKind};
 
 /// The largest time step, as a fraction of the local period, before `check` warns.
 ///

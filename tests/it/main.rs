@@ -27,6 +27,7 @@ mod flocking_open_arena;
 mod flocking_split_rejoin;
 mod flocking_through_obstacles;
 mod geometry_closest_point;
+mod layering;
 mod noise_bad_input;
 mod noise_check;
 mod noise_distributions;

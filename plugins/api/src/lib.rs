@@ -29,6 +29,7 @@ mod payload;
 mod per_robot;
 mod plugin;
 mod potential_field;
+mod robot_entities;
 mod robot_model;
 mod run_failure;
 mod seeded_rng;
@@ -53,6 +54,7 @@ pub use plugin::{
     Plugin, PluginConfigError, PluginContext, PluginError, RobotSpawn, ScenarioInfo, SummaryExtras,
 };
 pub use potential_field::{ForceLaw, PotentialField};
+pub use robot_entities::for_every_robot_entity;
 pub use robot_model::RobotModel;
 pub use run_failure::RunFailure;
 pub use seeded_rng::{robot_rng, seeded_rng};

@@ -8,7 +8,8 @@ use swarmsim_api::config_checks::{Expected, check_keys, number_or, positive, tab
 use swarmsim_api::rand_distr::{Distribution, Normal};
 use swarmsim_api::{
     DVec2, Kinematics, NeighborGrid, Obstacles, Plugin, PluginConfigError, PluginContext,
-    PluginError, Robot, RobotModel, SenseSystems, bevy_ecs, for_each_robot, robot_rng, serde, toml,
+    PluginError, Robot, RobotModel, SenseSystems, bevy_ecs, for_each_robot, for_every_robot_entity,
+    robot_rng, serde, toml,
 };
 
 /// The sensor model, shared by every robot.
@@ -135,17 +136,11 @@ impl Plugin for ProximityRingPlugin {
             .resource_mut::<NeighborGrid>()
             .request_reach(ring.range + 2.0 * radius);
         world.insert_resource(ring);
-        let robots: Vec<(Entity, u32)> = world
-            .query::<(Entity, &Robot)>()
-            .iter(world)
-            .map(|(e, r)| (e, r.id))
-            .collect();
-        for (entity, id) in robots {
-            let rng = robot_rng(ctx.scenario.seed, ProximityRing::NOISE_STREAM, id);
-            world
-                .entity_mut(entity)
-                .insert((ProximityReadings::default(), RingNoise(rng)));
-        }
+        let seed = ctx.scenario.seed;
+        for_every_robot_entity(world, |id, mut robot| {
+            let rng = robot_rng(seed, ProximityRing::NOISE_STREAM, id);
+            robot.insert((ProximityReadings::default(), RingNoise(rng)));
+        });
         // Each robot's noise stream carries over a checkpoint, so the draws after a resume
         // are the ones the uninterrupted run makes.
         let mut snapshot = ctx.snapshot();

@@ -91,7 +91,7 @@ impl Checker<'_> {
         // though the walls are numbered after them.
         let mut before_fields = obstacles.clone();
         before_fields.extend(walls.iter().flatten().cloned());
-        let mut field_rng = crate::seeded_rng(file.simulation.seed, "obstacle_field");
+        let mut field_rng = swarmsim_api::seeded_rng(file.simulation.seed, "obstacle_field");
         let generated = generate_obstacle_fields(
             &file.obstacle_field,
             &before_fields,
@@ -158,7 +158,7 @@ impl Checker<'_> {
         robots: &mut Vec<RobotInit>,
     ) -> Result<Vec<Range<usize>>, ScenarioError> {
         let mut groups = Vec::with_capacity(file.spawn.len());
-        let mut rng = crate::seeded_rng(file.simulation.seed, "spawn");
+        let mut rng = swarmsim_api::seeded_rng(file.simulation.seed, "spawn");
         for (i, group) in file.spawn.iter().enumerate() {
             let placed = spawn_group(group, radius, clearance, index, robots, &mut rng).map_err(
                 |(field, message)| {

@@ -1,6 +1,6 @@
 //! `[robot.noise]` and each spawn group's `noise` table.
 
-use crate::noise::{NoiseParams, SensorModel};
+use crate::model::{NoiseParams, SensorModel};
 use crate::scenario::numeric_limits::MAX_LATENCY_STEPS;
 use crate::scenario::scenario_error::ScenarioError;
 use crate::scenario::schema::NoiseSection;

@@ -1,7 +1,7 @@
 //! The loader's order of work: every section checked, the listed entries built, the
 //! generators expanded and checked, the start checked, the scenario assembled.
 
-use crate::noise::NoiseTable;
+use crate::model::NoiseTable;
 use crate::scenario::scenario_error::ScenarioError;
 use crate::scenario::schema::ScenarioFile;
 use crate::scenario::validated_scenario::{RobotInit, Scenario, SimulationParams};

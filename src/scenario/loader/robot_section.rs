@@ -1,7 +1,7 @@
 //! `[robot]` and the noise tables: the robots' size, mass, sensing range and sensor, the
 //! default noise and each spawn group's own.
 
-use crate::noise::{NoiseParams, SensorModel};
+use crate::model::{NoiseParams, SensorModel};
 use crate::scenario::scenario_error::ScenarioError;
 use crate::scenario::schema::ScenarioFile;
 

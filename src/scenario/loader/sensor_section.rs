@@ -1,6 +1,6 @@
 //! `[robot] sensor`, `rays` and `ray_phase`.
 
-use crate::noise::SensorModel;
+use crate::model::SensorModel;
 use crate::scenario::numeric_limits::MAX_RAYS;
 use crate::scenario::scenario_error::ScenarioError;
 use crate::scenario::schema::{RayPhase, RobotDefaults, SensorKind};

@@ -5,7 +5,7 @@ use std::collections::{BTreeMap, BTreeSet};
 use serde_json::Value;
 use swarmsim_api::{Plugin, flatten_summary};
 
-use crate::record::RunSummary;
+use super::run_summary::RunSummary;
 
 /// The keys a scenario's summary will have, and those it would have with plugins it
 /// does not enable.

@@ -7,7 +7,7 @@ use swarmsim_api::CounterStream;
 /// changes the values another draws.
 ///
 /// Draws are indexed by robot id and step; the index within a step is the sensed
-/// thing's [`contact_key`](crate::noise::contact_key), the beam number, or the vector
+/// thing's [`contact_key`](super::range_error::contact_key), the beam number, or the vector
 /// component.
 #[derive(Resource, Clone, Copy, Debug)]
 pub struct NoiseStreams {

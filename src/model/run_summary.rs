@@ -69,20 +69,6 @@ pub struct ArenaRecord {
     pub walls: [u32; 4],
 }
 
-impl ArenaRecord {
-    /// The record of `scenario`'s arena, if it has one.
-    pub fn of(scenario: &crate::scenario::Scenario) -> Option<Self> {
-        let (arena, first) = (scenario.arena?, scenario.first_wall()? as u32);
-        Some(Self {
-            kind: "box",
-            min: arena.min.to_array(),
-            max: arena.max.to_array(),
-            wall_thickness: arena.wall_thickness,
-            walls: [first, first + 1, first + 2, first + 3],
-        })
-    }
-}
-
 /// Everything `summary.json` holds.
 #[derive(Serialize, Clone, Debug, Default, PartialEq)]
 pub struct RunSummary {
@@ -94,7 +80,7 @@ pub struct RunSummary {
     #[serde(skip_serializing_if = "Option::is_none")]
     pub interrupted_by: Option<String>,
     /// The scenario's warnings, as `swarmsim check` gives them (run-time subset).
-    pub warnings: Vec<crate::theory::CheckWarning>,
+    pub warnings: Vec<super::check_warning::CheckWarning>,
     /// Number of robots.
     pub robots: usize,
     /// Number of obstacles (arena walls included).
@@ -141,7 +127,7 @@ pub struct RunSummary {
     /// The scenario's `[expect]` conditions checked against this summary (absent without
     /// an `[expect]` table).
     #[serde(skip_serializing_if = "Vec::is_empty")]
-    pub expectations: Vec<crate::expect::ExpectationOutcome>,
+    pub expectations: Vec<super::expectation::ExpectationOutcome>,
     /// Sections added by plugins.
     #[serde(flatten)]
     pub extras: std::collections::BTreeMap<String, serde_json::Value>,

@@ -1,0 +1,32 @@
+//! Opens the sink of a record file in the scenario's format. It sits above both sinks,
+//! which implement the trait of `record_sink.rs` without knowing each other.
+
+use std::path::Path;
+
+use crate::model::RecordFormat;
+
+use super::csv_sink::CsvSink;
+use super::record_sink::{RecordMetadata, RecordRow, RecordSink, RecordWriteError};
+
+/// Creates `path`, a file of `format`, and returns its sink.
+pub fn create_sink<R: RecordRow>(
+    path: &Path,
+    format: RecordFormat,
+    metadata: &RecordMetadata,
+) -> Result<Box<dyn RecordSink<R>>, RecordWriteError> {
+    match format {
+        RecordFormat::Csv => Ok(Box::new(CsvSink::<R>::create(path)?)),
+        #[cfg(feature = "parquet")]
+        RecordFormat::Parquet => Ok(Box::new(super::parquet_sink::ParquetSink::<R>::create(
+            path, metadata,
+        )?)),
+        #[cfg(not(feature = "parquet"))]
+        RecordFormat::Parquet => {
+            let _ = metadata;
+            Err(RecordWriteError::new(
+                path,
+                "this swarmsim was built without the `parquet` feature",
+            ))
+        }
+    }
+}
