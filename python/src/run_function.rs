@@ -5,11 +5,9 @@ use std::path::PathBuf;
 use pyo3::exceptions::PyOSError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
-use swarmsim_core::cli::{RunError, run_into_directory};
 use swarmsim_core::default_plugins;
-use swarmsim_core::expect::evaluate_summary;
+use swarmsim_core::run::{OpenDirectory, OutputTarget, RunError, RunOptions, run_scenario};
 use swarmsim_core::scenario::check_scenario_expectations;
-use swarmsim_core::sim::{Simulation, SimulationOptions};
 
 use crate::errors::{scenario_error, sim_error, stopped_error, without_panic};
 use crate::json_value::to_python;
@@ -37,23 +35,30 @@ pub fn run<'py>(
     // As `swarmsim run` does: an [expect] key no summary has fails before anything runs.
     check_scenario_expectations(&scenario, &plugins).map_err(|e| scenario_error(&e))?;
     let summary = py.detach(|| {
-        without_panic(|| match &out {
-            None => {
-                let mut sim = Simulation::new(&scenario, &plugins, SimulationOptions::default())
-                    .map_err(sim_error)?;
-                let mut summary = sim.run(|_| {}).map_err(sim_error)?;
-                // The same warnings and expectations as summary.json of `swarmsim run`.
-                summary.warnings = swarmsim_core::theory::run_warnings(&scenario);
-                summary.expectations = evaluate_summary(&scenario.expectations, &summary);
-                Ok(summary)
-            }
-            Some(dir) => {
-                match run_into_directory(&scenario, &plugins, dir, force, threads, false, || None) {
-                    Ok(outcome) => Ok(outcome.summary),
-                    Err(RunError::Sim(e)) => Err(sim_error(e)),
-                    Err(RunError::Stopped { source, kept }) => Err(stopped_error(source, &kept)),
-                    Err(e @ RunError::Directory(_)) => Err(PyOSError::new_err(e.to_string())),
-                }
+        without_panic(|| {
+            // Messages on stderr only for a run that writes a directory, as the command
+            // line does.
+            let options = RunOptions {
+                threads,
+                announce: out.is_some(),
+                records: true,
+                ..RunOptions::default()
+            };
+            let target = match &out {
+                None => OutputTarget::Memory,
+                Some(dir) => OutputTarget::Directory {
+                    open: OpenDirectory::Create {
+                        target: dir.clone(),
+                        force,
+                    },
+                    finish: None,
+                },
+            };
+            match run_scenario(&scenario, &plugins, options, target) {
+                Ok(finished) => Ok(finished.summary),
+                Err(RunError::Sim(e)) => Err(sim_error(e)),
+                Err(RunError::Stopped { source, kept }) => Err(stopped_error(source, &kept)),
+                Err(e @ RunError::Directory(_)) => Err(PyOSError::new_err(e.to_string())),
             }
         })
     })?;

@@ -3,8 +3,6 @@
 
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicUsize, Ordering};
-use std::sync::mpsc;
 use std::time::Instant;
 use swarmsim_api::Plugin;
 
@@ -15,8 +13,10 @@ use super::campaign_manifest::CampaignManifest;
 use super::campaign_plan::{CampaignPlan, RunSpec};
 use super::run_outcome::{COMPLETED, FAILED, OUTCOME_FILE, RunOutcome, spec_hash};
 use super::shard::Shard;
+use crate::parallel::WorkerPool;
 use crate::record::{RunDirectory, RunSummary};
-use crate::sim::{Simulation, SimulationOptions, init_thread_pool};
+use crate::run::{FinishFiles, OpenDirectory, OutputTarget, RunError, RunOptions, run_scenario};
+use crate::sim::init_thread_pool;
 
 /// How to run a sweep.
 #[derive(Debug, Clone)]
@@ -94,38 +94,34 @@ pub fn run_sweep(
         bar.set_message("0 failed");
         bar
     });
-    let next = AtomicUsize::new(0);
-    let (sender, receiver) = mpsc::channel::<(String, Result<f64, String>)>();
-    std::thread::scope(|scope| {
-        for _ in 0..options.jobs.clamp(1, pending.len().max(1)) {
-            let sender = sender.clone();
-            let (next, pending, runs) = (&next, &pending, &runs);
-            scope.spawn(move || {
-                loop {
-                    let i = next.fetch_add(1, Ordering::Relaxed);
-                    let Some(run) = pending.get(i) else { break };
-                    let result = execute_run(plan, run, runs, plugins);
-                    if sender.send((plan.run_id(run.index), result)).is_err() {
-                        break;
-                    }
-                }
-            });
-        }
-        drop(sender);
-        for (id, result) in receiver {
-            match result {
-                Ok(simulation_s) => {
-                    report.completed += 1;
-                    report.simulation_s += simulation_s;
-                }
-                Err(message) => report.failed.push((id, message)),
+    let pool = WorkerPool::new(options.jobs).map_err(|e| CampaignError::Argument(e.to_string()))?;
+    let mut failed = 0;
+    let results = pool.map(
+        pending.clone(),
+        |run| execute_run(plan, &run, &runs, plugins),
+        |result| {
+            if !matches!(result, Ok(Ok(_))) {
+                failed += 1;
             }
             if let Some(bar) = &bar {
-                bar.set_message(format!("{} failed", report.failed.len()));
+                bar.set_message(format!("{failed} failed"));
                 bar.inc(1);
             }
+        },
+    );
+    for (run, result) in pending.iter().zip(results) {
+        let id = plan.run_id(run.index);
+        match result {
+            Ok(Ok(simulation_s)) => {
+                report.completed += 1;
+                report.simulation_s += simulation_s;
+            }
+            Ok(Err(message)) => report.failed.push((id, message)),
+            Err(panic) => report
+                .failed
+                .push((id, format!("the run panicked: {}", panic.message))),
         }
-    });
+    }
     if let Some(bar) = bar {
         bar.finish_and_clear();
     }
@@ -179,75 +175,58 @@ fn execute_run(
 ) -> Result<f64, String> {
     let id = plan.run_id(run.index);
     let text = plan.scenario_text(run);
-    let directory = RunDirectory::create(&runs.join(&id), true).map_err(|e| e.to_string())?;
     let output = plan.campaign.file.output;
-    let keeps_files = output.trajectory || output.events;
-    let simulated = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-        simulate(
-            plan,
-            run,
-            keeps_files.then(|| directory.path().to_path_buf()),
-            plugins,
-        )
-    }))
-    .unwrap_or_else(|panic| {
-        let what = panic
-            .downcast_ref::<String>()
-            .cloned()
-            .or_else(|| panic.downcast_ref::<&str>().map(|s| s.to_string()))
-            .unwrap_or_else(|| "unknown panic".into());
-        Err(format!("the simulation panicked: {what}"))
-    });
-    let mut outcome = RunOutcome {
+    let outcome = |error: Option<String>| RunOutcome {
         run: id.clone(),
         index: run.index,
         seed: run.seed,
         spec_hash: spec_hash(&text),
-        status: COMPLETED.into(),
-        error: None,
+        status: (if error.is_none() { COMPLETED } else { FAILED }).into(),
+        error,
     };
-    let write = |name: &str, bytes: &[u8]| {
-        std::fs::write(directory.path().join(name), bytes)
-            .map_err(|e| format!("cannot write {name}: {e}"))
-    };
-    let result = match simulated {
-        Ok(summary) => {
-            let json = serde_json::to_string_pretty(&summary).map_err(|e| e.to_string())?;
-            write("summary.json", (json + "\n").as_bytes())?;
-            if output.scenario {
-                write("scenario.toml", text.as_bytes())?;
-            }
-            Ok(summary.wall_time_s)
+    let finish = |dir: &Path, result: Result<&RunSummary, &str>| {
+        let write = |name: &str, bytes: &[u8]| {
+            std::fs::write(dir.join(name), bytes).map_err(|e| format!("cannot write {name}: {e}"))
+        };
+        if result.is_ok() && output.scenario {
+            write("scenario.toml", text.as_bytes())?;
         }
-        Err(message) => {
-            outcome.status = FAILED.into();
-            outcome.error = Some(message.clone());
-            Err(message)
+        let json = serde_json::to_string_pretty(&outcome(result.err().map(str::to_string)))
+            .map_err(|e| e.to_string())?;
+        write(OUTCOME_FILE, (json + "\n").as_bytes())
+    };
+    let dir = runs.join(&id);
+    let scenario = match plan.scenario(run) {
+        Ok(scenario) => scenario,
+        // The plan checked every point, so this is rare; the run still says how it ended.
+        Err(e) => {
+            let message = e.to_string();
+            let directory = RunDirectory::create(&dir, true).map_err(|e| e.to_string())?;
+            finish(directory.path(), Err(&message))?;
+            directory
+                .commit()
+                .map_err(|e| format!("cannot move run {id} into place: {e}"))?;
+            return Err(message);
         }
     };
-    let json = serde_json::to_string_pretty(&outcome).map_err(|e| e.to_string())?;
-    write(OUTCOME_FILE, (json + "\n").as_bytes())?;
-    directory
-        .commit()
-        .map_err(|e| format!("cannot move run {id} into place: {e}"))?;
-    result
-}
-
-fn simulate(
-    plan: &CampaignPlan,
-    run: &RunSpec,
-    output_dir: Option<PathBuf>,
-    plugins: &[Box<dyn Plugin>],
-) -> Result<RunSummary, String> {
-    let scenario = plan.scenario(run).map_err(|e| e.to_string())?;
-    let mut sim = Simulation::new(
-        &scenario,
-        plugins,
-        SimulationOptions {
-            output_dir,
-            ..SimulationOptions::default()
-        },
-    )
-    .map_err(|e| e.to_string())?;
-    sim.run(|_| {}).map_err(|e| e.to_string())
+    let open = OpenDirectory::Create {
+        target: dir,
+        force: true,
+    };
+    let target = OutputTarget::Directory {
+        open,
+        finish: Some(&finish as &FinishFiles<'_>),
+    };
+    let options = RunOptions {
+        // Each simulation runs on its worker's thread; the campaign's parallelism is
+        // the pool.
+        threads: Some(1),
+        records: output.trajectory || output.events,
+        ..RunOptions::default()
+    };
+    match run_scenario(&scenario, plugins, options, target) {
+        Ok(finished) => Ok(finished.summary.wall_time_s),
+        Err(RunError::Stopped { source, .. }) => Err(source.to_string()),
+        Err(e) => Err(e.to_string()),
+    }
 }

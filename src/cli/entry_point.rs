@@ -20,14 +20,21 @@ use super::{
 ///     swarmsim::cli::main_with(swarmsim::default_plugins())
 /// }
 /// ```
+///
+/// Hints that name the program (such as how to resume an interrupted run) use the file
+/// name it was started by; [`main_named`] gives it a name instead.
 pub fn main_with(plugins: Vec<Box<dyn Plugin>>) -> ExitCode {
-    let cli = Cli::parse();
+    run_cli(Cli::parse(), plugins)
+}
+
+/// Runs the parsed command line with `plugins`.
+fn run_cli(cli: Cli, plugins: Vec<Box<dyn Plugin>>) -> ExitCode {
     match cli.command {
         Command::Run(args) => match run_command(&args, &plugins) {
             Ok(outcome) => {
                 if !args.quiet
                     && let Err(message) =
-                        write_stdout(&human_summary(&outcome.summary, &outcome.out))
+                        write_stdout(&human_summary(&outcome.summary, outcome.out.as_deref()))
                 {
                     eprintln!("error: {message}");
                     return ExitCode::FAILURE;
@@ -55,6 +62,19 @@ pub fn main_with(plugins: Vec<Box<dyn Plugin>>) -> ExitCode {
             }
         },
     }
+}
+
+/// [`main_with`], with the program's `name` in hints (`<name> run --resume DIR`),
+/// whatever file the binary was started by.
+///
+/// ```no_run
+/// fn main() -> std::process::ExitCode {
+///     swarmsim::cli::main_named("mysim", swarmsim::default_plugins())
+/// }
+/// ```
+pub fn main_named(name: &str, plugins: Vec<Box<dyn Plugin>>) -> ExitCode {
+    crate::run::set_program_name(name);
+    run_cli(Cli::parse(), plugins)
 }
 
 /// Prints an error and maps the outcome to the exit code.

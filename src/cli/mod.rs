@@ -5,7 +5,6 @@ mod bench_command;
 mod check_command;
 mod convert_command;
 mod entry_point;
-mod interrupt_signal;
 mod plot_command;
 mod plugins_command;
 mod replay_command;
@@ -19,15 +18,15 @@ use std::path::PathBuf;
 
 use clap::{Parser, Subcommand};
 
+pub use crate::run::{InterruptSignal, RunError};
 pub use bench_command::{BenchArgs, bench_command};
 pub use check_command::{CheckArgs, check_command};
 pub use convert_command::{ConvertArgs, convert_command};
-pub use entry_point::main_with;
-pub use interrupt_signal::InterruptSignal;
+pub use entry_point::{main_named, main_with};
 pub use plot_command::{PlotArgs, plot_command};
 pub use plugins_command::plugins_command;
 pub use replay_command::{ReplayArgs, replay_command};
-pub use run_command::{RunError, RunOutcome, human_summary, run_command, run_into_directory};
+pub use run_command::{human_summary, run_command};
 pub use stdout_text::write_stdout;
 pub use sweep_command::{
     SweepAction, SweepArgs, SweepMergeArgs, SweepPlanArgs, SweepRunArgs, sweep_command,
@@ -148,4 +147,8 @@ pub struct TestArgs {
     /// Only scenarios whose path or name contains TEXT.
     #[arg(long, value_name = "TEXT")]
     pub filter: Option<String>,
+    /// Also write each scenario's summary, as `swarmsim run` writes it, to
+    /// DIR/<file stem>.summary.json.
+    #[arg(long, value_name = "DIR")]
+    pub summaries: Option<PathBuf>,
 }

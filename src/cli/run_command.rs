@@ -1,34 +1,19 @@
 //! `swarmsim run`: one scenario, start to finish, into a run directory.
 
 use std::io::IsTerminal;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
-use indicatif::{ProgressBar, ProgressStyle};
 use swarmsim_api::Plugin;
 
 use super::RunArgs;
-use super::interrupt_signal::InterruptSignal;
-use crate::expect::evaluate_summary;
-use crate::record::{RecordFormat, RunDirectory, RunStatus, RunSummary, find_resumable};
+use crate::record::{RecordFormat, RunStatus, RunSummary, find_resumable};
+use crate::run::{
+    FinishedRun, InterruptSignal, OpenDirectory, OutputTarget, RunOptions, run_scenario,
+};
 use crate::scenario::{
     Scenario, ScenarioOverrides, check_scenario_expectations, load_scenario, parse_scenario,
 };
-use crate::sim::{
-    CHECKPOINT_FILE, CHECKPOINT_TEMPORARY, Checkpoint, CheckpointPlan, RunOrigin, SimError,
-    Simulation, SimulationOptions, capped_threads, init_thread_pool,
-};
-use crate::theory::run_warnings;
-
-/// What a run produced.
-#[derive(Debug)]
-pub struct RunOutcome {
-    /// The summary, as written to `summary.json`.
-    pub summary: RunSummary,
-    /// Where the run directory ended up: the target, or `<target>.interrupted`.
-    pub out: PathBuf,
-    /// The signal that interrupted the run, if one did.
-    pub interrupted: Option<i32>,
-}
+use crate::sim::{CHECKPOINT_FILE, Checkpoint, CheckpointPlan, RunOrigin, capped_threads};
 
 /// The hidden test hook: the process kills itself (SIGKILL) right after writing this many
 /// checkpoints, so tests can kill a run at a known point.
@@ -39,14 +24,13 @@ const KILL_AFTER_CHECKPOINT_VAR: &str = "SWARMSIM_TEST_KILL_AFTER_CHECKPOINT";
 ///
 /// Warnings (those of `swarmsim check` that need no pair search, a capped thread count,
 /// stale staging directories) go to stderr as they are found.
-pub fn run_command(args: &RunArgs, plugins: &[Box<dyn Plugin>]) -> Result<RunOutcome, String> {
+pub fn run_command(args: &RunArgs, plugins: &[Box<dyn Plugin>]) -> Result<FinishedRun, String> {
     let signal = InterruptSignal::install()
         .map_err(|e| format!("cannot install the SIGINT/SIGTERM handlers: {e}"))?;
     let kill_after = std::env::var(KILL_AFTER_CHECKPOINT_VAR)
         .ok()
         .and_then(|v| v.parse().ok());
     let progress = !args.quiet && std::io::stderr().is_terminal();
-    let interrupted = || signal.received();
     let overrides = ScenarioOverrides {
         duration: args.duration,
         seed: args.seed,
@@ -68,7 +52,6 @@ pub fn run_command(args: &RunArgs, plugins: &[Box<dyn Plugin>]) -> Result<RunOut
             .clone()
             .unwrap_or_else(|| default_target(&scenario));
         let threads = threads_warned(args.threads);
-        let directory = RunDirectory::create(&target, args.force).map_err(|e| e.to_string())?;
         // A Parquet file is written once, footer last: it cannot be continued, so such a
         // run writes no checkpoint, not even when interrupted.
         let plan = (scenario.record_format == RecordFormat::Csv).then(|| CheckpointPlan {
@@ -81,15 +64,21 @@ pub fn run_command(args: &RunArgs, plugins: &[Box<dyn Plugin>]) -> Result<RunOut
             },
             kill_after,
         });
-        let run = Run {
-            scenario: &scenario,
-            plugins,
+        let options = RunOptions {
             threads,
             progress,
+            announce: true,
+            records: true,
+            checkpoints: plan.as_ref(),
+            resume_from: None,
+            signals: Some(&signal),
         };
-        return run
-            .execute(directory, interrupted, plan, None)
-            .map_err(|e| e.to_string());
+        let open = OpenDirectory::Create {
+            target,
+            force: args.force,
+        };
+        let target = OutputTarget::Directory { open, finish: None };
+        return run_scenario(&scenario, plugins, options, target).map_err(|e| e.to_string());
     };
     // The scenario given on the command line, if any, is checked against the checkpoint.
     let given = match &args.scenario {
@@ -146,8 +135,7 @@ pub fn run_command(args: &RunArgs, plugins: &[Box<dyn Plugin>]) -> Result<RunOut
     }
     check_scenario_expectations(&scenario, plugins).map_err(|e| e.to_string())?;
     let threads = threads_warned(args.threads.or(origin.threads));
-    let directory =
-        RunDirectory::adopt(&resumable, args.force || origin.force).map_err(|e| e.to_string())?;
+    let force = args.force || origin.force;
     eprintln!(
         "resuming {} at t = {} s of {} s, from {}",
         resumable.target.display(),
@@ -156,14 +144,18 @@ pub fn run_command(args: &RunArgs, plugins: &[Box<dyn Plugin>]) -> Result<RunOut
         file.display()
     );
     let plan = CheckpointPlan { origin, kill_after };
-    let run = Run {
-        scenario: &scenario,
-        plugins,
+    let options = RunOptions {
         threads,
         progress,
+        announce: true,
+        records: true,
+        checkpoints: Some(&plan),
+        resume_from: Some(&checkpoint),
+        signals: Some(&signal),
     };
-    run.execute(directory, interrupted, Some(plan), Some(&checkpoint))
-        .map_err(|e| e.to_string())
+    let open = OpenDirectory::Adopt { resumable, force };
+    let target = OutputTarget::Directory { open, finish: None };
+    run_scenario(&scenario, plugins, options, target).map_err(|e| e.to_string())
 }
 
 /// Checkpoints continue CSV files only: a Parquet file gets its footer once, at the end.
@@ -203,194 +195,8 @@ fn override_text(overrides: &ScenarioOverrides) -> String {
     text
 }
 
-/// Why a run into a directory failed.
-#[derive(Debug, thiserror::Error)]
-pub enum RunError {
-    /// The simulation could not be built or run.
-    #[error(transparent)]
-    Sim(#[from] SimError),
-    /// The run directory could not be prepared, written or moved into place.
-    #[error("{0}")]
-    Directory(String),
-    /// The run stopped during its steps; what it recorded was closed and kept (`kept` says
-    /// where, or why it could not be).
-    #[error("{source}\n{kept}")]
-    Stopped {
-        /// Why the run stopped.
-        source: SimError,
-        /// Where the rows recorded before the failure are, as a sentence.
-        kept: String,
-    },
-}
-
-/// Runs a loaded scenario with `plugins` into the run directory `target` (refused when
-/// non-empty unless `force`), with a progress bar on stderr when `progress`. `interrupted` returns the
-/// signal that asks the run to stop, if one came; the partial run then goes to
-/// `<target>.interrupted`. No checkpoints are written.
-pub fn run_into_directory(
-    scenario: &Scenario,
-    plugins: &[Box<dyn Plugin>],
-    target: &Path,
-    force: bool,
-    threads: Option<usize>,
-    progress: bool,
-    interrupted: impl Fn() -> Option<i32>,
-) -> Result<RunOutcome, RunError> {
-    let directory =
-        RunDirectory::create(target, force).map_err(|e| RunError::Directory(e.to_string()))?;
-    let run = Run {
-        scenario,
-        plugins,
-        threads,
-        progress,
-    };
-    run.execute(directory, interrupted, None, None)
-}
-
-/// A run about to start in its directory.
-struct Run<'a> {
-    scenario: &'a Scenario,
-    plugins: &'a [Box<dyn Plugin>],
-    threads: Option<usize>,
-    progress: bool,
-}
-
-impl Run<'_> {
-    /// Runs in `directory` (from the start, or from `resume_from`), writes the summary
-    /// and moves the directory into place.
-    fn execute(
-        &self,
-        directory: RunDirectory,
-        interrupted: impl Fn() -> Option<i32>,
-        checkpoints: Option<CheckpointPlan>,
-        resume_from: Option<&Checkpoint>,
-    ) -> Result<RunOutcome, RunError> {
-        let scenario = self.scenario;
-        for note in directory.notes() {
-            eprintln!("note: {note}");
-        }
-        init_thread_pool(self.threads);
-        let warnings = run_warnings(scenario);
-        for w in &warnings {
-            eprintln!("warning: {}", w.message);
-        }
-        let options = SimulationOptions {
-            output_dir: Some(directory.path().to_path_buf()),
-            checkpoints,
-        };
-        let mut sim = match resume_from {
-            None => Simulation::new(scenario, self.plugins, options)?,
-            Some(checkpoint) => Simulation::resume(scenario, self.plugins, options, checkpoint)?,
-        };
-        let first_step = resume_from.map_or(0, |c| c.step);
-        let bar = self.progress.then(|| {
-            let bar = ProgressBar::new(sim.steps());
-            bar.set_style(
-                ProgressStyle::with_template("{bar:40} {pos}/{len} steps  {per_sec}  eta {eta}")
-                    .expect("valid template"),
-            );
-            bar.set_position(first_step);
-            bar
-        });
-        let result = sim.run_until(
-            |step| {
-                if let Some(bar) = &bar
-                    && step % 64 == 0
-                {
-                    bar.set_position(step);
-                }
-            },
-            || interrupted().is_some(),
-        );
-        if let Some(bar) = bar {
-            bar.finish_and_clear();
-        }
-        let mut summary = match result {
-            Ok(summary) => summary,
-            Err(source) => {
-                let kept = keep_incomplete(sim, directory, &source);
-                return Err(RunError::Stopped { source, kept });
-            }
-        };
-        let stats = sim.checkpoint_stats();
-        if stats.written > 0 {
-            eprintln!(
-                "checkpoints: {} written, the last {} bytes; {:.3} s writing them",
-                stats.written, stats.last_bytes, stats.total_time_s
-            );
-        }
-        summary.warnings = warnings;
-        let interrupted = (summary.status == RunStatus::Interrupted)
-            .then(&interrupted)
-            .flatten();
-        summary.interrupted_by = interrupted.map(|s| InterruptSignal::name(s).to_string());
-        summary.expectations = evaluate_summary(&scenario.expectations, &summary);
-        let json = serde_json::to_string_pretty(&summary)
-            .map_err(|e| RunError::Directory(e.to_string()))?;
-        std::fs::write(directory.path().join("summary.json"), json + "\n")
-            .map_err(|e| RunError::Directory(format!("cannot write summary.json: {e}")))?;
-        if interrupted.is_none() {
-            // A finished run is not resumable: its checkpoint goes, and the temporary
-            // file a kill in the middle of a write may have left.
-            for file in [CHECKPOINT_FILE, CHECKPOINT_TEMPORARY] {
-                match std::fs::remove_file(directory.path().join(file)) {
-                    Err(e) if e.kind() != std::io::ErrorKind::NotFound => {
-                        return Err(RunError::Directory(format!("cannot remove {file}: {e}")));
-                    }
-                    _ => {}
-                }
-            }
-        }
-        let out = if interrupted.is_some() {
-            directory.commit_interrupted()
-        } else {
-            directory.commit()
-        }
-        .map_err(|e| RunError::Directory(e.to_string()))?;
-        if let Some(s) = interrupted {
-            eprintln!(
-                "interrupted by {} at t = {} s of {} s; the partial run is in {}{}",
-                InterruptSignal::name(s),
-                summary.sim_time,
-                crate::record::step_time(sim.steps(), summary.dt),
-                out.display(),
-                if out.join(CHECKPOINT_FILE).is_file() {
-                    format!("; `swarmsim run --resume {}` continues it", out.display())
-                } else {
-                    String::new()
-                }
-            );
-        }
-        Ok(RunOutcome {
-            summary,
-            out,
-            interrupted,
-        })
-    }
-}
-
-/// A run that stopped early: its records are closed (a Parquet file gets its footer) and
-/// the directory is kept as `<target>.incomplete`, without `summary.json`, so the rows
-/// recorded before the failure can be read but nothing poses as a finished result.
-/// Returns the sentence saying where they are.
-fn keep_incomplete(mut sim: Simulation, directory: RunDirectory, failure: &SimError) -> String {
-    let closed = sim.finish_records();
-    drop(sim);
-    let closed = match closed {
-        Ok(()) => String::new(),
-        Err(e) => format!(" ({e})"),
-    };
-    match directory.keep_incomplete(&failure.to_string()) {
-        Ok(kept) => format!(
-            "the rows recorded before the failure are in {}{closed}",
-            kept.display()
-        ),
-        Err(e) => format!("(the rows recorded could not be kept: {e})"),
-    }
-}
-
 /// The short human summary printed on stdout.
-pub fn human_summary(summary: &RunSummary, out: &std::path::Path) -> String {
+pub fn human_summary(summary: &RunSummary, out: Option<&std::path::Path>) -> String {
     let gap = summary
         .min_gap
         .map_or("none sensed".to_string(), |g| format!("{g:.4} m"));
@@ -453,5 +259,8 @@ pub fn human_summary(summary: &RunSummary, out: &std::path::Path) -> String {
             }
         );
     }
-    text + &format!("output: {}\n", out.display())
+    if let Some(out) = out {
+        text += &format!("output: {}\n", out.display());
+    }
+    text
 }

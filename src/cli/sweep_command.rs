@@ -4,6 +4,8 @@
 use std::path::{Path, PathBuf};
 use swarmsim_api::Plugin;
 
+use crate::parallel::WorkerPool;
+
 use crate::campaign::{
     AxisValues, CampaignPlan, MergeReport, Shard, ShardCommand, SweepOptions, commands_file,
     load_campaign, merge_results, plan_campaign, run_sweep, slurm_script, value_text,
@@ -116,10 +118,10 @@ fn run_command(args: &SweepRunArgs, plugins: &[Box<dyn Plugin>]) -> Result<(), S
         None => Shard::from_slurm(|k| std::env::var(k).ok()).map_err(|e| e.to_string())?,
     };
     let jobs = match args.jobs {
-        Some(0) => return Err("--jobs must be at least 1".into()),
-        Some(n) => n,
-        None => std::thread::available_parallelism().map_or(1, |n| n.get()),
-    };
+        Some(n) => WorkerPool::new(n).map_err(|e| e.to_string())?,
+        None => WorkerPool::per_core(),
+    }
+    .jobs();
     let plan = planned(campaign, plugins)?;
     let out = args.out.clone().unwrap_or_else(|| default_out(campaign));
     let report = run_sweep(

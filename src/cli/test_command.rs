@@ -1,10 +1,8 @@
 //! `swarmsim test`: runs every scenario with an `[expect]` table under the given paths
 //! on a worker pool and reports pass or fail per scenario (and as JUnit XML).
 
-use std::collections::VecDeque;
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
-use std::sync::Mutex;
 use std::time::Instant;
 
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
@@ -13,8 +11,10 @@ use super::TestArgs;
 use super::stdout_text::write_stdout;
 use crate::expect::{
     BlessedFile, ScenarioTest, TestOutcome, bless_source, evaluate, file_stem, junit_xml,
-    load_for_test, run_loaded,
+    load_for_test,
 };
+use crate::parallel::WorkerPool;
+use crate::run::run_loaded;
 use swarmsim_api::Plugin;
 
 use crate::scenario::{Scenario, expectations_for};
@@ -41,6 +41,12 @@ impl TestReport {
 /// reported before or instead of results.
 pub fn test_command(args: &TestArgs, plugins: &[Box<dyn Plugin>]) -> Result<TestReport, String> {
     let start = Instant::now();
+    // Refused before anything runs, as `sweep --jobs 0` is.
+    let jobs = match args.jobs {
+        Some(jobs) => WorkerPool::new(jobs).map_err(|e| e.to_string())?,
+        None => WorkerPool::per_core(),
+    }
+    .jobs();
     let files = scenario_files(&args.paths)?;
     let mut selected = Vec::new();
     let mut skipped = 0;
@@ -75,11 +81,8 @@ pub fn test_command(args: &TestArgs, plugins: &[Box<dyn Plugin>]) -> Result<Test
     }
     // Each run is single-threaded; scenarios run side by side instead.
     init_thread_pool(Some(1));
-    let jobs = args
-        .jobs
-        .filter(|&j| j > 0)
-        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
-        .min(selected.len());
+    let pool = WorkerPool::new(jobs.min(selected.len())).expect("a scenario is selected");
+    let jobs = pool.jobs();
     let bar = ProgressBar::with_draw_target(
         Some(selected.len() as u64),
         if std::io::stderr().is_terminal() {
@@ -92,7 +95,7 @@ pub fn test_command(args: &TestArgs, plugins: &[Box<dyn Plugin>]) -> Result<Test
         ProgressStyle::with_template("{bar:40} {pos}/{len} scenarios  {elapsed}  {msg}")
             .expect("valid template"),
     );
-    let mut tests = run_all(&selected, plugins, jobs, &bar);
+    let mut tests = run_all(&selected, plugins, pool, &bar);
     bar.finish_and_clear();
     tests.sort_by(|a, b| a.path.cmp(&b.path));
 
@@ -111,6 +114,9 @@ pub fn test_command(args: &TestArgs, plugins: &[Box<dyn Plugin>]) -> Result<Test
     for test in tests.iter().filter(|t| !t.passed()) {
         say_line(&format!("FAILED {}", test.path.display()));
     }
+    if let Some(dir) = &args.summaries {
+        write_summaries(dir, &tests)?;
+    }
     if let Some(junit) = &args.junit {
         std::fs::write(junit, junit_xml("swarmsim test", &tests))
             .map_err(|e| format!("cannot write {}: {e}", junit.display()))?;
@@ -119,22 +125,35 @@ pub fn test_command(args: &TestArgs, plugins: &[Box<dyn Plugin>]) -> Result<Test
 }
 
 /// Loads every scenario, then runs them largest first (robots times steps), so the
-/// longest runs do not start last; both phases share `jobs` worker threads.
+/// longest runs do not start last; both phases share the pool's workers.
 fn run_all(
     paths: &[PathBuf],
     plugins: &[Box<dyn Plugin>],
-    jobs: usize,
+    pool: WorkerPool,
     bar: &ProgressBar,
 ) -> Vec<ScenarioTest> {
     bar.set_message("loading");
-    let loaded: Vec<(PathBuf, Result<Scenario, String>, f64)> =
-        pool_map(paths.to_vec(), jobs, |path| {
+    let loaded = pool.map(
+        paths.to_vec(),
+        |path| {
             let start = Instant::now();
             let scenario = load_for_test(&path);
-            let load_time = start.elapsed().as_secs_f64();
-            (path, scenario, load_time)
-        });
-    let mut work: Vec<_> = loaded.into_iter().collect();
+            (scenario, start.elapsed().as_secs_f64())
+        },
+        |_| {},
+    );
+    let mut work: Vec<(PathBuf, Result<Scenario, String>, f64)> = paths
+        .iter()
+        .zip(loaded)
+        .map(|(path, loaded)| match loaded {
+            Ok((scenario, load_time)) => (path.clone(), scenario, load_time),
+            Err(panic) => (
+                path.clone(),
+                Err(format!("loading panicked: {}", panic.message)),
+                0.0,
+            ),
+        })
+        .collect();
     work.sort_by_key(|(_, scenario, _)| {
         std::cmp::Reverse(
             scenario
@@ -142,42 +161,73 @@ fn run_all(
                 .map_or(0, |s| s.robots.len() as u64 * s.steps),
         )
     });
+    let paths: Vec<PathBuf> = work.iter().map(|(path, ..)| path.clone()).collect();
     bar.set_message("running");
-    pool_map(work, jobs, |(path, scenario, load_time)| {
-        let start = Instant::now();
-        let (name, outcome) = match scenario {
-            Ok(scenario) => (scenario.name.clone(), run_loaded(&scenario, plugins)),
-            Err(e) => (file_stem(&path), TestOutcome::Error(e)),
-        };
-        let test = ScenarioTest {
-            path,
-            name,
-            wall_time_s: load_time + start.elapsed().as_secs_f64(),
-            outcome,
-        };
-        bar.suspend(|| say(&result_lines(&test)));
-        bar.inc(1);
-        test
-    })
+    let ran = pool.map(
+        work,
+        |(path, scenario, load_time)| {
+            let start = Instant::now();
+            let (name, outcome) = match scenario {
+                Ok(scenario) => (scenario.name.clone(), run_loaded(&scenario, plugins)),
+                Err(e) => (file_stem(&path), TestOutcome::Error(e)),
+            };
+            ScenarioTest {
+                path,
+                name,
+                wall_time_s: load_time + start.elapsed().as_secs_f64(),
+                outcome,
+            }
+        },
+        |result| {
+            if let Ok(test) = result {
+                bar.suspend(|| say(&result_lines(test)));
+            }
+            bar.inc(1);
+        },
+    );
+    paths
+        .into_iter()
+        .zip(ran)
+        .map(|(path, ran)| {
+            ran.unwrap_or_else(|panic| {
+                let test = ScenarioTest {
+                    name: file_stem(&path),
+                    path,
+                    wall_time_s: 0.0,
+                    outcome: TestOutcome::Error(format!("the run panicked: {}", panic.message)),
+                };
+                bar.suspend(|| say(&result_lines(&test)));
+                test
+            })
+        })
+        .collect()
 }
 
-/// Runs `f` on every item on `jobs` threads; results come back in completion order.
-fn pool_map<T: Send, R: Send>(items: Vec<T>, jobs: usize, f: impl Fn(T) -> R + Sync) -> Vec<R> {
-    let queue = Mutex::new(VecDeque::from(items));
-    let results = Mutex::new(Vec::new());
-    std::thread::scope(|scope| {
-        for _ in 0..jobs.max(1) {
-            scope.spawn(|| {
-                loop {
-                    let next = queue.lock().expect("queue lock").pop_front();
-                    let Some(item) = next else { break };
-                    let result = f(item);
-                    results.lock().expect("results lock").push(result);
-                }
-            });
+/// Writes the summary of every scenario that ran to `dir/<file stem>.summary.json`;
+/// two scenarios of one file stem are refused, since one would hide the other.
+fn write_summaries(dir: &Path, tests: &[ScenarioTest]) -> Result<(), String> {
+    let mut stems = std::collections::BTreeMap::new();
+    for test in tests {
+        if let Some(other) = stems.insert(file_stem(&test.path), &test.path) {
+            return Err(format!(
+                "--summaries {}: {} and {} would both write {}.summary.json",
+                dir.display(),
+                other.display(),
+                test.path.display(),
+                file_stem(&test.path)
+            ));
         }
-    });
-    results.into_inner().expect("results lock")
+    }
+    std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+    for test in tests {
+        if let TestOutcome::Ran { summary, .. } = &test.outcome {
+            let file = dir.join(format!("{}.summary.json", file_stem(&test.path)));
+            let json = serde_json::to_string_pretty(summary).map_err(|e| e.to_string())?;
+            std::fs::write(&file, json + "\n")
+                .map_err(|e| format!("cannot write {}: {e}", file.display()))?;
+        }
+    }
+    Ok(())
 }
 
 /// `pass  name (path)  1.23 s`, then one line per failed condition.

@@ -14,7 +14,5 @@ pub use condition::{Condition, ExactValue};
 pub use expectation::{Expectation, ExpectationOutcome, evaluate, evaluate_summary};
 pub use junit_report::junit_xml;
 pub use measured_value::MeasuredValue;
-pub use scenario_test::{
-    ScenarioTest, TestOutcome, file_stem, load_for_test, run_loaded, run_scenario_test,
-};
+pub use scenario_test::{ScenarioTest, TestOutcome, file_stem, load_for_test};
 pub use summary_keys::{SummaryKeys, core_summary_keys, is_testable};

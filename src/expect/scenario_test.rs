@@ -1,15 +1,12 @@
-//! One scenario as `swarmsim test` runs it: load, run in memory, check `[expect]`.
+//! One scenario's result under `swarmsim test` (the run layer runs it and fills this in).
 
 use std::path::{Path, PathBuf};
-use std::time::Instant;
 
 use serde_json::Value;
 
-use super::expectation::{ExpectationOutcome, evaluate};
-use swarmsim_api::Plugin;
+use super::expectation::ExpectationOutcome;
 
 use crate::scenario::{Scenario, ScenarioOverrides, load_scenario};
-use crate::sim::{Simulation, SimulationOptions};
 
 /// What became of one scenario.
 #[derive(Clone, Debug, PartialEq)]
@@ -59,38 +56,6 @@ impl ScenarioTest {
 /// Loads the scenario at `path` for a test run.
 pub fn load_for_test(path: &Path) -> Result<Scenario, String> {
     load_scenario(path, ScenarioOverrides::default()).map_err(|e| e.to_string())
-}
-
-/// Runs a loaded scenario with `plugins` in memory (writing no files) and checks its
-/// conditions.
-pub fn run_loaded(scenario: &Scenario, plugins: &[Box<dyn Plugin>]) -> TestOutcome {
-    let result = Simulation::new(scenario, plugins, SimulationOptions::default())
-        .and_then(|mut sim| sim.run(|_| {}));
-    match result {
-        Ok(summary) => {
-            let summary = serde_json::to_value(&summary).expect("the summary serializes");
-            TestOutcome::Ran {
-                outcomes: evaluate(&scenario.expectations, &summary),
-                summary,
-            }
-        }
-        Err(e) => TestOutcome::Error(e.to_string()),
-    }
-}
-
-/// Loads, runs with `plugins` and checks the scenario at `path`.
-pub fn run_scenario_test(path: &Path, plugins: &[Box<dyn Plugin>]) -> ScenarioTest {
-    let start = Instant::now();
-    let (name, outcome) = match load_for_test(path) {
-        Ok(scenario) => (scenario.name.clone(), run_loaded(&scenario, plugins)),
-        Err(e) => (file_stem(path), TestOutcome::Error(e)),
-    };
-    ScenarioTest {
-        path: path.to_path_buf(),
-        name,
-        wall_time_s: start.elapsed().as_secs_f64(),
-        outcome,
-    }
 }
 
 /// The name used for a scenario that cannot be loaded.

@@ -3,7 +3,8 @@
 //!
 //! A run holds an exclusive lock on its target (`.<name>.lock` beside it, `flock`ed) from
 //! start to move, so two runs can never write the same result; the target is checked
-//! again at the move. Staging directories left by killed runs are cleaned up by the next
+//! again at the move. The lock file is removed when the run ends, so a directory of runs
+//! holds only runs. Staging directories left by killed runs are cleaned up by the next
 //! run into the same target.
 
 use std::fs::{File, OpenOptions, TryLockError};
@@ -117,7 +118,7 @@ pub struct RunDirectory {
     /// Where an adopted directory goes back to if the run does not commit.
     give_back_to: Option<PathBuf>,
     /// Held, and so locked, until the directory is dropped.
-    _lock: File,
+    _lock: LockFile,
     notes: Vec<String>,
 }
 
@@ -275,7 +276,7 @@ struct Prepared {
     name: String,
     parent: PathBuf,
     force: bool,
-    lock: File,
+    lock: LockFile,
 }
 
 impl Prepared {
@@ -300,8 +301,9 @@ impl Prepared {
             source,
         };
         std::fs::create_dir_all(&parent).map_err(parent_unwritable)?;
-        let lock = take_lock(target, &parent.join(format!(".{name}.lock")))
-            .map_err(|e| e.unwrap_or_else(&parent_unwritable))?;
+        let lock_path = parent.join(format!(".{name}.lock"));
+        let lock =
+            take_lock(target, &lock_path).map_err(|e| e.unwrap_or_else(&parent_unwritable))?;
         let unwritable = |source| RunDirectoryError::Unwritable {
             path: target.to_path_buf(),
             source,
@@ -321,7 +323,10 @@ impl Prepared {
             name,
             parent,
             force,
-            lock,
+            lock: LockFile {
+                _file: lock,
+                path: lock_path,
+            },
         })
     }
 
@@ -468,37 +473,71 @@ fn is_empty(dir: &Path) -> std::io::Result<bool> {
     Ok(std::fs::read_dir(dir)?.next().is_none())
 }
 
+/// A lock file `flock`ed by this run; dropped, it is removed while still locked (the
+/// file closes after), so no other run holds a lock on it when it goes and a directory
+/// of runs holds only runs.
+#[derive(Debug)]
+struct LockFile {
+    /// Open, and so locked, until dropped.
+    _file: File,
+    path: PathBuf,
+}
+
+impl Drop for LockFile {
+    fn drop(&mut self) {
+        // The other run holding the file open, if any, has not locked it: `take_lock` sees
+        // it gone and makes a new one.
+        let _ = std::fs::remove_file(&self.path);
+    }
+}
+
 /// Opens and `flock`s the lock file, writing this process's id into it. `Err(Some(_))` is
 /// a lock held by another run, `Err(None)` an I/O failure.
+///
+/// A run that ends removes its lock file while it still holds the lock, so a lock taken
+/// on a file that is no longer at `path` protects nothing: it is let go, and the file at
+/// `path` (made anew if need be) is tried again.
 fn take_lock(
     target: &Path,
     path: &Path,
 ) -> Result<File, Result<RunDirectoryError, std::io::Error>> {
-    let mut file = OpenOptions::new()
-        .read(true)
-        .write(true)
-        .create(true)
-        .truncate(false)
-        .open(path)
-        .map_err(Err)?;
-    match file.try_lock() {
-        Ok(()) => {}
-        Err(TryLockError::WouldBlock) => {
-            let mut pid = String::new();
-            let _ = file.read_to_string(&mut pid);
-            let pid = pid.trim();
-            return Err(Ok(RunDirectoryError::InUse {
-                path: target.to_path_buf(),
-                pid: if pid.is_empty() { "unknown" } else { pid }.to_string(),
-            }));
+    use std::os::unix::fs::MetadataExt;
+    loop {
+        let mut file = OpenOptions::new()
+            .read(true)
+            .write(true)
+            .create(true)
+            .truncate(false)
+            .open(path)
+            .map_err(Err)?;
+        match file.try_lock() {
+            Ok(()) => {}
+            Err(TryLockError::WouldBlock) => {
+                let mut pid = String::new();
+                let _ = file.read_to_string(&mut pid);
+                let pid = pid.trim();
+                return Err(Ok(RunDirectoryError::InUse {
+                    path: target.to_path_buf(),
+                    pid: if pid.is_empty() { "unknown" } else { pid }.to_string(),
+                }));
+            }
+            Err(TryLockError::Error(e)) => return Err(Err(e)),
         }
-        Err(TryLockError::Error(e)) => return Err(Err(e)),
+        let locked = file.metadata().map_err(Err)?;
+        let still_there = match std::fs::metadata(path) {
+            Ok(now) => now.dev() == locked.dev() && now.ino() == locked.ino(),
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => false,
+            Err(e) => return Err(Err(e)),
+        };
+        if !still_there {
+            continue;
+        }
+        file.set_len(0).map_err(Err)?;
+        file.rewind().map_err(Err)?;
+        writeln!(file, "{}", std::process::id()).map_err(Err)?;
+        file.flush().map_err(Err)?;
+        return Ok(file);
     }
-    file.set_len(0).map_err(Err)?;
-    file.rewind().map_err(Err)?;
-    writeln!(file, "{}", std::process::id()).map_err(Err)?;
-    file.flush().map_err(Err)?;
-    Ok(file)
 }
 
 /// Removes `.<name>.partial-<pid>` and `.<name>.replaced-<pid>` directories whose process
@@ -592,5 +631,58 @@ impl Drop for RunDirectory {
                 }
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn entries(dir: &Path) -> Vec<String> {
+        let mut names: Vec<String> = std::fs::read_dir(dir)
+            .expect("readable")
+            .map(|e| e.expect("entry").file_name().to_string_lossy().into_owned())
+            .collect();
+        names.sort();
+        names
+    }
+
+    #[test]
+    fn the_lock_file_is_held_during_the_run_and_gone_after_it() {
+        let parent = tempfile::tempdir().expect("temporary folder");
+        let target = parent.path().join("r00000");
+        let directory = RunDirectory::create(&target, false).expect("a new run");
+        assert!(parent.path().join(".r00000.lock").is_file());
+        // A second run into the same target is refused while the first holds the lock.
+        assert!(matches!(
+            RunDirectory::create(&target, true),
+            Err(RunDirectoryError::InUse { .. })
+        ));
+        std::fs::write(directory.path().join("summary.json"), "{}").expect("write");
+        directory.commit().expect("moved into place");
+        assert_eq!(entries(parent.path()), ["r00000"]);
+    }
+
+    #[test]
+    fn a_run_that_does_not_commit_leaves_nothing_either() {
+        let parent = tempfile::tempdir().expect("temporary folder");
+        let target = parent.path().join("run");
+        drop(RunDirectory::create(&target, false).expect("a new run"));
+        assert!(entries(parent.path()).is_empty());
+        // The next run takes the lock anew.
+        let again = RunDirectory::create(&target, false).expect("the lock is free");
+        assert!(parent.path().join(".run.lock").is_file());
+        drop(again);
+        assert!(entries(parent.path()).is_empty());
+    }
+
+    #[test]
+    fn a_lock_file_left_by_a_killed_run_is_taken_and_removed() {
+        let parent = tempfile::tempdir().expect("temporary folder");
+        std::fs::write(parent.path().join(".run.lock"), "999999\n").expect("write");
+        let target = parent.path().join("run");
+        let directory = RunDirectory::create(&target, false).expect("an unlocked file");
+        directory.commit().expect("moved into place");
+        assert_eq!(entries(parent.path()), ["run"]);
     }
 }

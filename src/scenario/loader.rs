@@ -185,20 +185,13 @@ fn collider_deviations(obstacles: &[Obstacle], tolerance: f64) -> Vec<f64> {
         .map(|pool| pool.thread_num())
         .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
         .max(1);
-    if threads == 1 || obstacles.len() < 256 {
-        return obstacles.iter().map(deviation).collect();
-    }
-    let chunk = obstacles.len().div_ceil(threads);
-    std::thread::scope(|scope| {
-        let parts: Vec<_> = obstacles
-            .chunks(chunk)
-            .map(|part| scope.spawn(move || part.iter().map(deviation).collect::<Vec<f64>>()))
-            .collect();
-        parts
-            .into_iter()
-            .flat_map(|part| part.join().expect("a polygon computation panicked"))
-            .collect()
-    })
+    // Below this many obstacles, starting threads costs more than it saves.
+    let jobs = if obstacles.len() < 256 { 1 } else { threads };
+    let pool = crate::parallel::WorkerPool::new(jobs).expect("at least one thread");
+    pool.map(obstacles.iter().collect::<Vec<_>>(), deviation, |_| {})
+        .into_iter()
+        .map(|result| result.unwrap_or_else(|panic| panic!("a polygon computation {panic}")))
+        .collect()
 }
 
 /// How messages name an obstacle: listed ones by their `[[obstacles]]` entry, generated

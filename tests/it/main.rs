@@ -30,6 +30,7 @@ mod noise_bad_input;
 mod noise_check;
 mod noise_distributions;
 mod noise_sensing;
+mod one_run_path;
 mod paper_scenarios;
 mod parquet_output;
 mod plot_outputs;

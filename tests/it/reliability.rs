@@ -115,7 +115,12 @@ impl Probe {
 
     /// Spawns a long run into `OUT` in the background.
     fn spawn_long_run(&self) -> Child {
-        Command::new(env!("CARGO_BIN_EXE_swarmsim"))
+        self.spawn_long_run_of(Path::new(env!("CARGO_BIN_EXE_swarmsim")))
+    }
+
+    /// [`Self::spawn_long_run`] by the program at `binary`.
+    fn spawn_long_run_of(&self, binary: &Path) -> Child {
+        Command::new(binary)
             .args(["run", self.file(), "--out", self.out(), "--quiet"])
             .args(["--duration", "100000"])
             .current_dir(repo_root())
@@ -165,6 +170,30 @@ fn summary(dir: &Path) -> serde_json::Value {
 }
 
 // ---- silently wrong ----
+
+#[test]
+fn the_resume_hint_names_the_program_that_ran() {
+    let probe = Probe::new(BASE);
+    // The same binary under another name, as a program built on `main_with` would be.
+    let renamed = probe.dir.path().join("mysim");
+    if fs::hard_link(env!("CARGO_BIN_EXE_swarmsim"), &renamed).is_err() {
+        fs::copy(env!("CARGO_BIN_EXE_swarmsim"), &renamed).expect("copy the binary");
+    }
+    let child = probe.spawn_long_run_of(&renamed);
+    probe.wait_until_running(&child);
+    signal(&child, Signal::SIGINT);
+    let out = child.wait_with_output().expect("wait");
+    assert_eq!(out.status.code(), Some(130));
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        stderr.contains(&format!(
+            "; `mysim run --resume {}.interrupted` continues it",
+            probe.out()
+        )),
+        "{stderr}"
+    );
+    assert!(!stderr.contains("swarmsim run --resume"), "{stderr}");
+}
 
 #[test]
 fn second_run_into_a_locked_out_dir_fails_at_start_naming_the_pid() {
