@@ -56,38 +56,9 @@ def test_run_refuses_a_non_empty_directory_without_force(tmp_path):
     assert summary["steps"] == 100
 
 
-# dt = 0.5 s is stiff at the head-on clearance, so the run warns; its conditions hold.
-WARNED_AND_EXPECTED = """name = "one-path"
-[simulation]
-dt = 0.5
-duration = 4.0
-seed = 5
-[robot]
-radius = 0.1
-mass = 1.0
-sensing_range = 0.5
-[controller]
-k = 1.0
-k_r = 0.05
-p = 0.4
-v_des = [0.1, 0.0]
-[[robots]]
-position = [-3.0, 0.05]
-velocity = [0.0, 0.0]
-[[obstacles]]
-shape = "circle"
-center = [0.0, 0.0]
-radius = 1.0
-[expect]
-robots = 1
-"collisions.robot_robot" = 0
-"trapped.count" = { max = 1 }
-"""
-
-
 def test_run_gives_the_cli_warnings_and_expectations(tmp_path, swarmsim_bin):
-    path = tmp_path / "one_path.toml"
-    path.write_text(WARNED_AND_EXPECTED)
+    # A run that warns (a stiff time step), with an [expect] table that holds.
+    path = REPO / "tests" / "it" / "one_run_path.toml"
     # The process's pool is sized once; the command line is given the same thread count.
     in_memory = swarmsim.run(path)
     written = swarmsim.run(path, out=tmp_path / "py")

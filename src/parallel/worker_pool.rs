@@ -168,10 +168,9 @@ mod tests {
         }
     }
 
-    #[test]
-    fn one_job_runs_on_the_calling_thread() {
-        let caller = std::thread::current().id();
-        let threads: Vec<ThreadId> = WorkerPool::new(1)
+    /// The thread each of five jobs ran on, with `jobs` workers.
+    fn threads_used(jobs: usize) -> Vec<ThreadId> {
+        WorkerPool::new(jobs)
             .unwrap()
             .map(
                 (0..5).collect(),
@@ -180,24 +179,19 @@ mod tests {
             )
             .into_iter()
             .map(Result::unwrap)
-            .collect();
-        assert!(threads.iter().all(|&t| t == caller));
+            .collect()
+    }
+
+    #[test]
+    fn one_job_runs_on_the_calling_thread() {
+        let caller = std::thread::current().id();
+        assert!(threads_used(1).iter().all(|&t| t == caller));
     }
 
     #[test]
     fn several_jobs_run_on_worker_threads() {
         let caller = std::thread::current().id();
-        let threads: Vec<ThreadId> = WorkerPool::new(2)
-            .unwrap()
-            .map(
-                (0..5).collect(),
-                |_: i32| std::thread::current().id(),
-                |_| {},
-            )
-            .into_iter()
-            .map(Result::unwrap)
-            .collect();
-        assert!(threads.iter().all(|&t| t != caller));
+        assert!(threads_used(2).iter().all(|&t| t != caller));
     }
 
     #[test]

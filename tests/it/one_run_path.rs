@@ -11,39 +11,15 @@ use serde_json::Value;
 
 use crate::common::swarmsim;
 
-/// dt = 0.5 s is stiff at the head-on clearance, so every run warns; the conditions hold.
-const SCENARIO: &str = r#"name = "one-path"
+/// A scenario whose every run warns (dt = 0.5 s is stiff at the head-on clearance), with
+/// an `[expect]` table that holds and `seed = 1`.
+const SCENARIO: &str = include_str!("one_run_path.toml");
 
-[simulation]
-dt = 0.5
-duration = 4.0
-seed = SEED
-
-[robot]
-radius = 0.1
-mass = 1.0
-sensing_range = 0.5
-
-[controller]
-k = 1.0
-k_r = 0.05
-p = 0.4
-v_des = [0.1, 0.0]
-
-[[robots]]
-position = [-3.0, 0.05]
-velocity = [0.0, 0.0]
-
-[[obstacles]]
-shape = "circle"
-center = [0.0, 0.0]
-radius = 1.0
-
-[expect]
-robots = 1
-"collisions.robot_robot" = 0
-"trapped.count" = { max = 1 }
-"#;
+/// [`SCENARIO`] with another seed.
+fn with_seed(seed: u64) -> String {
+    assert!(SCENARIO.contains("\nseed = 1\n"));
+    SCENARIO.replace("\nseed = 1\n", &format!("\nseed = {seed}\n"))
+}
 
 /// One point, one replicate: the run is the scenario with the campaign's seed for it.
 const CAMPAIGN: &str = r#"scenario = "base.toml"
@@ -80,7 +56,7 @@ fn arg(path: &Path) -> &str {
 fn run_sweep_and_test_write_the_same_summary() {
     let dir = tempfile::tempdir().expect("temporary folder");
     let root = dir.path();
-    std::fs::write(root.join("base.toml"), SCENARIO.replace("SEED", "1")).expect("write");
+    std::fs::write(root.join("base.toml"), SCENARIO).expect("write");
     std::fs::write(root.join("campaign.toml"), CAMPAIGN).expect("write");
     let campaign_out = root.join("campaign");
     let (ok, _, stderr) = swarmsim(&[
@@ -100,7 +76,7 @@ fn run_sweep_and_test_write_the_same_summary() {
 
     // The same scenario as a file of its own, with the seed the campaign gave the run.
     let file = root.join("same.toml");
-    std::fs::write(&file, SCENARIO.replace("SEED", &seed.to_string())).expect("write");
+    std::fs::write(&file, with_seed(seed)).expect("write");
     let run_out = root.join("run");
     let (ok, _, stderr) = swarmsim(&[
         "run",
@@ -156,7 +132,7 @@ fn run_sweep_and_test_write_the_same_summary() {
 fn zero_jobs_are_refused_by_sweep_and_test_alike() {
     let dir = tempfile::tempdir().expect("temporary folder");
     let root = dir.path();
-    std::fs::write(root.join("base.toml"), SCENARIO.replace("SEED", "1")).expect("write");
+    std::fs::write(root.join("base.toml"), SCENARIO).expect("write");
     std::fs::write(root.join("campaign.toml"), CAMPAIGN).expect("write");
     let (sweep_ok, _, sweep_err) = swarmsim(&[
         "sweep",
