@@ -13,6 +13,4 @@ pub use crate::model::{SummaryKeys, core_summary_keys, is_testable};
 pub use bless::{BlessError, BlessedFile, bless_source};
 pub use expectation::{evaluate, evaluate_summary};
 pub use junit_report::junit_xml;
-pub use scenario_test::{
-    ScenarioTest, TestOutcome, file_stem, load_for_test, run_loaded, run_scenario_test,
-};
+pub use scenario_test::{ScenarioTest, TestOutcome, file_stem, load_for_test};
