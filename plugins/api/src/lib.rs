@@ -15,6 +15,8 @@ pub use rand_distr;
 // `#[derive(Serialize, Deserialize)]` for checkpointed state, with
 // `#[serde(crate = "swarmsim_api::serde")]`.
 pub use serde;
+// Summary sections (`SummaryExtras`) are `serde_json::Value`s: `swarmsim_api::serde_json::json!`.
+pub use serde_json;
 pub use toml;
 
 mod collision;

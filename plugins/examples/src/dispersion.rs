@@ -4,9 +4,10 @@
 
 use swarmsim_api::bevy_ecs::prelude::*;
 use swarmsim_api::config_checks::{Expected, check_keys, number_or, positive, table};
+use swarmsim_api::serde_json::json;
 use swarmsim_api::{
     DVec2, ForceAccumulator, Plugin, PluginConfigError, PluginContext, PluginError, RobotModel,
-    StepSystems, bevy_ecs, for_each_robot, toml,
+    StepSystems, SummaryExtras, bevy_ecs, for_each_robot, toml,
 };
 
 use crate::proximity_ring::{ProximityReadings, ProximityRing};
@@ -45,6 +46,25 @@ pub fn disperse(
     });
 }
 
+/// The `summary.json` section this plugin adds, and its keys for `[expect]` tables.
+pub const SUMMARY_SECTION: &str = "dispersion";
+
+/// Puts a `dispersion` section into `summary.json`: how many robots' rings still detect
+/// something in the final state (0 when the swarm has spread beyond the ring's range),
+/// out of how many robots.
+pub fn write_dispersion_summary(
+    ring: Res<ProximityRing>,
+    robots: Query<&ProximityReadings>,
+    mut extras: ResMut<SummaryExtras>,
+) {
+    let detecting = robots
+        .iter()
+        .filter(|readings| readings.0.iter().any(|g| *g < ring.range))
+        .count();
+    let section = json!({ "detecting_robots": detecting, "robots": robots.iter().count() });
+    extras.0.insert(SUMMARY_SECTION.to_string(), section);
+}
+
 /// `[plugins.dispersion]`: `gain` (m/s^2, default 0.05). Needs `[plugins.proximity_ring]`.
 #[derive(Debug, Default, Clone, Copy)]
 pub struct DispersionPlugin;
@@ -55,11 +75,17 @@ impl Plugin for DispersionPlugin {
     }
 
     fn summary(&self) -> &'static str {
-        "dispersion: robots back away from what their proximity ring detects and spread out"
+        "robots back away from what their proximity ring detects and spread out"
     }
 
     fn example_config(&self) -> &'static str {
         "[plugins.dispersion]\ngain = 0.05   # m/s^2 at contact, zero at the ring's range\n"
+    }
+
+    fn summary_keys(&self) -> Vec<String> {
+        ["detecting_robots", "robots"]
+            .map(|key| format!("{SUMMARY_SECTION}.{key}"))
+            .to_vec()
     }
 
     fn build(&self, config: toml::Value, ctx: &mut PluginContext<'_>) -> Result<(), PluginError> {
@@ -72,6 +98,7 @@ impl Plugin for DispersionPlugin {
         }
         ctx.world.insert_resource(Dispersion { gain });
         ctx.step.add_systems(disperse.in_set(StepSystems::Control));
+        ctx.finish.add_systems(write_dispersion_summary);
         Ok(())
     }
 }

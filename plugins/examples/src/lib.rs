@@ -7,7 +7,9 @@
 mod dispersion;
 mod proximity_ring;
 
-pub use dispersion::{Dispersion, DispersionPlugin, disperse};
+pub use dispersion::{
+    Dispersion, DispersionPlugin, SUMMARY_SECTION, disperse, write_dispersion_summary,
+};
 pub use proximity_ring::{ProximityReadings, ProximityRing, ProximityRingPlugin, sense_proximity};
 
 /// This crate's plugins, in build order (the sensor before the controller that reads it).

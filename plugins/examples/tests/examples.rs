@@ -93,6 +93,26 @@ fn dispersion_spreads_the_clump_until_no_robot_detects_another() {
         "{area_before} -> {area_after}"
     );
     assert_collision_free(&summary);
+    assert_dispersion_section(&mut sim, &summary);
+}
+
+/// The `dispersion` summary section counts the robots whose ring detects something in
+/// the final state, as the readings left in the world say.
+fn assert_dispersion_section(sim: &mut Simulation, summary: &RunSummary) {
+    let section = &summary.extras["dispersion"];
+    let world = sim.world_mut();
+    let readings: Vec<Vec<f64>> = world
+        .query::<&ProximityReadings>()
+        .iter(world)
+        .map(|r| r.0.clone())
+        .collect();
+    let range = world.resource::<swarmsim_examples::ProximityRing>().range;
+    let detecting = readings
+        .iter()
+        .filter(|r| r.iter().any(|g| *g < range))
+        .count();
+    assert_eq!(section["robots"], readings.len(), "{section}");
+    assert_eq!(section["detecting_robots"], detecting, "{section}");
 }
 
 #[test]
@@ -203,6 +223,16 @@ fn the_examples_binary_lists_and_runs_its_plugins() {
     let listing = String::from_utf8_lossy(&out.stdout);
     for name in ["sensing", "flocking", "proximity_ring", "dispersion"] {
         assert!(listing.contains(&format!("{name}:")), "{listing}");
+    }
+    // Each plugin's line is `name: summary`; a summary that repeats the name reads
+    // `dispersion: dispersion: ...`.
+    for line in listing.lines() {
+        if let Some((name, summary)) = line.split_once(": ") {
+            assert!(
+                !summary.starts_with(&format!("{name}:")),
+                "the summary repeats the name: {line}"
+            );
+        }
     }
     let dir = std::env::temp_dir().join(format!("swarmsim-examples-{}", std::process::id()));
     let scenario = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("scenarios/proximity_ring.toml");
