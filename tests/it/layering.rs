@@ -177,6 +177,15 @@ fn parse_tree(s: &[char], mut i: usize) -> (Vec<Vec<String>>, usize) {
             return (paths, end);
         }
     }
+    // A renamed import, `e as f`, names `e`: the alias is skipped, not read as a path.
+    if s[j..].starts_with(&['a', 's']) && s.get(j + 2).is_some_and(|c| c.is_whitespace()) {
+        j += 2;
+        skip_space(&mut j);
+        while j < s.len() && (s[j].is_alphanumeric() || s[j] == '_') {
+            j += 1;
+        }
+        return (vec![vec![segment]], j);
+    }
     (vec![vec![segment]], i)
 }
 

@@ -4,9 +4,11 @@
 //! repository's crates by absolute path, and `cargo check` accepts it. A guide that no
 //! longer compiles fails here.
 //!
-//! The crate is checked offline against a copy of the repository's `Cargo.lock`, into a
-//! target directory kept under the repository's `target/plugin-guide`, so only the first
-//! run compiles the dependencies.
+//! The crate is checked offline against a copy of the repository's `Cargo.lock`, in the
+//! release profile and into the repository's own `target/`: `cargo test` holds no lock on
+//! it while tests run, and the dependencies' check artifacts that `cargo clippy --release`
+//! left there are reused, so the check costs seconds rather than a build of every
+//! dependency.
 
 use std::fs;
 use std::path::{Path, PathBuf};
@@ -95,9 +97,16 @@ fn the_plugin_guide_builds_when_followed_literally() {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     let output = Command::new(cargo)
         .current_dir(dir.path())
-        .args(["check", "--offline", "--quiet", "--message-format", "short"])
+        .args([
+            "check",
+            "--release",
+            "--offline",
+            "--quiet",
+            "--message-format",
+            "short",
+        ])
         .arg("--target-dir")
-        .arg(root().join("target/plugin-guide"))
+        .arg(root().join("target"))
         .output()
         .expect("run cargo check");
     assert!(
