@@ -1,4 +1,4 @@
-//! The layers of `src/` (docs/layers.md): every `crate::` path a file names, read from
+//! The layers of `src/` (docs/architecture.md (Layers)): every `crate::` path a file names, read from
 //! `use` trees (groups expanded), from `super::` paths that leave the module and from
 //! inline `crate::x::y` paths, must lead to the file's own layer or a lower one. Comments
 //! and string literals are skipped, so doc links and messages do not count.
@@ -333,7 +333,7 @@ fn violations(src: &Path) -> (Vec<String>, BTreeMap<String, BTreeSet<String>>) {
         let text = fs::read_to_string(&file).expect("a source file is UTF-8");
         let Some(own) = layer_of(top) else {
             problems.push(format!(
-                "src/{}: module `{top}` has no layer; add it to LAYERS here and to docs/layers.md",
+                "src/{}: module `{top}` has no layer; add it to LAYERS here and to docs/architecture.md (Layers)",
                 relative.display()
             ));
             continue;
@@ -367,7 +367,7 @@ fn no_module_imports_a_higher_layer() {
     let (problems, graph) = violations(&repo_root().join("src"));
     assert!(
         problems.is_empty(),
-        "imports against the layers of docs/layers.md:\n{}",
+        "imports against the layers of docs/architecture.md (Layers):\n{}",
         problems.join("\n")
     );
     // The graph must be read at all: the simulation uses the recording stage.
