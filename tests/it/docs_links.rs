@@ -92,8 +92,13 @@ fn links(text: &str) -> Vec<Link> {
         while let Some(at) = rest.find("](") {
             let after = &rest[at + 2..];
             let Some(end) = after.find(')') else { break };
-            let target = after[..end].split_whitespace().next().unwrap_or("");
-            let target = target.trim_start_matches('<').trim_end_matches('>');
+            let inside = &after[..end];
+            // `<...>` may hold spaces; otherwise the target ends at the first space (a
+            // title may follow).
+            let target = match inside.strip_prefix('<').and_then(|t| t.split_once('>')) {
+                Some((bracketed, _)) => bracketed,
+                None => inside.split_whitespace().next().unwrap_or(""),
+            };
             found.push(Link {
                 target: target.to_string(),
                 line: number,

@@ -104,6 +104,9 @@ fn the_plugin_guide_builds_when_followed_literally() {
             "--quiet",
             "--message-format",
             "short",
+            // The repository's release profile, so the check artifacts match its own.
+            "--config",
+            "profile.release.debug=\"line-tables-only\"",
         ])
         .arg("--target-dir")
         .arg(root().join("target"))
