@@ -31,6 +31,7 @@ pub const MAX_RAYS: u32 = 36_000;
 
 /// Longest latency (steps): each robot keeps this many percepts.
 pub const MAX_LATENCY_STEPS: usize = 10_000;
+use super::goal_rules::{GoalWorld, resolve_navigation};
 use super::spawn::spawn_group;
 use super::validated_scenario::{ControllerParams, RobotInit, Scenario, SimulationParams};
 
@@ -621,6 +622,13 @@ impl Checker<'_> {
             self.check_inside_arena(arena, &robots, radius, &groups)?;
         }
         self.check_clearances(&robots, radius, &index, &deviations, &groups, &names)?;
+        let goal_world = GoalWorld {
+            obstacles: &index,
+            arena: arena.as_ref(),
+            radius,
+        };
+        let navigation = resolve_navigation(&file, &robots, &groups, &goal_world)
+            .map_err(|e| self.error(&e.key, e.value, &e.message))?;
         self.check_resolution(
             &robots,
             index.obstacles(),
@@ -655,6 +663,7 @@ impl Checker<'_> {
                 robot_contacts: sim.robot_contacts,
                 trap_time: sim.trap_time,
                 trap_speed: sim.trap_speed.unwrap_or(0.01 * controller.v_des.length()),
+                trap_speed_given: sim.trap_speed.is_some(),
             },
             write_trajectory: file.output.trajectory,
             checkpoint_every: file
@@ -666,6 +675,7 @@ impl Checker<'_> {
             record_format: file.output.format,
             plugins: file.plugins,
             expectations: Vec::new(),
+            navigation,
         })
     }
 

@@ -7,6 +7,7 @@ mod check_report;
 mod check_warning;
 mod dormand_prince;
 mod equilibrium;
+mod goal_check;
 mod headon_clearance;
 mod no_trap_bound;
 mod noise_check;

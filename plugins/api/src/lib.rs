@@ -31,6 +31,7 @@ mod plugin;
 mod potential_field;
 mod robot_model;
 mod run_failure;
+mod run_stop;
 mod seeded_rng;
 mod sim_clock;
 pub mod snapshot;
@@ -55,6 +56,7 @@ pub use plugin::{
 pub use potential_field::{ForceLaw, PotentialField};
 pub use robot_model::RobotModel;
 pub use run_failure::RunFailure;
+pub use run_stop::RunStop;
 pub use seeded_rng::{robot_rng, seeded_rng};
 pub use sim_clock::{SimClock, not_final_observation, step_time};
 pub use snapshot::{OutputPosition, RestoreContext, SnapshotError, SnapshotRegistry};
