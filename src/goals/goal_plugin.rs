@@ -56,7 +56,7 @@ impl Plugin for GoalsPlugin {
         let summary = serde_json::json!({ SECTION: NavigationSummary::default() });
         flatten_summary(&summary)
             .into_iter()
-            .filter(|(_, leaf)| crate::expect::is_testable(leaf))
+            .filter(|(_, leaf)| crate::model::is_testable(leaf))
             .map(|(key, _)| key)
             .collect()
     }

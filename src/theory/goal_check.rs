@@ -3,7 +3,7 @@
 
 use serde::Serialize;
 
-use super::check_warning::{CheckWarning, WarningKind};
+use crate::model::{CheckWarning, WarningKind};
 use crate::scenario::Scenario;
 
 /// The goal part of the check report.
