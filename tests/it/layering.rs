@@ -455,12 +455,12 @@ fn an_upward_import_is_reported_with_file_and_line() {
 #[test]
 fn a_module_without_a_layer_is_reported() {
     let dir = tempfile::tempdir().expect("a temporary directory");
-    fs::create_dir_all(dir.path().join("goals")).expect("goals/");
-    fs::write(dir.path().join("goals/mod.rs"), "").expect("write");
+    fs::create_dir_all(dir.path().join("unlayered")).expect("unlayered/");
+    fs::write(dir.path().join("unlayered/mod.rs"), "").expect("write");
     let (problems, _) = violations(dir.path());
     assert_eq!(problems.len(), 1, "{problems:#?}");
     assert!(
-        problems[0].contains("module `goals` has no layer"),
+        problems[0].contains("module `unlayered` has no layer"),
         "{problems:#?}"
     );
 }
