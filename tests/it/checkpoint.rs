@@ -240,6 +240,15 @@ fn robot_noise_rays_and_latency_resume_byte_identical() {
 
 /// A payload on fixed joints past obstacles: joints, the payload body, the PI integrals
 /// and `payload.csv` cross the checkpoint.
+/// Every robot of the crowd is in the engine with live contacts when the checkpoint at
+/// t = 8 s is written.
+#[test]
+fn crowd_resumes_byte_identical_on_one_and_two_threads() {
+    for threads in ["1", "2"] {
+        kill_and_resume("swarm/crowd_400.toml", None, "14", 2.0, 4, threads);
+    }
+}
+
 #[test]
 fn transport_resumes_byte_identical() {
     kill_and_resume("transport/through_obstacles.toml", None, "40", 5.0, 5, "2");
