@@ -231,32 +231,30 @@ fn run_pipeline(
     ))
 }
 
-/// One timed run of the reference integrator: robot-steps/s.
-fn run_reference(scenario: &Scenario, warmup: u64, steps: u64) -> f64 {
-    let mut reference = ReferenceIntegrator::new(scenario);
+/// Robot-steps/s of `steps` calls of `step` for `robots` robots, after `warmup` untimed
+/// calls.
+fn timed_rate(robots: usize, warmup: u64, steps: u64, mut step: impl FnMut()) -> f64 {
     for _ in 0..warmup {
-        reference.step();
+        step();
     }
     let start = Instant::now();
     for _ in 0..steps {
-        reference.step();
+        step();
     }
     let wall = start.elapsed().as_secs_f64();
-    (scenario.robots.len() as u64 * steps) as f64 / wall
+    (robots as u64 * steps) as f64 / wall
+}
+
+/// One timed run of the reference integrator: robot-steps/s.
+fn run_reference(scenario: &Scenario, warmup: u64, steps: u64) -> f64 {
+    let mut reference = ReferenceIntegrator::new(scenario);
+    timed_rate(scenario.robots.len(), warmup, steps, || reference.step())
 }
 
 /// One timed run of the engine alone on the scenario's robots: robot-steps/s.
 fn run_engine_alone(scenario: &Scenario, warmup: u64, steps: u64) -> f64 {
     let mut engine = EngineAlone::for_scenario(scenario);
-    for _ in 0..warmup {
-        engine.step();
-    }
-    let start = Instant::now();
-    for _ in 0..steps {
-        engine.step();
-    }
-    let wall = start.elapsed().as_secs_f64();
-    (scenario.robots.len() as u64 * steps) as f64 / wall
+    timed_rate(scenario.robots.len(), warmup, steps, || engine.step())
 }
 
 /// Builds the scenario, runs the full pipeline with `plugins` (timed by stage), the

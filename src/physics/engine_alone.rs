@@ -109,12 +109,4 @@ impl EngineAlone {
         let body = &self.bodies[self.handles[id as usize]];
         (body.translation(), body.linvel())
     }
-
-    /// Robot pairs the engine holds a contact manifold point for.
-    pub fn touching_pairs(&self) -> usize {
-        self.narrow_phase
-            .contact_pairs()
-            .filter(|pair| pair.has_any_active_contact())
-            .count()
-    }
 }
