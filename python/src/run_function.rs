@@ -2,7 +2,6 @@
 
 use std::path::PathBuf;
 
-use pyo3::exceptions::PyOSError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use swarmsim_core::cli::{RunError, run_into_directory};
@@ -11,7 +10,7 @@ use swarmsim_core::expect::evaluate_summary;
 use swarmsim_core::scenario::check_scenario_expectations;
 use swarmsim_core::sim::{Simulation, SimulationOptions};
 
-use crate::errors::{scenario_error, sim_error, stopped_error, without_panic};
+use crate::errors::{directory_error, scenario_error, sim_error, stopped_error, without_panic};
 use crate::json_value::to_python;
 use crate::scenario_input::load;
 use crate::thread_count::pool_with;
@@ -52,7 +51,7 @@ pub fn run<'py>(
                     Ok(outcome) => Ok(outcome.summary),
                     Err(RunError::Sim(e)) => Err(sim_error(e)),
                     Err(RunError::Stopped { source, kept }) => Err(stopped_error(source, &kept)),
-                    Err(e @ RunError::Directory(_)) => Err(PyOSError::new_err(e.to_string())),
+                    Err(e @ RunError::Directory(_)) => Err(directory_error(&e.to_string())),
                 }
             }
         })

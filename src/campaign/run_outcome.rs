@@ -35,3 +35,13 @@ pub fn spec_hash(scenario_text: &str) -> String {
         twox_hash::XxHash64::oneshot(0, scenario_text.as_bytes())
     )
 }
+
+/// The `summary.json` of run directory `dir`, if it parses as a JSON object: a run
+/// without one (cut short by a full disk, edited by hand) is unfinished, redone by the
+/// next sweep and missing from a merge.
+pub(crate) fn read_run_summary(dir: &std::path::Path) -> Option<serde_json::Value> {
+    let text = std::fs::read_to_string(dir.join("summary.json")).ok()?;
+    serde_json::from_str::<serde_json::Value>(&text)
+        .ok()
+        .filter(serde_json::Value::is_object)
+}

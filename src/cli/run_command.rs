@@ -68,7 +68,8 @@ pub fn run_command(args: &RunArgs, plugins: &[Box<dyn Plugin>]) -> Result<RunOut
             .clone()
             .unwrap_or_else(|| default_target(&scenario));
         let threads = threads_warned(args.threads);
-        let directory = RunDirectory::create(&target, args.force).map_err(|e| e.to_string())?;
+        let directory = RunDirectory::create_reading(&target, args.force, &[path])
+            .map_err(|e| e.to_string())?;
         // A Parquet file is written once, footer last: it cannot be continued, so such a
         // run writes no checkpoint, not even when interrupted.
         let plan = (scenario.record_format == RecordFormat::Csv).then(|| CheckpointPlan {
@@ -124,7 +125,7 @@ pub fn run_command(args: &RunArgs, plugins: &[Box<dyn Plugin>]) -> Result<RunOut
         ));
     }
     let origin = checkpoint.origin.clone();
-    let scenario = match given {
+    let mut scenario = match given {
         Some(scenario) => scenario,
         None => parse_scenario(
             &origin.scenario_path,
@@ -144,10 +145,14 @@ pub fn run_command(args: &RunArgs, plugins: &[Box<dyn Plugin>]) -> Result<RunOut
             override_text(&origin.overrides)
         ));
     }
+    // The same resolved scenario: the run keeps the text it was started from (its
+    // scenario.toml), whatever comments or layout the file has now.
+    scenario.source = origin.source.clone();
     check_scenario_expectations(&scenario, plugins).map_err(|e| e.to_string())?;
     let threads = threads_warned(args.threads.or(origin.threads));
-    let directory =
-        RunDirectory::adopt(&resumable, args.force || origin.force).map_err(|e| e.to_string())?;
+    let inputs: Vec<&Path> = args.scenario.iter().map(PathBuf::as_path).collect();
+    let directory = RunDirectory::adopt(&resumable, args.force || origin.force, &inputs)
+        .map_err(|e| e.to_string())?;
     eprintln!(
         "resuming {} at t = {} s of {} s, from {}",
         resumable.target.display(),

@@ -102,16 +102,32 @@ pub trait RecordRow:
     const STEM: &'static str;
     /// Column names, in file order.
     const COLUMNS: &'static [&'static str];
+
+    /// The first floating-point value that is not finite, with its column name: the
+    /// simulator never writes one.
+    fn first_non_finite(&self) -> Option<(&'static str, f64)>;
 }
 
 impl RecordRow for super::TrajectoryRow {
     const STEM: &'static str = super::TrajectoryRow::STEM;
     const COLUMNS: &'static [&'static str] = &super::TrajectoryRow::COLUMNS;
+
+    fn first_non_finite(&self) -> Option<(&'static str, f64)> {
+        self.named_floats()
+            .into_iter()
+            .find(|(_, v)| !v.is_finite())
+    }
 }
 
 impl RecordRow for super::EventRow {
     const STEM: &'static str = super::EventRow::STEM;
     const COLUMNS: &'static [&'static str] = &super::EventRow::COLUMNS;
+
+    fn first_non_finite(&self) -> Option<(&'static str, f64)> {
+        self.named_floats()
+            .into_iter()
+            .find(|(_, v)| !v.is_finite())
+    }
 }
 
 /// Creates `path`, a file of `format`, and returns its sink.

@@ -14,9 +14,9 @@ use crate::geometry::{
 use super::expect_table::read_expect_table;
 use super::key_locator::{key_at, line_column, locate, written_value};
 use super::numeric_limits::{
-    BYTES_PER_OBSTACLE, BYTES_PER_ROBOT, MAX_COORDINATE, MAX_LENGTH, MAX_SCENARIO_BYTES, MAX_SPEED,
-    ROUNDING_REJECT_FRACTION, human_bytes, machine_memory, memory_estimate, rounding_fraction,
-    rounding_step,
+    BYTES_PER_OBSTACLE, BYTES_PER_ROBOT, MAX_COORDINATE, MAX_FORCE, MAX_LENGTH, MAX_RELATIVE_SIGMA,
+    MAX_SCENARIO_BYTES, MAX_SPEED, ROUNDING_REJECT_FRACTION, human_bytes, machine_memory,
+    memory_estimate, readable_number, rounding_fraction, rounding_step,
 };
 use super::obstacle_field::{generate_obstacle_fields, requested_count};
 use super::scenario_error::ScenarioError;
@@ -51,48 +51,10 @@ pub fn load_scenario(path: &Path, overrides: ScenarioOverrides) -> Result<Scenar
     parse_scenario(path, read_scenario_source(path)?, overrides)
 }
 
-/// The text of the scenario file at `path`, refused when larger than
-/// [`MAX_SCENARIO_BYTES`] or not UTF-8.
+/// The text of the scenario file at `path`, refused when it is not a regular file, is
+/// larger than [`MAX_SCENARIO_BYTES`] or is not UTF-8.
 pub fn read_scenario_source(path: &Path) -> Result<String, ScenarioError> {
-    use std::io::Read;
-    let cannot_read = |e: std::io::Error| {
-        ScenarioError::new(path, "", format!("cannot read the scenario file: {e}"))
-    };
-    let too_large = || {
-        ScenarioError::new(
-            path,
-            "",
-            format!(
-                "the scenario file is larger than {}; scenario files are limited to that size",
-                human_bytes(MAX_SCENARIO_BYTES)
-            ),
-        )
-    };
-    let file = std::fs::File::open(path).map_err(cannot_read)?;
-    if file
-        .metadata()
-        .is_ok_and(|m| m.is_file() && m.len() > MAX_SCENARIO_BYTES)
-    {
-        return Err(too_large());
-    }
-    let mut bytes = Vec::new();
-    file.take(MAX_SCENARIO_BYTES + 1)
-        .read_to_end(&mut bytes)
-        .map_err(cannot_read)?;
-    if bytes.len() as u64 > MAX_SCENARIO_BYTES {
-        return Err(too_large());
-    }
-    let source = String::from_utf8(bytes).map_err(|e| {
-        ScenarioError::new(
-            path,
-            "",
-            format!(
-                "the scenario file is not UTF-8 text (invalid byte at offset {})",
-                e.utf8_error().valid_up_to()
-            ),
-        )
-    })?;
-    Ok(source)
+    super::bounded_text::read_bounded_text(path, "scenario file")
 }
 
 /// Parses and validates scenario text; `path` is used in messages and for provenance.
@@ -153,6 +115,15 @@ pub(crate) fn parse_error(path: &Path, source: &str, error: &toml::de::Error) ->
             value = Some(written);
             location = locate(source, &key);
         }
+    }
+    // A file passed by mistake (credentials, configuration) must not have its values
+    // printed: an unknown key that looks like a credential is named without its value.
+    if message.starts_with("unknown field")
+        && value
+            .as_deref()
+            .is_some_and(|v| super::secret_value::looks_secret(&key, v))
+    {
+        value = None;
     }
     let mut err = ScenarioError::new(path, key, message).at(location);
     err.value = value;
@@ -721,14 +692,29 @@ impl Checker<'_> {
         sensor: SensorModel,
     ) -> Result<NoiseParams, ScenarioError> {
         let key = |name: &str| format!("{prefix}.{name}");
-        let sigma = |name: &str, value: Option<f64>, inherited: f64| match value {
-            None => Ok(inherited),
-            Some(v) if v.is_finite() && v >= 0.0 => Ok(v),
-            Some(v) => Err(self.error(
-                &key(name),
-                v,
-                "must be a finite standard deviation, zero or greater",
-            )),
+        // Each standard deviation is bounded like the values of its unit, so the noise
+        // cannot carry a robot past the coordinate bound or make a percept infinite.
+        let sigma = |name: &str, value: Option<f64>, inherited: f64| {
+            let (limit, unit) = match name {
+                "range_sigma" | "range_bias_sigma" => (MAX_LENGTH, " m"),
+                "velocity_sigma" | "velocity_bias_sigma" => (MAX_SPEED, " m/s"),
+                "velocity_bias_walk" => (MAX_SPEED, " m/s per square root of s"),
+                "force_bias_sigma" => (MAX_FORCE, " N"),
+                "bearing_sigma_deg" => (180.0, " degrees"),
+                _ => (MAX_RELATIVE_SIGMA, ""),
+            };
+            match value {
+                None => Ok(inherited),
+                Some(v) if v.is_finite() && (0.0..=limit).contains(&v) => Ok(v),
+                Some(v) => Err(self.error(
+                    &key(name),
+                    v,
+                    &format!(
+                        "must be a finite standard deviation, zero or greater and at most {}{unit}",
+                        readable_number(limit)
+                    ),
+                )),
+            }
         };
         if matches!(sensor, SensorModel::Rays { .. }) {
             for (name, given) in [
@@ -774,13 +760,6 @@ impl Checker<'_> {
             section.bearing_sigma_deg,
             base.bearing_sigma_deg,
         )?;
-        if bearing_sigma_deg > 180.0 {
-            return Err(self.error(
-                &key("bearing_sigma_deg"),
-                bearing_sigma_deg,
-                "must be at most 180 degrees",
-            ));
-        }
         Ok(NoiseParams {
             range_sigma: sigma("range_sigma", section.range_sigma, base.range_sigma)?,
             range_sigma_rel: sigma(

@@ -1,6 +1,7 @@
 //! Scenario files: the TOML schema, validation with clear errors, and generators.
 
 mod bench_scenario;
+mod bounded_text;
 mod expect_table;
 mod key_locator;
 mod key_override;
@@ -10,10 +11,12 @@ mod obstacle_field;
 mod pair_field;
 mod scenario_error;
 mod schema;
+mod secret_value;
 mod spawn;
 mod validated_scenario;
 
 pub use bench_scenario::{BenchDensity, BenchScenarioParams};
+pub use bounded_text::read_bounded_text;
 pub use expect_table::{
     CONDITION_KEYS, check_expectation_keys, check_scenario_expectations, expectations_for,
     is_condition_table, read_expect_table,
