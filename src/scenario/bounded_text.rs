@@ -1,8 +1,9 @@
-//! Reading a text input (scenario, campaign) with the documented size limit: devices,
-//! FIFOs and directories are refused before anything is read, and a file is never read
+//! Reading a text input (scenario, campaign) with the documented size limit: devices and
+//! directories are refused before anything is read, and a file or pipe is never read
 //! past [`MAX_SCENARIO_BYTES`].
 
 use std::io::Read;
+use std::os::unix::fs::FileTypeExt;
 use std::path::Path;
 
 use super::ScenarioError;
@@ -14,12 +15,16 @@ pub fn read_bounded_text(path: &Path, what: &str) -> Result<String, ScenarioErro
     let fail = |message: String| ScenarioError::new(path, "", message);
     let cannot_read = |e: std::io::Error| fail(format!("cannot read the {what}: {e}"));
     let metadata = std::fs::metadata(path).map_err(cannot_read)?;
-    if !metadata.is_file() {
-        let kind = if metadata.is_dir() {
-            "a directory"
-        } else {
-            "a device, FIFO or socket"
-        };
+    let kind = metadata.file_type();
+    // A pipe (`<(generate)`) is read like a file, up to the limit; a device never is.
+    let refused = if kind.is_dir() {
+        Some("a directory")
+    } else if kind.is_char_device() || kind.is_block_device() {
+        Some("a device")
+    } else {
+        None
+    };
+    if let Some(kind) = refused {
         return Err(fail(format!(
             "the {what} is {kind}, not a regular file; name a TOML file"
         )));

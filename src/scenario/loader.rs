@@ -15,8 +15,8 @@ use super::expect_table::read_expect_table;
 use super::key_locator::{key_at, line_column, locate, written_value};
 use super::numeric_limits::{
     BYTES_PER_OBSTACLE, BYTES_PER_ROBOT, MAX_COORDINATE, MAX_FORCE, MAX_LENGTH, MAX_RELATIVE_SIGMA,
-    MAX_SCENARIO_BYTES, MAX_SPEED, ROUNDING_REJECT_FRACTION, human_bytes, machine_memory,
-    memory_estimate, readable_number, rounding_fraction, rounding_step,
+    MAX_SPEED, ROUNDING_REJECT_FRACTION, human_bytes, machine_memory, memory_estimate,
+    readable_number, rounding_fraction, rounding_step,
 };
 use super::obstacle_field::{generate_obstacle_fields, requested_count};
 use super::scenario_error::ScenarioError;
@@ -45,14 +45,16 @@ pub struct ScenarioOverrides {
 
 /// Reads and validates the scenario at `path`.
 ///
-/// Files larger than [`MAX_SCENARIO_BYTES`] are refused without being read whole, so a
-/// device such as `/dev/zero` cannot exhaust memory.
+/// Devices and files larger than
+/// [`MAX_SCENARIO_BYTES`](super::numeric_limits::MAX_SCENARIO_BYTES) are refused without
+/// being read, so `/dev/zero` cannot exhaust memory.
 pub fn load_scenario(path: &Path, overrides: ScenarioOverrides) -> Result<Scenario, ScenarioError> {
     parse_scenario(path, read_scenario_source(path)?, overrides)
 }
 
 /// The text of the scenario file at `path`, refused when it is not a regular file, is
-/// larger than [`MAX_SCENARIO_BYTES`] or is not UTF-8.
+/// larger than [`MAX_SCENARIO_BYTES`](super::numeric_limits::MAX_SCENARIO_BYTES) or is
+/// not UTF-8.
 pub fn read_scenario_source(path: &Path) -> Result<String, ScenarioError> {
     super::bounded_text::read_bounded_text(path, "scenario file")
 }
@@ -932,9 +934,10 @@ impl Checker<'_> {
 
     /// `[arena]`: the free space must hold a robot with room to spare.
     fn arena(&self, arena: &ArenaSection, radius: f64) -> Result<BoxArena, ScenarioError> {
-        let min = self.vector("arena.min", arena.min)?;
-        let max = self.vector("arena.max", arena.max)?;
-        let wall_thickness = self.positive("arena.wall_thickness", arena.wall_thickness)?;
+        // Bounded like every position and length, before walls are made from them.
+        let min = self.point("arena.min", arena.min)?;
+        let max = self.point("arena.max", arena.max)?;
+        let wall_thickness = self.length("arena.wall_thickness", arena.wall_thickness)?;
         let size = max - min;
         let needed = 2.0 * (radius + ContactThresholds::TOUCH);
         if !(size.x > needed && size.y > needed) {

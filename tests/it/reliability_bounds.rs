@@ -79,3 +79,34 @@ fn a_huge_range_sigma_is_refused() {
     );
     assert!(!stderr.contains("inf"), "{stderr}");
 }
+
+/// The arena's own keys are blamed for a huge arena or wall, not a generated wall or
+/// the robot inside it.
+#[test]
+fn a_huge_arena_or_wall_blames_the_arena_keys() {
+    let base =
+        std::fs::read_to_string(crate::common::scenario_path("arena/corner_rest.toml")).unwrap();
+    for (from, to, key, says) in [
+        ("max = [3.0, 3.0]", "max = [3e12, 3.0]", "`arena.max`", ""),
+        ("min = [0.0, 0.0]", "min = [-1e300, 0.0]", "`arena.min`", ""),
+        (
+            "wall_thickness = 0.2",
+            "wall_thickness = 1e300",
+            "`arena.wall_thickness` = 1e300",
+            "lengths are limited to 1e6 m",
+        ),
+    ] {
+        assert_eq!(base.matches(from).count(), 1, "{from}");
+        let dir = tempfile::TempDir::new().unwrap();
+        let file = dir.path().join("arena.toml");
+        std::fs::write(&file, base.replace(from, to)).unwrap();
+        let (ok, _, stderr) = crate::common::swarmsim(&["check", file.to_str().unwrap()]);
+        assert!(!ok, "{to}: {stderr}");
+        assert!(
+            stderr.contains(key) && stderr.contains(says),
+            "{to}: {stderr}"
+        );
+        assert!(!stderr.contains("obstacles["), "{to}: {stderr}");
+        assert!(!stderr.contains("inside a wall"), "{to}: {stderr}");
+    }
+}

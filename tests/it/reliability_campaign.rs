@@ -54,7 +54,7 @@ fn device_files_are_refused_as_campaign_and_scenario() {
     let (ok, _, e) = swarmsim(&["sweep", "/dev/zero", "--out", "/nonexistent/x"]);
     assert!(!ok);
     assert!(
-        e.contains("/dev/zero: the campaign file is a device, FIFO or socket, not a regular file"),
+        e.contains("/dev/zero: the campaign file is a device, not a regular file"),
         "{e}"
     );
     let e =
@@ -66,7 +66,7 @@ fn device_files_are_refused_as_campaign_and_scenario() {
     let (ok, _, e) = swarmsim(&["check", "/dev/zero"]);
     assert!(!ok);
     assert!(
-        e.contains("the scenario file is a device, FIFO or socket"),
+        e.contains("the scenario file is a device, not a regular file"),
         "{e}"
     );
 }
