@@ -169,7 +169,7 @@ mod tests {
                     for a in e.attributes() {
                         let a = a.expect("a well-formed attribute");
                         if a.key.as_ref() == b"name" {
-                            names.push(a.unescape_value().expect("escaped").into_owned());
+                            names.push(String::from_utf8(a.value.into_owned()).expect("UTF-8"));
                         }
                     }
                 }
@@ -177,6 +177,7 @@ mod tests {
             }
         }
         assert_eq!(names.len(), 3, "{xml}");
-        assert!(names[2].starts_with("a<b>&\"c'\\u{1b}[31m"), "{names:?}");
+        assert!(names[2].starts_with("a&lt;b&gt;&amp;"), "{names:?}");
+        assert!(names[2].contains("\\u{1b}[31m\\u{7}\\0"), "{names:?}");
     }
 }

@@ -44,7 +44,8 @@ pub enum RunDirectoryError {
     },
     /// The directory's name leaves no room for the files kept beside it.
     #[error(
-        "output directory {path}: its name is {bytes} bytes, and a run keeps files beside it with longer names (.NAME.partial-PID, NAME.interrupted), so names are limited to {MAX_TARGET_NAME_BYTES} bytes; choose a shorter --out or scenario `name`"
+        "output directory {path}: its name is {bytes} bytes, and a run keeps files beside it with longer names (.NAME.partial-PID, NAME.interrupted), so names are limited to {limit} bytes; choose a shorter --out or scenario `name`",
+        limit = MAX_TARGET_NAME_BYTES
     )]
     NameTooLong {
         /// The directory.
@@ -354,6 +355,8 @@ impl Prepared {
                 bytes: name.len(),
             });
         }
+        // Before anything (the lock file) is made beside the target.
+        refuse_to_replace(target, inputs)?;
         let parent = parent_of(target);
         if let Some(ancestor) = parent.ancestors().find(|a| a.exists())
             && !ancestor.is_dir()
@@ -381,7 +384,6 @@ impl Prepared {
                     "it exists and is not a directory",
                 )));
             }
-            refuse_to_replace(target, inputs)?;
             if !is_empty(target).map_err(unwritable)? {
                 if !force {
                     return Err(RunDirectoryError::NotEmpty(target.to_path_buf()));

@@ -94,7 +94,7 @@ pub fn packing_bound(area: f64, perimeter: f64, spacing: f64) -> f64 {
 /// notation when huge or tiny (`1e300`, `2.5e-12`), never as hundreds of digits.
 pub fn readable_number(x: f64) -> String {
     let magnitude = x.abs();
-    if x == 0.0 || !x.is_finite() || (1e-4..1e7).contains(&magnitude) {
+    if x == 0.0 || !x.is_finite() || (1e-4..1e5).contains(&magnitude) {
         format!("{x}")
     } else {
         format!("{x:e}")
@@ -135,6 +135,8 @@ mod tests {
         assert_eq!(readable_number(-5e301), "-5e301");
         assert_eq!(readable_number(1e-300), "1e-300");
         assert_eq!(readable_number(1e9), "1e9");
+        assert_eq!(readable_number(1e6), "1e6");
+        assert_eq!(readable_number(12345.5), "12345.5");
         assert_eq!(readable_number(0.0), "0");
     }
 }

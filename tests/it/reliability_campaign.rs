@@ -101,6 +101,8 @@ fn merge_flags_runs_made_by_an_edited_campaign() {
     // A whole sweep redoes it, and the merge is whole.
     let (ok, stdout, stderr) = folder.sweep("c", &[]);
     assert!(ok, "{stdout}{stderr}");
+    let (ok, stdout, stderr) = swarmsim(&["sweep", "merge", dir.to_str().unwrap()]);
+    assert!(ok, "{stdout}{stderr}");
     let table = table_without_wall_time(&dir);
     assert_eq!(column(&table, "status"), ["completed", "completed"]);
 }
@@ -124,6 +126,8 @@ fn a_run_whose_summary_does_not_parse_is_unfinished() {
         ["completed", "missing"]
     );
     let (ok, stdout, stderr) = folder.sweep("c", &[]);
+    assert!(ok, "{stdout}{stderr}");
+    let (ok, stdout, stderr) = swarmsim(&["sweep", "merge", dir.to_str().unwrap()]);
     assert!(ok, "{stdout}{stderr}");
     let text = std::fs::read_to_string(&summary).unwrap();
     assert!(

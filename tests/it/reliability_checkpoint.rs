@@ -102,7 +102,15 @@ fn run_through(dir: &Path, text: &str, out: &str, threads: &str) {
     let file = format!("{out}.toml");
     let run = swarmsim_in(
         dir,
-        &["run", &file, "--out", out, "--threads", threads, "--quiet"],
+        &[
+            "run",
+            file.as_str(),
+            "--out",
+            out,
+            "--threads",
+            threads,
+            "--quiet",
+        ],
         &[],
     );
     assert!(run.status.success(), "{out}: {}", stderr(&run));
@@ -120,7 +128,7 @@ fn twenty_seeded_random_kills_resume_byte_identical() {
     // The same run with noise, so that the random streams are part of what is resumed.
     let noisy = Small::TEXT.replace(
         "[output]",
-        "[robot.noise]\nforce_bias_sigma = 0.01\nrange_sigma = 0.005\n\n[output]",
+        "[robot]\nradius = 0.1\nmass = 1.0\nsensing_range = 0.5\n\n[robot.noise]\nforce_bias_sigma = 0.01\nrange_sigma = 0.005\n\n[output]",
     );
     assert_ne!(noisy, Small::TEXT, "the noise table was added");
     for (name, text) in [("plain", Small::TEXT), ("noisy", noisy.as_str())] {
@@ -153,10 +161,19 @@ fn twenty_seeded_random_kills_resume_byte_identical() {
         let out = format!("t{trial}");
         let file = format!("{out}.toml");
         fs::write(s.path().join(&file), &text).unwrap();
+        let k = kill_after.to_string();
         let killed = swarmsim_in(
             s.path(),
-            &["run", &file, "--out", &out, "--threads", threads, "--quiet"],
-            &[(KILL_AFTER, &kill_after.to_string())],
+            &[
+                "run",
+                file.as_str(),
+                "--out",
+                out.as_str(),
+                "--threads",
+                threads,
+                "--quiet",
+            ],
+            &[(KILL_AFTER, k.as_str())],
         );
         assert_eq!(killed.status.code(), None, "{case}: {}", stderr(&killed));
         let staging = staging_dirs(&s.path().join(&out));
@@ -167,9 +184,16 @@ fn twenty_seeded_random_kills_resume_byte_identical() {
             fs::write(staging[0].join(".checkpoint.bin.tmp"), &whole[..cut]).unwrap();
         }
         let resume: Vec<&str> = if rng.random_bool(0.5) {
-            vec!["run", "--resume", &out, "--quiet"]
+            vec!["run", "--resume", out.as_str(), "--quiet"]
         } else {
-            vec!["run", &file, "--out", &out, "--resume", "--quiet"]
+            vec![
+                "run",
+                file.as_str(),
+                "--out",
+                out.as_str(),
+                "--resume",
+                "--quiet",
+            ]
         };
         let resumed = swarmsim_in(s.path(), &resume, &[]);
         assert!(resumed.status.success(), "{case}: {}", stderr(&resumed));

@@ -272,7 +272,7 @@ fn a_run_directory_name_too_long_for_its_siblings_is_named_and_leaves_nothing() 
         assert_refused(
             &out,
             &[
-                &format!("its name is {bytes} bytes"),
+                format!("its name is {bytes} bytes").as_str(),
                 "names are limited to 235 bytes",
                 "choose a shorter --out or scenario `name`",
             ],
