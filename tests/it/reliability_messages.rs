@@ -15,7 +15,8 @@ fn check_text(text: &str) -> (Option<i32>, String) {
 
 #[test]
 fn control_characters_in_a_quoted_key_are_escaped() {
-    let (code, stderr) = check_text("\"a\u{1b}[2Jb\u{7}c\" = 1\n");
+    // TOML escapes: the key itself holds ESC and BEL.
+    let (code, stderr) = check_text("\"a\\u001b[2Jb\\u0007c\" = 1\n");
     assert_eq!(code, Some(1), "{stderr}");
     assert!(stderr.contains("a\\u{1b}[2Jb\\u{7}c"), "{stderr}");
     for raw in ['\u{1b}', '\u{7}', '\0'] {
