@@ -20,8 +20,7 @@ pub struct RunOutcome {
     pub error: Option<String>,
 }
 
-/// File name of the outcome inside a run directory.
-pub const OUTCOME_FILE: &str = "run.json";
+pub use crate::record::OUTCOME_FILE;
 
 /// Status of a run that finished.
 pub const COMPLETED: &str = "completed";
