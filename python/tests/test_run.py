@@ -54,3 +54,14 @@ def test_run_refuses_a_non_empty_directory_without_force(tmp_path):
         swarmsim.run(path, out=tmp_path, overrides={"simulation.duration": 1.0})
     summary = swarmsim.run(path, out=tmp_path, overrides={"simulation.duration": 1.0}, force=True)
     assert summary["steps"] == 100
+
+
+def test_record_dtypes_name_every_column_in_file_order(tmp_path):
+    out = tmp_path / "run"
+    swarmsim.run(scenario("paper/fig12_four_convex.toml"), out=out)
+    for file, dtypes in [
+        ("trajectory.csv", swarmsim.TRAJECTORY_DTYPES),
+        ("events.csv", swarmsim.EVENT_DTYPES),
+    ]:
+        header = (out / file).read_text().splitlines()[0].split(",")
+        assert header == list(dtypes), file

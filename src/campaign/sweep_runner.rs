@@ -1,20 +1,18 @@
 //! Runs a campaign's runs on a pool of worker threads, one single-threaded simulation
 //! per worker, each into its own run directory; resumable and failure-isolating.
 
-use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::mpsc;
 use std::time::Instant;
 use swarmsim_api::Plugin;
 
-use indicatif::{ProgressBar, ProgressStyle};
-
 use super::campaign_error::CampaignError;
 use super::campaign_manifest::CampaignManifest;
 use super::campaign_plan::{CampaignPlan, RunSpec};
 use super::run_outcome::{COMPLETED, FAILED, OUTCOME_FILE, RunOutcome, spec_hash};
 use super::shard::Shard;
+use super::sweep_progress::SweepProgress;
 use crate::record::{RunDirectory, RunSummary};
 use crate::sim::{Simulation, SimulationOptions, init_thread_pool};
 
@@ -29,7 +27,8 @@ pub struct SweepOptions {
     pub shard: Option<Shard>,
     /// Rerun complete runs too.
     pub force: bool,
-    /// Show a progress bar (when stderr is a terminal).
+    /// Report runs as they finish: a progress bar when stderr is a terminal, a line per
+    /// run otherwise.
     pub progress: bool,
 }
 
@@ -65,7 +64,9 @@ pub fn run_sweep(
     let runs = runs_dir(&options.out);
     std::fs::create_dir_all(&runs)
         .map_err(|e| CampaignError::Io(format!("cannot create {}: {e}", runs.display())))?;
-    CampaignManifest::of(plan).write(&options.out)?;
+    let mut manifest = CampaignManifest::of(plan);
+    manifest.shards = options.shard.map(|s| s.count);
+    manifest.write(&options.out)?;
     // Each simulation runs on its worker's thread; the campaign's parallelism is the pool.
     init_thread_pool(Some(1));
     let selected: Vec<RunSpec> = plan
@@ -85,15 +86,7 @@ pub fn run_sweep(
         skipped: selected.len() - pending.len(),
         ..SweepReport::default()
     };
-    let bar = (options.progress && std::io::stderr().is_terminal()).then(|| {
-        let bar = ProgressBar::new(pending.len() as u64);
-        bar.set_style(
-            ProgressStyle::with_template("{bar:40} {pos}/{len} runs  {msg}  {elapsed} eta {eta}")
-                .expect("valid template"),
-        );
-        bar.set_message("0 failed");
-        bar
-    });
+    let mut progress = SweepProgress::new(options.progress, pending.len());
     let next = AtomicUsize::new(0);
     let (sender, receiver) = mpsc::channel::<(String, Result<f64, String>)>();
     std::thread::scope(|scope| {
@@ -113,6 +106,7 @@ pub fn run_sweep(
         }
         drop(sender);
         for (id, result) in receiver {
+            progress.finished(&id, &result);
             match result {
                 Ok(simulation_s) => {
                     report.completed += 1;
@@ -120,15 +114,9 @@ pub fn run_sweep(
                 }
                 Err(message) => report.failed.push((id, message)),
             }
-            if let Some(bar) = &bar {
-                bar.set_message(format!("{} failed", report.failed.len()));
-                bar.inc(1);
-            }
         }
     });
-    if let Some(bar) = bar {
-        bar.finish_and_clear();
-    }
+    progress.finish();
     report.failed.sort();
     report.wall_s = start.elapsed().as_secs_f64();
     Ok(report)
