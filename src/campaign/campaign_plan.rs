@@ -264,9 +264,9 @@ fn validate_points(plan: &CampaignPlan, plugins: &[Box<dyn Plugin>]) -> Result<(
     Ok(())
 }
 
-/// The axis (or `[set]` key) an error is about: the one whose key is, or contains, the key the error
-/// names (`obstacles[1].center` is axis `obstacles.1.center`), or that the message
-/// mentions.
+/// The axis (or `[set]` key) an error is about: the one whose key is, or contains, the
+/// key the error names (`obstacles[1].center` is axis `obstacles.1.center`), or that the
+/// message mentions.
 fn blamed_axis<'a>(
     keys: impl Iterator<Item = &'a str>,
     error_key: &str,

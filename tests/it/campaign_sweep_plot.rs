@@ -137,6 +137,7 @@ fn series_lines_pooling_checks_and_empty_filters() {
         !stderr.contains("pooled") && !stderr.contains("averages"),
         "{stderr}"
     );
+    let series_strokes = polyline_lengths(&svg, FIRST_SERIES).len();
 
     // Without --series the second axis is pooled: said on stderr and in the subtitle.
     let (ok, svg, stderr) = swept.plot("pooled", &["--x", "controller.p", "--metric", "min_gap"]);
@@ -202,12 +203,13 @@ fn series_lines_pooling_checks_and_empty_filters() {
         legend.iter().any(|t| t == "check: delta_e (start y = 0)"),
         "{legend:?}"
     );
-    // A dashed curve is drawn as segments in the series colour; the solid line and its
-    // 3-point polyline are still there.
+    // The dashed curve is drawn as segments in its series' colour, beside the line.
+    let strokes = polyline_lengths(&svg, FIRST_SERIES);
     assert!(
-        polyline_lengths(&svg, FIRST_SERIES).len() > 10,
-        "dashes drawn"
+        strokes.len() > series_strokes + 2,
+        "dashes drawn: {strokes:?}"
     );
+    assert_eq!(strokes.iter().filter(|&&n| n == 3).count(), 1);
     // p_max_geometric has the x axis's unit: a vertical line along x.
     let (ok, _, stderr) = swept.plot(
         "p_max",
