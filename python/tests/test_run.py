@@ -65,3 +65,24 @@ def test_record_dtypes_name_every_column_in_file_order(tmp_path):
     ]:
         header = (out / file).read_text().splitlines()[0].split(",")
         assert header == list(dtypes), file
+
+
+def test_run_gives_the_cli_warnings_and_expectations(tmp_path, swarmsim_bin):
+    # A run that warns (a stiff time step), with an [expect] table that holds.
+    path = REPO / "tests" / "it" / "one_run_path.toml"
+    # The process's pool is sized once; the command line is given the same thread count.
+    in_memory = swarmsim.run(path)
+    written = swarmsim.run(path, out=tmp_path / "py")
+    cli_out = tmp_path / "cli"
+    threads = str(in_memory["threads"])
+    subprocess.run(
+        [swarmsim_bin, "run", path, "--out", cli_out, "--threads", threads, "--quiet"],
+        check=True,
+        cwd=REPO,
+    )
+    wall = {"wall_time_s", "robot_steps_per_s"}
+    cli = {k: v for k, v in json.loads((cli_out / "summary.json").read_text()).items() if k not in wall}
+    assert any(w["kind"] == "stiff-time-step" for w in cli["warnings"])
+    assert len(cli["expectations"]) == 3 and all(e["pass"] for e in cli["expectations"])
+    for summary in [in_memory, written]:
+        assert {k: v for k, v in summary.items() if k not in wall} == cli

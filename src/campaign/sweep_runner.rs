@@ -2,8 +2,6 @@
 //! per worker, each into its own run directory; resumable and failure-isolating.
 
 use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicUsize, Ordering};
-use std::sync::mpsc;
 use std::time::Instant;
 use swarmsim_api::Plugin;
 
@@ -13,8 +11,10 @@ use super::campaign_plan::{CampaignPlan, RunSpec};
 use super::run_outcome::{COMPLETED, FAILED, OUTCOME_FILE, RunOutcome, spec_hash};
 use super::shard::Shard;
 use super::sweep_progress::SweepProgress;
+use crate::parallel::WorkerPool;
 use crate::record::{RunDirectory, RunSummary};
-use crate::sim::{Simulation, SimulationOptions, init_thread_pool};
+use crate::run::{FinishFiles, OpenDirectory, OutputTarget, RunError, RunOptions, run_scenario};
+use crate::sim::init_thread_pool;
 
 /// How to run a sweep.
 #[derive(Debug, Clone)]
@@ -87,35 +87,37 @@ pub fn run_sweep(
         ..SweepReport::default()
     };
     let mut progress = SweepProgress::new(options.progress, pending.len());
-    let next = AtomicUsize::new(0);
-    let (sender, receiver) = mpsc::channel::<(String, Result<f64, String>)>();
-    std::thread::scope(|scope| {
-        for _ in 0..options.jobs.clamp(1, pending.len().max(1)) {
-            let sender = sender.clone();
-            let (next, pending, runs) = (&next, &pending, &runs);
-            scope.spawn(move || {
-                loop {
-                    let i = next.fetch_add(1, Ordering::Relaxed);
-                    let Some(run) = pending.get(i) else { break };
-                    let result = execute_run(plan, run, runs, plugins);
-                    if sender.send((plan.run_id(run.index), result)).is_err() {
-                        break;
-                    }
-                }
-            });
-        }
-        drop(sender);
-        for (id, result) in receiver {
-            progress.finished(&id, &result);
-            match result {
-                Ok(simulation_s) => {
-                    report.completed += 1;
-                    report.simulation_s += simulation_s;
-                }
-                Err(message) => report.failed.push((id, message)),
+    let pool = WorkerPool::new(options.jobs).map_err(|e| CampaignError::Argument(e.to_string()))?;
+    let results = pool.map(
+        pending.clone(),
+        |run| {
+            (
+                plan.run_id(run.index),
+                execute_run(plan, &run, &runs, plugins),
+            )
+        },
+        |result| match result {
+            Ok((id, outcome)) => progress.finished(id, outcome),
+            // A panicking run is reported like a failed one; its id comes from its index.
+            Err(panic) => progress.finished(
+                &plan.run_id(pending[panic.index].index),
+                &Err(format!("the run panicked: {}", panic.message)),
+            ),
+        },
+    );
+    for (run, result) in pending.iter().zip(results) {
+        match result {
+            Ok((_, Ok(simulation_s))) => {
+                report.completed += 1;
+                report.simulation_s += simulation_s;
             }
+            Ok((id, Err(message))) => report.failed.push((id, message)),
+            Err(panic) => report.failed.push((
+                plan.run_id(run.index),
+                format!("the run panicked: {}", panic.message),
+            )),
         }
-    });
+    }
     progress.finish();
     report.failed.sort();
     report.wall_s = start.elapsed().as_secs_f64();
@@ -167,75 +169,58 @@ fn execute_run(
 ) -> Result<f64, String> {
     let id = plan.run_id(run.index);
     let text = plan.scenario_text(run);
-    let directory = RunDirectory::create(&runs.join(&id), true).map_err(|e| e.to_string())?;
     let output = plan.campaign.file.output;
-    let keeps_files = output.trajectory || output.events;
-    let simulated = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-        simulate(
-            plan,
-            run,
-            keeps_files.then(|| directory.path().to_path_buf()),
-            plugins,
-        )
-    }))
-    .unwrap_or_else(|panic| {
-        let what = panic
-            .downcast_ref::<String>()
-            .cloned()
-            .or_else(|| panic.downcast_ref::<&str>().map(|s| s.to_string()))
-            .unwrap_or_else(|| "unknown panic".into());
-        Err(format!("the simulation panicked: {what}"))
-    });
-    let mut outcome = RunOutcome {
+    let outcome = |error: Option<String>| RunOutcome {
         run: id.clone(),
         index: run.index,
         seed: run.seed,
         spec_hash: spec_hash(&text),
-        status: COMPLETED.into(),
-        error: None,
+        status: (if error.is_none() { COMPLETED } else { FAILED }).into(),
+        error,
     };
-    let write = |name: &str, bytes: &[u8]| {
-        std::fs::write(directory.path().join(name), bytes)
-            .map_err(|e| format!("cannot write {name}: {e}"))
-    };
-    let result = match simulated {
-        Ok(summary) => {
-            let json = serde_json::to_string_pretty(&summary).map_err(|e| e.to_string())?;
-            write("summary.json", (json + "\n").as_bytes())?;
-            if output.scenario {
-                write("scenario.toml", text.as_bytes())?;
-            }
-            Ok(summary.wall_time_s)
+    let finish = |dir: &Path, result: Result<&RunSummary, &str>| {
+        let write = |name: &str, bytes: &[u8]| {
+            std::fs::write(dir.join(name), bytes).map_err(|e| format!("cannot write {name}: {e}"))
+        };
+        if result.is_ok() && output.scenario {
+            write("scenario.toml", text.as_bytes())?;
         }
-        Err(message) => {
-            outcome.status = FAILED.into();
-            outcome.error = Some(message.clone());
-            Err(message)
+        let json = serde_json::to_string_pretty(&outcome(result.err().map(str::to_string)))
+            .map_err(|e| e.to_string())?;
+        write(OUTCOME_FILE, (json + "\n").as_bytes())
+    };
+    let dir = runs.join(&id);
+    let scenario = match plan.scenario(run) {
+        Ok(scenario) => scenario,
+        // The plan checked every point, so this is rare; the run still says how it ended.
+        Err(e) => {
+            let message = e.to_string();
+            let directory = RunDirectory::create(&dir, true).map_err(|e| e.to_string())?;
+            finish(directory.path(), Err(&message))?;
+            directory
+                .commit()
+                .map_err(|e| format!("cannot move run {id} into place: {e}"))?;
+            return Err(message);
         }
     };
-    let json = serde_json::to_string_pretty(&outcome).map_err(|e| e.to_string())?;
-    write(OUTCOME_FILE, (json + "\n").as_bytes())?;
-    directory
-        .commit()
-        .map_err(|e| format!("cannot move run {id} into place: {e}"))?;
-    result
-}
-
-fn simulate(
-    plan: &CampaignPlan,
-    run: &RunSpec,
-    output_dir: Option<PathBuf>,
-    plugins: &[Box<dyn Plugin>],
-) -> Result<RunSummary, String> {
-    let scenario = plan.scenario(run).map_err(|e| e.to_string())?;
-    let mut sim = Simulation::new(
-        &scenario,
-        plugins,
-        SimulationOptions {
-            output_dir,
-            ..SimulationOptions::default()
-        },
-    )
-    .map_err(|e| e.to_string())?;
-    sim.run(|_| {}).map_err(|e| e.to_string())
+    let open = OpenDirectory::Create {
+        target: dir,
+        force: true,
+    };
+    let target = OutputTarget::Directory {
+        open,
+        finish: Some(&finish as &FinishFiles<'_>),
+    };
+    let options = RunOptions {
+        // Each simulation runs on its worker's thread; the campaign's parallelism is
+        // the pool.
+        threads: Some(1),
+        records: output.trajectory || output.events,
+        ..RunOptions::default()
+    };
+    match run_scenario(&scenario, plugins, options, target) {
+        Ok(finished) => Ok(finished.summary.wall_time_s),
+        Err(RunError::Stopped { source, .. }) => Err(source.to_string()),
+        Err(e) => Err(e.to_string()),
+    }
 }
