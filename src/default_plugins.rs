@@ -15,6 +15,7 @@ use crate::sensing::SensingPlugin;
 pub fn default_plugins() -> Vec<Box<dyn Plugin>> {
     vec![
         Box::new(SensingPlugin),
+        Box::new(crate::goals::GoalsPlugin),
         Box::new(PaperControlPlugin),
         Box::new(NoisePlugin),
         Box::new(PhysicsPlugin),

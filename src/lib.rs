@@ -7,6 +7,7 @@ pub mod control;
 mod default_plugins;
 pub mod expect;
 pub mod geometry;
+pub mod goals;
 pub mod model;
 pub mod noise;
 pub mod parallel;

@@ -54,6 +54,8 @@ pub struct BenchArgs {
 pub struct StageSplit {
     /// Sensing, the neighbour grid and exact-gap monitoring.
     pub sense: f64,
+    /// Planners writing desired velocities (goal seeking).
+    pub plan: f64,
     /// The controller.
     pub control: f64,
     /// Saturation, trajectory rows and handing forces to the engine.
@@ -69,22 +71,24 @@ pub struct StageSplit {
 }
 
 impl StageSplit {
-    fn from_totals(totals: &[Duration; 7], robot_steps: f64) -> Self {
+    fn from_totals(totals: &[Duration; 8], robot_steps: f64) -> Self {
         let us = |i: usize| totals[i].as_secs_f64() * 1e6 / robot_steps;
         Self {
             sense: us(0),
-            control: us(1),
-            actuate: us(2),
-            physics: us(3),
-            writeback: us(4),
-            events: us(5),
-            record: us(6),
+            plan: us(1),
+            control: us(2),
+            actuate: us(3),
+            physics: us(4),
+            writeback: us(5),
+            events: us(6),
+            record: us(7),
         }
     }
 
-    fn values(&self) -> [f64; 7] {
+    fn values(&self) -> [f64; 8] {
         [
             self.sense,
+            self.plan,
             self.control,
             self.actuate,
             self.physics,
@@ -94,15 +98,16 @@ impl StageSplit {
         ]
     }
 
-    fn from_values(v: [f64; 7]) -> Self {
+    fn from_values(v: [f64; 8]) -> Self {
         Self {
             sense: v[0],
-            control: v[1],
-            actuate: v[2],
-            physics: v[3],
-            writeback: v[4],
-            events: v[5],
-            record: v[6],
+            plan: v[1],
+            control: v[2],
+            actuate: v[3],
+            physics: v[4],
+            writeback: v[5],
+            events: v[6],
+            record: v[7],
         }
     }
 }
@@ -205,7 +210,7 @@ fn run_pipeline(
     }
     let wall = start.elapsed().as_secs_f64();
     let after: StageTimer = timer(&sim);
-    let mut totals = [Duration::ZERO; 7];
+    let mut totals = [Duration::ZERO; 8];
     for (i, total) in totals.iter_mut().enumerate() {
         *total = after.totals[i] - before[i];
     }

@@ -37,6 +37,10 @@ pub enum WarningKind {
     Latency,
     /// Obstacles in range go unsensed at some steps.
     MissedDetection,
+    /// A goal or waypoint lies within sensing range of an obstacle.
+    GoalNearObstacle,
+    /// Robots seek goals: `v_des` is not constant, outside the convergence results.
+    GoalsOutsideTheory,
 }
 
 /// A warning.

@@ -37,7 +37,10 @@ pub struct TrappedReport {
     pub count: usize,
     /// Window used (s).
     pub window_s: f64,
-    /// Displacement below which a non-converged robot counts as trapped (m).
+    /// Displacement below which a non-converged robot counts as trapped (m): `trap_speed`
+    /// times the window. Without `trap_speed` in the file, each robot is judged against 1%
+    /// of its own final desired speed times the window; this value is that of
+    /// `[controller] v_des`.
     pub threshold_m: f64,
     /// Each trapped robot, by id.
     pub robots: Vec<TrappedRobot>,

@@ -3,9 +3,12 @@
 mod arena_record;
 mod bench_scenario;
 mod expect_table;
+mod goal_rules;
+mod goal_schema;
 mod key_locator;
 mod key_override;
 mod loader;
+mod navigation_plan;
 pub mod numeric_limits;
 mod obstacle_field;
 mod pair_field;
@@ -19,10 +22,12 @@ pub use expect_table::{
     CONDITION_KEYS, check_expectation_keys, check_scenario_expectations, expectations_for,
     is_condition_table, read_expect_table,
 };
+pub use goal_schema::{GoalRuleEntry, GoalRuleKind, GoalsSection, MirrorAxis, OnArrival};
 pub use key_locator::locate as locate_key;
 pub use key_override::{KeyOverrideError, override_text};
 pub(crate) use loader::parse_error;
 pub use loader::{ScenarioOverrides, load_scenario, parse_scenario, read_scenario_source};
+pub use navigation_plan::{GoalParams, NavigationPlan, RobotTask};
 pub use scenario_error::ScenarioError;
 pub use schema::{
     ControllerSection, EngineBodies, ObstacleEntry, ObstacleFieldEntry, ObstacleFields,

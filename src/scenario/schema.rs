@@ -52,6 +52,9 @@ pub struct ScenarioFile {
     /// loader into [`crate::scenario::Scenario::expectations`].
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub expect: Option<toml::Table>,
+    /// `[goals]`: how robots with a goal seek it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub goals: Option<super::goal_schema::GoalsSection>,
 }
 
 /// `[simulation]`.
@@ -252,6 +255,26 @@ pub struct RobotEntry {
     /// Initial velocity (m/s), default zero.
     #[serde(default, deserialize_with = "pair")]
     pub velocity: [f64; 2],
+    /// The robot's goal (m); the last of its waypoints when it has `waypoints` too.
+    #[serde(
+        default,
+        deserialize_with = "optional_pair",
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub goal: Option<[f64; 2]>,
+    /// Goals visited in order before `goal` (m), each `[x, y]`.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub waypoints: Vec<Vec<f64>>,
+    /// Start the waypoints over after the last one, for ever (a patrol).
+    #[serde(default, rename = "loop", skip_serializing_if = "std::ops::Not::not")]
+    pub looping: bool,
+    /// This robot's constant desired velocity (m/s), replacing `[controller] v_des`.
+    #[serde(
+        default,
+        deserialize_with = "optional_pair",
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub v_des: Option<[f64; 2]>,
 }
 
 /// One `[[spawn]]` group.
@@ -288,6 +311,16 @@ pub struct SpawnEntry {
     /// This group's noise: keys given here replace `[robot.noise]`'s for its robots.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub noise: Option<NoiseSection>,
+    /// The rule that gives each robot of the group a goal.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub goal: Option<super::goal_schema::GoalRuleEntry>,
+    /// The group's constant desired velocity (m/s), replacing `[controller] v_des`.
+    #[serde(
+        default,
+        deserialize_with = "optional_pair",
+        skip_serializing_if = "Option::is_none"
+    )]
+    pub v_des: Option<[f64; 2]>,
 }
 
 /// How a spawn group places its robots.

@@ -60,6 +60,9 @@ pub struct SimulationParams {
     pub trap_time: f64,
     /// The trap speed threshold (m/s): 1% of `|v_des|` unless the file sets it.
     pub trap_speed: f64,
+    /// Whether the file set `trap_speed`; without it each robot's threshold is 1% of its
+    /// own desired speed.
+    pub trap_speed_given: bool,
 }
 
 /// A scenario ready to run: every value checked, every generator expanded, every default
@@ -119,6 +122,8 @@ pub struct Scenario {
     pub plugins: BTreeMap<String, toml::Value>,
     /// The `[expect]` conditions, in file order; empty without the table.
     pub expectations: Vec<crate::model::Expectation>,
+    /// Goals, waypoints and per-robot desired velocities.
+    pub navigation: super::NavigationPlan,
 }
 
 impl Scenario {

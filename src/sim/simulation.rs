@@ -8,7 +8,7 @@ use bevy_ecs::prelude::*;
 use swarmsim_api::{
     CollisionStarted, DesiredVelocity, ForceAccumulator, Kinematics, PaperTerms, Payload,
     PayloadForce, PayloadState, Percept, Plugin, RestoreContext, Robot, RobotSpawn, RunFailure,
-    SimClock, SnapshotRegistry, SummaryExtras,
+    RunStop, SimClock, SnapshotRegistry, SummaryExtras,
 };
 
 use crate::physics::PhysicsWorld;
@@ -94,6 +94,7 @@ impl Simulation {
         let (robots, own) = plugins.robots(scenario, &info)?;
         let mut world = World::new();
         spawn_world(&mut world, scenario, &robots);
+        world.insert_resource(swarmsim_api::OutputDirectory(options.output_dir.clone()));
         let (mut step, mut finish) = step_schedules();
         let schedules = (&mut step, &mut finish);
         let output_dir = options.output_dir.as_deref();
@@ -161,6 +162,8 @@ impl Simulation {
                 sim.check_outputs_resumable(scratch)?;
             }
             sim.output_dir = dir.clone();
+            sim.world
+                .insert_resource(swarmsim_api::OutputDirectory(dir.clone()));
             sim.restore(checkpoint, dir.as_deref())?;
             Ok(sim)
         });
@@ -322,6 +325,9 @@ impl Simulation {
             self.step()?;
             let step = self.world.resource::<SimClock>().step;
             progress(step);
+            if self.world.resource::<RunStop>().requested() {
+                break;
+            }
             if let Some(every) = self.checkpoint_steps
                 && step.is_multiple_of(every)
                 && step < self.steps
@@ -367,6 +373,11 @@ impl Simulation {
     pub fn summary(&mut self) -> RunSummary {
         let v_tolerance = 1e-3;
         let traps = self.world.resource::<TrapDetector>().clone();
+        let own_trap_speed = !self
+            .world
+            .resource::<Scenario>()
+            .simulation
+            .trap_speed_given;
         let mut query = self
             .world
             .query::<(&Robot, &Kinematics, &Percept, &DesiredVelocity, &GapMonitor)>();
@@ -391,8 +402,16 @@ impl Simulation {
             if is_converged {
                 converged += 1;
             }
+            // Without `trap_speed` in the file each robot is judged against 1% of its
+            // own desired speed: robots regulating to different velocities (goals,
+            // groups) have different notions of "no progress".
+            let threshold = if own_trap_speed {
+                0.01 * v_des.0.length() * traps.window
+            } else {
+                traps.threshold
+            };
             if let Some(displacement) = traps.displacement(robot.id, k.position)
-                && displacement < traps.threshold
+                && displacement < threshold
                 && !is_converged
             {
                 trapped.push(TrappedRobot {
@@ -470,6 +489,7 @@ fn spawn_world(world: &mut World, scenario: &Scenario, robots: &[RobotSpawn]) {
     world.insert_resource(scenario.robot_model());
     world.insert_resource(scenario.clone());
     world.init_resource::<RunFailure>();
+    world.init_resource::<RunStop>();
     world.init_resource::<SummaryExtras>();
     // What every robot and payload carries; `Robot` and `Payload` themselves are fixed
     // and name the entities. `RunFailure` is empty between steps and `SummaryExtras`
@@ -486,7 +506,9 @@ fn spawn_world(world: &mut World, scenario: &Scenario, robots: &[RobotSpawn]) {
     world.insert_resource(snapshot);
     MessageRegistry::register_message::<CollisionStarted>(world);
     let v_des = scenario.controller.v_des;
+    let navigation = &scenario.navigation;
     world.spawn_batch(robots.iter().enumerate().map(|(id, r)| {
+        let v_des = navigation.constant_v_des(id).unwrap_or(v_des);
         (
             Robot { id: id as u32 },
             Kinematics {

@@ -15,8 +15,9 @@ pub struct StageTimer {
 
 impl StageTimer {
     /// The lower-case stage names, in [`StepSystems::IN_ORDER`] order.
-    pub const NAMES: [&'static str; 7] = [
+    pub const NAMES: [&'static str; 8] = [
         "sense",
+        "plan",
         "control",
         "actuate",
         "physics",

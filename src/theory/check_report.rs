@@ -113,6 +113,9 @@ pub struct CheckReport {
     /// the paper's exact robot.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub noise: Option<NoiseCheck>,
+    /// Which guarantees hold with goals; absent without goals.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub goals: Option<super::goal_check::GoalCheck>,
     /// Everything worth a look.
     pub warnings: Vec<CheckWarning>,
 }
@@ -240,6 +243,10 @@ impl CheckReport {
             ));
         }
 
+        let goals = super::goal_check::goal_check(scenario).map(|(check, goal_warnings)| {
+            warnings.extend(goal_warnings);
+            check
+        });
         let has = |kind: WarningKind| warnings.iter().any(|w| w.kind == kind);
         let mut preconditions_failed = Vec::new();
         for (failed, key) in [
@@ -296,6 +303,7 @@ impl CheckReport {
             stiffness,
             preconditions_failed,
             noise,
+            goals,
             warnings,
         }
     }

@@ -6,6 +6,7 @@ mod arena_check;
 mod check_report;
 mod dormand_prince;
 mod equilibrium;
+mod goal_check;
 mod headon_clearance;
 mod no_trap_bound;
 mod noise_check;

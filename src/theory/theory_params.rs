@@ -27,7 +27,8 @@ impl TheoryParams {
             k: c.k,
             k_r: c.k_r,
             field: scenario.potential_field(),
-            speed: c.v_des.length(),
+            // Goals and per-robot velocities bound `|v_des|` by their largest speed.
+            speed: c.v_des.length().max(scenario.navigation.speed_bound()),
             radius: scenario.robot_radius,
         }
     }

@@ -10,13 +10,13 @@ use std::path::{Path, PathBuf};
 use crate::common::repo_root;
 
 /// The layers, lowest first: a module may use its own layer and the layers before it.
-/// `run` and `parallel` are listed before they exist so that they land in place.
 const LAYERS: &[(&str, &[&str])] = &[
     ("foundation", &["geometry", "parallel"]),
     ("scenario model", &["model"]),
     ("scenario loading", &["scenario"]),
     ("physics stage", &["physics"]),
     ("sensing stage", &["sensing"]),
+    ("plan stage", &["goals"]),
     ("control stage", &["control"]),
     ("noise stage", &["noise"]),
     ("recording stage", &["record"]),
@@ -463,12 +463,12 @@ fn an_upward_import_is_reported_with_file_and_line() {
 #[test]
 fn a_module_without_a_layer_is_reported() {
     let dir = tempfile::tempdir().expect("a temporary directory");
-    fs::create_dir_all(dir.path().join("goals")).expect("goals/");
-    fs::write(dir.path().join("goals/mod.rs"), "").expect("write");
+    fs::create_dir_all(dir.path().join("unlayered")).expect("unlayered/");
+    fs::write(dir.path().join("unlayered/mod.rs"), "").expect("write");
     let (problems, _) = violations(dir.path());
     assert_eq!(problems.len(), 1, "{problems:#?}");
     assert!(
-        problems[0].contains("module `goals` has no layer"),
+        problems[0].contains("module `unlayered` has no layer"),
         "{problems:#?}"
     );
 }

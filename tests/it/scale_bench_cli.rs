@@ -47,6 +47,7 @@ fn bench_json_has_the_stable_keys_and_consistent_numbers() {
     let names: Vec<&str> = stages.keys().map(String::as_str).collect();
     for stage in [
         "sense",
+        "plan",
         "control",
         "actuate",
         "physics",

@@ -5,13 +5,18 @@ use bevy_ecs::prelude::SystemSet;
 /// The system sets of the step schedule, chained in the order listed.
 ///
 /// Timing contract: `Sense` at step `n` reads the state after step `n - 1` (the state at
-/// time `n dt`). Everything up to `Actuate` describes time `n dt`; `Physics` advances
+/// time `n dt`). Everything up to `Actuate` (`Plan` included) describes time `n dt`; `Physics` advances
 /// to `(n + 1) dt`; `Writeback`, `Events` and `Record` see the new state.
 #[derive(SystemSet, Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum StepSystems {
     /// Read-only queries against the current state: fills every robot's `Percept`. Runs
     /// [`SenseSystems::Index`], then [`SenseSystems::Measure`].
     Sense,
+    /// Planners write each robot's `DesiredVelocity` from the state just sensed: the
+    /// built-in goal seeking (`[goals]`) runs here, and so does a plugin's own planner (a
+    /// roadmap, a task allocator). Everything in `Control` reads the velocity written
+    /// here; a planner that needs another's output orders itself after that system.
+    Plan,
     /// Controller terms add forces to each robot's `ForceAccumulator`.
     Control,
     /// Saturation, then the accumulated force goes to the engine. Runs
@@ -29,8 +34,9 @@ pub enum StepSystems {
 
 impl StepSystems {
     /// Every stage, in run order.
-    pub const IN_ORDER: [StepSystems; 7] = [
+    pub const IN_ORDER: [StepSystems; 8] = [
         StepSystems::Sense,
+        StepSystems::Plan,
         StepSystems::Control,
         StepSystems::Actuate,
         StepSystems::Physics,

@@ -2,6 +2,7 @@
 //! generators expanded and checked, the start checked, the scenario assembled.
 
 use crate::model::NoiseTable;
+use crate::scenario::goal_rules::{GoalWorld, resolve_navigation};
 use crate::scenario::scenario_error::ScenarioError;
 use crate::scenario::schema::ScenarioFile;
 use crate::scenario::validated_scenario::{RobotInit, Scenario, SimulationParams};
@@ -43,6 +44,13 @@ impl Checker<'_> {
             &groups,
             &names,
         )?;
+        let goal_world = GoalWorld {
+            obstacles: &obstacles,
+            arena: arena.as_ref(),
+            radius: robot.radius,
+        };
+        let navigation = resolve_navigation(&file, &robots, &groups, &goal_world)
+            .map_err(|e| self.error(&e.key, e.value, &e.message))?;
         self.check_resolution(
             &robots,
             obstacles.obstacles(),
@@ -88,6 +96,7 @@ impl Checker<'_> {
                 robot_contacts: sim.robot_contacts,
                 trap_time: sim.trap_time,
                 trap_speed: sim.trap_speed.unwrap_or(0.01 * controller.v_des.length()),
+                trap_speed_given: sim.trap_speed.is_some(),
             },
             write_trajectory: file.output.trajectory,
             checkpoint_every,
@@ -95,6 +104,7 @@ impl Checker<'_> {
             record_format: file.output.format,
             plugins: file.plugins,
             expectations: Vec::new(),
+            navigation,
             name: file.name,
         })
     }

@@ -1,0 +1,163 @@
+//! The built-in goal seeking: a plugin in the `Plan` stage like any user's planner.
+
+use std::sync::Arc;
+
+use bevy_ecs::prelude::{IntoScheduleConfigs, Query, Res, ResMut};
+use glam::DVec2;
+use swarmsim_api::config_checks::{check_keys, table};
+use swarmsim_api::{
+    Kinematics, OutputDirectory, Plugin, PluginContext, PluginError, Robot, RunFailure, RunStop,
+    StepSystems, SummaryExtras, flatten_summary,
+};
+
+use super::goal_progress::GoalProgress;
+use super::goal_results_table::{GoalResultRow, write_goal_results};
+use super::goal_systems::{GoalTable, advance, seek_goals, track_goals};
+use super::navigation_metrics::{NavigationSummary, RobotOutcome, navigation_summary};
+use super::stuck_detector::StuckDetector;
+use crate::scenario::Scenario;
+
+/// The summary section this plugin writes.
+const SECTION: &str = "navigation";
+
+/// Robots with goals (`[[robots]] goal`, `[[spawn]] goal`, `[goals]`): in
+/// [`StepSystems::Plan`] each one's `DesiredVelocity` becomes
+/// [`goal_velocity`](super::goal_velocity) towards the point it heads for; in
+/// [`StepSystems::Record`] waypoints, arrivals and path lengths are tracked and the run
+/// stops once all have arrived (`[goals] stop_when_arrived`). When the run finishes it
+/// writes the `navigation` summary section and `goals.csv`. Without goals it installs
+/// nothing.
+#[derive(Debug, Default, Clone, Copy)]
+pub struct GoalsPlugin;
+
+impl Plugin for GoalsPlugin {
+    fn name(&self) -> &'static str {
+        "goals"
+    }
+
+    fn summary(&self) -> &'static str {
+        "goal seeking in the Plan stage, arrivals, the navigation metrics (core stage, built when robots have goals)"
+    }
+
+    fn example_config(&self) -> &'static str {
+        ""
+    }
+
+    fn always_built(&self) -> bool {
+        true
+    }
+
+    fn summary_keys(&self) -> Vec<String> {
+        let summary = serde_json::json!({ SECTION: NavigationSummary::default() });
+        flatten_summary(&summary)
+            .into_iter()
+            .filter(|(_, leaf)| crate::model::is_testable(leaf))
+            .map(|(key, _)| key)
+            .collect()
+    }
+
+    fn build(&self, config: toml::Value, ctx: &mut PluginContext<'_>) -> Result<(), PluginError> {
+        check_keys("", table("", &config)?, &[])?;
+        let scenario = ctx.world.resource::<Scenario>();
+        let Some(params) = scenario.navigation.params else {
+            return Ok(());
+        };
+        if !scenario.navigation.has_goals() {
+            return Ok(());
+        }
+        let table = GoalTable {
+            tasks: Arc::new(scenario.navigation.tasks.clone()),
+            params,
+        };
+        let mut stuck = StuckDetector::new(
+            scenario.steps,
+            scenario.dt,
+            params.stuck_window,
+            params.stuck_distance,
+        );
+        let world = &mut *ctx.world;
+        let robots: Vec<(bevy_ecs::entity::Entity, u32, DVec2)> = world
+            .query::<(bevy_ecs::entity::Entity, &Robot, &Kinematics)>()
+            .iter(world)
+            .map(|(e, r, k)| (e, r.id, k.position))
+            .collect();
+        if stuck.snapshot_step == 0 {
+            let mut snapshot = vec![DVec2::ZERO; robots.len()];
+            for &(_, id, position) in &robots {
+                snapshot[id as usize] = position;
+            }
+            stuck.snapshot = snapshot;
+        }
+        for &(entity, id, position) in &robots {
+            if let Some(task) = table.task(id) {
+                let mut progress = GoalProgress::new(position);
+                advance(&mut progress, task, position, 0.0, params.arrival_radius);
+                world.entity_mut(entity).insert(progress);
+            }
+        }
+        world.insert_resource(table);
+        world.insert_resource(stuck);
+        let mut snapshot = ctx.snapshot();
+        snapshot.component::<GoalProgress>("goals.progress");
+        snapshot.resource::<StuckDetector>("goals.stuck");
+        ctx.step.add_systems(seek_goals.in_set(StepSystems::Plan));
+        ctx.step
+            .add_systems(track_goals.in_set(StepSystems::Record));
+        ctx.finish.add_systems(finish_navigation);
+        Ok(())
+    }
+}
+
+/// Writes the `navigation` section and `goals.csv`.
+fn finish_navigation(
+    table: Res<GoalTable>,
+    stuck: Res<StuckDetector>,
+    stop: Res<RunStop>,
+    output: Res<OutputDirectory>,
+    mut failure: ResMut<RunFailure>,
+    mut extras: ResMut<SummaryExtras>,
+    robots: Query<(&Robot, &Kinematics, &GoalProgress)>,
+) {
+    let mut outcomes: Vec<RobotOutcome> = robots
+        .iter()
+        .filter_map(|(robot, k, p)| {
+            let task = table.task(robot.id)?;
+            // An arrived robot's path is completed by the straight stretch from where it
+            // arrived to the goal, so that arriving anywhere on the arrival circle of a
+            // straight path counts as a ratio of 1.
+            let rest = p.arrival_point.map_or(0.0, |a| (task.goal() - a).length());
+            Some(RobotOutcome {
+                robot: robot.id,
+                start: p.start,
+                goal: task.goal(),
+                straight: task.straight_length(p.start),
+                path_length: p.path_length + rest,
+                arrived_at: p.arrived_at,
+                arrival_point: p.arrival_point,
+                final_position: k.position,
+                looping: task.looping,
+                window_displacement: stuck.displacement(robot.id, k.position),
+            })
+        })
+        .collect();
+    outcomes.sort_by_key(|o| o.robot);
+    let v0 = table.params.v0;
+    let ended_by = stop.0.as_deref().unwrap_or("duration");
+    let summary = navigation_summary(&outcomes, v0, ended_by, stuck.window, stuck.threshold);
+    if let Some(dir) = &output.0 {
+        let rows: Vec<GoalResultRow> = outcomes
+            .iter()
+            .map(|o| {
+                let is_stuck = summary.stuck.robots.iter().any(|s| s.robot == o.robot);
+                GoalResultRow::of(o, v0, is_stuck)
+            })
+            .collect();
+        if let Err(message) = write_goal_results(dir, &rows) {
+            failure.fail(message);
+        }
+    }
+    extras.0.insert(
+        SECTION.to_string(),
+        serde_json::to_value(&summary).expect("the navigation summary serializes"),
+    );
+}

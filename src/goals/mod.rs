@@ -1,0 +1,18 @@
+//! Robots that go somewhere: the desired velocity from a goal, arrival, waypoints,
+//! the stop condition, and the navigation metrics of the summary.
+
+mod goal_plugin;
+mod goal_progress;
+mod goal_results_table;
+mod goal_systems;
+mod goal_velocity;
+mod navigation_metrics;
+mod stuck_detector;
+
+pub use goal_plugin::GoalsPlugin;
+pub use goal_progress::GoalProgress;
+pub use goal_results_table::{GOAL_RESULTS_FILE, GoalResultRow};
+pub use goal_systems::{ALL_ARRIVED, GoalTable, advance, seek_goals, track_goals};
+pub use goal_velocity::goal_velocity;
+pub use navigation_metrics::{NavigationSummary, RobotOutcome, StuckRobot, navigation_summary};
+pub use stuck_detector::StuckDetector;

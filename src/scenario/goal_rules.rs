@@ -1,0 +1,428 @@
+//! Goals and per-robot desired velocities from the scenario keys: a spawn group's goal
+//! rule applied to the positions it placed, a listed robot's `goal` and `waypoints`, and
+//! the checks every goal passes (finite, in reach of the world, clear of obstacles).
+
+use std::ops::Range;
+
+use glam::DVec2;
+
+use crate::geometry::{BoxArena, ObstacleIndex};
+
+use super::goal_schema::{GoalRuleEntry, GoalRuleKind, GoalsSection, MirrorAxis};
+use super::navigation_plan::{GoalParams, NavigationPlan, RobotTask};
+use super::numeric_limits::{MAX_COORDINATE, MAX_LENGTH, MAX_SPEED};
+use super::schema::{ScenarioFile, SpawnEntry, SpawnKind};
+use super::validated_scenario::RobotInit;
+
+/// A bad goal key: the dotted key, the value to show, and what is wrong.
+#[derive(Clone, Debug, PartialEq)]
+pub struct GoalError {
+    /// Dotted key path, e.g. `spawn[1].goal.points`.
+    pub key: String,
+    /// The offending value.
+    pub value: String,
+    /// What is wrong.
+    pub message: String,
+}
+
+fn error(
+    key: impl Into<String>,
+    value: impl std::fmt::Display,
+    message: impl Into<String>,
+) -> GoalError {
+    GoalError {
+        key: key.into(),
+        value: value.to_string(),
+        message: message.into(),
+    }
+}
+
+/// What the goal checks need of the resolved world.
+pub struct GoalWorld<'a> {
+    /// Every obstacle, walls included.
+    pub obstacles: &'a ObstacleIndex,
+    /// The arena, if any.
+    pub arena: Option<&'a BoxArena>,
+    /// Robot radius (m).
+    pub radius: f64,
+}
+
+/// The navigation plan of `file`'s robots, placed as `robots` (listed robots first, then
+/// each spawn group's `groups` range).
+pub fn resolve_navigation(
+    file: &ScenarioFile,
+    robots: &[RobotInit],
+    groups: &[Range<usize>],
+    world: &GoalWorld<'_>,
+) -> Result<NavigationPlan, GoalError> {
+    let mut plan = NavigationPlan {
+        tasks: vec![None; robots.len()],
+        v_des: vec![None; robots.len()],
+        params: None,
+    };
+    let mut first_goal_key = None;
+    for (i, entry) in file.robots.iter().enumerate() {
+        let key = |field: &str| format!("robots[{i}].{field}");
+        if let Some(v) = entry.v_des {
+            plan.v_des[i] = Some(velocity(&key("v_des"), v)?);
+        }
+        let Some(goal) = entry.goal else {
+            if !entry.waypoints.is_empty() || entry.looping {
+                let field = if entry.looping { "loop" } else { "waypoints" };
+                return Err(error(
+                    key(field),
+                    "…",
+                    "needs `goal`: the waypoints are visited on the way to it",
+                ));
+            }
+            continue;
+        };
+        if entry.v_des.is_some() {
+            return Err(error(
+                key("v_des"),
+                format!("{:?}", entry.v_des.unwrap_or_default()),
+                "a robot with a `goal` takes its desired velocity from it; give `goal` or `v_des`, not both",
+            ));
+        }
+        let mut points = Vec::with_capacity(entry.waypoints.len() + 1);
+        for (j, w) in entry.waypoints.iter().enumerate() {
+            let wkey = format!("robots[{i}].waypoints[{j}]");
+            let pair: [f64; 2] = w
+                .as_slice()
+                .try_into()
+                .map_err(|_| error(&wkey, format!("{w:?}"), "must be a pair [x, y]"))?;
+            points.push(checked_goal(&wkey, pair, world, &format!("robot {i}"))?);
+        }
+        points.push(checked_goal(
+            &key("goal"),
+            goal,
+            world,
+            &format!("robot {i}"),
+        )?);
+        first_goal_key.get_or_insert_with(|| key("goal"));
+        plan.tasks[i] = Some(RobotTask {
+            points,
+            looping: entry.looping,
+        });
+    }
+    for (g, (group, range)) in file.spawn.iter().zip(groups).enumerate() {
+        let starts: Vec<DVec2> = robots[range.clone()].iter().map(|r| r.position).collect();
+        if let Some(v) = group.v_des {
+            let v = velocity(&format!("spawn[{g}].v_des"), v)?;
+            if group.goal.is_some() {
+                return Err(error(
+                    format!("spawn[{g}].v_des"),
+                    format!("{v:?}"),
+                    "a group with a `goal` rule takes its desired velocity from the goals; give `goal` or `v_des`, not both",
+                ));
+            }
+            for id in range.clone() {
+                plan.v_des[id] = Some(v);
+            }
+        }
+        let Some(rule) = &group.goal else { continue };
+        let goals = group_goals(g, group, rule, &starts)?;
+        for (nth, (id, goal)) in range.clone().zip(goals).enumerate() {
+            let key = format!("spawn[{g}].goal");
+            let who = format!("robot {id} (spawn[{g}], number {nth} of the group)");
+            let goal = checked_goal(&key, goal.to_array(), world, &who)?;
+            plan.tasks[id] = Some(RobotTask {
+                points: vec![goal],
+                looping: false,
+            });
+        }
+        first_goal_key.get_or_insert_with(|| format!("spawn[{g}].goal"));
+    }
+    plan.params = match (&file.goals, first_goal_key) {
+        (Some(section), _) => Some(goal_params(section, world.radius)?),
+        (None, Some(key)) => {
+            return Err(error(
+                key,
+                "…",
+                "robots with goals need a `[goals]` table giving at least `v0`, the preferred speed",
+            ));
+        }
+        (None, None) => None,
+    };
+    Ok(plan)
+}
+
+/// `[goals]`, checked.
+fn goal_params(section: &GoalsSection, radius: f64) -> Result<GoalParams, GoalError> {
+    let positive = |key: &str, value: f64, max: f64| {
+        if value.is_finite() && value > 0.0 && value <= max {
+            Ok(value)
+        } else {
+            Err(error(
+                format!("goals.{key}"),
+                value,
+                format!("must be a finite number greater than zero and at most {max:e}"),
+            ))
+        }
+    };
+    Ok(GoalParams {
+        v0: positive("v0", section.v0, MAX_SPEED)?,
+        slow_radius: positive("slow_radius", section.slow_radius, MAX_LENGTH)?,
+        arrival_radius: positive("arrival_radius", section.arrival_radius, MAX_LENGTH)?,
+        on_arrival: section.on_arrival,
+        stop_when_arrived: section.stop_when_arrived,
+        stuck_window: positive("stuck_window", section.stuck_window, MAX_LENGTH)?,
+        stuck_distance: positive(
+            "stuck_distance",
+            section.stuck_distance.unwrap_or(radius),
+            MAX_LENGTH,
+        )?,
+    })
+}
+
+fn velocity(key: &str, v: [f64; 2]) -> Result<DVec2, GoalError> {
+    let v = DVec2::from(v);
+    if v.is_finite() && v.length() <= MAX_SPEED {
+        Ok(v)
+    } else {
+        Err(error(
+            key,
+            format!("{:?}", v.to_array()),
+            format!("must hold two finite numbers, at most {MAX_SPEED:e} m/s in magnitude"),
+        ))
+    }
+}
+
+/// `p` if it is finite, in range, inside the arena and clear of every obstacle by the
+/// robot's radius (a robot centred there would not overlap anything).
+fn checked_goal(
+    key: &str,
+    p: [f64; 2],
+    world: &GoalWorld<'_>,
+    who: &str,
+) -> Result<DVec2, GoalError> {
+    let point = DVec2::from(p);
+    if !(point.is_finite() && point.abs().max_element() <= MAX_COORDINATE) {
+        return Err(error(
+            key,
+            format!("{p:?}"),
+            format!(
+                "the goal of {who} must hold two finite coordinates of magnitude at most {MAX_COORDINATE:e} m"
+            ),
+        ));
+    }
+    if let Some(arena) = world.arena {
+        let lo = arena.min + DVec2::splat(world.radius);
+        let hi = arena.max - DVec2::splat(world.radius);
+        if point.cmplt(lo).any() || point.cmpgt(hi).any() {
+            return Err(error(
+                key,
+                format!("{p:?}"),
+                format!(
+                    "the goal {p:?} of {who} is outside the arena [{}, {}] x [{}, {}] (less than a robot radius from a wall)",
+                    arena.min.x, arena.max.x, arena.min.y, arena.max.y
+                ),
+            ));
+        }
+    }
+    let mut blocking = None;
+    world.obstacles.for_each_near(point, world.radius, |i, o| {
+        if blocking.is_none() && o.project(point).signed_distance - world.radius <= 0.0 {
+            blocking = Some(i);
+        }
+    });
+    if let Some(i) = blocking {
+        return Err(error(
+            key,
+            format!("{p:?}"),
+            format!(
+                "the goal {p:?} of {who} is inside obstacle {i} (or closer to it than the robot radius {} m): the robot could never reach it",
+                world.radius
+            ),
+        ));
+    }
+    Ok(point)
+}
+
+/// The goals of spawn group `g` whose robots were placed at `starts`.
+fn group_goals(
+    g: usize,
+    group: &SpawnEntry,
+    rule: &GoalRuleEntry,
+    starts: &[DVec2],
+) -> Result<Vec<DVec2>, GoalError> {
+    let key = |field: &str| format!("spawn[{g}].goal.{field}");
+    let name = format!("{:?}", rule.rule).to_lowercase();
+    let takes: &[&str] = match rule.rule {
+        GoalRuleKind::Point => &["point"],
+        GoalRuleKind::Antipodal => &["through"],
+        GoalRuleKind::Mirror => &["axis", "at"],
+        GoalRuleKind::Offset => &["offset"],
+        GoalRuleKind::Region => match group.kind {
+            SpawnKind::Disk => &["center", "radius"],
+            SpawnKind::Grid | SpawnKind::Random => &["min", "max"],
+        },
+        GoalRuleKind::List => &["points"],
+    };
+    let present = [
+        ("point", rule.point.is_some()),
+        ("through", rule.through.is_some()),
+        ("axis", rule.axis.is_some()),
+        ("at", rule.at.is_some()),
+        ("offset", rule.offset.is_some()),
+        ("min", rule.min.is_some()),
+        ("max", rule.max.is_some()),
+        ("center", rule.center.is_some()),
+        ("radius", rule.radius.is_some()),
+        ("points", rule.points.is_some()),
+    ];
+    if let Some((field, _)) = present.iter().find(|(f, set)| *set && !takes.contains(f)) {
+        return Err(error(
+            key(field),
+            "…",
+            format!(
+                "the `{name}` goal rule of a `{}` group does not use `{field}`; it takes {}",
+                format!("{:?}", group.kind).to_lowercase(),
+                takes
+                    .iter()
+                    .map(|t| format!("`{t}`"))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ),
+        ));
+    }
+    let missing = |field: &str| {
+        error(
+            format!("spawn[{g}].goal"),
+            "…",
+            format!("the `{name}` goal rule needs `{field}`"),
+        )
+    };
+    let finite_pair = |field: &str, v: Option<[f64; 2]>| -> Result<DVec2, GoalError> {
+        let v = v.ok_or_else(|| missing(field))?;
+        let p = DVec2::from(v);
+        if p.is_finite() && p.abs().max_element() <= MAX_COORDINATE {
+            Ok(p)
+        } else {
+            Err(error(
+                key(field),
+                format!("{v:?}"),
+                "must hold two finite numbers",
+            ))
+        }
+    };
+    Ok(match rule.rule {
+        GoalRuleKind::Point => {
+            let p = finite_pair("point", rule.point)?;
+            vec![p; starts.len()]
+        }
+        GoalRuleKind::Antipodal => {
+            let c = match rule.through {
+                Some(_) => finite_pair("through", rule.through)?,
+                None => group_centre(group),
+            };
+            starts.iter().map(|&s| 2.0 * c - s).collect()
+        }
+        GoalRuleKind::Mirror => {
+            let axis = rule.axis.ok_or_else(|| missing("axis"))?;
+            let at = rule.at.ok_or_else(|| missing("at"))?;
+            if !(at.is_finite() && at.abs() <= MAX_COORDINATE) {
+                return Err(error(key("at"), at, "must be a finite number"));
+            }
+            starts
+                .iter()
+                .map(|&s| match axis {
+                    MirrorAxis::X => DVec2::new(2.0 * at - s.x, s.y),
+                    MirrorAxis::Y => DVec2::new(s.x, 2.0 * at - s.y),
+                })
+                .collect()
+        }
+        GoalRuleKind::Offset => {
+            let d = finite_pair("offset", rule.offset)?;
+            starts.iter().map(|&s| s + d).collect()
+        }
+        GoalRuleKind::Region => match group.kind {
+            SpawnKind::Disk => {
+                let c = finite_pair("center", rule.center)?;
+                let r = rule.radius.ok_or_else(|| missing("radius"))?;
+                if !(r.is_finite() && (0.0..=MAX_LENGTH).contains(&r)) {
+                    return Err(error(
+                        key("radius"),
+                        r,
+                        "must be a finite number, zero or greater",
+                    ));
+                }
+                let c0 = DVec2::from(group.center.unwrap_or_default());
+                let r0 = group.radius.unwrap_or(0.0);
+                let scale = if r0 > 0.0 { r / r0 } else { 0.0 };
+                starts.iter().map(|&s| c + (s - c0) * scale).collect()
+            }
+            SpawnKind::Grid | SpawnKind::Random => {
+                let min = finite_pair("min", rule.min)?;
+                let max = finite_pair("max", rule.max)?;
+                if max.x < min.x || max.y < min.y {
+                    return Err(error(
+                        key("max"),
+                        format!("{:?}", max.to_array()),
+                        format!("must be at least `min` = {:?} in x and y", min.to_array()),
+                    ));
+                }
+                let from_min = DVec2::from(group.min.unwrap_or_default());
+                let from_size = DVec2::from(group.max.unwrap_or_default()) - from_min;
+                let size = max - min;
+                // A region of zero width in one direction maps onto the middle of the
+                // goal region in that direction.
+                let along = |s: f64, lo: f64, width: f64, to_lo: f64, to_width: f64| {
+                    if width > 0.0 {
+                        to_lo + (s - lo) / width * to_width
+                    } else {
+                        to_lo + 0.5 * to_width
+                    }
+                };
+                starts
+                    .iter()
+                    .map(|&s| {
+                        DVec2::new(
+                            along(s.x, from_min.x, from_size.x, min.x, size.x),
+                            along(s.y, from_min.y, from_size.y, min.y, size.y),
+                        )
+                    })
+                    .collect()
+            }
+        },
+        GoalRuleKind::List => {
+            let points = rule.points.as_ref().ok_or_else(|| missing("points"))?;
+            if points.len() != starts.len() {
+                return Err(error(
+                    key("points"),
+                    format!("{} points", points.len()),
+                    format!(
+                        "gives {} goals for a group of {} robots: one per robot, in placement order",
+                        points.len(),
+                        starts.len()
+                    ),
+                ));
+            }
+            points
+                .iter()
+                .enumerate()
+                .map(|(j, p)| {
+                    let pair: [f64; 2] = p.as_slice().try_into().map_err(|_| {
+                        error(
+                            format!("spawn[{g}].goal.points[{j}]"),
+                            format!("{p:?}"),
+                            "must be a pair [x, y]",
+                        )
+                    })?;
+                    Ok(DVec2::from(pair))
+                })
+                .collect::<Result<_, _>>()?
+        }
+    })
+}
+
+/// The centre of a group's disk or rectangle.
+fn group_centre(group: &SpawnEntry) -> DVec2 {
+    match group.kind {
+        SpawnKind::Disk => DVec2::from(group.center.unwrap_or_default()),
+        SpawnKind::Grid | SpawnKind::Random => {
+            0.5 * (DVec2::from(group.min.unwrap_or_default())
+                + DVec2::from(group.max.unwrap_or_default()))
+        }
+    }
+}
