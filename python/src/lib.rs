@@ -5,6 +5,7 @@ mod errors;
 mod external_control;
 mod json_value;
 mod py_simulation;
+mod python_planner;
 mod run_function;
 mod scenario_input;
 mod thread_count;

@@ -12,6 +12,7 @@ use swarmsim_api::{
     CollisionStarted, DVec2, Kinematics, Percept, Robot, RobotModel, SimClock, step_time,
 };
 use swarmsim_core::control::PaperControl;
+use swarmsim_core::goals::{assign_goals, goal_of, has_arrived};
 use swarmsim_core::record::EventLog;
 use swarmsim_core::scenario::Scenario;
 use swarmsim_core::sensing::{rebuild_neighbor_grid, sense};
@@ -20,6 +21,7 @@ use swarmsim_core::sim::{Simulation, SimulationOptions};
 use crate::errors::{sim_error, without_panic};
 use crate::external_control::{EXTERNAL, ExternalForces};
 use crate::json_value::to_python;
+use crate::python_planner::{PlannedVelocities, PythonPlannerPlugin};
 use crate::scenario_input::load;
 use crate::thread_count::pool_with;
 
@@ -107,6 +109,7 @@ impl PySimulation {
     fn build(scenario: &Scenario) -> Result<Self, swarmsim_core::sim::SimError> {
         let mut plugins = swarmsim_core::default_plugins();
         plugins.push(Box::new(crate::external_control::ExternalControlPlugin));
+        plugins.push(Box::new(PythonPlannerPlugin));
         let mut sim = Simulation::new(scenario, &plugins, SimulationOptions::default())?;
         let world = sim.world_mut();
         let mut rows: Vec<(u32, Entity)> = world
@@ -285,31 +288,46 @@ impl PySimulation {
                 "set_forces needs `[plugins.{EXTERNAL}]` in the scenario; without it the paper's controller sets the forces"
             )));
         }
-        let expected = || format!("forces must be a float64 numpy array of shape ({n}, 2)");
-        let array: PyReadonlyArray2<'_, f64> = forces.extract().map_err(|_| {
-            let got = describe_array(forces);
-            PyValueError::new_err(format!("{}; got {got}", expected()))
-        })?;
-        if array.shape() != [n, 2] {
-            return Err(PyValueError::new_err(format!(
-                "{}; got shape {:?}",
-                expected(),
-                array.shape()
-            )));
-        }
-        let view = array.as_array();
-        let mut values = Vec::with_capacity(n);
-        for (i, row) in view.rows().into_iter().enumerate() {
-            let force = DVec2::new(row[0], row[1]);
-            if !force.is_finite() {
-                return Err(PyValueError::new_err(format!(
-                    "forces must be finite; robot {i} has [{}, {}]",
-                    force.x, force.y
-                )));
-            }
-            values.push(force);
-        }
+        let values = finite_vectors(forces, n, "forces")?;
         self.sim.world_mut().resource_mut::<ExternalForces>().0 = values;
+        Ok(())
+    }
+
+    /// Each robot's goal (m), shape (N, 2), float64; NaN rows for robots without one.
+    #[getter]
+    fn goals<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
+        self.vectors(py, |w, e| goal_of(w, e).unwrap_or(DVec2::NAN))
+    }
+
+    /// Whether each robot has reached its goal, shape (N,), bool.
+    #[getter]
+    fn arrived<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<bool>> {
+        let arrived: Array1<bool> = self.per_robot(has_arrived).into_iter().collect();
+        PyArray1::from_owned_array(py, arrived)
+    }
+
+    /// Gives every robot one new goal (m), a finite float64 array of shape (N, 2), from
+    /// where it is now: waypoints and earlier arrivals are dropped. Needs ``[goals]`` in
+    /// the scenario (``v0`` and the radii).
+    fn set_goals(&mut self, goals: &Bound<'_, PyAny>) -> PyResult<()> {
+        let goals = finite_vectors(goals, self.entities.len(), "goals")?;
+        assign_goals(self.sim.world_mut(), &goals).map_err(PyValueError::new_err)
+    }
+
+    /// Sets each robot's desired velocity (m/s) from the next step on, a finite float64
+    /// array of shape (N, 2), or ``None`` to hand it back to the scenario (goals or
+    /// ``v_des``). The paper's law regulates to it; it overrides goals while set.
+    fn set_desired_velocities(&mut self, velocities: &Bound<'_, PyAny>) -> PyResult<()> {
+        let values = if velocities.is_none() {
+            None
+        } else {
+            Some(finite_vectors(
+                velocities,
+                self.entities.len(),
+                "desired velocities",
+            )?)
+        };
+        self.sim.world_mut().resource_mut::<PlannedVelocities>().0 = values;
         Ok(())
     }
 
@@ -390,6 +408,35 @@ fn percept(world: &World, entity: Entity) -> &Percept {
 }
 
 /// `dtype int64 and shape (3,)` for an array, the type name for anything else.
+/// A finite float64 array of shape (n, 2) as one vector per robot; `what` names it in
+/// the error.
+fn finite_vectors(value: &Bound<'_, PyAny>, n: usize, what: &str) -> PyResult<Vec<DVec2>> {
+    let expected = || format!("{what} must be a float64 numpy array of shape ({n}, 2)");
+    let array: PyReadonlyArray2<'_, f64> = value.extract().map_err(|_| {
+        let got = describe_array(value);
+        PyValueError::new_err(format!("{}; got {got}", expected()))
+    })?;
+    if array.shape() != [n, 2] {
+        return Err(PyValueError::new_err(format!(
+            "{}; got shape {:?}",
+            expected(),
+            array.shape()
+        )));
+    }
+    let mut values = Vec::with_capacity(n);
+    for (i, row) in array.as_array().rows().into_iter().enumerate() {
+        let v = DVec2::new(row[0], row[1]);
+        if !v.is_finite() {
+            return Err(PyValueError::new_err(format!(
+                "{what} must be finite; robot {i} has [{}, {}]",
+                v.x, v.y
+            )));
+        }
+        values.push(v);
+    }
+    Ok(values)
+}
+
 fn describe_array(value: &Bound<'_, PyAny>) -> String {
     match (value.getattr("dtype"), value.getattr("shape")) {
         (Ok(dtype), Ok(shape)) => format!("dtype {dtype} and shape {shape}"),

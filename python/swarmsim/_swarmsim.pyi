@@ -138,6 +138,24 @@ class Simulation:
         RuntimeError without ``[plugins.external]``.
         """
     @property
+    def goals(self) -> npt.NDArray[np.float64]:
+        """Each robot's goal (m), a new (N, 2) float64 array; NaN rows for robots
+        without one."""
+    @property
+    def arrived(self) -> npt.NDArray[np.bool_]:
+        """Whether each robot has reached its goal, a new (N,) bool array."""
+    def set_goals(self, goals: npt.NDArray[np.float64]) -> None:
+        """Gives every robot one new goal (m), a finite (N, 2) float64 array, from
+        where it is now (waypoints and earlier arrivals are dropped). Needs
+        ``[goals]`` in the scenario; raises ValueError otherwise, or for a wrong shape.
+        """
+    def set_desired_velocities(
+        self, velocities: npt.NDArray[np.float64] | None
+    ) -> None:
+        """Sets each robot's desired velocity (m/s) from the next step on, a finite
+        (N, 2) float64 array, overriding goals and ``v_des`` while set; ``None`` hands
+        it back to the scenario. The paper's law regulates to it."""
+    @property
     def collisions(self) -> Collisions:
         """Collisions counted so far."""
     def events(self) -> list[CollisionEvent]:

@@ -305,15 +305,18 @@ fn bless(test: &mut ScenarioTest, plugins: &[Box<dyn Plugin>]) {
             .to_string());
     }
     // The file now says what the run measured; check it says so.
-    let enabled: Vec<String> = text
-        .parse::<toml::Table>()
-        .ok()
+    let table = text.parse::<toml::Table>().ok();
+    let mut enabled: Vec<String> = table
+        .as_ref()
         .and_then(|t| {
             t.get("plugins")?
                 .as_table()
                 .map(|p| p.keys().cloned().collect())
         })
         .unwrap_or_default();
+    if table.is_some_and(|t| t.contains_key(crate::scenario::GOALS_TABLE)) {
+        enabled.push(crate::scenario::GOALS_TABLE.to_string());
+    }
     let recheck = expectations_for(&path, text, enabled.iter().map(String::as_str), plugins)
         .map_err(|e| e.to_string());
     test.outcome = match recheck {

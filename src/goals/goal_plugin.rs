@@ -25,7 +25,7 @@ const SECTION: &str = "navigation";
 /// [`goal_velocity`](super::goal_velocity) towards the point it heads for; in
 /// [`StepSystems::Record`] waypoints, arrivals and path lengths are tracked and the run
 /// stops once all have arrived (`[goals] stop_when_arrived`). When the run finishes it
-/// writes the `navigation` summary section and `goals.csv`. Without goals it installs
+/// writes the `navigation` summary section and `goals.csv`. Without `[goals]` it installs
 /// nothing.
 #[derive(Debug, Default, Clone, Copy)]
 pub struct GoalsPlugin;
@@ -47,6 +47,10 @@ impl Plugin for GoalsPlugin {
         true
     }
 
+    fn summary_table(&self) -> Option<&'static str> {
+        Some(crate::scenario::GOALS_TABLE)
+    }
+
     fn summary_keys(&self) -> Vec<String> {
         let summary = serde_json::json!({ SECTION: NavigationSummary::default() });
         flatten_summary(&summary)
@@ -59,12 +63,11 @@ impl Plugin for GoalsPlugin {
     fn build(&self, config: toml::Value, ctx: &mut PluginContext<'_>) -> Result<(), PluginError> {
         check_keys("", table("", &config)?, &[])?;
         let scenario = ctx.world.resource::<Scenario>();
+        // `[goals]` without any goal still installs the stage, so that goals can be set
+        // during the run (Python's `set_goals`).
         let Some(params) = scenario.navigation.params else {
             return Ok(());
         };
-        if !scenario.navigation.has_goals() {
-            return Ok(());
-        }
         let table = GoalTable {
             tasks: Arc::new(scenario.navigation.tasks.clone()),
             params,

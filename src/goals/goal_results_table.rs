@@ -2,7 +2,7 @@
 
 use std::path::Path;
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use super::navigation_metrics::RobotOutcome;
 
@@ -11,7 +11,7 @@ pub const GOAL_RESULTS_FILE: &str = "goals.csv";
 
 /// One robot's row; an empty cell is a value that does not exist (no arrival, a start on
 /// the goal).
-#[derive(Serialize, Clone, Copy, Debug, PartialEq)]
+#[derive(Serialize, Deserialize, Clone, Copy, Debug, PartialEq)]
 pub struct GoalResultRow {
     /// Robot id.
     pub robot: u32,
@@ -83,4 +83,16 @@ pub fn write_goal_results(dir: &Path, rows: &[GoalResultRow]) -> Result<(), Stri
         writer.serialize(row).map_err(|e| fail(&e))?;
     }
     writer.flush().map_err(|e| fail(&e))
+}
+
+/// Reads `dir/goals.csv`, or `None` when the run had no goals (no such file).
+pub fn read_goal_results(dir: &Path) -> Result<Option<Vec<GoalResultRow>>, csv::Error> {
+    let path = dir.join(GOAL_RESULTS_FILE);
+    if !path.exists() {
+        return Ok(None);
+    }
+    csv::Reader::from_path(&path)?
+        .deserialize()
+        .collect::<Result<Vec<GoalResultRow>, _>>()
+        .map(Some)
 }

@@ -1,6 +1,7 @@
 //! Robots that go somewhere: the desired velocity from a goal, arrival, waypoints,
 //! the stop condition, and the navigation metrics of the summary.
 
+mod goal_assignment;
 mod goal_plugin;
 mod goal_progress;
 mod goal_results_table;
@@ -9,9 +10,10 @@ mod goal_velocity;
 mod navigation_metrics;
 mod stuck_detector;
 
+pub use goal_assignment::{assign_goals, goal_of, has_arrived};
 pub use goal_plugin::GoalsPlugin;
 pub use goal_progress::GoalProgress;
-pub use goal_results_table::{GOAL_RESULTS_FILE, GoalResultRow};
+pub use goal_results_table::{GOAL_RESULTS_FILE, GoalResultRow, read_goal_results};
 pub use goal_systems::{ALL_ARRIVED, GoalTable, advance, seek_goals, track_goals};
 pub use goal_velocity::goal_velocity;
 pub use navigation_metrics::{NavigationSummary, RobotOutcome, StuckRobot, navigation_summary};

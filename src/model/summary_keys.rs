@@ -13,8 +13,9 @@ use super::run_summary::RunSummary;
 pub struct SummaryKeys {
     /// Keys the summary will have: the core's and those of the enabled plugins.
     pub available: BTreeSet<String>,
-    /// Keys of linked plugins the scenario does not enable, with the plugin's name.
-    pub of_disabled_plugins: BTreeMap<String, &'static str>,
+    /// Keys of linked plugins the scenario does not enable, with the table that would
+    /// enable them (`[plugins.flocking]`, `[goals]`).
+    pub of_disabled_plugins: BTreeMap<String, String>,
 }
 
 /// Whether a summary leaf is something a condition can test: a number, a boolean, or an
@@ -34,8 +35,9 @@ pub fn core_summary_keys() -> Vec<String> {
 }
 
 impl SummaryKeys {
-    /// The keys for a scenario that enables the plugins named `enabled`, out of the
-    /// linked `plugins` (those [`Plugin::always_built`] count as enabled).
+    /// The keys for a scenario that enables the plugins named `enabled` (and has the
+    /// top-level tables named there, for [`Plugin::summary_table`]), out of the linked
+    /// `plugins` (those [`Plugin::always_built`] count as enabled).
     pub fn for_plugins<'a>(
         enabled: impl IntoIterator<Item = &'a str>,
         plugins: &[Box<dyn Plugin>],
@@ -47,10 +49,16 @@ impl SummaryKeys {
         };
         for plugin in plugins {
             for key in plugin.summary_keys() {
-                if plugin.always_built() || enabled.contains(plugin.name()) {
+                let table = plugin.summary_table();
+                let built_with_keys = plugin.always_built() && table.is_none();
+                if built_with_keys || enabled.contains(table.unwrap_or(plugin.name())) {
                     keys.available.insert(key);
                 } else if !keys.available.contains(&key) {
-                    keys.of_disabled_plugins.insert(key, plugin.name());
+                    let needs = table.map_or_else(
+                        || format!("[plugins.{}]", plugin.name()),
+                        |t| format!("[{t}]"),
+                    );
+                    keys.of_disabled_plugins.insert(key, needs);
                 }
             }
         }

@@ -2,6 +2,7 @@
 
 use std::path::{Path, PathBuf};
 
+use super::arrivals_figure::ArrivalsFigure;
 use super::collision_count_figure::CollisionCountFigure;
 use super::density_figure::DensityFigure;
 use super::figure_output::{FigureFormat, write_figure};
@@ -81,6 +82,11 @@ pub fn write_figures(record: &RunRecord, request: &PlotRequest) -> Result<PlotOu
             "trajectory: skipped for a swarm of {} robots (give --robots to draw some paths)",
             record.robots()
         )),
+    }
+    if !record.goals.is_empty() {
+        outcome
+            .files
+            .extend(write_figure(&ArrivalsFigure { record }, out, format)?);
     }
     let Some(table) = record.trajectory.as_ref().filter(|t| t.frames() > 0) else {
         outcome.notes.push(

@@ -10,3 +10,5 @@ pub const GAP_SIZE: (u32, u32) = (1200, 600);
 pub const DENSITY_SIZE: (u32, u32) = (1400, 1200);
 /// `collisions.png`: cumulative collision count against time.
 pub const COLLISIONS_SIZE: (u32, u32) = (1200, 600);
+/// `arrivals.png`.
+pub const ARRIVALS_SIZE: (u32, u32) = (1200, 600);

@@ -1,6 +1,7 @@
 //! Figures from a run directory: the paper's trajectory and velocity plots, gaps, and
 //! swarm densities, drawn with plotters and a bundled font.
 
+mod arrivals_figure;
 mod closest_obstacle_switches;
 mod collision_count_figure;
 mod collision_events;
@@ -33,12 +34,14 @@ pub use equal_aspect::WorldBox;
 pub use figure_font::{FONT_FAMILY, register_bundled_font};
 pub use figure_output::{DrawFailure, Figure, FigureFormat, write_figure, write_figure_as};
 pub use figure_set::{PlotOutcome, PlotRequest, SWARM_THRESHOLD, write_figures};
-pub use figure_size::{COLLISIONS_SIZE, DENSITY_SIZE, GAP_SIZE, TRAJECTORY_SIZE, VELOCITY_SIZE};
+pub use figure_size::{
+    ARRIVALS_SIZE, COLLISIONS_SIZE, DENSITY_SIZE, GAP_SIZE, TRAJECTORY_SIZE, VELOCITY_SIZE,
+};
 pub use marked_times::{MarkedTime, marked_times};
 pub use obstacle_outline::{circle_outline, obstacle_outline};
 pub use palette::{
-    COLLISION_RED, OBSTACLE_EDGE, OBSTACLE_FILL, REFERENCE, SECOND_REFERENCE, TRAPPED_MARK,
-    density_colour, robot_colour,
+    COLLISION_RED, GOAL_GREEN, OBSTACLE_EDGE, OBSTACLE_FILL, REFERENCE, SECOND_REFERENCE,
+    TRAPPED_MARK, density_colour, robot_colour,
 };
 pub use plot_error::PlotError;
 pub use reference_gaps::{ReferenceGap, reference_gaps};

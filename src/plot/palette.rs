@@ -40,3 +40,5 @@ pub fn density_colour(level: f64) -> RGBColor {
     let mix = |light: f64, dark: f64| (light + (dark - light) * l.sqrt()).round() as u8;
     RGBColor(mix(247.0, 8.0), mix(251.0, 48.0), mix(255.0, 107.0))
 }
+/// Goals (hollow squares) and arrival points (dots), and the arrivals curve.
+pub const GOAL_GREEN: RGBColor = RGBColor(0, 140, 60);

@@ -4,6 +4,7 @@ use std::path::{Path, PathBuf};
 
 use serde::Deserialize;
 
+use crate::goals::{GOAL_RESULTS_FILE, GoalResultRow, read_goal_results};
 use crate::record::{EventRow, RecordReader, TrajectoryRow};
 use crate::scenario::{Scenario, ScenarioOverrides, parse_scenario};
 
@@ -82,6 +83,8 @@ pub struct RunRecord {
     pub trajectory: Option<TrajectoryTable>,
     /// Collisions, in time order.
     pub collisions: Vec<CollisionEvent>,
+    /// `goals.csv`: one row per robot with a goal; empty for a run without goals.
+    pub goals: Vec<GoalResultRow>,
 }
 
 impl RunRecord {
@@ -125,12 +128,21 @@ impl RunRecord {
         let events_path = events.path().to_path_buf();
         let collisions = read_collision_events(events)?;
         check_event_ids(&events_path, &collisions, &scenario)?;
+        let goals = read_goal_results(dir)
+            .map_err(|e| PlotError::Format {
+                path: dir.join(GOAL_RESULTS_FILE),
+                line: e.position().map_or(0, |p| p.line()),
+                message: e.to_string(),
+            })?
+            .unwrap_or_default();
+        check_goal_rows(&dir.join(GOAL_RESULTS_FILE), &goals)?;
         Ok(Self {
             dir: dir.to_path_buf(),
             scenario,
             summary,
             trajectory,
             collisions,
+            goals,
         })
     }
 
@@ -181,6 +193,28 @@ fn check_event_ids(
                 // Rows follow the header; a repeated header would shift this by one.
                 line: row as u64 + 2,
                 message,
+            });
+        }
+    }
+    Ok(())
+}
+
+/// Goals and arrivals are drawn where they are: every coordinate must be a number.
+fn check_goal_rows(path: &Path, rows: &[GoalResultRow]) -> Result<(), PlotError> {
+    for (i, row) in rows.iter().enumerate() {
+        let arrival = [row.arrival_x, row.arrival_y, row.time_to_goal_s];
+        let finite = [row.goal_x, row.goal_y, row.final_x, row.final_y]
+            .into_iter()
+            .chain(arrival.into_iter().flatten())
+            .all(f64::is_finite);
+        if !finite {
+            return Err(PlotError::Format {
+                path: path.to_path_buf(),
+                line: i as u64 + 2,
+                message: format!(
+                    "robot {}: a goal, arrival or final coordinate is not a finite number",
+                    row.robot
+                ),
             });
         }
     }

@@ -6,7 +6,7 @@ use glam::DVec2;
 use plotters::coord::Shift;
 use plotters::prelude::{
     Circle, Cross, DashedLineSeries, DrawingArea, DrawingBackend, EmptyElement, LineSeries,
-    PathElement, Polygon, Text,
+    PathElement, Polygon, Rectangle, Text,
 };
 use plotters::style::{Color, IntoFont, RGBColor};
 
@@ -17,7 +17,7 @@ use super::figure_output::{DrawFailure, Figure};
 use super::figure_size::TRAJECTORY_SIZE;
 use super::marked_times::MarkedTime;
 use super::obstacle_outline::circle_outline;
-use super::palette::{COLLISION_RED, TRAPPED_MARK, robot_colour};
+use super::palette::{COLLISION_RED, GOAL_GREEN, TRAPPED_MARK, robot_colour};
 use super::run_record::RunRecord;
 use super::time_chart::draw_legend;
 use super::world_chart::{WorldChart, build_world_chart, draw_obstacles, obstacles_box};
@@ -54,8 +54,17 @@ impl Figure for TrajectoryFigure<'_> {
             .iter()
             .map(|m| format!("{} {:.1} s", m.label, m.t))
             .collect();
+        let goals = if record.goals.is_empty() {
+            String::new()
+        } else {
+            let arrived = record.goals.iter().filter(|g| g.arrived == 1).count();
+            format!(
+                ", goals {} (green square), arrived {arrived} (green dot)",
+                record.goals.len()
+            )
+        };
         let detail = format!(
-            "{}, {}; collisions {} (red ×), trapped {} (black ring); disk and sensing circle at start, end{}",
+            "{}, {}; collisions {} (red ×), trapped {} (black ring){goals}; disk and sensing circle at start, end{}",
             count(record.robots(), "robot"),
             count(scenario.obstacles.len(), "obstacle"),
             record.collisions.len(),
@@ -75,6 +84,7 @@ impl Figure for TrajectoryFigure<'_> {
         draw_obstacles(&mut chart, &scenario.obstacles, metres_per_pixel)?;
         self.draw_paths(&mut chart)?;
         self.draw_robot_marks(&mut chart, metres_per_pixel)?;
+        self.draw_goals(&mut chart)?;
         self.draw_events(&mut chart)?;
         draw_legend(&mut chart)
     }
@@ -102,6 +112,7 @@ impl TrajectoryFigure<'_> {
             points.extend(record.scenario.robots.iter().map(|r| r.position));
         }
         points.extend(record.collisions.iter().map(|c| DVec2::new(c.x, c.y)));
+        points.extend(record.goals.iter().map(|g| DVec2::new(g.goal_x, g.goal_y)));
         points.extend(
             record
                 .summary
@@ -214,6 +225,48 @@ impl TrajectoryFigure<'_> {
                     ))?;
                 }
             }
+        }
+        Ok(())
+    }
+
+    /// Each robot's last goal as a hollow square one robot diameter wide, and where it
+    /// arrived as a dot.
+    fn draw_goals<DB: DrawingBackend>(
+        &self,
+        chart: &mut WorldChart<'_, DB>,
+    ) -> Result<(), DrawFailure> {
+        let goals = &self.record.goals;
+        if goals.is_empty() {
+            return Ok(());
+        }
+        let r = self.record.scenario.robot_radius;
+        chart
+            .draw_series(goals.iter().map(|g| {
+                Rectangle::new(
+                    [(g.goal_x - r, g.goal_y - r), (g.goal_x + r, g.goal_y + r)],
+                    GOAL_GREEN.stroke_width(2),
+                )
+            }))?
+            .label(format!("goal ({})", goals.len()))
+            .legend(|(x, y)| {
+                Rectangle::new(
+                    [(x + 4, y - 6), (x + 16, y + 6)],
+                    GOAL_GREEN.stroke_width(2),
+                )
+            });
+        let arrivals: Vec<(f64, f64)> = goals
+            .iter()
+            .filter_map(|g| g.arrival_x.zip(g.arrival_y))
+            .collect();
+        if !arrivals.is_empty() {
+            chart
+                .draw_series(
+                    arrivals
+                        .iter()
+                        .map(|&p| Circle::new(p, 3, GOAL_GREEN.filled())),
+                )?
+                .label(format!("arrival ({})", arrivals.len()))
+                .legend(|(x, y)| Circle::new((x + 10, y), 3, GOAL_GREEN.filled()));
         }
         Ok(())
     }

@@ -46,6 +46,9 @@ pub struct ReplayMeta {
     pub collisions: Vec<[f64; 4]>,
     /// Trapped robots `[id, x, y]`.
     pub trapped: Vec<[f64; 3]>,
+    /// Each robot's last goal `[id, x, y, arrival time]` (m, s); the time is -1 for a
+    /// robot that never arrived.
+    pub goals: Vec<[f64; 4]>,
 }
 
 /// Everything a replay page embeds.
@@ -143,6 +146,14 @@ impl ReplayData {
                 .iter()
                 .map(|t| [t.robot as f64, t.x, t.y])
                 .collect(),
+            goals: record
+                .goals
+                .iter()
+                .map(|g| {
+                    let arrived = g.time_to_goal_s.unwrap_or(-1.0);
+                    [g.robot as f64, g.goal_x, g.goal_y, arrived]
+                })
+                .collect(),
         };
         Self {
             meta,
@@ -163,7 +174,8 @@ fn world_box(record: &RunRecord, table: &TrajectoryTable) -> WorldBox {
         let h = o.aabb_half_extents();
         [o.center - h, o.center + h]
     });
-    WorldBox::around(positions.chain(obstacles))
+    let goals = record.goals.iter().map(|g| DVec2::new(g.goal_x, g.goal_y));
+    WorldBox::around(positions.chain(obstacles).chain(goals))
         .unwrap_or(WorldBox {
             min: DVec2::splat(-1.0),
             max: DVec2::splat(1.0),

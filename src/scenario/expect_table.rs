@@ -49,7 +49,13 @@ pub fn check_scenario_expectations(
     if scenario.expectations.is_empty() {
         return Ok(());
     }
-    let keys = SummaryKeys::for_plugins(scenario.plugins.keys().map(String::as_str), plugins);
+    let tables = scenario
+        .navigation
+        .params
+        .map(|_| super::GOALS_TABLE)
+        .into_iter();
+    let enabled = scenario.plugins.keys().map(String::as_str).chain(tables);
+    let keys = SummaryKeys::for_plugins(enabled, plugins);
     check_expectation_keys(&scenario.path, &scenario.expectations, &keys)
 }
 
@@ -90,8 +96,8 @@ pub fn check_expectation_keys(
         .collect::<Vec<_>>()
         .join(", ");
     let message = match keys.of_disabled_plugins.get(&e.key) {
-        Some(plugin) => format!(
-            "this key belongs to plugin `{plugin}`, which this scenario does not enable (no [plugins.{plugin}] table); available keys: {available}"
+        Some(table) => format!(
+            "this key needs a {table} table, which this scenario does not have; available keys: {available}"
         ),
         None => format!("not a key of the run's summary; available keys: {available}"),
     };

@@ -5,6 +5,10 @@ use serde::{Deserialize, Serialize};
 
 use super::pair_field::optional_pair;
 
+/// The top-level table that gives goals their parameters, and whose presence installs
+/// the goal stage and its summary section.
+pub const GOALS_TABLE: &str = "goals";
+
 /// `[goals]`: how robots with a goal seek it, and what happens when they get there.
 #[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
 #[serde(deny_unknown_fields)]
@@ -18,7 +22,8 @@ pub struct GoalsSection {
     /// A robot within this distance of its goal (m) has reached it.
     #[serde(default = "default_arrival_radius")]
     pub arrival_radius: f64,
-    /// What a robot does once it reached its last goal: `hold` or `remove`.
+    /// What a robot does once it reached its last goal: `hold` (the only choice so far;
+    /// robots never leave the world).
     #[serde(default)]
     pub on_arrival: OnArrival,
     /// End the run once every robot with a final goal has reached it.
@@ -40,8 +45,6 @@ pub enum OnArrival {
     /// The robot stays in the world; its desired velocity keeps pulling it to the goal.
     #[default]
     Hold,
-    /// The robot leaves the world: its engine body goes, and no one senses it any more.
-    Remove,
 }
 
 /// A `[[spawn]]` group's `goal` table: one rule giving every robot of the group a goal.

@@ -22,7 +22,9 @@ pub use expect_table::{
     CONDITION_KEYS, check_expectation_keys, check_scenario_expectations, expectations_for,
     is_condition_table, read_expect_table,
 };
-pub use goal_schema::{GoalRuleEntry, GoalRuleKind, GoalsSection, MirrorAxis, OnArrival};
+pub use goal_schema::{
+    GOALS_TABLE, GoalRuleEntry, GoalRuleKind, GoalsSection, MirrorAxis, OnArrival,
+};
 pub use key_locator::locate as locate_key;
 pub use key_override::{KeyOverrideError, override_text};
 pub(crate) use loader::parse_error;

@@ -167,15 +167,21 @@ fn unknown_keys_are_rejected_at_load_time_with_the_available_keys() {
             assert!(output.contains(key), "{key} listed: {output}");
         }
     }
-    // A plugin's key without the plugin: named as the plugin's.
-    let file = scenario(dir.path(), "\"flocking.components\" = 1\n");
-    let (ok, _, stderr) = common::swarmsim(&["check", &file]);
-    assert!(!ok);
-    assert!(
-        stderr.contains("`expect.flocking.components`")
-            && stderr.contains("belongs to plugin `flocking`"),
-        "{stderr}"
-    );
+    // A plugin's key without the plugin, or a goal metric without goals: the message
+    // names the table that would add it.
+    for (key, table) in [
+        ("flocking.components", "[plugins.flocking]"),
+        ("navigation.arrived", "[goals]"),
+    ] {
+        let file = scenario(dir.path(), &format!("\"{key}\" = 1\n"));
+        let (ok, _, stderr) = common::swarmsim(&["check", &file]);
+        assert!(!ok);
+        assert!(
+            stderr.contains(&format!("`expect.{key}`"))
+                && stderr.contains(&format!("needs a {table} table")),
+            "{stderr}"
+        );
+    }
     // A malformed condition: named with its position.
     let file = scenario(dir.path(), "min_gap = { min = 0.3, max = 0.1 }\n");
     let (ok, _, stderr) = common::swarmsim(&["check", &file]);

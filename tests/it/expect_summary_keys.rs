@@ -5,7 +5,7 @@ use std::collections::BTreeSet;
 
 use swarmsim::default_plugins;
 use swarmsim::expect::{SummaryKeys, is_testable};
-use swarmsim::scenario::{ScenarioOverrides, load_scenario};
+use swarmsim::scenario::{GOALS_TABLE, ScenarioOverrides, load_scenario};
 use swarmsim_api::flatten_summary;
 
 use crate::common;
@@ -26,8 +26,9 @@ fn keys_match(relative: &str) {
         .filter(|(_, leaf)| is_testable(leaf))
         .map(|(k, _)| k)
         .collect();
+    let goals = scenario.navigation.params.map(|_| GOALS_TABLE);
     let declared = SummaryKeys::for_plugins(
-        scenario.plugins.keys().map(String::as_str),
+        scenario.plugins.keys().map(String::as_str).chain(goals),
         &default_plugins(),
     );
     assert_eq!(declared.available, measured, "{relative}");
@@ -41,6 +42,7 @@ fn declared_keys_are_the_keys_of_a_real_summary() {
     keys_match("paper/fig08_single_ellipse.toml");
     keys_match("flocking/open_arena.toml");
     keys_match("transport/open_p_vs_pi.toml");
+    keys_match("benchmarks/field_traverse.toml");
 }
 
 #[test]
@@ -48,15 +50,19 @@ fn plugin_keys_are_known_but_unavailable_without_the_plugin() {
     let keys = SummaryKeys::for_plugins([], &default_plugins());
     assert_eq!(
         keys.of_disabled_plugins.get("flocking.components"),
-        Some(&"flocking")
+        Some(&"[plugins.flocking]".to_string())
     );
     assert_eq!(
         keys.of_disabled_plugins.get("transport.settling_time"),
-        Some(&"transport")
+        Some(&"[plugins.transport]".to_string())
     );
     assert_eq!(
         keys.of_disabled_plugins.get("collisions.payload_obstacle"),
-        Some(&"transport")
+        Some(&"[plugins.transport]".to_string())
+    );
+    assert_eq!(
+        keys.of_disabled_plugins.get("navigation.arrived"),
+        Some(&"[goals]".to_string())
     );
     assert!(keys.available.contains("collisions.robot_obstacle"));
     assert!(!keys.available.contains("scenario"), "text is not testable");

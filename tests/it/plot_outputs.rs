@@ -1,6 +1,6 @@
 //! `swarmsim plot` on real runs: every shipped paper scenario gets its three PNGs at the
 //! stated sizes with real content, SVG works, swarms get densities, and collisions show
-//! in red.
+//! in red, goals and arrivals in green.
 
 use crate::common;
 
@@ -8,8 +8,8 @@ use std::path::{Path, PathBuf};
 
 use crate::figure_checks::{pixels_near, png_stats};
 use swarmsim::plot::{
-    COLLISION_RED, COLLISIONS_SIZE, DENSITY_SIZE, GAP_SIZE, OBSTACLE_FILL, REFERENCE,
-    SECOND_REFERENCE, TRAJECTORY_SIZE, VELOCITY_SIZE, robot_colour,
+    ARRIVALS_SIZE, COLLISION_RED, COLLISIONS_SIZE, DENSITY_SIZE, GAP_SIZE, GOAL_GREEN,
+    OBSTACLE_FILL, REFERENCE, SECOND_REFERENCE, TRAJECTORY_SIZE, VELOCITY_SIZE, robot_colour,
 };
 
 /// Long enough for each paper robot to meet its obstacles, short enough to be quick.
@@ -299,4 +299,65 @@ fn a_robot_list_naming_missing_robots_is_refused() {
         stderr.contains("--robots") && stderr.contains("robot 4"),
         "{stderr}"
     );
+}
+
+#[test]
+fn goals_and_arrivals_are_drawn_and_counted_over_time() {
+    let dir = tempfile::tempdir().unwrap();
+    // Two robots swap places around each other; the third patrols and never arrives.
+    let scenario = scenario_file(
+        dir.path(),
+        "swap",
+        r#"
+name = "swap"
+[simulation]
+dt = 0.01
+duration = 40.0
+record_every = 10
+[controller]
+k = 1.0
+k_r = 0.05
+p = 0.4
+v_des = [0.0, 0.0]
+[goals]
+v0 = 0.3
+stop_when_arrived = false
+[[robots]]
+position = [-1.0, 0.1]
+goal = [1.0, 0.1]
+[[robots]]
+position = [1.0, -0.4]
+goal = [-1.0, -0.4]
+[[robots]]
+position = [0.0, 2.0]
+waypoints = [[1.0, 2.0]]
+goal = [0.0, 2.0]
+loop = true
+"#,
+    );
+    let run_dir = run(&scenario, dir.path(), None);
+    let goals = std::fs::read_to_string(run_dir.join("goals.csv")).unwrap();
+    assert_eq!(goals.lines().count(), 4, "{goals}");
+    let plots = plot(&run_dir, dir.path(), &[]);
+    let trajectory = plots.join("trajectory.png");
+    assert_figure(&trajectory, TRAJECTORY_SIZE);
+    assert!(
+        pixels_near(&trajectory, rgb(GOAL_GREEN), 0) > 50,
+        "no green goal squares or arrival dots"
+    );
+    let arrivals = plots.join("arrivals.png");
+    assert_figure(&arrivals, ARRIVALS_SIZE);
+    assert!(
+        pixels_near(&arrivals, rgb(GOAL_GREEN), 0) > 100,
+        "no arrivals curve"
+    );
+    // A run without goals gets no arrivals figure.
+    let plain = tempfile::tempdir().unwrap();
+    let plain_run = run(
+        &common::scenario_path("paper/fig12_four_convex.toml"),
+        plain.path(),
+        Some("5"),
+    );
+    let plain_plots = plot(&plain_run, plain.path(), &[]);
+    assert!(!plain_plots.join("arrivals.png").exists());
 }

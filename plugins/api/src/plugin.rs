@@ -148,6 +148,14 @@ pub trait Plugin: Send + Sync {
         Vec::new()
     }
 
+    /// The top-level scenario table without which this always-built stage adds none of
+    /// its [`Plugin::summary_keys`] (the goal stage's `goals`, for `[goals]`); `None`
+    /// when its keys come with the plugin. The table's name then counts as an enabled
+    /// plugin name for the `[expect]` key check.
+    fn summary_table(&self) -> Option<&'static str> {
+        None
+    }
+
     /// Parses `config` (unknown keys are errors, see [`crate::config_checks`]) and
     /// installs the plugin.
     fn build(&self, config: toml::Value, ctx: &mut PluginContext<'_>) -> Result<(), PluginError>;
