@@ -6,6 +6,7 @@ use std::path::PathBuf;
 use swarmsim_api::Plugin;
 
 use super::RunArgs;
+use crate::goals::NavigationSummary;
 use crate::record::{RecordFormat, RunStatus, RunSummary, find_resumable};
 use crate::run::{
     FinishedRun, InterruptSignal, OpenDirectory, OutputTarget, RunOptions, run_scenario,
@@ -222,6 +223,11 @@ pub fn human_summary(summary: &RunSummary, out: Option<&std::path::Path>) -> Str
         summary.final_velocity_error_max,
         summary.switches,
     );
+    let navigation = summary.extras.get("navigation").cloned();
+    if let Some(nav) = navigation.and_then(|v| serde_json::from_value::<NavigationSummary>(v).ok())
+    {
+        text += &nav.human_line();
+    }
     for t in summary.trapped.robots.iter().take(10) {
         text += &format!(
             "  trapped: robot {} at ({:.3}, {:.3}), moved {:.4} m in the last {} s\n",

@@ -2,7 +2,7 @@
 //! stuck robots.
 
 use glam::DVec2;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// What one robot with a task did.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -32,7 +32,7 @@ pub struct RobotOutcome {
 }
 
 /// Mean, median, 90th percentile and maximum; `null` when nothing was measured.
-#[derive(Serialize, Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Serialize, Deserialize, Clone, Copy, Debug, Default, PartialEq)]
 pub struct Spread {
     /// Mean.
     pub mean: Option<f64>,
@@ -69,7 +69,7 @@ fn percentile(sorted: &[f64], q: f64) -> f64 {
 }
 
 /// A robot that has not arrived and barely moved over the stuck window.
-#[derive(Serialize, Clone, Copy, Debug, PartialEq)]
+#[derive(Serialize, Deserialize, Clone, Copy, Debug, PartialEq)]
 pub struct StuckRobot {
     /// Robot id.
     pub robot: u32,
@@ -82,7 +82,7 @@ pub struct StuckRobot {
 }
 
 /// The stuck robots.
-#[derive(Serialize, Clone, Debug, Default, PartialEq)]
+#[derive(Serialize, Deserialize, Clone, Debug, Default, PartialEq)]
 pub struct StuckReport {
     /// How many.
     pub count: usize,
@@ -95,7 +95,7 @@ pub struct StuckReport {
 }
 
 /// Everything the `navigation` section holds.
-#[derive(Serialize, Clone, Debug, Default, PartialEq)]
+#[derive(Serialize, Deserialize, Clone, Debug, Default, PartialEq)]
 pub struct NavigationSummary {
     /// `all_arrived` when the stop condition ended the run, else `duration`.
     pub ended_by: String,
@@ -118,6 +118,31 @@ pub struct NavigationSummary {
     pub path_ratio: Spread,
     /// Robots not arrived that moved less than the threshold over the window.
     pub stuck: StuckReport,
+}
+
+impl NavigationSummary {
+    /// The line `swarmsim run` prints: arrivals, the spread of times to goal, the
+    /// makespan, path ratio and stuck robots, and what ended the run.
+    pub fn human_line(&self) -> String {
+        let secs = |v: Option<f64>| v.map_or("–".to_string(), |t| format!("{t:.1} s"));
+        let rate = self
+            .success_rate
+            .map_or(String::new(), |r| format!(" ({:.0}%)", 100.0 * r));
+        let ratio = self
+            .path_ratio
+            .mean
+            .map_or("–".to_string(), |r| format!("{r:.3}"));
+        format!(
+            "navigation: arrived {}/{}{rate}, time to goal mean {} p90 {}, makespan {}, path ratio mean {ratio}, stuck {}; ended by {}\n",
+            self.arrived,
+            self.robots_with_final_goals,
+            secs(self.time_to_goal.mean),
+            secs(self.time_to_goal.p90),
+            secs(self.makespan),
+            self.stuck.count,
+            self.ended_by,
+        )
+    }
 }
 
 /// The section for `outcomes` (robots with tasks, by id), robots seeking at `v0`.

@@ -53,8 +53,14 @@ impl Figure for ArrivalsFigure<'_> {
         let stairs = self.staircase();
         let arrived = stairs.last().map_or(0.0, |p| p.1);
         let stuck = goals.iter().filter(|g| g.stuck == 1).count();
+        let patrols = goals.len() - finite;
+        let patrolling = if patrols > 0 {
+            format!(" ({patrols} patrol and never arrive)")
+        } else {
+            String::new()
+        };
         let detail = format!(
-            "{} robots with a goal ({finite} with a last goal, the rest patrol): arrived {arrived}, stuck {stuck}",
+            "{} robots with a goal{patrolling}: arrived {arrived}, stuck {stuck}",
             goals.len()
         );
         let body = draw_header(

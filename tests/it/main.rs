@@ -28,6 +28,7 @@ mod flocking_open_arena;
 mod flocking_split_rejoin;
 mod flocking_through_obstacles;
 mod geometry_closest_point;
+mod goals_check;
 mod goals_rules;
 mod goals_runs;
 mod layering;
