@@ -9,7 +9,8 @@ use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 use swarmsim_api::{
-    CollisionStarted, DVec2, Kinematics, Percept, Robot, RobotModel, SimClock, step_time,
+    CollisionStarted, DVec2, DesiredVelocity, Kinematics, Percept, Robot, RobotModel, SimClock,
+    step_time,
 };
 use swarmsim_core::control::PaperControl;
 use swarmsim_core::goals::{assign_goals, goal_of, has_arrived};
@@ -55,6 +56,9 @@ pub struct PySimulation {
     events: Vec<CollisionStarted>,
     external: bool,
     values: ControllerValues,
+    /// Each robot's desired velocity as the scenario set it, by id, given back when a
+    /// Python plan is cleared (robots with goals get theirs from the goal stage).
+    scenario_v_des: Vec<DVec2>,
 }
 
 impl PySimulation {
@@ -122,7 +126,12 @@ impl PySimulation {
         sense_now.set_executor(SingleThreadedExecutor::new());
         sense_now.add_systems((rebuild_neighbor_grid, sense).chain());
         let c = scenario.controller;
+        let scenario_v_des = rows
+            .iter()
+            .map(|&(_, e)| world.get::<DesiredVelocity>(e).map_or(c.v_des, |v| v.0))
+            .collect();
         Ok(Self {
+            scenario_v_des,
             external: world.get_resource::<ExternalForces>().is_some(),
             entities: rows.into_iter().map(|(_, e)| e).collect(),
             sense_now,
@@ -299,6 +308,15 @@ impl PySimulation {
         self.vectors(py, |w, e| goal_of(w, e).unwrap_or(DVec2::NAN))
     }
 
+    /// Each robot's desired velocity (m/s) as the controller last read it (from its
+    /// goal, the scenario's ``v_des`` or ``set_desired_velocities``), shape (N, 2).
+    #[getter]
+    fn desired_velocities<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
+        self.vectors(py, |w, e| {
+            w.get::<DesiredVelocity>(e).map_or(DVec2::NAN, |v| v.0)
+        })
+    }
+
     /// Whether each robot has reached its goal, shape (N,), bool.
     #[getter]
     fn arrived<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<bool>> {
@@ -327,7 +345,15 @@ impl PySimulation {
                 "desired velocities",
             )?)
         };
-        self.sim.world_mut().resource_mut::<PlannedVelocities>().0 = values;
+        let world = self.sim.world_mut();
+        if values.is_none() {
+            for (&entity, &v) in self.entities.iter().zip(&self.scenario_v_des) {
+                if goal_of(world, entity).is_none() {
+                    world.entity_mut(entity).insert(DesiredVelocity(v));
+                }
+            }
+        }
+        world.resource_mut::<PlannedVelocities>().0 = values;
         Ok(())
     }
 

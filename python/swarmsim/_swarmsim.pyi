@@ -142,6 +142,10 @@ class Simulation:
         """Each robot's goal (m), a new (N, 2) float64 array; NaN rows for robots
         without one."""
     @property
+    def desired_velocities(self) -> npt.NDArray[np.float64]:
+        """Each robot's desired velocity (m/s) as the controller last read it (its
+        goal's, the scenario's ``v_des`` or the one set from Python), (N, 2)."""
+    @property
     def arrived(self) -> npt.NDArray[np.bool_]:
         """Whether each robot has reached its goal, a new (N,) bool array."""
     def set_goals(self, goals: npt.NDArray[np.float64]) -> None:

@@ -64,9 +64,11 @@ def test_set_desired_velocities_overrides_goals_until_cleared():
     planned = np.array([[0.0, 0.2], [0.2, 0.0]])
     sim.set_desired_velocities(planned)
     sim.step(800)
+    assert sim.desired_velocities.tolist() == planned.tolist()
     # The paper's law regulates to the planned velocity: e^-8 of the error is left.
     assert np.abs(sim.velocities - planned).max() < 1e-3
     sim.set_desired_velocities(None)
+    assert sim.desired_velocities[1].tolist() == [0.0, 0.0], "the scenario's v_des is back"
     sim.step(3000)
     assert sim.arrived[0], "back to its goal once the plan is cleared"
     assert np.linalg.norm(sim.velocities[1]) < 1e-3, "no goal, v_des = 0: it stops"
