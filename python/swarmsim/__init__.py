@@ -8,8 +8,18 @@ robots from Python controllers.
 - A scenario with a ``[plugins.external]`` table takes its forces from
   ``Simulation.set_forces`` instead of the paper's controller;
   ``Simulation.paper_obstacle_force()`` gives the paper's obstacle term to keep.
+- ``swarmsim.TRAJECTORY_DTYPES`` and ``swarmsim.EVENT_DTYPES``: the records' column types,
+  for reading a CSV record with the types its Parquet twin has.
 """
 
 from ._swarmsim import ScenarioError, Simulation, __version__, run
+from .record_dtypes import EVENT_DTYPES, TRAJECTORY_DTYPES
 
-__all__ = ["ScenarioError", "Simulation", "run", "__version__"]
+__all__ = [
+    "EVENT_DTYPES",
+    "ScenarioError",
+    "Simulation",
+    "TRAJECTORY_DTYPES",
+    "run",
+    "__version__",
+]

@@ -56,6 +56,17 @@ def test_run_refuses_a_non_empty_directory_without_force(tmp_path):
     assert summary["steps"] == 100
 
 
+def test_record_dtypes_name_every_column_in_file_order(tmp_path):
+    out = tmp_path / "run"
+    swarmsim.run(scenario("paper/fig12_four_convex.toml"), out=out)
+    for file, dtypes in [
+        ("trajectory.csv", swarmsim.TRAJECTORY_DTYPES),
+        ("events.csv", swarmsim.EVENT_DTYPES),
+    ]:
+        header = (out / file).read_text().splitlines()[0].split(",")
+        assert header == list(dtypes), file
+
+
 def test_run_gives_the_cli_warnings_and_expectations(tmp_path, swarmsim_bin):
     # A run that warns (a stiff time step), with an [expect] table that holds.
     path = REPO / "tests" / "it" / "one_run_path.toml"

@@ -20,6 +20,10 @@ pub struct CampaignFile {
     /// The campaign seed, from which every run's seed is derived.
     #[serde(default)]
     pub seed: u64,
+    /// Fixed overrides applied to every run, `[set]`: dotted scenario keys (nested
+    /// tables or quoted keys) and their values. Recorded in the manifest, not a column.
+    #[serde(default)]
+    pub set: toml::Table,
     /// The axes, `[[axis]]`, in file order.
     #[serde(default, rename = "axis")]
     pub axes: Vec<AxisEntry>,
@@ -123,6 +127,10 @@ pub struct SlurmSection {
     pub time: String,
     /// Partition, when the cluster needs one named.
     pub partition: Option<String>,
+    /// Further `#SBATCH` options, one per line as sbatch writes them (e.g.
+    /// `"--account=proj42"`, `"--qos=short"`).
+    #[serde(default)]
+    pub extra: Vec<String>,
 }
 
 fn default_tasks() -> i64 {
@@ -145,6 +153,7 @@ impl Default for SlurmSection {
             mem: default_mem(),
             time: default_time(),
             partition: None,
+            extra: Vec::new(),
         }
     }
 }

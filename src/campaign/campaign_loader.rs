@@ -5,7 +5,8 @@ use std::path::{Path, PathBuf};
 use super::axis::{Axis, AxisValues, range_values};
 use super::campaign_error::CampaignError;
 use super::campaign_file::{AxisEntry, CampaignFile, DesignKind, Spacing};
-use crate::scenario::{ScenarioError, locate_key, parse_error};
+use super::key_overlap::keys_overlap;
+use crate::scenario::{ScenarioError, flatten_set_table, locate_key, parse_error};
 
 /// A campaign ready to be planned.
 #[derive(Debug, Clone)]
@@ -16,6 +17,8 @@ pub struct Campaign {
     pub source: String,
     /// The file as parsed.
     pub file: CampaignFile,
+    /// The `[set]` overrides, flattened to dotted keys, in key order.
+    pub set: Vec<(String, toml::Value)>,
     /// The axes, in file order.
     pub axes: Vec<Axis>,
     /// The base scenario file.
@@ -42,6 +45,17 @@ pub fn parse_campaign(path: &Path, source: String) -> Result<Campaign, CampaignE
     if file.replicates < 1 {
         return Err(error("replicates", &file.replicates, "must be at least 1").into());
     }
+    for (i, line) in file.slurm.extra.iter().enumerate() {
+        let line = line.trim();
+        if !line.starts_with('-') || line.contains('\n') {
+            return Err(error(
+                &format!("slurm.extra[{i}]"),
+                &format!("{line:?}"),
+                "each entry is one sbatch option, e.g. \"--account=proj42\"",
+            )
+            .into());
+        }
+    }
     let mut axes = Vec::with_capacity(file.axes.len());
     for (i, entry) in file.axes.iter().enumerate() {
         let axis = resolve_axis(entry, file.design, &format!("axis[{i}]"))
@@ -65,6 +79,8 @@ pub fn parse_campaign(path: &Path, source: String) -> Result<Campaign, CampaignE
         axes.push(axis);
     }
     check_groups(&file, &axes).map_err(|(key, value, message)| error(&key, &value, &message))?;
+    let set = flatten_set_table(&file.set);
+    check_set(&set, &axes).map_err(|(key, value, message)| error(&key, &value, &message))?;
     let base = path.parent().unwrap_or(Path::new("."));
     let scenario_path = base.join(&file.scenario);
     let scenario_source = std::fs::read_to_string(&scenario_path).map_err(|e| {
@@ -78,6 +94,7 @@ pub fn parse_campaign(path: &Path, source: String) -> Result<Campaign, CampaignE
         path: path.to_path_buf(),
         source,
         file,
+        set,
         axes,
         scenario_path,
         scenario_source,
@@ -263,6 +280,35 @@ fn check_groups(file: &CampaignFile, axes: &[Axis]) -> Result<(), EntryError> {
                     "axes zipped together need the same number of values: axis[{first}] has {}, this one {}",
                     axes[first].len(),
                     axis.len()
+                ),
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// A `[set]` key must be a dotted path, must not be the seed (derived per run) and must
+/// not also be varied by an axis (or contain, or sit inside, an axis's key).
+fn check_set(set: &[(String, toml::Value)], axes: &[Axis]) -> Result<(), EntryError> {
+    for (key, value) in set {
+        let at = format!("set.{key}");
+        if key.split('.').any(|s| s.trim().is_empty()) {
+            return Err((at, value.to_string(), "not a dotted scenario key".into()));
+        }
+        if keys_overlap(key, "simulation.seed") {
+            return Err((
+                at,
+                value.to_string(),
+                "each run's seed is derived from the campaign `seed`; set that instead".into(),
+            ));
+        }
+        if let Some(i) = axes.iter().position(|a| keys_overlap(&a.key, key)) {
+            return Err((
+                at,
+                value.to_string(),
+                format!(
+                    "axis[{i}] varies `{}`; a key is either fixed in `[set]` or an axis",
+                    axes[i].key
                 ),
             ));
         }

@@ -39,12 +39,19 @@ pub struct CampaignManifest {
     pub campaign: String,
     /// The base scenario (absolute).
     pub scenario: String,
+    /// The campaign's `[set]`: fixed overrides applied to every run, dotted key and
+    /// value as TOML text, in key order.
+    #[serde(default)]
+    pub set: std::collections::BTreeMap<String, String>,
     /// The axes.
     pub axes: Vec<ManifestAxis>,
     /// Replicates per point.
     pub replicates: u64,
     /// Campaign seed.
     pub seed: u64,
+    /// The shard count of the last sharded sweep into the directory, for `sweep status`.
+    #[serde(default)]
+    pub shards: Option<u64>,
     /// Every run.
     pub runs: Vec<ManifestRun>,
 }
@@ -64,6 +71,12 @@ impl CampaignManifest {
         Self {
             campaign: absolute(&plan.campaign.path),
             scenario: absolute(&plan.campaign.scenario_path),
+            set: plan
+                .campaign
+                .set
+                .iter()
+                .map(|(k, v)| (k.clone(), v.to_string()))
+                .collect(),
             axes: plan
                 .campaign
                 .axes
@@ -75,6 +88,7 @@ impl CampaignManifest {
                 .collect(),
             replicates: plan.campaign.file.replicates as u64,
             seed: plan.campaign.file.seed,
+            shards: None,
             runs: plan
                 .runs
                 .iter()

@@ -8,6 +8,7 @@ use super::axis::value_text;
 use super::campaign_error::CampaignError;
 use super::campaign_loader::Campaign;
 use super::design::expand_design;
+use super::key_overlap::{keys_overlap, normal_key};
 use super::run_seed::run_seed;
 use crate::scenario::{
     KeyOverrideError, Scenario, ScenarioError, ScenarioOverrides, override_text, parse_scenario,
@@ -104,6 +105,7 @@ pub fn plan_campaign(
         campaign.scenario_source.clone(),
         ScenarioOverrides::default(),
     )?;
+    let base = fixed_base(&campaign)?;
     let values = expand_design(&campaign.axes, campaign.file.design, campaign.file.seed);
     let output = campaign.file.output;
     let mut points = Vec::with_capacity(values.len());
@@ -124,8 +126,7 @@ pub fn plan_campaign(
                 toml::Value::String(format.extension().into()),
             ));
         }
-        let text = override_text(&campaign.scenario_source, &overrides)
-            .map_err(|e| key_error(&campaign, &e))?;
+        let text = override_text(&base, &overrides).map_err(|e| key_error(&campaign, &e))?;
         points.push(DesignPoint {
             values: point_values,
             text,
@@ -147,6 +148,51 @@ pub fn plan_campaign(
     };
     validate_points(&plan, plugins)?;
     Ok(plan)
+}
+
+/// The base scenario with the campaign's `[set]` applied, validated, so a bad fixed
+/// value is reported at its `set.KEY` before any axis is tried.
+fn fixed_base(campaign: &Campaign) -> Result<String, CampaignError> {
+    if campaign.set.is_empty() {
+        return Ok(campaign.scenario_source.clone());
+    }
+    let at_set = |key: &str, value: String, message: String| -> CampaignError {
+        let key = format!("set.{key}");
+        ScenarioError::new(&campaign.path, key.clone(), message)
+            .with_value(value)
+            .at(crate::scenario::locate_key(&campaign.source, &key))
+            .into()
+    };
+    let value_of = |key: &str| {
+        campaign
+            .set
+            .iter()
+            .find(|(k, _)| k == key)
+            .map_or(String::new(), |(_, v)| v.to_string())
+    };
+    let text = override_text(&campaign.scenario_source, &campaign.set).map_err(|e| {
+        at_set(
+            &e.key,
+            value_of(&e.key),
+            format!(
+                "unknown scenario key path in {}: {}",
+                campaign.scenario_path.display(),
+                e.message
+            ),
+        )
+    })?;
+    let label = PathBuf::from(format!("{} [with [set]]", campaign.scenario_path.display()));
+    if let Err(e) = parse_scenario(&label, text.clone(), ScenarioOverrides::default()) {
+        let keys = campaign.set.iter().map(|(k, _)| k.as_str());
+        let message = e.to_string();
+        return Err(match blamed_axis(keys, &e.key, &message) {
+            Some(i) => at_set(&campaign.set[i].0, campaign.set[i].1.to_string(), message),
+            None => ScenarioError::new(&campaign.path, "set", message)
+                .at(crate::scenario::locate_key(&campaign.source, "set"))
+                .into(),
+        });
+    }
+    Ok(text)
 }
 
 /// An axis key that names no place in the scenario, reported at the axis.
@@ -218,24 +264,20 @@ fn validate_points(plan: &CampaignPlan, plugins: &[Box<dyn Plugin>]) -> Result<(
     Ok(())
 }
 
-/// The axis an error is about: the one whose key is, or contains, the key the error
-/// names (`obstacles[1].center` is axis `obstacles.1.center`), or that the message
-/// mentions.
+/// The axis (or `[set]` key) an error is about: the one whose key is, or contains, the
+/// key the error names (`obstacles[1].center` is axis `obstacles.1.center`), or that the
+/// message mentions.
 fn blamed_axis<'a>(
     keys: impl Iterator<Item = &'a str>,
     error_key: &str,
     message: &str,
 ) -> Option<usize> {
-    let normal = |k: &str| k.replace('[', ".").replace(']', "");
-    let error_key = normal(error_key);
-    let keys: Vec<String> = keys.map(normal).collect();
-    let within = |a: &str, b: &str| {
-        a == b || a.starts_with(&format!("{b}.")) || b.starts_with(&format!("{a}."))
-    };
+    let error_key = normal_key(error_key);
+    let keys: Vec<String> = keys.map(normal_key).collect();
     keys.iter()
-        .position(|k| !error_key.is_empty() && within(k, &error_key))
+        .position(|k| !error_key.is_empty() && keys_overlap(k, &error_key))
         .or_else(|| {
-            let message = normal(message);
+            let message = normal_key(message);
             keys.iter().position(|k| message.contains(k.as_str()))
         })
 }

@@ -8,12 +8,15 @@ mod campaign_file;
 mod campaign_loader;
 mod campaign_manifest;
 mod campaign_plan;
+mod campaign_status;
 mod design;
+mod key_overlap;
 mod results_table;
 mod run_outcome;
 mod run_seed;
 mod shard;
 mod slurm_script;
+mod sweep_progress;
 mod sweep_runner;
 
 pub use axis::{Axis, AxisValues, range_values, value_text};
@@ -24,6 +27,7 @@ pub use campaign_file::{
 pub use campaign_loader::{Campaign, load_campaign, parse_campaign};
 pub use campaign_manifest::{CampaignManifest, MANIFEST_FILE, ManifestAxis, ManifestRun};
 pub use campaign_plan::{CampaignPlan, DesignPoint, RunSpec, plan_campaign};
+pub use campaign_status::{CampaignStatus, StatusCounts, campaign_status, status_line};
 pub use design::expand_design;
 pub use results_table::{MISSING, MergeReport, RESULTS_FILE, merge_results};
 pub use run_outcome::{COMPLETED, FAILED, OUTCOME_FILE, RunOutcome, spec_hash};

@@ -8,7 +8,8 @@ use super::campaign_file::SlurmSection;
 /// What every shard command runs.
 #[derive(Debug, Clone)]
 pub struct ShardCommand<'a> {
-    /// The swarmsim binary (absolute).
+    /// The swarmsim binary every node runs: a path all nodes have, or a name looked up
+    /// on each node's `PATH`.
     pub executable: &'a Path,
     /// The campaign file (absolute).
     pub campaign: &'a Path,
@@ -50,11 +51,18 @@ pub fn slurm_script(
     if let Some(partition) = &slurm.partition {
         script += &format!("#SBATCH --partition={partition}\n");
     }
+    for line in &slurm.extra {
+        script += &format!("#SBATCH {}\n", line.trim());
+    }
     script += &format!(
         "#SBATCH --output={}\n",
         command.out.join("slurm").join("%A_%a.out").display()
     );
     script += "set -euo pipefail\n";
+    let binary = quote(&command.executable.display().to_string());
+    script += &format!(
+        "command -v {binary} >/dev/null || {{ echo \"swarmsim not found on $(hostname): {binary} (plan with --binary PATH, a path every node has)\" >&2; exit 127; }}\n"
+    );
     script += "# Each task runs the runs whose index is SLURM_ARRAY_TASK_ID mod SLURM_ARRAY_TASK_COUNT.\n";
     script += &format!("{}\n", command.line(None, "\"${SLURM_CPUS_PER_TASK:-1}\""));
     script
@@ -98,5 +106,39 @@ mod tests {
         );
         let script = slurm_script(&command, &SlurmSection::default(), 3, "x");
         assert!(script.contains("#SBATCH --array=0-2\n"), "{script}");
+        assert!(
+            script.contains("command -v /bin/swarmsim >/dev/null ||"),
+            "{script}"
+        );
+    }
+
+    #[test]
+    fn partition_and_extra_lines_come_before_the_commands() {
+        let command = ShardCommand {
+            executable: Path::new("swarmsim"),
+            campaign: Path::new("/c.toml"),
+            out: Path::new("/out"),
+        };
+        let slurm = SlurmSection {
+            partition: Some("short".into()),
+            extra: vec!["--account=proj42".into(), " --qos=low ".into()],
+            ..SlurmSection::default()
+        };
+        let script = slurm_script(&command, &slurm, 2, "x");
+        let sbatch_end = script.find("set -euo").expect("body");
+        for line in [
+            "#SBATCH --partition=short\n",
+            "#SBATCH --account=proj42\n",
+            "#SBATCH --qos=low\n",
+        ] {
+            let at = script
+                .find(line)
+                .unwrap_or_else(|| panic!("{line}: {script}"));
+            assert!(at < sbatch_end, "{script}");
+        }
+        assert!(
+            script.contains("\nswarmsim sweep /c.toml --out /out"),
+            "{script}"
+        );
     }
 }

@@ -1,18 +1,16 @@
 //! Runs a campaign's runs on a pool of worker threads, one single-threaded simulation
 //! per worker, each into its own run directory; resumable and failure-isolating.
 
-use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 use swarmsim_api::Plugin;
-
-use indicatif::{ProgressBar, ProgressStyle};
 
 use super::campaign_error::CampaignError;
 use super::campaign_manifest::CampaignManifest;
 use super::campaign_plan::{CampaignPlan, RunSpec};
 use super::run_outcome::{COMPLETED, FAILED, OUTCOME_FILE, RunOutcome, spec_hash};
 use super::shard::Shard;
+use super::sweep_progress::SweepProgress;
 use crate::parallel::WorkerPool;
 use crate::record::{RunDirectory, RunSummary};
 use crate::run::{FinishFiles, OpenDirectory, OutputTarget, RunError, RunOptions, run_scenario};
@@ -29,7 +27,8 @@ pub struct SweepOptions {
     pub shard: Option<Shard>,
     /// Rerun complete runs too.
     pub force: bool,
-    /// Show a progress bar (when stderr is a terminal).
+    /// Report runs as they finish: a progress bar when stderr is a terminal, a line per
+    /// run otherwise.
     pub progress: bool,
 }
 
@@ -65,7 +64,9 @@ pub fn run_sweep(
     let runs = runs_dir(&options.out);
     std::fs::create_dir_all(&runs)
         .map_err(|e| CampaignError::Io(format!("cannot create {}: {e}", runs.display())))?;
-    CampaignManifest::of(plan).write(&options.out)?;
+    let mut manifest = CampaignManifest::of(plan);
+    manifest.shards = options.shard.map(|s| s.count);
+    manifest.write(&options.out)?;
     // Each simulation runs on its worker's thread; the campaign's parallelism is the pool.
     init_thread_pool(Some(1));
     let selected: Vec<RunSpec> = plan
@@ -85,46 +86,39 @@ pub fn run_sweep(
         skipped: selected.len() - pending.len(),
         ..SweepReport::default()
     };
-    let bar = (options.progress && std::io::stderr().is_terminal()).then(|| {
-        let bar = ProgressBar::new(pending.len() as u64);
-        bar.set_style(
-            ProgressStyle::with_template("{bar:40} {pos}/{len} runs  {msg}  {elapsed} eta {eta}")
-                .expect("valid template"),
-        );
-        bar.set_message("0 failed");
-        bar
-    });
+    let mut progress = SweepProgress::new(options.progress, pending.len());
     let pool = WorkerPool::new(options.jobs).map_err(|e| CampaignError::Argument(e.to_string()))?;
-    let mut failed = 0;
     let results = pool.map(
         pending.clone(),
-        |run| execute_run(plan, &run, &runs, plugins),
-        |result| {
-            if !matches!(result, Ok(Ok(_))) {
-                failed += 1;
-            }
-            if let Some(bar) = &bar {
-                bar.set_message(format!("{failed} failed"));
-                bar.inc(1);
-            }
+        |run| {
+            (
+                plan.run_id(run.index),
+                execute_run(plan, &run, &runs, plugins),
+            )
+        },
+        |result| match result {
+            Ok((id, outcome)) => progress.finished(id, outcome),
+            // A panicking run is reported like a failed one; its id comes from its index.
+            Err(panic) => progress.finished(
+                &plan.run_id(pending[panic.index].index),
+                &Err(format!("the run panicked: {}", panic.message)),
+            ),
         },
     );
     for (run, result) in pending.iter().zip(results) {
-        let id = plan.run_id(run.index);
         match result {
-            Ok(Ok(simulation_s)) => {
+            Ok((_, Ok(simulation_s))) => {
                 report.completed += 1;
                 report.simulation_s += simulation_s;
             }
-            Ok(Err(message)) => report.failed.push((id, message)),
-            Err(panic) => report
-                .failed
-                .push((id, format!("the run panicked: {}", panic.message))),
+            Ok((id, Err(message))) => report.failed.push((id, message)),
+            Err(panic) => report.failed.push((
+                plan.run_id(run.index),
+                format!("the run panicked: {}", panic.message),
+            )),
         }
     }
-    if let Some(bar) = bar {
-        bar.finish_and_clear();
-    }
+    progress.finish();
     report.failed.sort();
     report.wall_s = start.elapsed().as_secs_f64();
     Ok(report)

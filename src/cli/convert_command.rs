@@ -12,11 +12,15 @@ pub struct ConvertArgs {
     /// The format to write.
     #[arg(long, value_enum)]
     pub to: RecordFormat,
+    /// Remove the original files once the new ones are written [default: keep them].
+    #[arg(long)]
+    pub replace: bool,
 }
 
-/// Runs `swarmsim convert`: prints each file written.
+/// Runs `swarmsim convert`: prints each file written, and whether its original was
+/// kept or removed.
 pub fn convert_command(args: &ConvertArgs) -> Result<(), String> {
-    let converted = convert_run(&args.run_dir, args.to)?;
+    let converted = convert_run(&args.run_dir, args.to, args.replace)?;
     if converted.is_empty() {
         println!(
             "{}: records are already {}",
@@ -25,8 +29,16 @@ pub fn convert_command(args: &ConvertArgs) -> Result<(), String> {
         );
     }
     for c in &converted {
+        let original = if c.removed {
+            format!("removed {}", c.from.display())
+        } else {
+            format!(
+                "kept {} (--replace removes it; readers use the CSV while both are there)",
+                c.from.display()
+            )
+        };
         println!(
-            "wrote {} ({} rows), removed {}",
+            "wrote {} ({} rows) from {}; {original}",
             c.to.display(),
             c.rows,
             c.from.display()

@@ -85,6 +85,12 @@ pub struct RunArgs {
     /// Replace the scenario's seed (0 to 2^64 - 1).
     #[arg(long, allow_negative_numbers = true, value_parser = seed_arg)]
     pub seed: Option<u64>,
+    /// Set a scenario value by dotted key before it is validated, e.g.
+    /// `--set controller.p=0.05` or `--set obstacles[1].center=[2.0,0.5]`; VALUE is TOML
+    /// (a bare word is a string); repeatable, applied in order. The same keys as campaign
+    /// axes and `[set]`.
+    #[arg(long = "set", value_name = "KEY=VALUE", value_parser = crate::scenario::parse_set_argument)]
+    pub set: Vec<(String, toml::Value)>,
     /// Worker threads, at least 1; more than the core count is capped at it, with a
     /// warning [default: all cores].
     #[arg(long, value_parser = threads_arg)]

@@ -1,7 +1,7 @@
 //! `swarmsim run`: one scenario, start to finish, into a run directory.
 
 use std::io::IsTerminal;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use swarmsim_api::Plugin;
 
@@ -11,7 +11,8 @@ use crate::run::{
     FinishedRun, InterruptSignal, OpenDirectory, OutputTarget, RunOptions, run_scenario,
 };
 use crate::scenario::{
-    Scenario, ScenarioOverrides, check_scenario_expectations, load_scenario, parse_scenario,
+    Scenario, ScenarioOverrides, apply_fixed_overrides, check_scenario_expectations,
+    parse_scenario, read_scenario_source,
 };
 use crate::sim::{CHECKPOINT_FILE, Checkpoint, CheckpointPlan, RunOrigin, capped_threads};
 
@@ -40,7 +41,7 @@ pub fn run_command(args: &RunArgs, plugins: &[Box<dyn Plugin>]) -> Result<Finish
             .scenario
             .as_ref()
             .ok_or("a scenario file is required (or --resume RUN_DIR)")?;
-        let mut scenario = load_scenario(path, overrides).map_err(|e| e.to_string())?;
+        let mut scenario = load_with_sets(path, overrides, &args.set)?;
         if let Some(format) = args.format {
             scenario.record_format = format;
         }
@@ -82,7 +83,7 @@ pub fn run_command(args: &RunArgs, plugins: &[Box<dyn Plugin>]) -> Result<Finish
     };
     // The scenario given on the command line, if any, is checked against the checkpoint.
     let given = match &args.scenario {
-        Some(path) => Some(load_scenario(path, overrides).map_err(|e| e.to_string())?),
+        Some(path) => Some(load_with_sets(path, overrides, &args.set)?),
         None => None,
     };
     let run_dir = match (resume, &args.out, &given) {
@@ -117,7 +118,8 @@ pub fn run_command(args: &RunArgs, plugins: &[Box<dyn Plugin>]) -> Result<Finish
         Some(scenario) => scenario,
         None => parse_scenario(
             &origin.scenario_path,
-            origin.source.clone(),
+            apply_fixed_overrides(&origin.scenario_path, origin.source.clone(), &args.set)
+                .map_err(|e| e.to_string())?,
             ScenarioOverrides {
                 duration: args.duration.or(origin.overrides.duration),
                 seed: args.seed.or(origin.overrides.seed),
@@ -127,7 +129,7 @@ pub fn run_command(args: &RunArgs, plugins: &[Box<dyn Plugin>]) -> Result<Finish
     };
     if scenario.resolved_hash() != checkpoint.scenario_hash {
         return Err(format!(
-            "the scenario differs from the one {} was written for ({}{}): a changed file, --duration or --seed would not continue the same run; resume with the scenario as it was, or start a new run",
+            "the scenario differs from the one {} was written for ({}{}): a changed file, --set, --duration or --seed would not continue the same run; resume with the scenario as it was, or start a new run",
             file.display(),
             origin.scenario_path.display(),
             override_text(&origin.overrides)
@@ -156,6 +158,18 @@ pub fn run_command(args: &RunArgs, plugins: &[Box<dyn Plugin>]) -> Result<Finish
     let open = OpenDirectory::Adopt { resumable, force };
     let target = OutputTarget::Directory { open, finish: None };
     run_scenario(&scenario, plugins, options, target).map_err(|e| e.to_string())
+}
+
+/// The scenario at `path` with the `--set` overrides applied to its text (so the
+/// checkpoint's copy of the text holds them), then `--duration`/`--seed`.
+fn load_with_sets(
+    path: &Path,
+    overrides: ScenarioOverrides,
+    sets: &[(String, toml::Value)],
+) -> Result<Scenario, String> {
+    let source = read_scenario_source(path).map_err(|e| e.to_string())?;
+    let source = apply_fixed_overrides(path, source, sets).map_err(|e| e.to_string())?;
+    parse_scenario(path, source, overrides).map_err(|e| e.to_string())
 }
 
 /// Checkpoints continue CSV files only: a Parquet file gets its footer once, at the end.

@@ -7,8 +7,9 @@ use swarmsim_api::Plugin;
 use crate::parallel::WorkerPool;
 
 use crate::campaign::{
-    AxisValues, CampaignPlan, MergeReport, Shard, ShardCommand, SweepOptions, commands_file,
-    load_campaign, merge_results, plan_campaign, run_sweep, slurm_script, value_text,
+    AxisValues, CampaignPlan, MergeReport, Shard, ShardCommand, SweepOptions, campaign_status,
+    commands_file, load_campaign, merge_results, plan_campaign, run_sweep, slurm_script,
+    status_line, value_text,
 };
 
 /// Arguments of `swarmsim sweep`.
@@ -32,6 +33,8 @@ pub enum SweepAction {
     Merge(SweepMergeArgs),
     /// Plot a metric of DIR/results.csv over one axis (line) or two (heat map).
     Plot(super::sweep_plot_command::SweepPlotArgs),
+    /// How many runs of DIR are done, failed, running or missing, per shard.
+    Status(SweepStatusArgs),
 }
 
 /// Arguments of `swarmsim sweep CAMPAIGN`.
@@ -53,7 +56,7 @@ pub struct SweepRunArgs {
     /// Rerun runs that are already complete.
     #[arg(long)]
     pub force: bool,
-    /// No progress bar.
+    /// No progress bar (on a terminal) and no line per run (elsewhere).
     #[arg(long)]
     pub quiet: bool,
 }
@@ -75,6 +78,10 @@ pub struct SweepPlanArgs {
     /// Write one command per shard here, a line each.
     #[arg(long, value_name = "FILE")]
     pub commands: Option<PathBuf>,
+    /// The swarmsim binary the script and commands call: a path every node has, or a
+    /// name found on each node's PATH [default: the binary running this command].
+    #[arg(long, value_name = "PATH")]
+    pub binary: Option<PathBuf>,
 }
 
 /// Arguments of `swarmsim sweep merge`.
@@ -82,6 +89,17 @@ pub struct SweepPlanArgs {
 pub struct SweepMergeArgs {
     /// The campaign directory.
     pub dir: PathBuf,
+}
+
+/// Arguments of `swarmsim sweep status`.
+#[derive(clap::Args, Debug, Clone)]
+pub struct SweepStatusArgs {
+    /// The campaign directory.
+    pub dir: PathBuf,
+    /// Count shards of N [default: the count the last sharded sweep into DIR used, else
+    /// 1].
+    #[arg(long, value_name = "N")]
+    pub shards: Option<u64>,
 }
 
 /// Runs `swarmsim sweep`.
@@ -95,8 +113,21 @@ pub fn sweep_command(args: &SweepArgs, plugins: &[Box<dyn Plugin>]) -> Result<()
         Some(SweepAction::Plot(plot)) => {
             super::sweep_plot_command::sweep_plot_command(plot, plugins)
         }
+        Some(SweepAction::Status(status)) => status_command(status),
         None => run_command(&args.run, plugins),
     }
+}
+
+fn status_command(args: &SweepStatusArgs) -> Result<(), String> {
+    let status = campaign_status(&args.dir, args.shards).map_err(|e| e.to_string())?;
+    println!("{}: {}", args.dir.display(), status_line(&status.total));
+    if status.shards.len() > 1 {
+        let n = status.shards.len();
+        for (i, shard) in status.shards.iter().enumerate() {
+            println!("  shard {i}/{n}: {}", status_line(shard));
+        }
+    }
+    Ok(())
 }
 
 fn default_out(campaign: &Path) -> PathBuf {
@@ -204,6 +235,9 @@ fn plan_command(args: &SweepPlanArgs, plugins: &[Box<dyn Plugin>]) -> Result<(),
         plan.runs.len(),
         campaign.scenario_path.display()
     );
+    for (key, value) in &campaign.set {
+        println!("  set {key} = {value} (every run)");
+    }
     for axis in &campaign.axes {
         let zip = axis
             .zip
@@ -241,7 +275,16 @@ fn plan_command(args: &SweepPlanArgs, plugins: &[Box<dyn Plugin>]) -> Result<(),
             .clone()
             .unwrap_or_else(|| default_out(&args.campaign)),
     )?;
-    let executable = std::env::current_exe().map_err(|e| format!("cannot find swarmsim: {e}"))?;
+    let executable = match &args.binary {
+        Some(binary) => binary.clone(),
+        None => std::env::current_exe().map_err(|e| format!("cannot find swarmsim: {e}"))?,
+    };
+    if args.binary.is_none() && (args.slurm.is_some() || args.commands.is_some()) {
+        eprintln!(
+            "note: the commands call {} (this binary); give --binary PATH if the nodes have it elsewhere",
+            executable.display()
+        );
+    }
     let campaign_file = absolute(&campaign.path)?;
     let command = ShardCommand {
         executable: &executable,

@@ -21,6 +21,7 @@ mod robot_selection;
 mod run_record;
 mod sweep_figure;
 mod sweep_series;
+mod sweep_units;
 mod time_chart;
 mod trajectory_figure;
 mod trajectory_table;
@@ -44,6 +45,9 @@ pub use plot_error::PlotError;
 pub use reference_gaps::{ReferenceGap, reference_gaps};
 pub use robot_selection::{DEFAULT_SELECTION_SIZE, default_selection, parse_robot_list};
 pub use run_record::{RunRecord, SummaryExcerpt, TrappedExcerpt, TrappedMark};
-pub use sweep_figure::{SWEEP_SIZE, SweepFigure, SweepReference};
-pub use sweep_series::{Spread, SweepSeries, read_sweep_series};
+pub use sweep_figure::{
+    ReferencePlacement, SWEEP_SIZE, SweepFigure, SweepReference, colour_bar_ticks,
+};
+pub use sweep_series::{ByKind, PooledAxis, Spread, SweepQuery, SweepSeries, read_sweep_series};
+pub use sweep_units::{Unit, axis_unit, check_unit, metric_unit};
 pub use trajectory_table::{RobotSample, TrajectoryTable};

@@ -23,6 +23,15 @@ pub enum PlotError {
         /// What is wrong.
         message: String,
     },
+    /// A table was read, but the rows asked for are not there (a filter matching
+    /// nothing, no completed run, a metric no run has).
+    #[error("{path}: {message}")]
+    NoRows {
+        /// The table.
+        path: PathBuf,
+        /// What matched nothing.
+        message: String,
+    },
     /// A trajectory or event record is unreadable or has a row that does not fit.
     #[error(transparent)]
     Record(#[from] crate::record::RecordReadError),

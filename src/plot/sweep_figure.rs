@@ -1,13 +1,14 @@
 //! The campaign figure: a metric over one axis as a line with error bars (mean ± one
-//! standard deviation over replicates), or over two axes as a heat map, with optional
-//! reference curves (for example bounds from `swarmsim check`).
+//! standard deviation over replicates), one such line per value of a second axis
+//! (`--series`, with a legend), or over two axes as a heat map with a ticked colour bar;
+//! with optional reference curves (for example bounds from `swarmsim check`).
 
 use plotters::coord::Shift;
 use plotters::prelude::{
-    ChartBuilder, Circle, DashedLineSeries, DrawingArea, DrawingBackend, LineSeries, PathElement,
-    Rectangle, SeriesLabelPosition, Text, WHITE,
+    ChartBuilder, Circle, Cross, DashedLineSeries, DrawingArea, DrawingBackend, LineSeries,
+    PathElement, Rectangle, SeriesLabelPosition, Text, WHITE,
 };
-use plotters::style::{Color, IntoFont, RGBColor};
+use plotters::style::{Color, FontTransform, IntoFont, RGBColor};
 
 use super::figure_font::FONT_FAMILY;
 use super::figure_header::{draw_header, label_font};
@@ -19,13 +20,28 @@ use super::time_chart::draw_legend;
 /// Pixel size of the campaign figure.
 pub const SWEEP_SIZE: (u32, u32) = (1200, 850);
 
-/// A reference curve: x as a function of y (a heat map), or a constant x.
+/// Where a reference's values belong.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ReferencePlacement {
+    /// Values in the x axis's unit: a vertical line at each x (line plots) or a curve
+    /// x(y) (heat maps). Points are `(x, y)`.
+    AlongX,
+    /// Values in the metric's unit: a curve over the design points. Points are
+    /// `(x, value)`.
+    OnMetric,
+}
+
+/// A reference curve or set of lines, e.g. a `swarmsim check` quantity.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SweepReference {
     /// Legend text.
     pub label: String,
-    /// `(x, y)` points; one point with a line plot draws a vertical line at x.
+    /// The points; what they mean depends on `placement`.
     pub points: Vec<(f64, f64)>,
+    /// Where they are drawn.
+    pub placement: ReferencePlacement,
+    /// The `--series` line it belongs to (drawn in that line's colour), if any.
+    pub group: Option<usize>,
 }
 
 /// The figure.
@@ -39,6 +55,8 @@ pub struct SweepFigure {
     pub x_label: String,
     /// y axis title (heat map) or the metric's name (line).
     pub y_label: String,
+    /// Title of the `--series` axis, for the legend (`None`: no series).
+    pub series_label: Option<String>,
     /// The metric's name (colour bar of a heat map).
     pub metric: String,
     /// The data.
@@ -60,10 +78,10 @@ impl Figure for SweepFigure {
 
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), DrawFailure> {
         let body = draw_header(root, &self.title, &self.detail)?;
-        if self.series.ys.is_empty() {
-            self.draw_line(&body)
-        } else {
+        if self.is_heat_map() {
             self.draw_heat_map(&body)
+        } else {
+            self.draw_line(&body)
         }
     }
 }
@@ -86,6 +104,38 @@ fn reference_colour(i: usize) -> RGBColor {
 }
 
 impl SweepFigure {
+    /// Whether the figure is a heat map (a numeric second axis and no `--series`).
+    pub fn is_heat_map(&self) -> bool {
+        self.series_label.is_none() && !self.series.ys.is_empty()
+    }
+
+    /// The lines a line plot draws: legend text and `(x, mean, sd)` points, one line per
+    /// `--series` value (one line without a series).
+    pub fn lines(&self) -> Vec<(String, Vec<(f64, f64, f64)>)> {
+        let s = &self.series;
+        (0..s.group_count())
+            .map(|g| {
+                let points =
+                    s.xs.iter()
+                        .enumerate()
+                        .filter_map(|(i, &x)| s.cells.get(&(i, g)).map(|c| (x, c.mean, c.sd)))
+                        .collect();
+                let label = match (&self.series_label, s.groups.get(g)) {
+                    (Some(axis), Some(value)) => format!("{axis} = {value}"),
+                    _ => "mean ± sd over runs".to_string(),
+                };
+                (label, points)
+            })
+            .collect()
+    }
+
+    fn line_colour(&self, group: Option<usize>, reference: usize) -> RGBColor {
+        match group {
+            Some(g) if self.series_label.is_some() => robot_colour(g),
+            _ => reference_colour(reference),
+        }
+    }
+
     /// x in plot coordinates (its logarithm on a log scale).
     fn u(&self, x: f64) -> f64 {
         if self.log_x { x.log10() } else { x }
@@ -101,23 +151,22 @@ impl SweepFigure {
         &self,
         area: &DrawingArea<DB, Shift>,
     ) -> Result<(), DrawFailure> {
-        let s = &self.series;
-        let points: Vec<(f64, f64, f64)> =
-            s.xs.iter()
-                .enumerate()
-                .filter_map(|(i, &x)| s.cells.get(&(i, 0)).map(|c| (self.u(x), c.mean, c.sd)))
-                .collect();
-        let us: Vec<f64> = s.xs.iter().map(|&x| self.u(x)).collect();
+        let lines = self.lines();
+        let us: Vec<f64> = self.series.xs.iter().map(|&x| self.u(x)).collect();
         let e = edges(&us);
-        let low = points
+        let on_metric = self
+            .references
             .iter()
-            .map(|p| p.1 - p.2)
-            .fold(f64::INFINITY, f64::min)
-            .min(0.0);
-        let high = points
+            .filter(|r| r.placement == ReferencePlacement::OnMetric)
+            .flat_map(|r| r.points.iter().map(|p| p.1));
+        let spans = lines
             .iter()
-            .map(|p| p.1 + p.2)
-            .fold(f64::NEG_INFINITY, f64::max);
+            .flat_map(|(_, points)| points.iter().flat_map(|p| [p.1 - p.2, p.1 + p.2]));
+        let (low, high) = spans
+            .chain(on_metric)
+            .fold((0f64, f64::NEG_INFINITY), |(lo, hi), v| {
+                (lo.min(v), hi.max(v))
+            });
         let high = if high > low {
             high + 0.08 * (high - low)
         } else {
@@ -140,45 +189,79 @@ impl SweepFigure {
             .light_line_style(RGBColor(240, 240, 240))
             .bold_line_style(RGBColor(215, 215, 215))
             .draw()?;
-        let colour = robot_colour(0);
-        chart
-            .draw_series(LineSeries::new(
-                points.iter().map(|p| (p.0, p.1)),
-                colour.stroke_width(2),
-            ))?
-            .label("mean ± sd over runs")
-            .legend(move |(x, y)| PathElement::new([(x, y), (x + 24, y)], colour.stroke_width(2)));
         // Error bars: a vertical stroke from mean - sd to mean + sd with caps 2% of the
         // x range wide.
         let cap = 0.01 * (e[e.len() - 1] - e[0]);
-        chart.draw_series(points.iter().flat_map(|&(u, mean, sd)| {
-            [
-                vec![(u, mean - sd), (u, mean + sd)],
-                vec![(u - cap, mean - sd), (u + cap, mean - sd)],
-                vec![(u - cap, mean + sd), (u + cap, mean + sd)],
-            ]
-            .into_iter()
-            .map(move |line| PathElement::new(line, colour.stroke_width(2)))
-        }))?;
-        chart.draw_series(
-            points
+        for (g, (label, points)) in lines.iter().enumerate() {
+            let colour = robot_colour(g);
+            let points: Vec<(f64, f64, f64)> = points
                 .iter()
-                .map(|p| Circle::new((p.0, p.1), 4, colour.filled())),
-        )?;
+                .map(|&(x, m, sd)| (self.u(x), m, sd))
+                .collect();
+            chart
+                .draw_series(LineSeries::new(
+                    points.iter().map(|p| (p.0, p.1)),
+                    colour.stroke_width(2),
+                ))?
+                .label(label)
+                .legend(move |(x, y)| {
+                    PathElement::new([(x, y), (x + 24, y)], colour.stroke_width(2))
+                });
+            chart.draw_series(points.iter().flat_map(|&(u, mean, sd)| {
+                [
+                    vec![(u, mean - sd), (u, mean + sd)],
+                    vec![(u - cap, mean - sd), (u + cap, mean - sd)],
+                    vec![(u - cap, mean + sd), (u + cap, mean + sd)],
+                ]
+                .into_iter()
+                .map(move |line| PathElement::new(line, colour.stroke_width(2)))
+            }))?;
+            chart.draw_series(
+                points
+                    .iter()
+                    .map(|p| Circle::new((p.0, p.1), 4, colour.filled())),
+            )?;
+        }
         for (i, reference) in self.references.iter().enumerate() {
-            let colour = reference_colour(i);
-            for &(x, _) in &reference.points {
-                chart
-                    .draw_series(DashedLineSeries::new(
-                        [(self.u(x), low), (self.u(x), high)],
-                        8,
-                        5,
-                        colour.stroke_width(2),
-                    ))?
-                    .label(&reference.label)
-                    .legend(move |(x, y)| {
-                        PathElement::new([(x, y), (x + 24, y)], colour.stroke_width(2))
-                    });
+            let colour = self.line_colour(reference.group, i);
+            let label = reference.label.clone();
+            let legend = move |(x, y): (i32, i32)| {
+                PathElement::new([(x, y), (x + 24, y)], colour.stroke_width(2))
+            };
+            match reference.placement {
+                ReferencePlacement::OnMetric => {
+                    let curve: Vec<(f64, f64)> = reference
+                        .points
+                        .iter()
+                        .map(|&(x, v)| (self.u(x), v))
+                        .collect();
+                    chart
+                        .draw_series(DashedLineSeries::new(curve, 8, 5, colour.stroke_width(2)))?
+                        .label(label)
+                        .legend(legend);
+                    chart.draw_series(
+                        reference
+                            .points
+                            .iter()
+                            .map(|&(x, v)| Cross::new((self.u(x), v), 5, colour.stroke_width(2))),
+                    )?;
+                }
+                ReferencePlacement::AlongX => {
+                    let mut xs: Vec<f64> = reference.points.iter().map(|p| p.0).collect();
+                    xs.sort_by(f64::total_cmp);
+                    xs.dedup();
+                    for (k, x) in xs.into_iter().enumerate() {
+                        let drawn = chart.draw_series(DashedLineSeries::new(
+                            [(self.u(x), low), (self.u(x), high)],
+                            8,
+                            5,
+                            colour.stroke_width(2),
+                        ))?;
+                        if k == 0 {
+                            drawn.label(label.clone()).legend(legend);
+                        }
+                    }
+                }
             }
         }
         draw_legend(&mut chart)
@@ -189,7 +272,7 @@ impl SweepFigure {
         area: &DrawingArea<DB, Shift>,
     ) -> Result<(), DrawFailure> {
         let s = &self.series;
-        let (plot, bar) = area.split_horizontally(area.dim_in_pixel().0 - 150);
+        let (plot, bar) = area.split_horizontally(area.dim_in_pixel().0 - 190);
         let us: Vec<f64> = s.xs.iter().map(|&x| self.u(x)).collect();
         let xe = edges(&us);
         let ye = edges(&s.ys);
@@ -225,7 +308,7 @@ impl SweepFigure {
             )
         }))?;
         for (i, reference) in self.references.iter().enumerate() {
-            let colour = reference_colour(i);
+            let colour = self.line_colour(reference.group, i);
             let line: Vec<(f64, f64)> = reference
                 .points
                 .iter()
@@ -247,35 +330,116 @@ impl SweepFigure {
                 .label_font(label_font())
                 .draw()?;
         }
-        // The colour bar: the metric's mean from its smallest to its largest value.
+        self.draw_colour_bar(&bar, lo, hi)
+    }
+
+    /// The colour bar: the metric's mean from its smallest to its largest value, with
+    /// round ticks between and the metric's name written along the bar, so a long name
+    /// is not cut at the figure's edge.
+    fn draw_colour_bar<DB: DrawingBackend>(
+        &self,
+        bar: &DrawingArea<DB, Shift>,
+        lo: f64,
+        hi: f64,
+    ) -> Result<(), DrawFailure> {
         let (_, height) = bar.dim_in_pixel();
         let (top, bottom) = (30i32, height as i32 - 70);
+        let (left, right) = (20i32, 50i32);
         let steps = 100;
         for k in 0..steps {
             let f0 = k as f64 / steps as f64;
             let y0 = bottom - ((bottom - top) as f64 * (f0 + 1.0 / steps as f64)) as i32;
             let y1 = bottom - ((bottom - top) as f64 * f0) as i32;
             bar.draw(&Rectangle::new(
-                [(20, y0), (50, y1)],
+                [(left, y0), (right, y1)],
                 density_colour(f0).filled(),
             ))?;
         }
         bar.draw(&Rectangle::new(
-            [(20, top), (50, bottom)],
+            [(left, top), (right, bottom)],
             RGBColor(120, 120, 120).stroke_width(1),
         ))?;
         let font = (FONT_FAMILY, 15).into_font();
-        bar.draw(&Text::new(format!("{hi:.3}"), (56, top - 6), font.clone()))?;
-        bar.draw(&Text::new(
-            format!("{lo:.3}"),
-            (56, bottom - 8),
-            font.clone(),
-        ))?;
-        bar.draw(&Text::new(
-            format!("mean {}", self.metric),
-            (4, bottom + 14),
-            font,
-        ))?;
+        let y_of = |v: f64| {
+            let f = if hi > lo { (v - lo) / (hi - lo) } else { 0.5 };
+            bottom - ((bottom - top) as f64 * f).round() as i32
+        };
+        for (value, text) in colour_bar_ticks(lo, hi) {
+            let y = y_of(value);
+            bar.draw(&PathElement::new(
+                [(right, y), (right + 6, y)],
+                RGBColor(60, 60, 60).stroke_width(1),
+            ))?;
+            bar.draw(&Text::new(text, (right + 9, y - 8), font.clone()))?;
+        }
+        let title = (FONT_FAMILY, 16)
+            .into_font()
+            .transform(FontTransform::Rotate270);
+        let name = format!("mean {}", self.metric);
+        let x = bar.dim_in_pixel().0 as i32 - 24;
+        bar.draw(&Text::new(name, (x, bottom), title))?;
         Ok(())
+    }
+}
+
+/// Round tick values between `lo` and `hi` (about five), always with both ends when
+/// they are not round, each with its text at the precision the step needs.
+pub fn colour_bar_ticks(lo: f64, hi: f64) -> Vec<(f64, String)> {
+    if hi <= lo {
+        return vec![(lo, trimmed(lo, 3))];
+    }
+    let raw = (hi - lo) / 5.0;
+    let magnitude = 10f64.powf(raw.log10().floor());
+    let step = [1.0, 2.0, 5.0, 10.0]
+        .into_iter()
+        .map(|m| m * magnitude)
+        .find(|&s| s >= raw)
+        .unwrap_or(10.0 * magnitude);
+    let decimals = (-step.log10().floor()).max(0.0) as usize;
+    let first = (lo / step).ceil() as i64;
+    let last = (hi / step).floor() as i64;
+    let mut ticks: Vec<(f64, String)> = (first..=last)
+        .map(|k| {
+            let v = k as f64 * step;
+            (v, format!("{v:.decimals$}"))
+        })
+        .collect();
+    // The ends, unless a round tick sits within a quarter step of them (labels would
+    // overlap).
+    let near = |v: f64| ticks.iter().any(|t| (t.0 - v).abs() < 0.25 * step);
+    let (has_lo, has_hi) = (near(lo), near(hi));
+    if !has_lo {
+        ticks.insert(0, (lo, trimmed(lo, decimals + 1)));
+    }
+    if !has_hi {
+        ticks.push((hi, trimmed(hi, decimals + 1)));
+    }
+    ticks
+}
+
+fn trimmed(v: f64, decimals: usize) -> String {
+    let text = format!("{v:.decimals$}");
+    if text.contains('.') {
+        text.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        text
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn colour_bar_ticks_are_round_and_cover_the_range() {
+        let ticks = colour_bar_ticks(0.0, 1.0);
+        let texts: Vec<&str> = ticks.iter().map(|t| t.1.as_str()).collect();
+        assert_eq!(texts, ["0.0", "0.2", "0.4", "0.6", "0.8", "1.0"]);
+        let ticks = colour_bar_ticks(3.0, 47.0);
+        assert!(ticks.len() >= 5, "{ticks:?}");
+        assert_eq!(ticks.first().map(|t| t.1.as_str()), Some("3"));
+        assert_eq!(ticks.last().map(|t| t.1.as_str()), Some("47"));
+        assert!(ticks.iter().any(|t| t.1 == "20"), "{ticks:?}");
+        assert_eq!(colour_bar_ticks(2.5, 2.5).len(), 1);
     }
 }

@@ -18,8 +18,10 @@ const CHUNK_ROWS: usize = 1 << 16;
 /// One record file rewritten.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct ConvertedRecord {
-    /// The file read (now removed).
+    /// The file read.
     pub from: PathBuf,
+    /// Whether `from` was removed once `to` was in place.
+    pub removed: bool,
     /// The file written.
     pub to: PathBuf,
     /// Rows copied.
@@ -34,12 +36,17 @@ struct SummaryProvenance {
     swarmsim_version: String,
 }
 
-/// Rewrites the trajectory and event records of `dir` in `to`, replacing the old files.
+/// Rewrites the trajectory and event records of `dir` in `to`; with `replace`, removes
+/// the old files once the new ones are in place, otherwise keeps both.
 ///
 /// Each new file is written under a hidden name and renamed into place before the old
-/// one is removed, so an interrupted conversion leaves the old record intact. Records
-/// already in `to` are left alone and not listed.
-pub fn convert_run(dir: &Path, to: RecordFormat) -> Result<Vec<ConvertedRecord>, String> {
+/// one is removed, so an interrupted conversion leaves the old record intact. A record
+/// found only in `to` is left alone and not listed.
+pub fn convert_run(
+    dir: &Path,
+    to: RecordFormat,
+    replace: bool,
+) -> Result<Vec<ConvertedRecord>, String> {
     if RecordFormat::find(dir, EventRow::STEM).is_none() {
         return Err(format!(
             "{} is not a run directory: it has no events.csv or events.parquet",
@@ -57,8 +64,10 @@ pub fn convert_run(dir: &Path, to: RecordFormat) -> Result<Vec<ConvertedRecord>,
         swarmsim_version: provenance.swarmsim_version,
     };
     let mut converted = Vec::new();
-    converted.extend(convert_record::<TrajectoryRow>(dir, to, &metadata)?);
-    converted.extend(convert_record::<EventRow>(dir, to, &metadata)?);
+    converted.extend(convert_record::<TrajectoryRow>(
+        dir, to, &metadata, replace,
+    )?);
+    converted.extend(convert_record::<EventRow>(dir, to, &metadata, replace)?);
     Ok(converted)
 }
 
@@ -66,13 +75,17 @@ fn convert_record<R: RecordRow>(
     dir: &Path,
     to: RecordFormat,
     metadata: &RecordMetadata,
+    replace: bool,
 ) -> Result<Option<ConvertedRecord>, String> {
-    let Some((from_path, from)) = RecordFormat::find(dir, R::STEM) else {
+    // Read from the other format even when a kept earlier conversion left both.
+    let Some((from_path, from)) = RecordFormat::ALL
+        .into_iter()
+        .filter(|&f| f != to)
+        .map(|f| (f.path(dir, R::STEM), f))
+        .find(|(path, _)| path.is_file())
+    else {
         return Ok(None);
     };
-    if from == to {
-        return Ok(None);
-    }
     let target = to.path(dir, R::STEM);
     let staging = dir.join(format!(".{}.{}.partial", R::STEM, to.extension()));
     let copied = copy_rows::<R>(&from_path, from, &staging, to, metadata);
@@ -85,10 +98,13 @@ fn convert_record<R: RecordRow>(
     };
     std::fs::rename(&staging, &target)
         .map_err(|e| format!("cannot move {} into place: {e}", target.display()))?;
-    std::fs::remove_file(&from_path)
-        .map_err(|e| format!("cannot remove {}: {e}", from_path.display()))?;
+    if replace {
+        std::fs::remove_file(&from_path)
+            .map_err(|e| format!("cannot remove {}: {e}", from_path.display()))?;
+    }
     Ok(Some(ConvertedRecord {
         from: from_path,
+        removed: replace,
         to: target,
         rows,
     }))

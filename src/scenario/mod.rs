@@ -3,6 +3,7 @@
 mod arena_record;
 mod bench_scenario;
 mod expect_table;
+mod fixed_overrides;
 mod key_locator;
 mod key_override;
 mod loader;
@@ -19,6 +20,7 @@ pub use expect_table::{
     CONDITION_KEYS, check_expectation_keys, check_scenario_expectations, expectations_for,
     is_condition_table, read_expect_table,
 };
+pub use fixed_overrides::{apply_fixed_overrides, flatten_set_table, parse_set_argument};
 pub use key_locator::locate as locate_key;
 pub use key_override::{KeyOverrideError, override_text};
 pub(crate) use loader::parse_error;

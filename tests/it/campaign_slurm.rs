@@ -1,5 +1,5 @@
 //! The Slurm path on a real one-node cluster (scripts/slurm_local.sh): plan with
-//! `--slurm`, submit as a job array of 3 tasks, wait, merge, and compare with a local
+//! `--slurm` and `--binary` (a copy outside the build tree), submit as a job array of 3 tasks, wait, merge, and compare with a local
 //! sweep. Skipped, with a visible line, where Slurm is not installed or not root.
 
 use std::process::{Command, Stdio};
@@ -69,12 +69,12 @@ replicates = 2
 [[axis]]
 key = "controller.p"
 values = [0.015, 0.05, 0.15]
-[[axis]]
-key = "simulation.duration"
-values = [3.0]
+[set]
+simulation.duration = 3.0
 [slurm]
 time = "00:05:00"
 mem = "200M"
+extra = ["--comment=swarmsim-campaign-test"]
 "#,
         shipped("theory/trap_channel_theorem_p.toml")
     );
@@ -83,6 +83,10 @@ mem = "200M"
     let cluster = Cluster::start(&cluster_dir).unwrap_or_else(|e| panic!("cluster: {e}"));
     let out = folder.out("slurm");
     let script = folder.out("array.sh");
+    // The binary the nodes call, somewhere other than the build tree that plans.
+    let binary = folder.out("node-bin").join("swarmsim");
+    std::fs::create_dir_all(binary.parent().expect("parent")).expect("bin dir");
+    std::fs::copy(env!("CARGO_BIN_EXE_swarmsim"), &binary).expect("copy the binary");
     let (ok, stdout, stderr) = swarmsim(&[
         "sweep",
         "plan",
@@ -93,6 +97,8 @@ mem = "200M"
         "3",
         "--slurm",
         script.to_str().expect("utf-8"),
+        "--binary",
+        binary.to_str().expect("utf-8"),
     ]);
     assert!(ok, "{stdout}{stderr}");
     assert!(
@@ -101,6 +107,15 @@ mem = "200M"
     );
     let text = std::fs::read_to_string(&script).expect("script");
     assert!(text.contains("#SBATCH --array=0-2"), "{text}");
+    assert!(
+        text.contains("#SBATCH --comment=swarmsim-campaign-test\n"),
+        "{text}"
+    );
+    assert!(
+        text.contains(&format!("{} sweep ", binary.display())),
+        "{text}"
+    );
+    assert!(!text.contains(env!("CARGO_BIN_EXE_swarmsim")), "{text}");
     let mut sbatch = Command::new("sbatch")
         .arg("--wait")
         .arg(&script)
@@ -145,6 +160,18 @@ mem = "200M"
             logs.iter()
                 .any(|l| l.contains(&format!("(shard {shard}/3): 2 runs"))),
             "{logs:?}"
+        );
+    }
+    let (ok, stdout, stderr) = swarmsim(&["sweep", "status", out.to_str().expect("utf-8")]);
+    assert!(ok, "{stderr}");
+    assert!(
+        stdout.contains(": 6 runs: 6 done, 0 failed, 0 running, 0 missing"),
+        "{stdout}"
+    );
+    for shard in 0..3 {
+        assert!(
+            stdout.contains(&format!("  shard {shard}/3: 2 runs: 2 done")),
+            "{stdout}"
         );
     }
     let (ok, stdout, stderr) = swarmsim(&["sweep", "merge", out.to_str().expect("utf-8")]);

@@ -157,13 +157,25 @@ fn csv_to_parquet_to_csv_is_byte_identical() {
             original.file_name().unwrap().to_string_lossy()
         ));
         copy_run(&original, &copy);
-        let (ok, stdout, stderr) =
-            swarmsim(&["convert", copy.to_str().unwrap(), "--to", "parquet"]);
+        let (ok, stdout, stderr) = swarmsim(&[
+            "convert",
+            copy.to_str().unwrap(),
+            "--to",
+            "parquet",
+            "--replace",
+        ]);
         assert!(ok, "convert to parquet: {stderr}");
         assert!(stdout.contains("trajectory.parquet"), "{stdout}");
+        assert!(stdout.contains("removed"), "{stdout}");
         assert!(copy.join("trajectory.parquet").is_file() && !copy.join("trajectory.csv").exists());
         assert!(copy.join("events.parquet").is_file() && !copy.join("events.csv").exists());
-        let (ok, _, stderr) = swarmsim(&["convert", copy.to_str().unwrap(), "--to", "csv"]);
+        let (ok, _, stderr) = swarmsim(&[
+            "convert",
+            copy.to_str().unwrap(),
+            "--to",
+            "csv",
+            "--replace",
+        ]);
         assert!(ok, "convert back to csv: {stderr}");
         for file in ["trajectory.csv", "events.csv"] {
             assert_eq!(
@@ -174,9 +186,49 @@ fn csv_to_parquet_to_csv_is_byte_identical() {
         }
         assert!(!copy.join("trajectory.parquet").exists());
         // Converting to the format it already has changes nothing.
-        let converted = convert_run(&copy, RecordFormat::Csv).unwrap();
+        let converted = convert_run(&copy, RecordFormat::Csv, true).unwrap();
         assert!(converted.is_empty());
     }
+}
+
+#[test]
+fn convert_keeps_the_originals_unless_told_to_replace_them() {
+    let dir = tempfile::tempdir().unwrap();
+    let original = fig12_run(dir.path(), "csv");
+    let copy = dir.path().join("kept");
+    copy_run(&original, &copy);
+    let (ok, stdout, stderr) = swarmsim(&["convert", copy.to_str().unwrap(), "--to", "parquet"]);
+    assert!(ok, "{stderr}");
+    for stem in ["trajectory", "events"] {
+        let (csv, parquet) = (
+            copy.join(format!("{stem}.csv")),
+            copy.join(format!("{stem}.parquet")),
+        );
+        assert!(csv.is_file() && parquet.is_file(), "{stem}: both are kept");
+        assert!(
+            stdout.contains(&format!("wrote {}", parquet.display()))
+                && stdout.contains(&format!("kept {}", csv.display())),
+            "{stdout}"
+        );
+        assert_eq!(
+            fs::read(original.join(format!("{stem}.csv"))).unwrap(),
+            fs::read(&csv).unwrap()
+        );
+    }
+    // A second conversion reads the kept CSV again, and `--replace` then removes it.
+    let (ok, stdout, stderr) = swarmsim(&[
+        "convert",
+        copy.to_str().unwrap(),
+        "--to",
+        "parquet",
+        "--replace",
+    ]);
+    assert!(ok, "{stderr}");
+    assert!(
+        stdout.contains(&format!("removed {}", copy.join("events.csv").display())),
+        "{stdout}"
+    );
+    assert!(!copy.join("events.csv").exists() && copy.join("events.parquet").is_file());
 }
 
 #[test]
@@ -184,7 +236,7 @@ fn parquet_to_csv_matches_the_csv_run() {
     let dir = tempfile::tempdir().unwrap();
     let csv = fig12_run(dir.path(), "csv");
     let parquet = fig12_run(dir.path(), "parquet");
-    convert_run(&parquet, RecordFormat::Csv).unwrap();
+    convert_run(&parquet, RecordFormat::Csv, true).unwrap();
     for file in ["trajectory.csv", "events.csv"] {
         assert_eq!(
             fs::read(csv.join(file)).unwrap(),

@@ -1,0 +1,85 @@
+//! Watching a campaign: `sweep status DIR` counts done, failed, running and missing runs
+//! per shard, and a sweep without a terminal prints one line per finished run.
+
+use crate::campaign_fixture::{CampaignFolder, shipped};
+use crate::common::swarmsim;
+
+fn campaign() -> String {
+    format!(
+        r#"
+scenario = "{}"
+seed = 8
+replicates = 3
+[set]
+simulation.duration = 1.0
+[[axis]]
+key = "controller.p"
+values = [0.015, 0.15]
+"#,
+        shipped("theory/trap_channel_theorem_p.toml")
+    )
+}
+
+#[test]
+fn status_counts_runs_per_shard_and_sweeps_print_a_line_per_run() {
+    let folder = CampaignFolder::new(&campaign(), None);
+    let campaign = folder.campaign();
+    let dir = folder.out("dir");
+    let (ok, stdout, stderr) = swarmsim(&[
+        "sweep",
+        campaign.to_str().expect("utf-8"),
+        "--out",
+        dir.to_str().expect("utf-8"),
+        "--shard",
+        "0/2",
+        "--jobs",
+        "1",
+    ]);
+    assert!(ok, "{stdout}{stderr}");
+    // Shard 0 of 2 holds runs 0, 2 and 4; stderr is no terminal here, so lines.
+    let lines: Vec<&str> = stderr.lines().filter(|l| l.starts_with('[')).collect();
+    assert_eq!(lines.len(), 3, "{stderr}");
+    assert!(lines[2].starts_with("[3/3] r0000"), "{stderr}");
+    assert!(
+        lines
+            .iter()
+            .all(|l| l.contains(" completed (") && l.contains(" runs/s, eta ")),
+        "{stderr}"
+    );
+    // A staging directory stands for a run in progress.
+    std::fs::create_dir_all(dir.join("runs").join(".r00001.partial-4242")).expect("staging");
+    let (ok, stdout, stderr) = swarmsim(&["sweep", "status", dir.to_str().expect("utf-8")]);
+    assert!(ok, "{stderr}");
+    assert!(
+        stdout.contains(": 6 runs: 3 done, 0 failed, 1 running, 2 missing"),
+        "{stdout}"
+    );
+    assert!(
+        stdout.contains("  shard 0/2: 3 runs: 3 done, 0 failed, 0 running, 0 missing"),
+        "{stdout}"
+    );
+    assert!(
+        stdout.contains("  shard 1/2: 3 runs: 0 done, 0 failed, 1 running, 2 missing"),
+        "{stdout}"
+    );
+    let (ok, stdout, _) = swarmsim(&[
+        "sweep",
+        "status",
+        dir.to_str().expect("utf-8"),
+        "--shards",
+        "3",
+    ]);
+    assert!(ok);
+    assert!(stdout.contains("  shard 2/3: 2 runs:"), "{stdout}");
+    // --quiet prints no line per run.
+    let (ok, _, stderr) = folder.sweep("quiet", &["--jobs", "1"]);
+    assert!(ok, "{stderr}");
+    assert!(!stderr.lines().any(|l| l.starts_with('[')), "{stderr}");
+    let (ok, _, stderr) = swarmsim(&[
+        "sweep",
+        "status",
+        folder.out("nothing").to_str().expect("utf-8"),
+    ]);
+    assert!(!ok);
+    assert!(stderr.contains("campaign.json"), "{stderr}");
+}

@@ -1,0 +1,301 @@
+//! `swarmsim sweep plot` on a two-axis campaign: one line per value of `--series` with a
+//! legend, pooled axes named, `--check` values drawn where their unit belongs or
+//! refused, and filters that match nothing reported as such.
+
+use std::path::PathBuf;
+
+use crate::campaign_fixture::{CampaignFolder, shipped};
+use crate::common::swarmsim;
+
+/// 3 values of p x 2 start heights x 2 replicates of the trap channel, 3 s each.
+fn campaign() -> String {
+    format!(
+        r#"
+scenario = "{}"
+seed = 12
+replicates = 2
+[set]
+simulation.duration = 3.0
+[[axis]]
+key = "controller.p"
+values = [0.015, 0.05, 0.15]
+[[axis]]
+key = "robots.0.position.1"
+values = [0.0, 0.004]
+label = "start y"
+"#,
+        shipped("theory/trap_channel_theorem_p.toml")
+    )
+}
+
+/// The swept campaign directory; the folder holding it is removed on drop.
+struct Swept {
+    _folder: CampaignFolder,
+    dir: PathBuf,
+}
+
+fn swept() -> Swept {
+    let folder = CampaignFolder::new(&campaign(), None);
+    let (ok, stdout, stderr) = folder.sweep("dir", &["--jobs", "2"]);
+    assert!(ok, "{stdout}{stderr}");
+    let dir = folder.out("dir");
+    Swept {
+        _folder: folder,
+        dir,
+    }
+}
+
+impl Swept {
+    /// `sweep plot DIR ARGS --format svg --name NAME`: (ok, svg text, stderr).
+    fn plot(&self, name: &str, args: &[&str]) -> (bool, String, String) {
+        let mut all = vec!["sweep", "plot", self.dir.to_str().expect("utf-8")];
+        all.extend_from_slice(args);
+        all.extend_from_slice(&["--format", "svg", "--name", name]);
+        let (ok, stdout, stderr) = swarmsim(&all);
+        let svg = self.dir.join("plots").join(format!("{name}.svg"));
+        let text = if ok {
+            std::fs::read_to_string(&svg)
+                .unwrap_or_else(|e| panic!("{}: {e}: {stdout}", svg.display()))
+        } else {
+            String::new()
+        };
+        (ok, text, stderr)
+    }
+}
+
+/// The `points` of every `<polyline>` of colour `stroke`, as point counts.
+fn polyline_lengths(svg: &str, stroke: &str) -> Vec<usize> {
+    svg.split("<polyline")
+        .skip(1)
+        .filter(|element| {
+            let head = element.split("/>").next().unwrap_or("");
+            head.to_ascii_lowercase()
+                .contains(&format!("stroke=\"{}\"", stroke.to_ascii_lowercase()))
+        })
+        .map(|element| {
+            let points = element
+                .split("points=\"")
+                .nth(1)
+                .and_then(|p| p.split('"').next())
+                .unwrap_or("");
+            points.split_whitespace().count()
+        })
+        .collect()
+}
+
+/// The text of every `<text>` element.
+fn texts(svg: &str) -> Vec<String> {
+    svg.split("<text")
+        .skip(1)
+        .filter_map(|t| t.split_once('>').map(|(_, rest)| rest))
+        .filter_map(|t| t.split("</text>").next())
+        .map(|t| {
+            t.replace("&lt;", "<")
+                .replace("&gt;", ">")
+                .replace("&amp;", "&")
+        })
+        .collect()
+}
+
+const FIRST_SERIES: &str = "#1F77B4";
+const SECOND_SERIES: &str = "#FF7F0E";
+
+#[test]
+fn series_lines_pooling_checks_and_empty_filters() {
+    let swept = swept();
+    // One line per start height, three points each, with a legend entry each.
+    let (ok, svg, stderr) = swept.plot(
+        "series",
+        &[
+            "--x",
+            "controller.p",
+            "--metric",
+            "min_gap",
+            "--series",
+            "robots.0.position.1",
+        ],
+    );
+    assert!(ok, "{stderr}");
+    for colour in [FIRST_SERIES, SECOND_SERIES] {
+        assert_eq!(
+            polyline_lengths(&svg, colour)
+                .iter()
+                .filter(|&&n| n == 3)
+                .count(),
+            1,
+            "one 3-point line in {colour}"
+        );
+    }
+    let legend = texts(&svg);
+    for value in ["0", "0.004"] {
+        assert!(
+            legend.iter().any(|t| t == &format!("start y = {value}")),
+            "legend entry for {value}: {legend:?}"
+        );
+    }
+    assert!(
+        !stderr.contains("pooled") && !stderr.contains("averages"),
+        "{stderr}"
+    );
+    let series_strokes = polyline_lengths(&svg, FIRST_SERIES).len();
+
+    // Without --series the second axis is pooled: said on stderr and in the subtitle.
+    let (ok, svg, stderr) = swept.plot("pooled", &["--x", "controller.p", "--metric", "min_gap"]);
+    assert!(ok, "{stderr}");
+    assert!(
+        stderr.contains(
+            "warning: each point averages runs with different `robots.0.position.1` (0, 0.004)"
+        ),
+        "{stderr}"
+    );
+    assert!(
+        texts(&svg)
+            .iter()
+            .any(|t| t.contains("pooled over `robots.0.position.1` (0, 0.004)")),
+        "{:?}",
+        texts(&svg)
+    );
+    assert_eq!(
+        polyline_lengths(&svg, SECOND_SERIES)
+            .iter()
+            .filter(|&&n| n == 3)
+            .count(),
+        0
+    );
+    // --pool mean names the choice: no warning, the subtitle still says it.
+    let (ok, svg, stderr) = swept.plot(
+        "pool_mean",
+        &[
+            "--x",
+            "controller.p",
+            "--metric",
+            "min_gap",
+            "--pool",
+            "mean",
+        ],
+    );
+    assert!(ok, "{stderr}");
+    assert!(!stderr.contains("warning"), "{stderr}");
+    assert!(
+        texts(&svg)
+            .iter()
+            .any(|t| t.contains("pooled over `robots.0.position.1`"))
+    );
+
+    // delta_e is in metres, like min_gap: a curve on the metric's axis, one per series
+    // value, over the three design points.
+    let (ok, svg, stderr) = swept.plot(
+        "delta_e",
+        &[
+            "--x",
+            "controller.p",
+            "--metric",
+            "min_gap",
+            "--series",
+            "robots.0.position.1",
+            "--check",
+            "delta_e",
+        ],
+    );
+    assert!(ok, "{stderr}");
+    let legend = texts(&svg);
+    assert!(
+        legend.iter().any(|t| t == "check: delta_e (start y = 0)"),
+        "{legend:?}"
+    );
+    // The dashed curve is drawn as segments in its series' colour, beside the line.
+    let strokes = polyline_lengths(&svg, FIRST_SERIES);
+    assert!(
+        strokes.len() > series_strokes + 2,
+        "dashes drawn: {strokes:?}"
+    );
+    assert_eq!(strokes.iter().filter(|&&n| n == 3).count(), 1);
+    // p_max_geometric has the x axis's unit: a vertical line along x.
+    let (ok, _, stderr) = swept.plot(
+        "p_max",
+        &[
+            "--x",
+            "controller.p",
+            "--metric",
+            "min_gap",
+            "--check",
+            "p_max_geometric",
+            "--pool",
+            "mean",
+        ],
+    );
+    assert!(ok, "{stderr}");
+    // A length on a count's axis and on p's axis: refused, with both units.
+    let (ok, _, stderr) = swept.plot(
+        "refused",
+        &[
+            "--x",
+            "controller.p",
+            "--metric",
+            "trapped.count",
+            "--check",
+            "delta_e",
+        ],
+    );
+    assert!(!ok);
+    assert!(
+        stderr.contains("--check delta_e is in m, but the x axis `controller.p` is in the shape parameter p and the metric `trapped.count` in a count"),
+        "{stderr}"
+    );
+    let (ok, _, stderr) = swept.plot(
+        "heat_check",
+        &[
+            "--x",
+            "controller.p",
+            "--y",
+            "robots.0.position.1",
+            "--metric",
+            "min_gap",
+            "--check",
+            "delta_e",
+        ],
+    );
+    assert!(!ok);
+    assert!(
+        stderr.contains("which a heat map shows as colour"),
+        "{stderr}"
+    );
+
+    // A filter that matches nothing says so, and which values there are.
+    let (ok, _, stderr) = swept.plot(
+        "nothing",
+        &[
+            "--x",
+            "controller.p",
+            "--metric",
+            "min_gap",
+            "--where",
+            "robots.0.position.1=7",
+        ],
+    );
+    assert!(!ok);
+    assert!(!stderr.contains("cannot read"), "{stderr}");
+    assert!(
+        stderr.contains("--where matches none of the 12 rows: `robots.0.position.1` = 7 (the table has 0, 0.004)"),
+        "{stderr}"
+    );
+
+    // The heat map's colour bar: round ticks, and the whole metric name along it.
+    let (ok, svg, stderr) = swept.plot(
+        "heat",
+        &[
+            "--x",
+            "controller.p",
+            "--y",
+            "robots.0.position.1",
+            "--metric",
+            "min_gap",
+        ],
+    );
+    assert!(ok, "{stderr}");
+    assert!(
+        texts(&svg).iter().any(|t| t == "mean min_gap"),
+        "{:?}",
+        texts(&svg)
+    );
+}
