@@ -7,7 +7,9 @@ use std::path::PathBuf;
 use crate::campaign_fixture::{CampaignFolder, shipped};
 use crate::common::swarmsim;
 
-/// 3 values of p x 2 start heights x 2 replicates of the trap channel, 3 s each.
+/// 3 values of p x 2 start heights x 2 replicates of the trap channel, 20 s each: long
+/// enough for the robot, 1.5 m out at 0.1 m/s, to reach the gap (`min_gap` is empty
+/// while no obstacle is within sensing range).
 fn campaign() -> String {
     format!(
         r#"
@@ -15,7 +17,7 @@ scenario = "{}"
 seed = 12
 replicates = 2
 [set]
-simulation.duration = 3.0
+simulation.duration = 20.0
 [[axis]]
 key = "controller.p"
 values = [0.015, 0.05, 0.15]
@@ -63,8 +65,8 @@ impl Swept {
     }
 }
 
-/// The `points` of every `<polyline>` of colour `stroke`, as point counts.
-fn polyline_lengths(svg: &str, stroke: &str) -> Vec<usize> {
+/// The points of every `<polyline>` of colour `stroke`.
+fn polylines(svg: &str, stroke: &str) -> Vec<Vec<(f64, f64)>> {
     svg.split("<polyline")
         .skip(1)
         .filter(|element| {
@@ -78,19 +80,42 @@ fn polyline_lengths(svg: &str, stroke: &str) -> Vec<usize> {
                 .nth(1)
                 .and_then(|p| p.split('"').next())
                 .unwrap_or("");
-            points.split_whitespace().count()
+            points
+                .split_whitespace()
+                .filter_map(|xy| xy.split_once(','))
+                .map(|(x, y)| (x.parse().expect("x"), y.parse().expect("y")))
+                .collect()
         })
         .collect()
 }
 
-/// The text of every `<text>` element.
+/// The point counts of the polylines of colour `stroke` that span more than 100 px
+/// across: the lines through the design points. Error-bar caps (21 px), legend samples
+/// (24 px) and dashes (8 px, 3 points where one bends round a vertex) are shorter.
+fn data_lines(svg: &str, stroke: &str) -> Vec<usize> {
+    polylines(svg, stroke)
+        .into_iter()
+        .filter(|line| {
+            let (lo, hi) = line
+                .iter()
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| {
+                    (lo.min(p.0), hi.max(p.0))
+                });
+            hi - lo > 100.0
+        })
+        .map(|line| line.len())
+        .collect()
+}
+
+/// The text of every `<text>` element, trimmed (the SVG writer puts each on its own line).
 fn texts(svg: &str) -> Vec<String> {
     svg.split("<text")
         .skip(1)
         .filter_map(|t| t.split_once('>').map(|(_, rest)| rest))
         .filter_map(|t| t.split("</text>").next())
         .map(|t| {
-            t.replace("&lt;", "<")
+            t.trim()
+                .replace("&lt;", "<")
                 .replace("&gt;", ">")
                 .replace("&amp;", "&")
         })
@@ -118,11 +143,8 @@ fn series_lines_pooling_checks_and_empty_filters() {
     assert!(ok, "{stderr}");
     for colour in [FIRST_SERIES, SECOND_SERIES] {
         assert_eq!(
-            polyline_lengths(&svg, colour)
-                .iter()
-                .filter(|&&n| n == 3)
-                .count(),
-            1,
+            data_lines(&svg, colour),
+            vec![3],
             "one 3-point line in {colour}"
         );
     }
@@ -137,7 +159,7 @@ fn series_lines_pooling_checks_and_empty_filters() {
         !stderr.contains("pooled") && !stderr.contains("averages"),
         "{stderr}"
     );
-    let series_strokes = polyline_lengths(&svg, FIRST_SERIES).len();
+    let series_strokes = polylines(&svg, FIRST_SERIES).len();
 
     // Without --series the second axis is pooled: said on stderr and in the subtitle.
     let (ok, svg, stderr) = swept.plot("pooled", &["--x", "controller.p", "--metric", "min_gap"]);
@@ -155,13 +177,8 @@ fn series_lines_pooling_checks_and_empty_filters() {
         "{:?}",
         texts(&svg)
     );
-    assert_eq!(
-        polyline_lengths(&svg, SECOND_SERIES)
-            .iter()
-            .filter(|&&n| n == 3)
-            .count(),
-        0
-    );
+    assert_eq!(data_lines(&svg, FIRST_SERIES), vec![3]);
+    assert_eq!(data_lines(&svg, SECOND_SERIES), Vec::<usize>::new());
     // --pool mean names the choice: no warning, the subtitle still says it.
     let (ok, svg, stderr) = swept.plot(
         "pool_mean",
@@ -204,12 +221,9 @@ fn series_lines_pooling_checks_and_empty_filters() {
         "{legend:?}"
     );
     // The dashed curve is drawn as segments in its series' colour, beside the line.
-    let strokes = polyline_lengths(&svg, FIRST_SERIES);
-    assert!(
-        strokes.len() > series_strokes + 2,
-        "dashes drawn: {strokes:?}"
-    );
-    assert_eq!(strokes.iter().filter(|&&n| n == 3).count(), 1);
+    let strokes = polylines(&svg, FIRST_SERIES).len();
+    assert!(strokes > series_strokes + 2, "dashes drawn: {strokes}");
+    assert_eq!(data_lines(&svg, FIRST_SERIES), vec![3]);
     // p_max_geometric has the x axis's unit: a vertical line along x.
     let (ok, _, stderr) = swept.plot(
         "p_max",
