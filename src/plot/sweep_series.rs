@@ -404,6 +404,14 @@ mod tests {
             "{e}"
         );
         assert!(!e.contains("cannot read"), "{e}");
+        let failed = [("status".to_string(), "failed".to_string())];
+        let e = read(query(&failed, &axes))
+            .expect_err("no completed run")
+            .to_string();
+        assert!(
+            e.contains("none of the 1 rows matching --where is a completed run"),
+            "{e}"
+        );
         let e = read(SweepQuery {
             metric: "error",
             ..query(&[], &axes)
