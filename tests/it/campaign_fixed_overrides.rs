@@ -2,22 +2,24 @@
 //! manifest, not a column) and `swarmsim run --set KEY=VALUE`, with bad keys and values
 //! rejected by name.
 
-use crate::campaign_fixture::{CampaignFolder, column, shipped, table_without_wall_time};
+use crate::campaign_fixture::{
+    CampaignFolder, column, table_without_wall_time, trap_channel_campaign,
+};
 use crate::common::{scenario_path, swarmsim};
 
 fn campaign_with_set(set: &str) -> String {
-    format!(
-        r#"
-scenario = "{}"
-seed = 3
-replicates = 2
+    trap_channel_campaign(
+        3,
+        2,
+        &format!(
+            r#"
 [set]
 {set}
 [[axis]]
 key = "controller.p"
 values = [0.015, 0.15]
-"#,
-        shipped("theory/trap_channel_theorem_p.toml")
+"#
+        ),
     )
 }
 

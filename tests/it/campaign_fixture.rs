@@ -78,8 +78,17 @@ impl CampaignFolder {
 }
 
 /// The absolute path of a shipped scenario, as a campaign's `scenario`.
-pub fn shipped(relative: &str) -> String {
+fn shipped(relative: &str) -> String {
     scenario_path(relative).display().to_string()
+}
+
+/// A campaign over the shipped trap channel (`theory/trap_channel_theorem_p.toml`):
+/// `seed` and `replicates`, then `rest` (its `[set]`, `[[axis]]` and other tables).
+pub fn trap_channel_campaign(seed: u64, replicates: u32, rest: &str) -> String {
+    format!(
+        "scenario = \"{}\"\nseed = {seed}\nreplicates = {replicates}\n{rest}",
+        shipped("theory/trap_channel_theorem_p.toml")
+    )
 }
 
 /// Columns that hold wall-clock measurements, which no two runs share.

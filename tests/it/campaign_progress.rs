@@ -1,22 +1,20 @@
 //! Watching a campaign: `sweep status DIR` counts done, failed, running and missing runs
 //! per shard, and a sweep without a terminal prints one line per finished run.
 
-use crate::campaign_fixture::{CampaignFolder, shipped};
+use crate::campaign_fixture::{CampaignFolder, trap_channel_campaign};
 use crate::common::swarmsim;
 
 fn campaign() -> String {
-    format!(
+    trap_channel_campaign(
+        8,
+        3,
         r#"
-scenario = "{}"
-seed = 8
-replicates = 3
 [set]
 simulation.duration = 1.0
 [[axis]]
 key = "controller.p"
 values = [0.015, 0.15]
 "#,
-        shipped("theory/trap_channel_theorem_p.toml")
     )
 }
 
@@ -82,4 +80,40 @@ fn status_counts_runs_per_shard_and_sweeps_print_a_line_per_run() {
     ]);
     assert!(!ok);
     assert!(stderr.contains("campaign.json"), "{stderr}");
+}
+
+/// On a terminal (a pseudo-terminal from util-linux `script`) a sweep draws a bar with
+/// runs done, failures, rate and ETA instead of one line per run.
+#[test]
+fn a_sweep_on_a_terminal_draws_a_progress_bar() {
+    if std::process::Command::new("script")
+        .arg("--version")
+        .output()
+        .is_err()
+    {
+        println!("SKIPPED a_sweep_on_a_terminal_draws_a_progress_bar: util-linux script not found");
+        return;
+    }
+    let folder = CampaignFolder::new(&campaign(), None);
+    let command = format!(
+        "'{}' sweep '{}' --out '{}' --jobs 1",
+        env!("CARGO_BIN_EXE_swarmsim"),
+        folder.campaign().display(),
+        folder.out("dir").display()
+    );
+    let out = std::process::Command::new("script")
+        .args(["-qec", &command, "/dev/null"])
+        .output()
+        .expect("script runs");
+    let terminal = String::from_utf8_lossy(&out.stdout);
+    assert!(out.status.success(), "{terminal}");
+    // The bar redraws at most 20 times a second, so its last state may not be drawn.
+    assert!(terminal.contains("/6 runs  0 failed"), "{terminal}");
+    assert!(terminal.contains(" eta "), "{terminal}");
+    assert!(terminal.contains("/s "), "{terminal}");
+    assert!(
+        !terminal.contains("[1/6] r0000"),
+        "no per-run lines on a terminal: {terminal}"
+    );
+    assert!(terminal.contains("6 completed, 0 failed"), "{terminal}");
 }

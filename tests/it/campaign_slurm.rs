@@ -1,11 +1,12 @@
 //! The Slurm path on a real one-node cluster (scripts/slurm_local.sh): plan with
 //! `--slurm` and `--binary` (a copy outside the build tree), submit as a job array of 3 tasks, wait, merge, and compare with a local
-//! sweep. Skipped, with a visible line, where Slurm is not installed or not root.
+//! sweep. Skipped, with a visible line, where Slurm is not installed or not root. Also,
+//! without a cluster, what a plan writes for the nodes with and without `--binary`.
 
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
-use crate::campaign_fixture::{CampaignFolder, shipped, table_without_wall_time};
+use crate::campaign_fixture::{CampaignFolder, table_without_wall_time, trap_channel_campaign};
 use crate::common::{repo_root, swarmsim};
 
 fn skip(why: &str) {
@@ -61,11 +62,10 @@ fn a_slurm_job_array_merges_to_the_local_table() {
     if String::from_utf8_lossy(&uid).trim() != "0" {
         return skip("the local cluster needs root");
     }
-    let campaign = format!(
+    let campaign = trap_channel_campaign(
+        21,
+        2,
         r#"
-scenario = "{}"
-seed = 21
-replicates = 2
 [[axis]]
 key = "controller.p"
 values = [0.015, 0.05, 0.15]
@@ -76,7 +76,6 @@ time = "00:05:00"
 mem = "200M"
 extra = ["--comment=swarmsim-campaign-test"]
 "#,
-        shipped("theory/trap_channel_theorem_p.toml")
     );
     let folder = CampaignFolder::new(&campaign, None);
     let cluster_dir = folder.out("cluster");
@@ -107,10 +106,13 @@ extra = ["--comment=swarmsim-campaign-test"]
     );
     let text = std::fs::read_to_string(&script).expect("script");
     assert!(text.contains("#SBATCH --array=0-2"), "{text}");
-    assert!(
-        text.contains("#SBATCH --comment=swarmsim-campaign-test\n"),
-        "{text}"
-    );
+    for line in [
+        "#SBATCH --time=00:05:00\n",
+        "#SBATCH --mem=200M\n",
+        "#SBATCH --comment=swarmsim-campaign-test\n",
+    ] {
+        assert!(text.contains(line), "{line}: {text}");
+    }
     assert!(
         text.contains(&format!("{} sweep ", binary.display())),
         "{text}"
@@ -182,4 +184,106 @@ extra = ["--comment=swarmsim-campaign-test"]
     assert_eq!(slurm.len(), 7);
     assert_eq!(slurm, table_without_wall_time(&folder.out("local")));
     drop(cluster);
+}
+
+/// No cluster needed: what `sweep plan` writes for the nodes, with and without
+/// `--binary`, and what the script does on a node that lacks the binary.
+#[test]
+fn plans_name_the_binary_they_call_and_a_missing_one_stops_the_script() {
+    let campaign = trap_channel_campaign(
+        4,
+        1,
+        r#"
+[[axis]]
+key = "controller.p"
+values = [0.015, 0.15]
+[slurm]
+partition = "short"
+cpus_per_task = 2
+mem = "300M"
+time = "00:10:00"
+"#,
+    );
+    let folder = CampaignFolder::new(&campaign, None);
+    let plan = |name: &str, binary: Option<&str>| {
+        let script = folder.out(&format!("{name}.sh"));
+        let commands = folder.out(&format!("{name}.txt"));
+        let out = folder.out(name);
+        let campaign = folder.campaign();
+        let mut args = vec![
+            "sweep",
+            "plan",
+            campaign.to_str().expect("utf-8"),
+            "--out",
+            out.to_str().expect("utf-8"),
+            "--tasks",
+            "2",
+        ];
+        let (script_arg, commands_arg) = (
+            script.to_str().expect("utf-8").to_string(),
+            commands.to_str().expect("utf-8").to_string(),
+        );
+        args.extend_from_slice(&["--slurm", &script_arg, "--commands", &commands_arg]);
+        if let Some(binary) = binary {
+            args.extend_from_slice(&["--binary", binary]);
+        }
+        let (ok, stdout, stderr) = swarmsim(&args);
+        assert!(ok, "{stdout}{stderr}");
+        let script_text = std::fs::read_to_string(&script).expect("script");
+        let commands_text = std::fs::read_to_string(&commands).expect("commands");
+        (script, script_text, commands_text, stderr)
+    };
+
+    // Without --binary: the running binary, and a note that says so.
+    let running = env!("CARGO_BIN_EXE_swarmsim");
+    let (_, script, commands, stderr) = plan("default", None);
+    assert!(
+        stderr.contains(&format!(
+            "note: the commands call {running} (this binary); give --binary PATH"
+        )),
+        "{stderr}"
+    );
+    assert!(script.contains(&format!("\n{running} sweep ")), "{script}");
+    assert_eq!(commands.lines().count(), 2, "{commands}");
+    assert!(
+        commands
+            .lines()
+            .all(|l| l.starts_with(&format!("{running} sweep "))),
+        "{commands}"
+    );
+
+    // A bare name: looked up on each node's PATH, no note.
+    let (_, script, commands, stderr) = plan("bare", Some("swarmsim"));
+    assert!(!stderr.contains("note:"), "{stderr}");
+    assert!(script.contains("\nswarmsim sweep "), "{script}");
+    assert!(!script.contains(running), "{script}");
+    assert!(
+        commands.lines().all(|l| l.starts_with("swarmsim sweep ")),
+        "{commands}"
+    );
+    for line in [
+        "#SBATCH --array=0-1\n",
+        "#SBATCH --partition=short\n",
+        "#SBATCH --cpus-per-task=2\n",
+        "#SBATCH --mem=300M\n",
+        "#SBATCH --time=00:10:00\n",
+    ] {
+        assert!(script.contains(line), "{line}: {script}");
+    }
+
+    // A node without the binary: the script stops before running anything, saying
+    // which node and which path.
+    let (path, _, _, _) = plan("missing", Some("/nonexistent/bin/swarmsim"));
+    let ran = Command::new("bash")
+        .arg(&path)
+        .output()
+        .expect("bash runs the script");
+    let stderr = String::from_utf8_lossy(&ran.stderr);
+    assert_eq!(ran.status.code(), Some(127), "{stderr}");
+    assert!(
+        stderr.contains("swarmsim not found on ")
+            && stderr.contains(": /nonexistent/bin/swarmsim (plan with --binary PATH"),
+        "{stderr}"
+    );
+    assert!(!folder.out("missing").join("runs").exists());
 }

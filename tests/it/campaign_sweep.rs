@@ -6,17 +6,17 @@ use std::process::Command;
 use std::time::{Duration, Instant};
 
 use crate::campaign_fixture::{
-    CampaignFolder, SPAWN_SCENARIO, column, shipped, table_without_wall_time,
+    CampaignFolder, SPAWN_SCENARIO, column, table_without_wall_time, trap_channel_campaign,
 };
 use crate::common::swarmsim;
 
 /// 2 x 2 points x 3 replicates of the paper's trap channel, short runs.
 fn channel_campaign(duration: f64) -> String {
-    format!(
-        r#"
-scenario = "{}"
-seed = 5
-replicates = 3
+    trap_channel_campaign(
+        5,
+        3,
+        &format!(
+            r#"
 [[axis]]
 key = "controller.p"
 values = [0.015, 0.15]
@@ -26,8 +26,8 @@ values = [[-1.5, 0.0], [-1.5, 0.004]]
 [[axis]]
 key = "simulation.duration"
 values = [{duration:?}]
-"#,
-        shipped("theory/trap_channel_theorem_p.toml")
+"#
+        ),
     )
 }
 

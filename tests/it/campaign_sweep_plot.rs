@@ -4,18 +4,17 @@
 
 use std::path::PathBuf;
 
-use crate::campaign_fixture::{CampaignFolder, shipped};
+use crate::campaign_fixture::{CampaignFolder, trap_channel_campaign};
 use crate::common::swarmsim;
 
 /// 3 values of p x 2 start heights x 2 replicates of the trap channel, 20 s each: long
 /// enough for the robot, 1.5 m out at 0.1 m/s, to reach the gap (`min_gap` is empty
 /// while no obstacle is within sensing range).
 fn campaign() -> String {
-    format!(
+    trap_channel_campaign(
+        12,
+        2,
         r#"
-scenario = "{}"
-seed = 12
-replicates = 2
 [set]
 simulation.duration = 20.0
 [[axis]]
@@ -26,7 +25,6 @@ key = "robots.0.position.1"
 values = [0.0, 0.004]
 label = "start y"
 "#,
-        shipped("theory/trap_channel_theorem_p.toml")
     )
 }
 
@@ -120,6 +118,25 @@ fn texts(svg: &str) -> Vec<String> {
                 .replace("&amp;", "&")
         })
         .collect()
+}
+
+/// The attributes of the `<text>` element whose text is `content`.
+fn text_attributes(svg: &str, content: &str) -> Option<Vec<(String, String)>> {
+    svg.split("<text").skip(1).find_map(|t| {
+        let (head, rest) = t.split_once('>')?;
+        let text = rest.split("</text>").next()?.trim();
+        (text == content).then(|| {
+            head.split('"')
+                .collect::<Vec<_>>()
+                .chunks(2)
+                .filter(|pair| pair.len() == 2)
+                .map(|pair| {
+                    let name = pair[0].trim().trim_end_matches('=').to_string();
+                    (name, pair[1].to_string())
+                })
+                .collect()
+        })
+    })
 }
 
 const FIRST_SERIES: &str = "#1F77B4";
@@ -307,9 +324,58 @@ fn series_lines_pooling_checks_and_empty_filters() {
         ],
     );
     assert!(ok, "{stderr}");
+    let all = texts(&svg);
+    assert!(all.iter().any(|t| t == "mean min_gap"), "{all:?}");
+    // min_gap spans 0.0099 to 0.0336 m: round ticks every 0.005 between the ends, none of
+    // which the axes (0.001 steps on y, 0.02 steps on x) write with three decimals.
+    for tick in ["0.010", "0.015", "0.020", "0.025", "0.030", "0.0336"] {
+        assert!(
+            all.iter().any(|t| t == tick),
+            "colour-bar tick {tick}: {all:?}"
+        );
+    }
+
+    // A long metric name along the bar fits inside the figure: it is written upwards
+    // from its anchor, and even at 0.6 em a character (wider than this font's average)
+    // it ends below the top edge.
+    let metric = "analytic_collisions.robot_obstacle";
+    let (ok, svg, stderr) = swept.plot(
+        "long_name",
+        &[
+            "--x",
+            "controller.p",
+            "--y",
+            "robots.0.position.1",
+            "--metric",
+            metric,
+        ],
+    );
+    assert!(ok, "{stderr}");
+    let label = format!("mean {metric}");
+    let attributes = text_attributes(&svg, &label).unwrap_or_else(|| panic!("{label}: {svg}"));
+    let number = |name: &str| -> f64 {
+        attributes
+            .iter()
+            .find(|(n, _)| n == name)
+            .and_then(|(_, v)| v.parse().ok())
+            .unwrap_or_else(|| panic!("{name} of {label}: {attributes:?}"))
+    };
+    let (x, y, size) = (number("x"), number("y"), number("font-size"));
+    let transform = attributes
+        .iter()
+        .find(|(n, _)| n == "transform")
+        .map(|(_, v)| v.as_str());
+    assert_eq!(transform, Some(format!("rotate(270, {x}, {y})").as_str()));
+    let width: f64 = svg
+        .split("width=\"")
+        .nth(1)
+        .and_then(|w| w.split('"').next())
+        .and_then(|w| w.parse().ok())
+        .expect("svg width");
+    assert!(x + size <= width, "x {x} + {size} beyond {width}");
     assert!(
-        texts(&svg).iter().any(|t| t == "mean min_gap"),
-        "{:?}",
-        texts(&svg)
+        y - 0.6 * size * label.len() as f64 >= 0.0,
+        "label from y {y} up, {} characters at {size} px, runs past the top",
+        label.len()
     );
 }
