@@ -132,4 +132,12 @@ fn other_refusals() {
         &[],
     );
     assert!(e.contains("derived from the campaign `seed`"), "{e}");
+    let e = refused(
+        "scenario = \"base.toml\"\n[slurm]\nextra = [\"--qos=low\", \"account=proj42\"]\n",
+        &[],
+    );
+    assert!(
+        e.contains("`slurm.extra[1]` = \"account=proj42\": each entry is one sbatch option"),
+        "{e}"
+    );
 }
