@@ -226,6 +226,16 @@ values = [4]
         run_json.contains("\"status\": \"failed\"") && run_json.contains("4 robots 0.25 m apart"),
         "{run_json}"
     );
+    // `sweep status` counts the failed runs apart from the done ones.
+    let dir = folder.out("fail");
+    let (ok, status_out, stderr) = swarmsim(&["sweep", "status", dir.to_str().expect("utf-8")]);
+    assert!(ok, "{stderr}");
+    assert!(
+        status_out.contains(&format!(
+            ": 10 runs: {completed} done, {failed} failed, 0 running, 0 missing"
+        )),
+        "{status_out}"
+    );
     // A rerun retries only the failed runs (the same seeds fail again).
     let (ok, stdout, _) = folder.sweep("fail", &[]);
     assert!(!ok);
