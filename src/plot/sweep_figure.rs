@@ -103,6 +103,9 @@ fn reference_colour(i: usize) -> RGBColor {
     [REFERENCE, SECOND_REFERENCE, RGBColor(200, 80, 0)][i % 3]
 }
 
+/// One line of a line plot: its legend text and its `(x, mean, sd)` points.
+pub type FigureLine = (String, Vec<(f64, f64, f64)>);
+
 impl SweepFigure {
     /// Whether the figure is a heat map (a numeric second axis and no `--series`).
     pub fn is_heat_map(&self) -> bool {
@@ -111,7 +114,7 @@ impl SweepFigure {
 
     /// The lines a line plot draws: legend text and `(x, mean, sd)` points, one line per
     /// `--series` value (one line without a series).
-    pub fn lines(&self) -> Vec<(String, Vec<(f64, f64, f64)>)> {
+    pub fn lines(&self) -> Vec<FigureLine> {
         let s = &self.series;
         (0..s.group_count())
             .map(|g| {
