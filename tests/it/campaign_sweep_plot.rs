@@ -46,10 +46,11 @@ fn swept() -> Swept {
 }
 
 impl Swept {
-    /// `sweep plot DIR ARGS --format svg --name NAME`: (ok, svg text, stderr).
-    fn plot(&self, name: &str, args: &[&str]) -> (bool, String, String) {
+    /// `sweep plot DIR ARGS --format svg --name NAME`, ARGS split at spaces: (ok, svg
+    /// text, stderr).
+    fn plot(&self, name: &str, args: &str) -> (bool, String, String) {
         let mut all = vec!["sweep", "plot", self.dir.to_str().expect("utf-8")];
-        all.extend_from_slice(args);
+        all.extend(args.split_whitespace());
         all.extend_from_slice(&["--format", "svg", "--name", name]);
         let (ok, stdout, stderr) = swarmsim(&all);
         let svg = self.dir.join("plots").join(format!("{name}.svg"));
@@ -148,14 +149,7 @@ fn series_lines_pooling_checks_and_empty_filters() {
     // One line per start height, three points each, with a legend entry each.
     let (ok, svg, stderr) = swept.plot(
         "series",
-        &[
-            "--x",
-            "controller.p",
-            "--metric",
-            "min_gap",
-            "--series",
-            "robots.0.position.1",
-        ],
+        "--x controller.p --metric min_gap --series robots.0.position.1",
     );
     assert!(ok, "{stderr}");
     for colour in [FIRST_SERIES, SECOND_SERIES] {
@@ -179,7 +173,7 @@ fn series_lines_pooling_checks_and_empty_filters() {
     let series_strokes = polylines(&svg, FIRST_SERIES).len();
 
     // Without --series the second axis is pooled: said on stderr and in the subtitle.
-    let (ok, svg, stderr) = swept.plot("pooled", &["--x", "controller.p", "--metric", "min_gap"]);
+    let (ok, svg, stderr) = swept.plot("pooled", "--x controller.p --metric min_gap");
     assert!(ok, "{stderr}");
     assert!(
         stderr.contains(
@@ -197,17 +191,8 @@ fn series_lines_pooling_checks_and_empty_filters() {
     assert_eq!(data_lines(&svg, FIRST_SERIES), vec![3]);
     assert_eq!(data_lines(&svg, SECOND_SERIES), Vec::<usize>::new());
     // --pool mean names the choice: no warning, the subtitle still says it.
-    let (ok, svg, stderr) = swept.plot(
-        "pool_mean",
-        &[
-            "--x",
-            "controller.p",
-            "--metric",
-            "min_gap",
-            "--pool",
-            "mean",
-        ],
-    );
+    let (ok, svg, stderr) =
+        swept.plot("pool_mean", "--x controller.p --metric min_gap --pool mean");
     assert!(ok, "{stderr}");
     assert!(!stderr.contains("warning"), "{stderr}");
     assert!(
@@ -220,16 +205,7 @@ fn series_lines_pooling_checks_and_empty_filters() {
     // value, over the three design points.
     let (ok, svg, stderr) = swept.plot(
         "delta_e",
-        &[
-            "--x",
-            "controller.p",
-            "--metric",
-            "min_gap",
-            "--series",
-            "robots.0.position.1",
-            "--check",
-            "delta_e",
-        ],
+        "--x controller.p --metric min_gap --series robots.0.position.1 --check delta_e",
     );
     assert!(ok, "{stderr}");
     let legend = texts(&svg);
@@ -244,29 +220,13 @@ fn series_lines_pooling_checks_and_empty_filters() {
     // p_max_geometric has the x axis's unit: a vertical line along x.
     let (ok, _, stderr) = swept.plot(
         "p_max",
-        &[
-            "--x",
-            "controller.p",
-            "--metric",
-            "min_gap",
-            "--check",
-            "p_max_geometric",
-            "--pool",
-            "mean",
-        ],
+        "--x controller.p --metric min_gap --check p_max_geometric --pool mean",
     );
     assert!(ok, "{stderr}");
     // A length on a count's axis and on p's axis: refused, with both units.
     let (ok, _, stderr) = swept.plot(
         "refused",
-        &[
-            "--x",
-            "controller.p",
-            "--metric",
-            "trapped.count",
-            "--check",
-            "delta_e",
-        ],
+        "--x controller.p --metric trapped.count --check delta_e",
     );
     assert!(!ok);
     assert!(
@@ -275,16 +235,7 @@ fn series_lines_pooling_checks_and_empty_filters() {
     );
     let (ok, _, stderr) = swept.plot(
         "heat_check",
-        &[
-            "--x",
-            "controller.p",
-            "--y",
-            "robots.0.position.1",
-            "--metric",
-            "min_gap",
-            "--check",
-            "delta_e",
-        ],
+        "--x controller.p --y robots.0.position.1 --metric min_gap --check delta_e",
     );
     assert!(!ok);
     assert!(
@@ -295,14 +246,7 @@ fn series_lines_pooling_checks_and_empty_filters() {
     // A filter that matches nothing says so, and which values there are.
     let (ok, _, stderr) = swept.plot(
         "nothing",
-        &[
-            "--x",
-            "controller.p",
-            "--metric",
-            "min_gap",
-            "--where",
-            "robots.0.position.1=7",
-        ],
+        "--x controller.p --metric min_gap --where robots.0.position.1=7",
     );
     assert!(!ok);
     assert!(!stderr.contains("cannot read"), "{stderr}");
@@ -314,14 +258,7 @@ fn series_lines_pooling_checks_and_empty_filters() {
     // The heat map's colour bar: round ticks, and the whole metric name along it.
     let (ok, svg, stderr) = swept.plot(
         "heat",
-        &[
-            "--x",
-            "controller.p",
-            "--y",
-            "robots.0.position.1",
-            "--metric",
-            "min_gap",
-        ],
+        "--x controller.p --y robots.0.position.1 --metric min_gap",
     );
     assert!(ok, "{stderr}");
     let all = texts(&svg);
@@ -341,14 +278,7 @@ fn series_lines_pooling_checks_and_empty_filters() {
     let metric = "analytic_collisions.robot_obstacle";
     let (ok, svg, stderr) = swept.plot(
         "long_name",
-        &[
-            "--x",
-            "controller.p",
-            "--y",
-            "robots.0.position.1",
-            "--metric",
-            metric,
-        ],
+        &format!("--x controller.p --y robots.0.position.1 --metric {metric}"),
     );
     assert!(ok, "{stderr}");
     let label = format!("mean {metric}");

@@ -78,6 +78,15 @@ fn colliding_run(dir: &Path, format: &str) -> PathBuf {
     out
 }
 
+/// `swarmsim convert RUN_DIR --to FORMAT [--replace]`: (ok, stdout, stderr).
+fn convert(run: &Path, format: &str, replace: bool) -> (bool, String, String) {
+    let mut args = vec!["convert", run.to_str().unwrap(), "--to", format];
+    if replace {
+        args.push("--replace");
+    }
+    swarmsim(&args)
+}
+
 /// Copies the files of a run directory (not its subdirectories).
 fn copy_run(from: &Path, to: &Path) {
     fs::create_dir_all(to).unwrap();
@@ -157,25 +166,13 @@ fn csv_to_parquet_to_csv_is_byte_identical() {
             original.file_name().unwrap().to_string_lossy()
         ));
         copy_run(&original, &copy);
-        let (ok, stdout, stderr) = swarmsim(&[
-            "convert",
-            copy.to_str().unwrap(),
-            "--to",
-            "parquet",
-            "--replace",
-        ]);
+        let (ok, stdout, stderr) = convert(&copy, "parquet", true);
         assert!(ok, "convert to parquet: {stderr}");
         assert!(stdout.contains("trajectory.parquet"), "{stdout}");
         assert!(stdout.contains("removed"), "{stdout}");
         assert!(copy.join("trajectory.parquet").is_file() && !copy.join("trajectory.csv").exists());
         assert!(copy.join("events.parquet").is_file() && !copy.join("events.csv").exists());
-        let (ok, _, stderr) = swarmsim(&[
-            "convert",
-            copy.to_str().unwrap(),
-            "--to",
-            "csv",
-            "--replace",
-        ]);
+        let (ok, _, stderr) = convert(&copy, "csv", true);
         assert!(ok, "convert back to csv: {stderr}");
         for file in ["trajectory.csv", "events.csv"] {
             assert_eq!(
@@ -197,7 +194,7 @@ fn convert_keeps_the_originals_unless_told_to_replace_them() {
     let original = fig12_run(dir.path(), "csv");
     let copy = dir.path().join("kept");
     copy_run(&original, &copy);
-    let (ok, stdout, stderr) = swarmsim(&["convert", copy.to_str().unwrap(), "--to", "parquet"]);
+    let (ok, stdout, stderr) = convert(&copy, "parquet", false);
     assert!(ok, "{stderr}");
     for stem in ["trajectory", "events"] {
         let (csv, parquet) = (
@@ -216,13 +213,7 @@ fn convert_keeps_the_originals_unless_told_to_replace_them() {
         );
     }
     // A second conversion reads the kept CSV again, and `--replace` then removes it.
-    let (ok, stdout, stderr) = swarmsim(&[
-        "convert",
-        copy.to_str().unwrap(),
-        "--to",
-        "parquet",
-        "--replace",
-    ]);
+    let (ok, stdout, stderr) = convert(&copy, "parquet", true);
     assert!(ok, "{stderr}");
     assert!(
         stdout.contains(&format!("removed {}", copy.join("events.csv").display())),
