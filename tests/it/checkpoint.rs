@@ -168,6 +168,49 @@ fn kill_and_resume(
     assert_same_results(&dir.path().join("through"), &target, &case);
 }
 
+/// `run --set` values are part of what the checkpoint holds: a run given them, killed
+/// and resumed without them, finishes as the same run given them uninterrupted (and not
+/// as the scenario file without them).
+#[test]
+fn run_set_values_survive_a_kill_and_resume() {
+    let dir = TempDir::new().unwrap();
+    let scenario = scenario_path("paper/fig08_single_ellipse.toml");
+    let scenario = scenario.to_str().unwrap();
+    let sets = [
+        "--set",
+        "controller.p=0.05",
+        "--set",
+        "output.checkpoint_every=5.0",
+    ];
+    let run = |out: &str, sets: &[&str], env: &[(&str, &str)]| {
+        let args = [
+            &["run", scenario, "--out", out, "--duration", "40", "--quiet"][..],
+            sets,
+        ]
+        .concat();
+        swarmsim_in(dir.path(), &args, env)
+    };
+    assert!(run("through", &sets, &[]).status.success());
+    assert!(run("plain", &[], &[]).status.success());
+    let out = run("resumed", &sets, &[(KILL_AFTER, "3")]);
+    use std::os::unix::process::ExitStatusExt;
+    assert_eq!(out.status.signal(), Some(9), "{}", stderr(&out));
+    let out = swarmsim_in(dir.path(), &["run", "--resume", "resumed", "--quiet"], &[]);
+    assert!(out.status.success(), "resume: {}", stderr(&out));
+    assert!(
+        stderr(&out).contains("resuming resumed at t = 15 s"),
+        "{}",
+        stderr(&out)
+    );
+    let (through, resumed) = (dir.path().join("through"), dir.path().join("resumed"));
+    assert_same_results(&through, &resumed, "run --set");
+    assert_ne!(
+        fs::read(dir.path().join("plain/trajectory.csv")).unwrap(),
+        fs::read(resumed.join("trajectory.csv")).unwrap(),
+        "the resumed run used the --set values"
+    );
+}
+
 #[test]
 fn paper_fig08_resumes_byte_identical() {
     kill_and_resume("paper/fig08_single_ellipse.toml", None, "40", 5.0, 3, "1");
