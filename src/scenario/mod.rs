@@ -3,6 +3,7 @@
 mod arena_record;
 mod bench_scenario;
 mod expect_table;
+mod fixed_overrides;
 mod goal_rules;
 mod goal_schema;
 mod key_locator;
@@ -22,6 +23,7 @@ pub use expect_table::{
     CONDITION_KEYS, check_expectation_keys, check_scenario_expectations, expectations_for,
     is_condition_table, read_expect_table,
 };
+pub use fixed_overrides::{apply_fixed_overrides, flatten_set_table, parse_set_argument};
 pub use goal_schema::{
     GOALS_TABLE, GoalRuleEntry, GoalRuleKind, GoalsSection, MirrorAxis, OnArrival,
 };
