@@ -8,6 +8,8 @@ robots from Python controllers.
 - A scenario with a ``[plugins.external]`` table takes its forces from
   ``Simulation.set_forces`` instead of the paper's controller;
   ``Simulation.paper_obstacle_force()`` gives the paper's obstacle term to keep.
+- ``swarmsim.pettingzoo_env.NavigationEnv``: a PettingZoo ``ParallelEnv`` over any
+  scenario, one agent per robot (the ``learning`` extra).
 - ``swarmsim.TRAJECTORY_DTYPES`` and ``swarmsim.EVENT_DTYPES``: the records' column types,
   for reading a CSV record with the types its Parquet twin has.
 """

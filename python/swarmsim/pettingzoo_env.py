@@ -1,0 +1,240 @@
+"""A PettingZoo ``ParallelEnv`` over any swarmsim scenario: one agent per robot.
+
+Needs the ``learning`` extra (``pip install "./python[learning]"``: pettingzoo and
+gymnasium); the base package stays numpy-only.
+
+Each agent's observation (float64, world frame) is
+
+- its own velocity (2),
+- the vector to its goal (2; zero for a robot without one),
+- the collision vector to its closest sensed obstacle and a mask (3; zeros and mask 0
+  when nothing is sensed),
+- for the ``k_robots`` nearest other robots within ``robot_range``, their position and
+  velocity relative to it and a mask (5 each; zeros and mask 0 where fewer are in range),
+
+so ``4 + 3 + 5 k_robots`` numbers. An action is, per ``action``:
+
+- ``"desired_velocity"`` (default): the velocity (m/s) the paper's law regulates to,
+  keeping its obstacle term, so a policy learns on top of the safety filter;
+- ``"force"``: the force (N) itself, in place of the paper's law (the scenario gets a
+  ``[plugins.external]`` table); actuator limits still apply.
+
+Rewards are sums of documented terms with weights (``reward_weights``, defaults in
+:data:`DEFAULT_REWARD_WEIGHTS`): progress toward the goal (m), arrival (once), robot-robot
+and robot-obstacle collisions (rapier contacts that started, each counted for every robot
+in it), time (per step) and control effort (squared action norm). An agent terminates when
+it arrives; every agent is truncated after ``max_steps`` steps (default: the scenario's
+duration). The same seed gives the same episode.
+"""
+
+from __future__ import annotations
+
+import functools
+import pathlib
+from typing import Any, Optional
+
+import numpy as np
+from gymnasium import spaces
+from pettingzoo import ParallelEnv
+
+from ._swarmsim import Simulation
+
+#: Weights of the reward terms; ``reward_weights`` replaces any of them.
+DEFAULT_REWARD_WEIGHTS = {
+    "progress": 1.0,
+    "arrival": 10.0,
+    "robot_collision": -5.0,
+    "obstacle_collision": -5.0,
+    "time": -0.01,
+    "effort": 0.0,
+}
+
+ACTIONS = ("desired_velocity", "force")
+
+
+class NavigationEnv(ParallelEnv):
+    """One agent per robot of ``scenario`` (a path or TOML text).
+
+    ``frame_skip`` simulation steps pass per environment step, with the action held.
+    ``action_bound`` bounds each action component (m/s for desired velocities, N for
+    forces); by default twice the scenario's ``[goals] v0`` (or ``|v_des|``, at least
+    0.1 m/s) for velocities and 1 N for forces.
+    """
+
+    metadata = {"name": "swarmsim_navigation_v0", "render_modes": []}
+
+    def __init__(
+        self,
+        scenario: str | pathlib.Path,
+        *,
+        action: str = "desired_velocity",
+        k_robots: int = 4,
+        robot_range: Optional[float] = None,
+        frame_skip: int = 10,
+        max_steps: Optional[int] = None,
+        action_bound: Optional[float] = None,
+        reward_weights: Optional[dict[str, float]] = None,
+        overrides: Optional[dict[str, Any]] = None,
+        threads: Optional[int] = None,
+    ):
+        if action not in ACTIONS:
+            raise ValueError(f"action must be one of {ACTIONS}; got {action!r}")
+        if k_robots < 0 or frame_skip < 1:
+            raise ValueError("k_robots must be >= 0 and frame_skip >= 1")
+        unknown = set(reward_weights or {}) - set(DEFAULT_REWARD_WEIGHTS)
+        if unknown:
+            raise ValueError(
+                f"unknown reward terms {sorted(unknown)}; the terms are {sorted(DEFAULT_REWARD_WEIGHTS)}"
+            )
+        path = pathlib.Path(str(scenario))
+        text = path.read_text() if "\n" not in str(scenario) and path.is_file() else str(scenario)
+        if action == "force" and "[plugins.external]" not in text:
+            text += "\n[plugins.external]\n"
+        self._text = text
+        self._action = action
+        self._k = k_robots
+        self._frame_skip = frame_skip
+        self._overrides = dict(overrides or {})
+        self._threads = threads
+        self.weights = {**DEFAULT_REWARD_WEIGHTS, **(reward_weights or {})}
+
+        probe = Simulation(text, self._overrides, threads)
+        params = probe.parameters
+        self._n = probe.robots
+        self._range = (
+            robot_range
+            if robot_range is not None
+            else 2 * params["radius"] + params["sensing_range"]
+        )
+        goals = probe.goals
+        speed = float(np.linalg.norm(params["v_des"]))
+        if np.isfinite(goals).any():
+            # The goal stage's preferred speed is not among the parameters; the largest
+            # desired speed it asks for once the robots move is v0.
+            probe.step(1)
+            speed = max(speed, float(np.linalg.norm(probe.desired_velocities, axis=1).max()))
+        if action_bound is None:
+            action_bound = 2 * max(speed, 0.1) if action == "desired_velocity" else 1.0
+        self.action_bound = float(action_bound)
+        self.max_steps = (
+            max_steps if max_steps is not None else probe.total_steps // frame_skip
+        )
+        if self.max_steps * frame_skip > probe.total_steps:
+            raise ValueError(
+                f"max_steps * frame_skip = {self.max_steps * frame_skip} exceeds the scenario's "
+                f"{probe.total_steps} steps; override simulation.duration"
+            )
+        self.possible_agents = [f"robot_{i}" for i in range(self._n)]
+        self.agents: list[str] = []
+        self._sim: Optional[Simulation] = None
+
+    @functools.lru_cache(maxsize=None)
+    def observation_space(self, agent: str) -> spaces.Box:
+        dim = 7 + 5 * self._k
+        return spaces.Box(-np.inf, np.inf, shape=(dim,), dtype=np.float64)
+
+    @functools.lru_cache(maxsize=None)
+    def action_space(self, agent: str) -> spaces.Box:
+        b = self.action_bound
+        return spaces.Box(-b, b, shape=(2,), dtype=np.float64)
+
+    def reset(self, seed: Optional[int] = None, options: Optional[dict] = None):
+        overrides = dict(self._overrides)
+        if seed is not None:
+            overrides["simulation.seed"] = int(seed)
+        self._sim = Simulation(self._text, overrides, self._threads)
+        self._steps = 0
+        self._arrived = self._sim.arrived.copy()
+        self._distance = self._goal_distance()
+        self.agents = [a for i, a in enumerate(self.possible_agents) if not self._arrived[i]]
+        observations = self._observations()
+        return {a: observations[a] for a in self.agents}, {a: {} for a in self.agents}
+
+    def step(self, actions: dict[str, np.ndarray]):
+        sim = self._sim
+        if sim is None:
+            raise RuntimeError("call reset() before step()")
+        command = np.zeros((self._n, 2))
+        for agent, a in actions.items():
+            i = self.possible_agents.index(agent)
+            command[i] = np.clip(np.asarray(a, dtype=np.float64), -self.action_bound, self.action_bound)
+        if self._action == "force":
+            sim.set_forces(command)
+        else:
+            sim.set_desired_velocities(command)
+        sim.step(self._frame_skip)
+        self._steps += 1
+        robot_hits = np.zeros(self._n)
+        obstacle_hits = np.zeros(self._n)
+        for e in sim.events():
+            if e["kind"] == "robot_robot":
+                robot_hits[e["robot"]] += 1
+                robot_hits[e["other"]] += 1
+            elif e["kind"] == "robot_obstacle":
+                obstacle_hits[e["robot"]] += 1
+        distance = self._goal_distance()
+        arrived = sim.arrived
+        newly = arrived & ~self._arrived
+        w = self.weights
+        reward = (
+            w["progress"] * (self._distance - distance)
+            + w["arrival"] * newly
+            + w["robot_collision"] * robot_hits
+            + w["obstacle_collision"] * obstacle_hits
+            + w["time"]
+            + w["effort"] * (command**2).sum(axis=1)
+        )
+        self._distance = distance
+        self._arrived = arrived.copy()
+        observations = self._observations()
+        truncated = self._steps >= self.max_steps
+        live = self.agents
+        out = (
+            {a: observations[a] for a in live},
+            {a: float(reward[self.possible_agents.index(a)]) for a in live},
+            {a: bool(arrived[self.possible_agents.index(a)]) for a in live},
+            {a: truncated for a in live},
+            {a: {"arrived": bool(arrived[self.possible_agents.index(a)])} for a in live},
+        )
+        self.agents = [] if truncated else [a for a in live if not out[2][a]]
+        return out
+
+    @property
+    def simulation(self) -> Simulation:
+        """The episode's simulation (positions, collisions, ``summary()`` and the rest)."""
+        if self._sim is None:
+            raise RuntimeError("call reset() first")
+        return self._sim
+
+    def state(self) -> np.ndarray:
+        """Every robot's position and velocity, (N, 4) flattened."""
+        sim = self._sim
+        if sim is None:
+            raise RuntimeError("call reset() before state()")
+        return np.concatenate([sim.positions, sim.velocities], axis=1).ravel()
+
+    def _goal_distance(self) -> np.ndarray:
+        offset = self._sim.goals - self._sim.positions
+        return np.where(np.isfinite(offset).all(axis=1), np.linalg.norm(np.nan_to_num(offset), axis=1), 0.0)
+
+    def _observations(self) -> dict[str, np.ndarray]:
+        sim = self._sim
+        x, v = sim.positions, sim.velocities
+        to_goal = np.nan_to_num(sim.goals - x)
+        percepts = sim.percepts
+        sensed = percepts["obstacle"] >= 0
+        obstacle = np.where(sensed[:, None], np.nan_to_num(percepts["collision_vector"]), 0.0)
+        rows = []
+        for i in range(self._n):
+            parts = [v[i], to_goal[i], obstacle[i], [float(sensed[i])]]
+            if self._k:
+                rel = x - x[i]
+                dist = np.linalg.norm(rel, axis=1)
+                dist[i] = np.inf
+                near = [j for j in np.argsort(dist, kind="stable")[: self._k] if dist[j] <= self._range]
+                block = np.zeros((self._k, 5))
+                for slot, j in enumerate(near):
+                    block[slot] = [*rel[j], *(v[j] - v[i]), 1.0]
+                parts.append(block.ravel())
+            rows.append(np.concatenate(parts))
+        return {a: rows[i] for i, a in enumerate(self.possible_agents)}
