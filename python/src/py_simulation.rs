@@ -438,6 +438,16 @@ fn percept(world: &World, entity: Entity) -> &Percept {
 /// the error.
 fn finite_vectors(value: &Bound<'_, PyAny>, n: usize, what: &str) -> PyResult<Vec<DVec2>> {
     let expected = || format!("{what} must be a float64 numpy array of shape ({n}, 2)");
+    // float32 arrays are widened to float64 (exactly); other dtypes are refused.
+    let widened;
+    let value = match value.extract::<PyReadonlyArray2<'_, f32>>() {
+        Ok(narrow) => {
+            widened = PyArray2::from_owned_array(value.py(), narrow.as_array().mapv(f64::from))
+                .into_any();
+            &widened
+        }
+        Err(_) => value,
+    };
     let array: PyReadonlyArray2<'_, f64> = value.extract().map_err(|_| {
         let got = describe_array(value);
         PyValueError::new_err(format!("{}; got {got}", expected()))

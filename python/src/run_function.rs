@@ -2,7 +2,7 @@
 
 use std::path::PathBuf;
 
-use pyo3::exceptions::PyOSError;
+use pyo3::exceptions::{PyOSError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use swarmsim_core::default_plugins;
@@ -10,6 +10,7 @@ use swarmsim_core::run::{OpenDirectory, OutputTarget, RunError, RunOptions, run_
 use swarmsim_core::scenario::check_scenario_expectations;
 
 use crate::errors::{scenario_error, sim_error, stopped_error, without_panic};
+use crate::external_control::EXTERNAL;
 use crate::json_value::to_python;
 use crate::scenario_input::load;
 use crate::thread_count::pool_with;
@@ -30,6 +31,13 @@ pub fn run<'py>(
     force: bool,
 ) -> PyResult<Bound<'py, PyAny>> {
     let scenario = without_panic(|| load(scenario, overrides))?;
+    if scenario.plugins.contains_key(EXTERNAL) {
+        return Err(PyValueError::new_err(format!(
+            "{}: `[plugins.{EXTERNAL}]` takes its forces from Python as the run goes, which run() cannot give; \
+             step it with swarmsim.Simulation and set_forces instead",
+            scenario.path.display()
+        )));
+    }
     let threads = Some(pool_with(threads)?);
     let plugins = default_plugins();
     // As `swarmsim run` does: an [expect] key no summary has fails before anything runs.

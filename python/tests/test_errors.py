@@ -61,6 +61,12 @@ def test_set_forces_names_the_expected_shape():
         sim.set_forces(np.array([[np.nan, 0.0]]))
     sim.set_forces(np.zeros((1, 2)))
     sim.set_forces(np.zeros((2, 1)).T)  # a non-contiguous view is fine
+    sim.set_forces(np.full((1, 2), 0.25, dtype=np.float32))  # widened to float64, exactly
+
+
+def test_run_refuses_a_scenario_whose_forces_come_from_python():
+    with pytest.raises(ValueError, match=r"\[plugins.external\].*swarmsim.Simulation"):
+        swarmsim.run(EXTERNAL)
 
 
 def test_set_forces_needs_the_external_plugin():
