@@ -7,7 +7,9 @@ use bevy_ecs::prelude::Resource;
 use rapier2d_f64::prelude::{ColliderHandle, CollisionEvent};
 use swarmsim_api::ContactThresholds;
 
-use super::physics_world::{ColliderOwner, ContactSample, PhysicsWorld};
+use super::collider_owner::ColliderOwner;
+use super::contact_events::ContactSample;
+use super::physics_world::PhysicsWorld;
 
 /// A pair the engine reports as near (inside the prediction distance).
 #[derive(Clone, Copy, Debug, serde::Serialize, serde::Deserialize)]

@@ -1,17 +1,25 @@
 //! The only module that uses rapier: bodies, colliders, the step, and contact events.
 
+mod collider_owner;
 mod collision_detector;
+mod contact_events;
 mod engine_membership;
+mod engine_settings;
+mod obstacle_colliders;
+mod payload_bodies;
 mod physics_plugin;
 mod physics_snapshot;
 mod physics_systems;
 mod physics_world;
+mod robot_bodies;
 
+pub use collider_owner::ColliderOwner;
 pub use collision_detector::CollisionDetector;
+pub use contact_events::ContactSample;
 pub use engine_membership::{EngineMembership, ProximityCoverage, RobotState};
 pub use physics_plugin::PhysicsPlugin;
 pub use physics_systems::{
     StepEvents, apply_forces, apply_payload_forces, detect_collisions, refresh_final_contacts,
     step_physics, write_back, write_back_payloads,
 };
-pub use physics_world::{ColliderOwner, ContactSample, PhysicsParams, PhysicsWorld, RobotBody};
+pub use physics_world::{PhysicsParams, PhysicsWorld, RobotBody};

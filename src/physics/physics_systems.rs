@@ -13,8 +13,9 @@ use swarmsim_api::{
 use crate::model::NearestGaps;
 use swarmsim_api::for_each_robot;
 
+use super::collider_owner::ColliderOwner;
 use super::collision_detector::CollisionDetector;
-use super::physics_world::{ColliderOwner, PhysicsWorld};
+use super::physics_world::PhysicsWorld;
 use swarmsim_api::RunFailure;
 
 /// The events of the last physics step, handed from `Physics` to `Events`.

@@ -1,0 +1,82 @@
+//! What the engine reports about contacts: the collision events of a step, and the
+//! deepest point of a pair's manifolds.
+
+use std::sync::Mutex;
+
+use glam::DVec2;
+use rapier2d_f64::prelude::*;
+
+use super::collider_owner::ColliderOwner;
+use super::physics_world::PhysicsWorld;
+
+/// Collision events collected during a step (the handler must be `Sync`).
+#[derive(Default)]
+pub(super) struct EventCollector(pub(super) Mutex<Vec<CollisionEvent>>);
+
+impl EventHandler for EventCollector {
+    fn handle_collision_event(
+        &self,
+        _bodies: &RigidBodySet,
+        _colliders: &ColliderSet,
+        event: CollisionEvent,
+        _pair: Option<&ContactPair>,
+    ) {
+        self.0.lock().expect("event lock").push(event);
+    }
+
+    fn handle_contact_force_event(
+        &self,
+        _dt: Real,
+        _bodies: &RigidBodySet,
+        _colliders: &ColliderSet,
+        _pair: &ContactPair,
+        _magnitude: Real,
+    ) {
+    }
+
+    fn handle_soft_body_tear_event(&self, _soft_bodies: &SoftBodySet, _event: &SoftBodyTearEvent) {}
+}
+
+/// A contact found in a manifold: the world point, the penetration depth, and whether
+/// the solver pushed.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ContactSample {
+    /// World contact point on the first collider (m).
+    pub point: DVec2,
+    /// Penetration depth, `-dist` of the deepest manifold point (m); `>= 0` is contact.
+    pub depth: f64,
+    /// Largest normal impulse the solver applied at any manifold point this step (N s).
+    pub impulse: f64,
+}
+
+impl PhysicsWorld {
+    /// Who owns collider `handle`.
+    pub fn owner(&self, handle: ColliderHandle) -> Option<ColliderOwner> {
+        self.colliders
+            .get(handle)
+            .map(|c| ColliderOwner::decode(c.user_data))
+    }
+
+    /// The deepest point of the current contact manifolds between two colliders, if the
+    /// pair has any manifold point.
+    pub fn deepest_contact(&self, a: ColliderHandle, b: ColliderHandle) -> Option<ContactSample> {
+        let pair = self.narrow_phase.contact_pair(a, b)?;
+        let first = &self.colliders[pair.collider1];
+        let mut best: Option<ContactSample> = None;
+        let mut impulse: f64 = 0.0;
+        for manifold in pair.manifolds() {
+            for point in &manifold.points {
+                impulse = impulse.max(point.data.impulse);
+                let depth = -point.dist;
+                if best.is_none_or(|b| depth > b.depth) {
+                    best = Some(ContactSample {
+                        point: first.position() * point.local_p1,
+                        depth,
+                        impulse: 0.0,
+                    });
+                }
+            }
+        }
+        best.map(|b| ContactSample { impulse, ..b })
+    }
+}
