@@ -4,6 +4,8 @@ use std::time::{Duration, Instant};
 
 use serde::Serialize;
 
+use swarmsim_api::Plugin;
+
 use crate::physics::PhysicsWorld;
 use crate::reference::ReferenceIntegrator;
 use crate::scenario::{BenchDensity, BenchScenarioParams, Scenario};
@@ -187,12 +189,11 @@ pub fn peak_rss_mb() -> f64 {
 /// the engine held bodies for in the last step.
 fn run_pipeline(
     scenario: &Scenario,
+    plugins: &[Box<dyn Plugin>],
     warmup: u64,
     steps: u64,
 ) -> Result<(f64, StageSplit, usize), String> {
-    let mut plugins = crate::default_plugins();
-    plugins.push(Box::new(StageTimingPlugin));
-    let mut sim = Simulation::new(scenario, &plugins, SimulationOptions::default())
+    let mut sim = Simulation::new(scenario, plugins, SimulationOptions::default())
         .map_err(|e| e.to_string())?;
     for _ in 0..warmup {
         sim.step().map_err(|e| e.to_string())?;
@@ -232,10 +233,14 @@ fn run_reference(scenario: &Scenario, warmup: u64, steps: u64) -> f64 {
     (scenario.robots.len() as u64 * steps) as f64 / wall
 }
 
-/// Builds the scenario, runs both integrators `args.runs` times, and returns the medians.
-pub fn bench(args: &BenchArgs) -> Result<BenchReport, String> {
+/// Builds the scenario, runs the full pipeline with `plugins` (timed by stage) and the
+/// reference integrator, interleaved, `args.runs` times each, and returns the medians.
+pub fn bench(args: &BenchArgs, mut plugins: Vec<Box<dyn Plugin>>) -> Result<BenchReport, String> {
     if args.robots == 0 || args.steps == 0 || args.runs == 0 {
         return Err("--robots, --steps and --runs must be at least 1".to_string());
+    }
+    if !plugins.iter().any(|p| p.name() == StageTimingPlugin.name()) {
+        plugins.push(Box::new(StageTimingPlugin));
     }
     let (requested, capped) = crate::sim::capped_threads(args.threads);
     if let Some(warning) = capped {
@@ -261,7 +266,7 @@ pub fn bench(args: &BenchArgs) -> Result<BenchReport, String> {
     let mut splits = Vec::with_capacity(args.runs);
     let mut engine_robots = 0;
     for _ in 0..args.runs {
-        let (rate, split, in_engine) = run_pipeline(&scenario, args.warmup, args.steps)?;
+        let (rate, split, in_engine) = run_pipeline(&scenario, &plugins, args.warmup, args.steps)?;
         full.push(rate);
         engine_robots = in_engine;
         splits.push(split.values());
@@ -346,13 +351,70 @@ pub fn bench_table(report: &BenchReport) -> String {
     text + &format!("{:<11} {total:>18.4}\n", "total")
 }
 
-/// Runs `swarmsim bench`.
-pub fn bench_command(args: &BenchArgs) -> Result<(), String> {
-    let report = bench(args)?;
+/// Runs `swarmsim bench` with `plugins` (the binary's plugin list).
+pub fn bench_command(args: &BenchArgs, plugins: Vec<Box<dyn Plugin>>) -> Result<(), String> {
+    let report = bench(args, plugins)?;
     if args.json {
         let json = serde_json::to_string_pretty(&report).map_err(|e| e.to_string())?;
         super::write_stdout(&(json + "\n"))
     } else {
         super::write_stdout(&bench_table(&report))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use std::sync::atomic::{AtomicUsize, Ordering};
+
+    use swarmsim_api::{PluginContext, PluginError};
+
+    use super::*;
+
+    /// Builds of [`CountingPlugin`] so far.
+    static BUILDS: AtomicUsize = AtomicUsize::new(0);
+
+    /// A plugin built for every scenario that only counts its builds.
+    struct CountingPlugin;
+
+    impl Plugin for CountingPlugin {
+        fn name(&self) -> &'static str {
+            "counting"
+        }
+        fn summary(&self) -> &'static str {
+            "counts its builds"
+        }
+        fn example_config(&self) -> &'static str {
+            ""
+        }
+        fn always_built(&self) -> bool {
+            true
+        }
+        fn build(&self, _: toml::Value, _: &mut PluginContext<'_>) -> Result<(), PluginError> {
+            BUILDS.fetch_add(1, Ordering::SeqCst);
+            Ok(())
+        }
+    }
+
+    #[test]
+    fn bench_builds_the_plugins_it_is_given() {
+        let args = BenchArgs {
+            robots: 50,
+            obstacles: None,
+            density: BenchDensity::Sparse,
+            threads: Some(1),
+            steps: 2,
+            warmup: 1,
+            runs: 3,
+            arena: false,
+            rays: None,
+            noise: false,
+            json: true,
+        };
+        let mut plugins = crate::default_plugins();
+        plugins.push(Box::new(CountingPlugin));
+        let report = bench(&args, plugins).expect("the bench runs");
+        // One simulation per run of the full pipeline, each built from the given list.
+        assert_eq!(BUILDS.load(Ordering::SeqCst), 3);
+        assert_eq!(report.runs_robot_steps_per_s.len(), 3);
     }
 }

@@ -47,7 +47,7 @@ fn run_cli(cli: Cli, plugins: Vec<Box<dyn Plugin>>) -> ExitCode {
             Err(message) => finish(Err(message)),
         },
         Command::Check(args) => finish(check_command(&args, &plugins)),
-        Command::Bench(args) => finish(bench_command(&args)),
+        Command::Bench(args) => finish(bench_command(&args, plugins)),
         Command::Plot(args) => finish(plot_command(&args)),
         Command::Replay(args) => finish(replay_command(&args)),
         Command::Convert(args) => finish(convert_command(&args)),
