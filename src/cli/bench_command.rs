@@ -1,4 +1,5 @@
-//! `swarmsim bench`: throughput of the full pipeline and of the reference integrator.
+//! `swarmsim bench`: throughput of the full pipeline, of the reference integrator and, for
+//! the crowd, of the engine alone.
 
 use std::time::{Duration, Instant};
 
@@ -6,7 +7,7 @@ use serde::Serialize;
 
 use swarmsim_api::Plugin;
 
-use crate::physics::PhysicsWorld;
+use crate::physics::{EngineAlone, PhysicsWorld};
 use crate::reference::ReferenceIntegrator;
 use crate::scenario::{BenchDensity, BenchScenarioParams, Scenario};
 use crate::sim::{Simulation, SimulationOptions, StageTimer, StageTimingPlugin, init_thread_pool};
@@ -20,7 +21,9 @@ pub struct BenchArgs {
     /// Obstacles [default: one per 11.56 m² of robot area, about 0.087 per robot when sparse].
     #[arg(long)]
     pub obstacles: Option<usize>,
-    /// Robot packing: `sparse` (about 1 m apart) or `dense` (about 0.5 m apart).
+    /// Robot packing: `sparse` (about 1 m apart), `dense` (about 0.5 m apart) or `crowd`
+    /// (0.201 m apart, radius 0.1 m, moving at random without robot avoidance, no
+    /// obstacles: every robot in contact reach; also measures the engine alone).
     #[arg(long, value_enum, default_value_t = BenchDensity::Sparse)]
     pub density: BenchDensity,
     /// Worker threads, at least 1; more than the core count is capped at it, with a
@@ -151,6 +154,15 @@ pub struct BenchReport {
     pub runs_robot_steps_per_s: Vec<f64>,
     /// Reference robot-steps/s of every run.
     pub runs_reference_robot_steps_per_s: Vec<f64>,
+    /// The crowd only: the same robot bodies, colliders and initial velocities stepped by
+    /// rapier alone (no sensing, controller or collision bookkeeping), median
+    /// robot-steps/s; null for the other layouts.
+    pub engine_alone_robot_steps_per_s: Option<f64>,
+    /// Full-pipeline wall time over engine-alone wall time, of the medians (at least
+    /// about 1); null without an engine-alone measure.
+    pub ratio_to_engine_alone: Option<f64>,
+    /// Engine-alone robot-steps/s of every run (empty for the other layouts).
+    pub runs_engine_alone_robot_steps_per_s: Vec<f64>,
     /// Robots the physics engine held bodies for in the last timed step (the others were
     /// clear of every contact and moved freely).
     pub engine_robots: usize,
@@ -219,25 +231,44 @@ fn run_pipeline(
     ))
 }
 
-/// One timed run of the reference integrator: robot-steps/s.
-fn run_reference(scenario: &Scenario, warmup: u64, steps: u64) -> f64 {
-    let mut reference = ReferenceIntegrator::new(scenario);
+/// Robot-steps/s of `steps` calls of `step` for `robots` robots, after `warmup` untimed
+/// calls.
+fn timed_rate(robots: usize, warmup: u64, steps: u64, mut step: impl FnMut()) -> f64 {
     for _ in 0..warmup {
-        reference.step();
+        step();
     }
     let start = Instant::now();
     for _ in 0..steps {
-        reference.step();
+        step();
     }
     let wall = start.elapsed().as_secs_f64();
-    (scenario.robots.len() as u64 * steps) as f64 / wall
+    (robots as u64 * steps) as f64 / wall
 }
 
-/// Builds the scenario, runs the full pipeline with `plugins` (timed by stage) and the
-/// reference integrator, interleaved, `args.runs` times each, and returns the medians.
+/// One timed run of the reference integrator: robot-steps/s.
+fn run_reference(scenario: &Scenario, warmup: u64, steps: u64) -> f64 {
+    let mut reference = ReferenceIntegrator::new(scenario);
+    timed_rate(scenario.robots.len(), warmup, steps, || reference.step())
+}
+
+/// One timed run of the engine alone on the scenario's robots: robot-steps/s.
+fn run_engine_alone(scenario: &Scenario, warmup: u64, steps: u64) -> f64 {
+    let mut engine = EngineAlone::for_scenario(scenario);
+    timed_rate(scenario.robots.len(), warmup, steps, || engine.step())
+}
+
+/// Builds the scenario, runs the full pipeline with `plugins` (timed by stage), the
+/// reference integrator and, for the crowd, the engine alone, interleaved, `args.runs`
+/// times each, and returns the medians.
 pub fn bench(args: &BenchArgs, mut plugins: Vec<Box<dyn Plugin>>) -> Result<BenchReport, String> {
     if args.robots == 0 || args.steps == 0 || args.runs == 0 {
         return Err("--robots, --steps and --runs must be at least 1".to_string());
+    }
+    if args.density == BenchDensity::Crowd && args.obstacles.is_some_and(|n| n > 0) {
+        return Err(format!(
+            "--obstacles {}: the crowd has no obstacles (they would take the robots' grid places); leave --obstacles out or use --density sparse or dense",
+            args.obstacles.unwrap_or_default()
+        ));
     }
     if !plugins.iter().any(|p| p.name() == StageTimingPlugin.name()) {
         plugins.push(Box::new(StageTimingPlugin));
@@ -264,6 +295,7 @@ pub fn bench(args: &BenchArgs, mut plugins: Vec<Box<dyn Plugin>>) -> Result<Benc
     let mut full = Vec::with_capacity(args.runs);
     let mut reference = Vec::with_capacity(args.runs);
     let mut splits = Vec::with_capacity(args.runs);
+    let mut engine_alone = Vec::new();
     let mut engine_robots = 0;
     for _ in 0..args.runs {
         let (rate, split, in_engine) = run_pipeline(&scenario, &plugins, args.warmup, args.steps)?;
@@ -271,7 +303,11 @@ pub fn bench(args: &BenchArgs, mut plugins: Vec<Box<dyn Plugin>>) -> Result<Benc
         engine_robots = in_engine;
         splits.push(split.values());
         reference.push(run_reference(&scenario, args.warmup, args.steps));
+        if args.density == BenchDensity::Crowd {
+            engine_alone.push(run_engine_alone(&scenario, args.warmup, args.steps));
+        }
     }
+    let engine_alone_robot_steps_per_s = (!engine_alone.is_empty()).then(|| median(&engine_alone));
     let stage = |i: usize| median(&splits.iter().map(|s| s[i]).collect::<Vec<_>>());
     let robot_steps_per_s = median(&full);
     let reference_robot_steps_per_s = median(&reference);
@@ -295,6 +331,10 @@ pub fn bench(args: &BenchArgs, mut plugins: Vec<Box<dyn Plugin>>) -> Result<Benc
         stages_us_per_robot_step: StageSplit::from_values(std::array::from_fn(stage)),
         runs_robot_steps_per_s: full,
         runs_reference_robot_steps_per_s: reference,
+        engine_alone_robot_steps_per_s,
+        ratio_to_engine_alone: engine_alone_robot_steps_per_s
+            .map(|alone| alone / robot_steps_per_s),
+        runs_engine_alone_robot_steps_per_s: engine_alone,
         engine_robots,
         scenario_setup_s,
     })
@@ -337,6 +377,19 @@ pub fn bench_table(report: &BenchReport) -> String {
         "robots in the engine",
         format!("{} of {}", report.engine_robots, report.robots),
     );
+    if let (Some(alone), Some(ratio)) = (
+        report.engine_alone_robot_steps_per_s,
+        report.ratio_to_engine_alone,
+    ) {
+        text.truncate(text.trim_end().len());
+        text += &format!(
+            "\n{:<22} {:>14}\n{:<22} {:>14}\n\n",
+            "engine alone",
+            format!("{alone:.3e} robot-steps/s"),
+            "time ratio to engine",
+            format!("{ratio:.2}x"),
+        );
+    }
     text += "stage       µs per robot-step   share\n";
     let values = report.stages_us_per_robot_step.values();
     let total: f64 = values.iter().sum();

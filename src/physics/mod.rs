@@ -3,6 +3,7 @@
 mod collider_owner;
 mod collision_detector;
 mod contact_events;
+mod engine_alone;
 mod engine_membership;
 mod engine_settings;
 mod obstacle_colliders;
@@ -16,8 +17,9 @@ mod robot_bodies;
 pub use collider_owner::ColliderOwner;
 pub use collision_detector::CollisionDetector;
 pub use contact_events::ContactSample;
+pub use engine_alone::EngineAlone;
 pub use engine_membership::{EngineMembership, ProximityCoverage, RobotState};
-pub use physics_plugin::PhysicsPlugin;
+pub use physics_plugin::{PhysicsPlugin, physics_params};
 pub use physics_systems::{
     StepEvents, apply_forces, apply_payload_forces, detect_collisions, refresh_final_contacts,
     step_physics, write_back, write_back_payloads,

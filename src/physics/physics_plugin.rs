@@ -42,7 +42,6 @@ impl Plugin for PhysicsPlugin {
     fn build(&self, config: toml::Value, ctx: &mut PluginContext<'_>) -> Result<(), PluginError> {
         refuse_stage_keys(&config)?;
         let scenario = ctx.world.resource::<Scenario>();
-        let sim = scenario.simulation;
         let thresholds = scenario.contact_thresholds();
         let robots: Vec<RobotBody> = ctx
             .robots
@@ -54,24 +53,7 @@ impl Plugin for PhysicsPlugin {
             })
             .collect();
         let physics = PhysicsWorld::new(
-            PhysicsParams {
-                dt: scenario.dt,
-                substeps: sim.substeps,
-                robot_radius: scenario.robot_radius,
-                robot_mass: scenario.robot_mass,
-                robot_contacts: sim.robot_contacts,
-                collider_tolerance: sim.collider_tolerance,
-                collider_deviation: scenario.max_collider_deviation,
-                coverage: ProximityCoverage {
-                    obstacles: scenario.sensing_range,
-                    robots: if scenario.controller.avoid_robots {
-                        scenario.sensing_range
-                    } else {
-                        PhysicsWorld::robot_contact_reach().max(thresholds.release)
-                    },
-                },
-                every_robot_in_engine: sim.engine_bodies == EngineBodies::AllRobots,
-            },
+            physics_params(scenario),
             scenario.obstacles.clone(),
             &robots,
         );
@@ -106,5 +88,29 @@ impl Plugin for PhysicsPlugin {
                 .in_set(StepSystems::Events),
         );
         Ok(())
+    }
+}
+
+/// The engine set-up a scenario asks for.
+pub fn physics_params(scenario: &Scenario) -> PhysicsParams {
+    let sim = scenario.simulation;
+    let thresholds = scenario.contact_thresholds();
+    PhysicsParams {
+        dt: scenario.dt,
+        substeps: sim.substeps,
+        robot_radius: scenario.robot_radius,
+        robot_mass: scenario.robot_mass,
+        robot_contacts: sim.robot_contacts,
+        collider_tolerance: sim.collider_tolerance,
+        collider_deviation: scenario.max_collider_deviation,
+        coverage: ProximityCoverage {
+            obstacles: scenario.sensing_range,
+            robots: if scenario.controller.avoid_robots {
+                scenario.sensing_range
+            } else {
+                PhysicsWorld::robot_contact_reach().max(thresholds.release)
+            },
+        },
+        every_robot_in_engine: sim.engine_bodies == EngineBodies::AllRobots,
     }
 }

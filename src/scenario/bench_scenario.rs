@@ -1,5 +1,6 @@
 //! The generated scenario of `swarmsim bench`: a jittered robot grid inside a Poisson-disk
-//! field of mixed obstacles, written in the scenario format and loaded like any file.
+//! field of mixed obstacles, or a crowd of robots in contact reach of each other, written
+//! in the scenario format and loaded like any file.
 
 use std::path::Path;
 
@@ -15,6 +16,10 @@ pub enum BenchDensity {
     Sparse,
     /// Robots about 0.5 m apart: every robot senses its grid neighbours.
     Dense,
+    /// Robots on a grid 0.201 m apart (1 mm rim to rim), moving at random, without robot
+    /// avoidance and without obstacles: every robot is within contact reach of its
+    /// neighbours, and the engine steps every contact.
+    Crowd,
 }
 
 impl BenchDensity {
@@ -23,6 +28,7 @@ impl BenchDensity {
         match self {
             BenchDensity::Sparse => 1.0,
             BenchDensity::Dense => 0.5,
+            BenchDensity::Crowd => BenchScenarioParams::CROWD_PITCH,
         }
     }
 
@@ -31,6 +37,7 @@ impl BenchDensity {
         match self {
             BenchDensity::Sparse => "sparse",
             BenchDensity::Dense => "dense",
+            BenchDensity::Crowd => "crowd",
         }
     }
 }
@@ -60,9 +67,20 @@ impl BenchScenarioParams {
     /// Area of the obstacle field per obstacle in the default layout (m²).
     pub const AREA_PER_OBSTACLE: f64 = 3.4 * 3.4;
 
-    /// The obstacle count: the requested one, or the default for the robot area.
+    /// Grid pitch of the crowd (m): robots of radius 0.1 m start 1 mm apart, inside the
+    /// engine's contact prediction distance.
+    pub const CROWD_PITCH: f64 = 0.201;
+
+    /// Largest speed of the crowd's random initial velocities (m/s).
+    pub const CROWD_RANDOM_SPEED: f64 = 0.2;
+
+    /// The obstacle count: the requested one, or the default for the robot area (none
+    /// for the crowd).
     pub fn obstacle_count(&self) -> usize {
         self.obstacles.unwrap_or_else(|| {
+            if self.density == BenchDensity::Crowd {
+                return 0;
+            }
             let pitch = self.density.robot_pitch();
             (self.robots as f64 * pitch * pitch / Self::AREA_PER_OBSTACLE).round() as usize
         })
@@ -75,6 +93,9 @@ impl BenchScenarioParams {
     /// to `v_des = (0.1, 0)` m/s, sense obstacles and each other (`avoid_robots`), and
     /// collide with both (`robot_contacts`). Only the summary and events are recorded.
     pub fn toml(&self) -> String {
+        if self.density == BenchDensity::Crowd {
+            return self.crowd_toml();
+        }
         let pitch = self.density.robot_pitch();
         let obstacles = self.obstacle_count();
         // The grid shrinks its pitch until enough points are clear of obstacles; 15% more
@@ -82,11 +103,65 @@ impl BenchScenarioParams {
         let robot_area = self.robots.max(1) as f64 * pitch * pitch;
         let obstacle_area = obstacles as f64 * 1.3;
         let side = ((1.15 * robot_area + obstacle_area).sqrt() * 1000.0).ceil() / 1000.0;
+        let inside = if self.arena {
+            ", inside a box arena"
+        } else {
+            ""
+        };
+        let mut text = self.head(
+            &format!("bench-{}-{}", self.robots, self.density.name()),
+            &format!(
+                "{} robots on a jittered grid among {obstacles} Poisson-disk obstacles{inside}",
+                self.robots
+            ),
+            true,
+        );
+        text += &self.grid_spawn(side, 0.5 * pitch, &format!("jitter = {}", 0.05 * pitch));
+        text += &self.field_and_arena(side, obstacles);
+        text
+    }
+
+    /// The crowd's scenario file text.
+    ///
+    /// A square grid exactly [`Self::CROWD_PITCH`] apart: the region is the grid's own
+    /// extent (plus a micrometre against rounding), so the generator's first spacing is the
+    /// minimum one and every lattice point is taken. Robots start with random velocities
+    /// up to [`Self::CROWD_RANDOM_SPEED`] and regulate to `v_des` without avoiding each
+    /// other, so contacts start and end all the time. The other requested options (an
+    /// arena, rays, noise) apply as in the other layouts; obstacles would take the grid's
+    /// places, so the crowd has none (the bench rejects a count).
+    fn crowd_toml(&self) -> String {
+        let pitch = Self::CROWD_PITCH;
+        let columns = (self.robots.max(1) as f64).sqrt().ceil();
+        let side = pitch * (columns - 1.0) + 1e-6;
+        let obstacles = self.obstacle_count();
+        let mut text = self.head(
+            &format!("bench-{}-crowd", self.robots),
+            &format!(
+                "{} robots on a grid {pitch} m apart, moving at random, colliding without avoidance",
+                self.robots
+            ),
+            false,
+        );
+        text += &self.grid_spawn(
+            side,
+            pitch,
+            &format!("random_speed = {}", Self::CROWD_RANDOM_SPEED),
+        );
+        text += &self.field_and_arena(side, obstacles);
+        text
+    }
+
+    /// The scenario text every layout shares, up to its `[[spawn]]`: the name, the
+    /// description, steps of 0.01 s, robots of radius 0.1 m that collide with each other,
+    /// the paper's controller (avoiding other robots when `avoid_robots`), and only the
+    /// summary and events recorded.
+    fn head(&self, name: &str, description: &str, avoid_robots: bool) -> String {
         let dt = 0.01;
         let duration = self.steps.max(1) as f64 * dt;
-        let mut text = format!(
-            r#"name = "bench-{robots}-{density}"
-description = "Generated by swarmsim bench: {robots} robots on a jittered grid among {obstacles} Poisson-disk obstacles{inside}."
+        format!(
+            r#"name = "{name}"
+description = "Generated by swarmsim bench: {description}."
 
 [simulation]
 dt = {dt}
@@ -105,30 +180,36 @@ k = 1.0
 k_r = 0.05
 p = 0.32
 v_des = [0.1, 0.0]
-avoid_robots = true
+avoid_robots = {avoid_robots}
 
 [output]
 trajectory = false
+"#,
+            sensor_and_noise = self.sensor_and_noise(),
+        )
+    }
 
+    /// The `[[spawn]]` of every robot on a grid over the square region of side `side`,
+    /// `spacing` apart at least, with the layout's own last key `extra`.
+    fn grid_spawn(&self, side: f64, spacing: f64, extra: &str) -> String {
+        format!(
+            r#"
 [[spawn]]
 kind = "grid"
 count = {robots}
 min = [0.0, 0.0]
 max = [{side}, {side}]
 min_spacing = {spacing}
-jitter = {jitter}
+{extra}
 "#,
             robots = self.robots,
-            density = self.density.name(),
-            sensor_and_noise = self.sensor_and_noise(),
-            spacing = 0.5 * pitch,
-            jitter = 0.05 * pitch,
-            inside = if self.arena {
-                ", inside a box arena"
-            } else {
-                ""
-            },
-        );
+        )
+    }
+
+    /// The `[[obstacle_field]]` of `obstacles` obstacles over the square region of side
+    /// `side`, and the `[arena]` around it when asked.
+    fn field_and_arena(&self, side: f64, obstacles: usize) -> String {
+        let mut text = String::new();
         if obstacles > 0 {
             text += &format!(
                 r#"

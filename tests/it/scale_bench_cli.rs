@@ -82,3 +82,72 @@ fn bench_rejects_an_empty_run() {
     assert!(!ok);
     assert!(stderr.contains("--robots"), "{stderr}");
 }
+
+#[test]
+fn crowd_bench_reports_the_engine_alone_beside_the_pipeline() {
+    let (ok, stdout, stderr) = common::swarmsim(&[
+        "bench",
+        "--robots",
+        "400",
+        "--density",
+        "crowd",
+        "--steps",
+        "3",
+        "--warmup",
+        "1",
+        "--runs",
+        "1",
+        "--json",
+    ]);
+    assert!(ok, "{stderr}");
+    let report: Value = serde_json::from_str(&stdout).unwrap_or_else(|e| panic!("{e}: {stdout}"));
+    assert_eq!(report["density"], "crowd");
+    assert_eq!(report["robots"], 400);
+    assert_eq!(report["obstacles"], 0);
+    // Every robot starts 1 mm from its neighbours: all of them are engine bodies.
+    assert_eq!(report["engine_robots"], 400);
+    let full = report["robot_steps_per_s"].as_f64().unwrap();
+    let alone = report["engine_alone_robot_steps_per_s"].as_f64().unwrap();
+    assert!(full > 0.0 && alone > 0.0);
+    let ratio = report["ratio_to_engine_alone"].as_f64().unwrap();
+    assert!(
+        (ratio - alone / full).abs() <= 1e-9 * ratio,
+        "ratio {ratio}"
+    );
+    assert_eq!(
+        report["runs_engine_alone_robot_steps_per_s"]
+            .as_array()
+            .unwrap()
+            .len(),
+        1
+    );
+}
+
+#[test]
+fn sparse_bench_has_no_engine_alone_measure() {
+    let (ok, stdout, stderr) = common::swarmsim(&[
+        "bench", "--robots", "300", "--steps", "2", "--warmup", "1", "--runs", "1", "--json",
+    ]);
+    assert!(ok, "{stderr}");
+    let report: Value = serde_json::from_str(&stdout).unwrap_or_else(|e| panic!("{e}: {stdout}"));
+    assert!(report["engine_alone_robot_steps_per_s"].is_null());
+    assert!(report["ratio_to_engine_alone"].is_null());
+}
+
+#[test]
+fn crowd_bench_rejects_obstacles() {
+    let (ok, _, stderr) = common::swarmsim(&[
+        "bench",
+        "--robots",
+        "100",
+        "--density",
+        "crowd",
+        "--obstacles",
+        "5",
+    ]);
+    assert!(!ok);
+    assert!(
+        stderr.contains("--obstacles 5") && stderr.contains("crowd"),
+        "{stderr}"
+    );
+}
