@@ -238,6 +238,16 @@ fn robot_noise_rays_and_latency_resume_byte_identical() {
     );
 }
 
+/// The crowd is still colliding (about 25 robot-robot collisions start in the second
+/// after it) when the checkpoint at t = 8 s is written: engine bodies, live contact
+/// pairs and open collisions cross it.
+#[test]
+fn crowd_resumes_byte_identical_on_one_and_two_threads() {
+    for threads in ["1", "2"] {
+        kill_and_resume("swarm/crowd_400.toml", None, "14", 2.0, 4, threads);
+    }
+}
+
 /// A payload on fixed joints past obstacles: joints, the payload body, the PI integrals
 /// and `payload.csv` cross the checkpoint.
 #[test]

@@ -115,3 +115,30 @@ position = [0.3, 0.0]
     assert_eq!(summary.analytic_collisions.robot_robot, 1);
     assert_eq!(summary.collisions.robot_obstacle, 0);
 }
+
+#[test]
+fn a_crowd_in_contact_reach_counts_engine_and_analytic_collisions_alike() {
+    // 400 robots start 1 mm apart and jostle at random: most pairs the engine reports are
+    // near-misses, and the collisions are pushes between neighbours. Every analytic
+    // collision (exact gap <= 1 nm) is an engine collision too; the engine counts in
+    // addition the speculative stops, which leave the exact gap a hair positive.
+    let text = std::fs::read_to_string(common::scenario_path("swarm/crowd_400.toml")).unwrap();
+    assert!(
+        text.contains("duration = 20.0"),
+        "the crowd's duration moved"
+    );
+    let text = text.replace("duration = 20.0", "duration = 6.0");
+    let (sim, summary) = common::run(&common::parse(&text));
+    let detector = sim.world().resource::<CollisionDetector>();
+    let (engine, analytic) = (
+        summary.collisions.robot_robot,
+        summary.analytic_collisions.robot_robot,
+    );
+    assert!(analytic > 0, "{:?}", summary.analytic_collisions);
+    assert!(analytic <= engine, "analytic {analytic}, engine {engine}");
+    assert!(
+        detector.proximity_events() > engine,
+        "near-misses outnumber collisions: {} events, {engine} collisions",
+        detector.proximity_events()
+    );
+}

@@ -1,6 +1,6 @@
 //! The same scenario, seed and thread count give byte-identical trajectory.csv and
-//! events.csv; so do one and two threads (every parallel stage is per robot, with no
-//! cross-thread reduction, and the physics engine runs on one thread).
+//! events.csv; so do one, two and three threads (every parallel stage is per robot, with
+//! no cross-thread reduction, and the physics engine runs on one thread).
 
 use crate::common;
 
@@ -38,16 +38,23 @@ fn assert_same_files(a: &Path, b: &Path) {
     }
 }
 
-fn check(scenario: &str, duration: &str) {
+/// Runs `scenario` twice on one thread and once on each of `threads`; all must match.
+fn check_threads(scenario: &str, duration: &str, threads: &[&str]) {
     let dir = tempfile::tempdir().unwrap();
     let first = dir.path().join("first");
     let again = dir.path().join("again");
-    let two = dir.path().join("two-threads");
     run_to(scenario, &first, "1", duration);
     run_to(scenario, &again, "1", duration);
-    run_to(scenario, &two, "2", duration);
     assert_same_files(&first, &again);
-    assert_same_files(&first, &two);
+    for n in threads {
+        let other = dir.path().join(format!("{n}-threads"));
+        run_to(scenario, &other, n, duration);
+        assert_same_files(&first, &other);
+    }
+}
+
+fn check(scenario: &str, duration: &str) {
+    check_threads(scenario, duration, &["2"]);
 }
 
 #[test]
@@ -60,6 +67,14 @@ fn swarm_output_is_byte_identical_across_runs_and_thread_counts() {
     // 80 s takes the front of the swarm into the obstacle field, with robots sensing each
     // other throughout.
     check("scenarios/swarm/swarm_600_mixed_field.toml", "80");
+}
+
+#[test]
+fn crowd_output_is_byte_identical_across_runs_and_thread_counts() {
+    // Every robot starts in contact reach of its neighbours, so the engine steps every
+    // body and contact while sensing, control and the membership pass run on every worker
+    // (three threads are capped at the core count on smaller machines).
+    check_threads("scenarios/swarm/crowd_400.toml", "20", &["2", "3"]);
 }
 
 #[test]
