@@ -53,3 +53,13 @@ pub fn without_panic<T>(f: impl FnOnce() -> PyResult<T>) -> PyResult<T> {
         )))
     })
 }
+
+/// A run-directory message of the command line in the words of `swarmsim.run`: its
+/// options are the arguments `force=True` and `out=`, not `--force` and `--out`.
+pub fn directory_error(message: &str) -> PyErr {
+    PyOSError::new_err(
+        message
+            .replace("--force", "force=True")
+            .replace("another --out", "another out="),
+    )
+}

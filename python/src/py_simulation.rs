@@ -14,6 +14,7 @@ use swarmsim_api::{
 use swarmsim_core::control::PaperControl;
 use swarmsim_core::record::EventLog;
 use swarmsim_core::scenario::Scenario;
+use swarmsim_core::scenario::numeric_limits::{MAX_FORCE, readable_number};
 use swarmsim_core::sensing::{rebuild_neighbor_grid, sense};
 use swarmsim_core::sim::{Simulation, SimulationOptions};
 
@@ -173,7 +174,8 @@ impl PySimulation {
     }
 
     /// Advances `n` steps (default 1) with the GIL released. Forces set with
-    /// `set_forces` are held for all `n` steps.
+    /// `set_forces` are held for all `n` steps. Signals are checked between steps, so
+    /// Ctrl-C raises `KeyboardInterrupt` with the state at a step boundary.
     #[pyo3(signature = (n=1))]
     fn step(&mut self, py: Python<'_>, n: u64) -> PyResult<()> {
         let done = self.step_count();
@@ -185,7 +187,11 @@ impl PySimulation {
             )));
         }
         self.sensed_step = None;
-        py.detach(|| without_panic(|| self.run_steps(n)))
+        for _ in 0..n {
+            py.check_signals()?;
+            py.detach(|| without_panic(|| self.run_steps(1)))?;
+        }
+        Ok(())
     }
 
     /// Simulation time (s).
@@ -301,10 +307,13 @@ impl PySimulation {
         let mut values = Vec::with_capacity(n);
         for (i, row) in view.rows().into_iter().enumerate() {
             let force = DVec2::new(row[0], row[1]);
-            if !force.is_finite() {
+            // NaN fails the comparison too.
+            if !(force.x.abs() <= MAX_FORCE && force.y.abs() <= MAX_FORCE) {
                 return Err(PyValueError::new_err(format!(
-                    "forces must be finite; robot {i} has [{}, {}]",
-                    force.x, force.y
+                    "forces must be finite, each component at most {} N in magnitude; robot {i} has [{}, {}]",
+                    readable_number(MAX_FORCE),
+                    readable_number(force.x),
+                    readable_number(force.y)
                 )));
             }
             values.push(force);
@@ -345,7 +354,8 @@ impl PySimulation {
     }
 
     /// The summary of the state reached so far, with the keys of summary.json
-    /// (``wall_time_s`` is 0: only ``swarmsim.run`` times a run).
+    /// (``wall_time_s`` is 0: only ``swarmsim.run`` times a run); ``status`` is
+    /// ``"running"`` until the last step has run.
     fn summary<'py>(&mut self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
         let summary = without_panic(|| Ok(self.sim.summary()))?;
         to_python(py, &summary)

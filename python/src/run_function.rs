@@ -2,14 +2,13 @@
 
 use std::path::PathBuf;
 
-use pyo3::exceptions::PyOSError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use swarmsim_core::default_plugins;
 use swarmsim_core::run::{OpenDirectory, OutputTarget, RunError, RunOptions, run_scenario};
 use swarmsim_core::scenario::check_scenario_expectations;
 
-use crate::errors::{scenario_error, sim_error, stopped_error, without_panic};
+use crate::errors::{directory_error, scenario_error, sim_error, stopped_error, without_panic};
 use crate::json_value::to_python;
 use crate::scenario_input::load;
 use crate::thread_count::pool_with;
@@ -34,6 +33,9 @@ pub fn run<'py>(
     let plugins = default_plugins();
     // As `swarmsim run` does: an [expect] key no summary has fails before anything runs.
     check_scenario_expectations(&scenario, &plugins).map_err(|e| scenario_error(&e))?;
+    // A target holding the scenario file is refused, as on the command line; TOML text
+    // has no file.
+    let scenario_file = scenario.path.is_file().then(|| scenario.path.clone());
     let summary = py.detach(|| {
         without_panic(|| {
             // Messages on stderr only for a run that writes a directory, as the command
@@ -50,6 +52,7 @@ pub fn run<'py>(
                     open: OpenDirectory::Create {
                         target: dir.clone(),
                         force,
+                        inputs: scenario_file.clone().into_iter().collect(),
                     },
                     finish: None,
                 },
@@ -58,7 +61,7 @@ pub fn run<'py>(
                 Ok(finished) => Ok(finished.summary),
                 Err(RunError::Sim(e)) => Err(sim_error(e)),
                 Err(RunError::Stopped { source, kept }) => Err(stopped_error(source, &kept)),
-                Err(e @ RunError::Directory(_)) => Err(PyOSError::new_err(e.to_string())),
+                Err(e @ RunError::Directory(_)) => Err(directory_error(&e.to_string())),
             }
         })
     })?;

@@ -48,11 +48,12 @@ def test_run_accepts_toml_text_and_overrides():
 
 
 def test_run_refuses_a_non_empty_directory_without_force(tmp_path):
-    (tmp_path / "keep.txt").write_text("x")
+    out = tmp_path / "run"
     path = scenario("paper/fig08_single_ellipse.toml")
-    with pytest.raises(OSError, match="not empty"):
-        swarmsim.run(path, out=tmp_path, overrides={"simulation.duration": 1.0})
-    summary = swarmsim.run(path, out=tmp_path, overrides={"simulation.duration": 1.0}, force=True)
+    swarmsim.run(path, out=out, overrides={"simulation.duration": 1.0})
+    with pytest.raises(OSError, match="not empty; pass force=True to overwrite it"):
+        swarmsim.run(path, out=out, overrides={"simulation.duration": 1.0})
+    summary = swarmsim.run(path, out=out, overrides={"simulation.duration": 1.0}, force=True)
     assert summary["steps"] == 100
 
 
@@ -65,6 +66,15 @@ def test_record_dtypes_name_every_column_in_file_order(tmp_path):
     ]:
         header = (out / file).read_text().splitlines()[0].split(",")
         assert header == list(dtypes), file
+
+
+def test_force_replaces_only_a_run_directory(tmp_path):
+    (tmp_path / "keep.txt").write_text("x")
+    path = scenario("paper/fig08_single_ellipse.toml")
+    with pytest.raises(OSError, match="is not a swarmsim run directory") as refused:
+        swarmsim.run(path, out=tmp_path, overrides={"simulation.duration": 1.0}, force=True)
+    assert "--" not in str(refused.value)
+    assert (tmp_path / "keep.txt").read_text() == "x"
 
 
 def test_run_gives_the_cli_warnings_and_expectations(tmp_path, swarmsim_bin):

@@ -5,6 +5,7 @@ use std::path::{Path, PathBuf};
 use super::axis::{Axis, AxisValues, range_values};
 use super::campaign_error::CampaignError;
 use super::campaign_file::{AxisEntry, CampaignFile, DesignKind, Spacing};
+use super::design::design_points;
 use super::key_overlap::keys_overlap;
 use crate::scenario::{ScenarioError, flatten_set_table, locate_key, parse_error};
 
@@ -29,8 +30,7 @@ pub struct Campaign {
 
 /// Reads and checks the campaign at `path`.
 pub fn load_campaign(path: &Path) -> Result<Campaign, CampaignError> {
-    let source = std::fs::read_to_string(path)
-        .map_err(|e| ScenarioError::new(path, "", format!("cannot read the campaign file: {e}")))?;
+    let source = crate::scenario::read_bounded_text(path, "campaign file")?;
     parse_campaign(path, source)
 }
 
@@ -81,15 +81,31 @@ pub fn parse_campaign(path: &Path, source: String) -> Result<Campaign, CampaignE
     check_groups(&file, &axes).map_err(|(key, value, message)| error(&key, &value, &message))?;
     let set = flatten_set_table(&file.set);
     check_set(&set, &axes).map_err(|(key, value, message)| error(&key, &value, &message))?;
+    // Counted before any run is laid out, so a huge design is refused, not allocated.
+    let runs = design_points(&axes).and_then(|points| points.checked_mul(file.replicates as u64));
+    if runs.is_none_or(|runs| runs > MAX_CAMPAIGN_RUNS) {
+        let points = design_points(&axes).map_or("more than 2^64".to_string(), |p| p.to_string());
+        return Err(error(
+            "replicates",
+            &file.replicates,
+            &format!(
+                "{points} design points x {} replicates: {}",
+                file.replicates,
+                too_many_runs()
+            ),
+        )
+        .into());
+    }
     let base = path.parent().unwrap_or(Path::new("."));
     let scenario_path = base.join(&file.scenario);
-    let scenario_source = std::fs::read_to_string(&scenario_path).map_err(|e| {
-        error(
-            "scenario",
-            &format!("\"{}\"", file.scenario),
-            &format!("cannot read {}: {e}", scenario_path.display()),
-        )
-    })?;
+    let scenario_source = crate::scenario::read_bounded_text(&scenario_path, "scenario file")
+        .map_err(|e| {
+            error(
+                "scenario",
+                &format!("\"{}\"", file.scenario),
+                &format!("cannot read {}: {}", scenario_path.display(), e.message),
+            )
+        })?;
     Ok(Campaign {
         path: path.to_path_buf(),
         source,
@@ -102,6 +118,16 @@ pub fn parse_campaign(path: &Path, source: String) -> Result<Campaign, CampaignE
 }
 
 type EntryError = (String, String, String);
+
+/// Most runs a campaign may have (design points times replicates): its plan, manifest
+/// and table are held in memory.
+pub const MAX_CAMPAIGN_RUNS: u64 = 1_000_000;
+
+fn too_many_runs() -> String {
+    format!(
+        "a campaign has at most {MAX_CAMPAIGN_RUNS} runs (design points x replicates); split the design into several campaigns"
+    )
+}
 
 /// One axis entry into an [`Axis`]; errors as (key, value, message).
 fn resolve_axis(entry: &AxisEntry, design: DesignKind, at: &str) -> Result<Axis, EntryError> {
@@ -166,6 +192,9 @@ fn resolve_axis(entry: &AxisEntry, design: DesignKind, at: &str) -> Result<Axis,
         if num < 1 {
             return Err(fail("num", &num, "an axis needs at least one value"));
         }
+        if num as u64 > MAX_CAMPAIGN_RUNS {
+            return Err(fail("num", &num, &too_many_runs()));
+        }
         if spacing == Spacing::Log && !(start > 0.0 && stop > 0.0) {
             return Err(fail(
                 "start",
@@ -176,10 +205,20 @@ fn resolve_axis(entry: &AxisEntry, design: DesignKind, at: &str) -> Result<Axis,
         let values = range_values(start, stop, num as usize, spacing);
         // Integer ends give integer values (robot counts, say).
         AxisValues::Listed(if start_int && stop_int {
-            values
-                .into_iter()
-                .map(|v| toml::Value::Integer(v.round() as i64))
-                .collect()
+            let rounded: Vec<i64> = values.iter().map(|v| v.round() as i64).collect();
+            // Rounding must not make two design points the same run.
+            if let Some(pair) = rounded.windows(2).find(|pair| pair[0] == pair[1]) {
+                return Err(fail(
+                    "num",
+                    &num,
+                    &format!(
+                        "whole-number ends give whole-number values, and {num} of them from {start} to {stop} repeat {}: use at most {} values, or non-integer ends",
+                        pair[0],
+                        (stop - start).abs() as u64 + 1
+                    ),
+                ));
+            }
+            rounded.into_iter().map(toml::Value::Integer).collect()
         } else {
             values.into_iter().map(toml::Value::Float).collect()
         })
@@ -213,6 +252,9 @@ fn resolve_axis(entry: &AxisEntry, design: DesignKind, at: &str) -> Result<Axis,
                 &samples,
                 "an axis needs at least one value",
             ));
+        }
+        if samples as u64 > MAX_CAMPAIGN_RUNS {
+            return Err(fail("samples", &samples, &too_many_runs()));
         }
         if spacing == Spacing::Log && min <= 0.0 {
             return Err(fail("min", &min, "log spacing needs `min` above 0"));

@@ -30,6 +30,11 @@ pub struct ManifestRun {
     pub seed: u64,
     /// Axis values as table cells, in axis order.
     pub values: Vec<String>,
+    /// [`spec_hash`](super::spec_hash) of the run's resolved scenario text, so that
+    /// `merge` can tell a run made by an edited campaign (absent in manifests written
+    /// before it was recorded).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub spec_hash: Option<String>,
 }
 
 /// The whole manifest.
@@ -97,6 +102,7 @@ impl CampaignManifest {
                     index: r.index,
                     seed: r.seed,
                     values: plan.points[r.point].values.iter().map(value_text).collect(),
+                    spec_hash: Some(super::spec_hash(&plan.scenario_text(r))),
                 })
                 .collect(),
         }

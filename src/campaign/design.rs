@@ -40,6 +40,14 @@ pub fn expand_design(axes: &[Axis], design: DesignKind, seed: u64) -> Vec<Vec<to
         .collect()
 }
 
+/// The number of design points [`expand_design`] gives, counted without expanding them;
+/// `None` when it overflows `u64`.
+pub fn design_points(axes: &[Axis]) -> Option<u64> {
+    factors(axes).iter().try_fold(1u64, |points, factor| {
+        points.checked_mul(axes[factor[0]].len() as u64)
+    })
+}
+
 /// Groups of axes that advance together: a zip group, the sampled block, or one axis.
 fn factors(axes: &[Axis]) -> Vec<Vec<usize>> {
     let mut factors: Vec<(Option<String>, Vec<usize>)> = Vec::new();

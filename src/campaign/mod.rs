@@ -24,11 +24,11 @@ pub use campaign_error::CampaignError;
 pub use campaign_file::{
     AxisEntry, CampaignFile, CampaignOutput, DesignKind, SlurmSection, Spacing,
 };
-pub use campaign_loader::{Campaign, load_campaign, parse_campaign};
+pub use campaign_loader::{Campaign, MAX_CAMPAIGN_RUNS, load_campaign, parse_campaign};
 pub use campaign_manifest::{CampaignManifest, MANIFEST_FILE, ManifestAxis, ManifestRun};
 pub use campaign_plan::{CampaignPlan, DesignPoint, RunSpec, plan_campaign};
 pub use campaign_status::{CampaignStatus, StatusCounts, campaign_status, status_line};
-pub use design::expand_design;
+pub use design::{design_points, expand_design};
 pub use results_table::{MISSING, MergeReport, RESULTS_FILE, merge_results};
 pub use run_outcome::{COMPLETED, FAILED, OUTCOME_FILE, RunOutcome, spec_hash};
 pub use run_seed::run_seed;

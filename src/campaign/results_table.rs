@@ -8,7 +8,7 @@ use swarmsim_api::flatten_summary;
 use super::atomic_file::write_atomically;
 use super::campaign_error::CampaignError;
 use super::campaign_manifest::CampaignManifest;
-use super::run_outcome::{COMPLETED, FAILED, OUTCOME_FILE, RunOutcome};
+use super::run_outcome::{COMPLETED, FAILED, OUTCOME_FILE, RunOutcome, read_run_summary};
 use super::sweep_runner::runs_dir;
 
 /// The merged table's file name inside the campaign directory.
@@ -16,6 +16,10 @@ pub const RESULTS_FILE: &str = "results.csv";
 
 /// Status of a run with no complete directory.
 pub const MISSING: &str = "missing";
+
+/// Status of a run whose directory was made from another spec than the design's (the
+/// campaign or its base scenario was edited between shards or sweeps).
+pub const STALE: &str = "stale";
 
 /// What a merge found.
 #[derive(Debug, Clone, Default, PartialEq, Eq)]
@@ -28,15 +32,17 @@ pub struct MergeReport {
     pub failed: usize,
     /// Runs of the design with no complete directory, by id.
     pub missing: Vec<String>,
+    /// Runs whose directory was made from another spec than the design's, by id.
+    pub stale: Vec<String>,
     /// Directories that claim a run another directory also holds, or that the design
     /// does not have.
     pub duplicates: Vec<String>,
 }
 
 impl MergeReport {
-    /// Whether the table holds every run exactly once.
+    /// Whether the table holds every run exactly once, each made from the design's spec.
     pub fn is_whole(&self) -> bool {
-        self.missing.is_empty() && self.duplicates.is_empty()
+        self.missing.is_empty() && self.duplicates.is_empty() && self.stale.is_empty()
     }
 }
 
@@ -97,10 +103,27 @@ pub fn merge_results(dir: &Path) -> Result<MergeReport, CampaignError> {
             .get(&run.index)
             .and_then(|d| d.first())
             .map(|(_, o)| o);
+        // A completed run's summary; one that does not parse leaves the run unfinished.
+        let summary = outcome
+            .filter(|o| o.status != FAILED)
+            .and_then(|_| read_run_summary(&runs.join(&run.run)));
         let (status, metrics) = match outcome {
             None => {
                 report.missing.push(run.run.clone());
                 (MISSING.to_string(), BTreeMap::new())
+            }
+            Some(o) if run.spec_hash.as_ref().is_some_and(|h| *h != o.spec_hash) => {
+                report.stale.push(run.run.clone());
+                let mut m = BTreeMap::new();
+                m.insert(
+                    "error".to_string(),
+                    format!(
+                        "made from another spec (hash {}, the design's is {}): the campaign or its scenario changed since; rerun the sweep to redo it",
+                        o.spec_hash,
+                        run.spec_hash.as_deref().unwrap_or_default()
+                    ),
+                );
+                (STALE.to_string(), m)
             }
             Some(o) if o.status == FAILED => {
                 report.failed += 1;
@@ -108,8 +131,15 @@ pub fn merge_results(dir: &Path) -> Result<MergeReport, CampaignError> {
                 m.insert("error".to_string(), o.error.clone().unwrap_or_default());
                 (FAILED.to_string(), m)
             }
+            Some(o) if o.status != FAILED && summary.is_none() => {
+                report.missing.push(format!(
+                    "{} (its summary.json is missing or does not parse; the next sweep redoes it)",
+                    run.run
+                ));
+                (MISSING.to_string(), BTreeMap::new())
+            }
             Some(_) => {
-                let summary = read_summary(&runs.join(&run.run))?;
+                let summary = summary.expect("a completed run with a summary");
                 let status = summary
                     .get("status")
                     .and_then(|s| s.as_str())
@@ -155,14 +185,6 @@ pub fn merge_results(dir: &Path) -> Result<MergeReport, CampaignError> {
 fn read_outcome(dir: &Path) -> Option<RunOutcome> {
     let text = std::fs::read_to_string(dir.join(OUTCOME_FILE)).ok()?;
     serde_json::from_str(&text).ok()
-}
-
-fn read_summary(dir: &Path) -> Result<serde_json::Value, CampaignError> {
-    let path = dir.join("summary.json");
-    let text = std::fs::read_to_string(&path)
-        .map_err(|e| CampaignError::Io(format!("cannot read {}: {e}", path.display())))?;
-    serde_json::from_str(&text)
-        .map_err(|e| CampaignError::Io(format!("{}: not a summary: {e}", path.display())))
 }
 
 /// The summary's cells under the dotted keys `[expect]` uses

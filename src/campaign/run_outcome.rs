@@ -20,8 +20,7 @@ pub struct RunOutcome {
     pub error: Option<String>,
 }
 
-/// File name of the outcome inside a run directory.
-pub const OUTCOME_FILE: &str = "run.json";
+pub use crate::record::OUTCOME_FILE;
 
 /// Status of a run that finished.
 pub const COMPLETED: &str = "completed";
@@ -34,4 +33,14 @@ pub fn spec_hash(scenario_text: &str) -> String {
         "{:016x}",
         twox_hash::XxHash64::oneshot(0, scenario_text.as_bytes())
     )
+}
+
+/// The `summary.json` of run directory `dir`, if it parses as a JSON object: a run
+/// without one (cut short by a full disk, edited by hand) is unfinished, redone by the
+/// next sweep and missing from a merge.
+pub(crate) fn read_run_summary(dir: &std::path::Path) -> Option<serde_json::Value> {
+    let text = std::fs::read_to_string(dir.join("summary.json")).ok()?;
+    serde_json::from_str::<serde_json::Value>(&text)
+        .ok()
+        .filter(serde_json::Value::is_object)
 }

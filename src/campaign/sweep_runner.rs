@@ -135,7 +135,7 @@ fn is_complete(plan: &CampaignPlan, run: &RunSpec, runs: &Path) -> bool {
     };
     outcome.status == COMPLETED
         && outcome.spec_hash == spec_hash(&plan.scenario_text(run))
-        && dir.join("summary.json").is_file()
+        && super::run_outcome::read_run_summary(&dir).is_some()
 }
 
 /// Staging directories left by a killed sweep, for this shard's runs only: another
@@ -206,6 +206,8 @@ fn execute_run(
     let open = OpenDirectory::Create {
         target: dir,
         force: true,
+        // The campaign's scenario is read before any run starts, into the plan.
+        inputs: Vec::new(),
     };
     let target = OutputTarget::Directory {
         open,

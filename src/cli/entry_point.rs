@@ -8,8 +8,8 @@ use swarmsim_api::Plugin;
 
 use super::{
     Cli, Command, InterruptSignal, bench_command, check_command, convert_command, human_summary,
-    plot_command, plugins_command, replay_command, run_command, sweep_command, test_command,
-    write_stdout,
+    plot_command, plugins_command, printable, replay_command, run_command, sweep_command,
+    test_command, write_stdout,
 };
 
 /// Parses the command line and runs it with `plugins` (for example
@@ -36,7 +36,7 @@ fn run_cli(cli: Cli, plugins: Vec<Box<dyn Plugin>>) -> ExitCode {
                     && let Err(message) =
                         write_stdout(&human_summary(&outcome.summary, outcome.out.as_deref()))
                 {
-                    eprintln!("error: {message}");
+                    eprintln!("error: {}", printable(&message));
                     return ExitCode::FAILURE;
                 }
                 match outcome.interrupted {
@@ -57,7 +57,7 @@ fn run_cli(cli: Cli, plugins: Vec<Box<dyn Plugin>>) -> ExitCode {
             Ok(report) if report.all_passed() => ExitCode::SUCCESS,
             Ok(_) => ExitCode::FAILURE,
             Err(message) => {
-                eprintln!("error: {message}");
+                eprintln!("error: {}", printable(&message));
                 ExitCode::from(2)
             }
         },
@@ -82,7 +82,7 @@ fn finish(result: Result<(), String>) -> ExitCode {
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(message) => {
-            eprintln!("error: {message}");
+            eprintln!("error: {}", printable(&message));
             ExitCode::FAILURE
         }
     }

@@ -7,6 +7,7 @@ mod convert_command;
 mod entry_point;
 mod plot_command;
 mod plugins_command;
+mod printable_text;
 mod replay_command;
 mod run_command;
 mod stdout_text;
@@ -25,6 +26,7 @@ pub use convert_command::{ConvertArgs, convert_command};
 pub use entry_point::{main_named, main_with};
 pub use plot_command::{PlotArgs, plot_command};
 pub use plugins_command::plugins_command;
+pub use printable_text::printable;
 pub use replay_command::{ReplayArgs, replay_command};
 pub use run_command::{human_summary, run_command};
 pub use stdout_text::write_stdout;
@@ -123,14 +125,24 @@ pub fn seed_arg(text: &str) -> Result<u64, String> {
 
 /// Parses `--threads`: at least 1 (leaving the flag out means every core).
 pub fn threads_arg(text: &str) -> Result<usize, String> {
+    at_least_one(text, "--threads", "a thread count")
+}
+
+/// Parses `--jobs` of `swarmsim test`: at least 1, as for `sweep --jobs`.
+pub fn jobs_arg(text: &str) -> Result<usize, String> {
+    at_least_one(text, "--jobs", "a job count")
+}
+
+/// A whole number from 1 for `flag`, which left out means one per core.
+fn at_least_one(text: &str, flag: &str, what: &str) -> Result<usize, String> {
     match text.trim().parse::<usize>() {
         Ok(0) => Err(format!(
-            "must be at least 1; leave --threads out to use every core ({} here)",
+            "must be at least 1; leave {flag} out to use every core ({} here)",
             crate::sim::core_count()
         )),
         Ok(n) => Ok(n),
         Err(_) => Err(format!(
-            "`{text}` is not a thread count (a whole number, at least 1)"
+            "`{text}` is not {what} (a whole number, at least 1)"
         )),
     }
 }
@@ -144,8 +156,8 @@ pub struct TestArgs {
     /// Also write a JUnit XML report to FILE.
     #[arg(long, value_name = "FILE")]
     pub junit: Option<PathBuf>,
-    /// Scenarios run side by side, each on one thread [default: all cores].
-    #[arg(long, value_name = "N")]
+    /// Scenarios run side by side, each on one thread, at least 1 [default: all cores].
+    #[arg(long, value_name = "N", value_parser = jobs_arg)]
     pub jobs: Option<usize>,
     /// Rewrite each `[expect]` table to the measured values (in place; prints a diff).
     #[arg(long)]

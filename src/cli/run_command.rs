@@ -77,6 +77,7 @@ pub fn run_command(args: &RunArgs, plugins: &[Box<dyn Plugin>]) -> Result<Finish
         let open = OpenDirectory::Create {
             target,
             force: args.force,
+            inputs: vec![path.clone()],
         };
         let target = OutputTarget::Directory { open, finish: None };
         return run_scenario(&scenario, plugins, options, target).map_err(|e| e.to_string());
@@ -114,7 +115,7 @@ pub fn run_command(args: &RunArgs, plugins: &[Box<dyn Plugin>]) -> Result<Finish
         ));
     }
     let origin = checkpoint.origin.clone();
-    let scenario = match given {
+    let mut scenario = match given {
         Some(scenario) => scenario,
         None => parse_scenario(
             &origin.scenario_path,
@@ -135,6 +136,9 @@ pub fn run_command(args: &RunArgs, plugins: &[Box<dyn Plugin>]) -> Result<Finish
             override_text(&origin.overrides)
         ));
     }
+    // The same resolved scenario: the run keeps the text it was started from (its
+    // scenario.toml), whatever comments or layout the file has now.
+    scenario.source = origin.source.clone();
     check_scenario_expectations(&scenario, plugins).map_err(|e| e.to_string())?;
     let threads = threads_warned(args.threads.or(origin.threads));
     let force = args.force || origin.force;
@@ -155,7 +159,11 @@ pub fn run_command(args: &RunArgs, plugins: &[Box<dyn Plugin>]) -> Result<Finish
         resume_from: Some(&checkpoint),
         signals: Some(&signal),
     };
-    let open = OpenDirectory::Adopt { resumable, force };
+    let open = OpenDirectory::Adopt {
+        resumable,
+        force,
+        inputs: args.scenario.iter().cloned().collect(),
+    };
     let target = OutputTarget::Directory { open, finish: None };
     run_scenario(&scenario, plugins, options, target).map_err(|e| e.to_string())
 }

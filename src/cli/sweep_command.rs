@@ -213,13 +213,17 @@ fn merge_verdict(report: &MergeReport) -> Result<(), String> {
     for duplicate in &report.duplicates {
         println!("  duplicate: {duplicate}");
     }
+    for stale in report.stale.iter().take(20) {
+        println!("  stale (made from another spec than the design's): {stale}");
+    }
     if report.is_whole() {
         Ok(())
     } else {
         Err(format!(
-            "{} runs missing and {} duplicated in the merged table",
+            "{} runs missing, {} duplicated and {} made from another spec than the design's in the merged table",
             report.missing.len(),
-            report.duplicates.len()
+            report.duplicates.len(),
+            report.stale.len()
         ))
     }
 }

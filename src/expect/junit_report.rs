@@ -13,7 +13,28 @@ use super::scenario_test::{ScenarioTest, TestOutcome};
 pub fn junit_xml(suite: &str, tests: &[ScenarioTest]) -> String {
     let mut writer = Writer::new_with_indent(Vec::new(), b' ', 2);
     write_report(&mut writer, suite, tests).expect("writing into memory does not fail");
-    String::from_utf8(writer.into_inner()).expect("the report is UTF-8")
+    let xml = String::from_utf8(writer.into_inner()).expect("the report is UTF-8");
+    // The markup holds no such character, so whatever is found came from a name, path
+    // or message, where the escape text reads the same to a person.
+    if xml.chars().any(not_xml) {
+        xml.chars()
+            .map(|c| {
+                if not_xml(c) {
+                    c.escape_default().to_string()
+                } else {
+                    c.to_string()
+                }
+            })
+            .collect()
+    } else {
+        xml
+    }
+}
+
+/// A character XML 1.0 cannot hold, not even as a character reference: control
+/// characters other than tab, newline and carriage return, and U+FFFE, U+FFFF.
+fn not_xml(c: char) -> bool {
+    (c < '\u{20}' && !matches!(c, '\t' | '\n' | '\r')) || matches!(c, '\u{fffe}' | '\u{ffff}')
 }
 
 fn write_report(
@@ -122,4 +143,41 @@ fn write_case(writer: &mut Writer<Vec<u8>>, test: &ScenarioTest) -> io::Result<(
         }
     }
     writer.write_event(Event::End(BytesEnd::new("testcase")))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn names_paths_and_messages_with_any_characters_give_well_formed_xml() {
+        let odd = "a<b>&\"c'\u{1b}[31m\u{7}\0\u{fffe}";
+        let tests = [ScenarioTest {
+            path: format!("dir/{odd}.toml").into(),
+            name: odd.to_string(),
+            wall_time_s: 0.5,
+            outcome: TestOutcome::Error(format!("cannot read {odd}")),
+        }];
+        let xml = junit_xml(odd, &tests);
+        assert!(!xml.chars().any(not_xml), "{xml:?}");
+        let mut reader = quick_xml::Reader::from_str(&xml);
+        let mut names = Vec::new();
+        loop {
+            match reader.read_event().expect("well-formed XML") {
+                quick_xml::events::Event::Eof => break,
+                quick_xml::events::Event::Start(e) => {
+                    for a in e.attributes() {
+                        let a = a.expect("a well-formed attribute");
+                        if a.key.as_ref() == b"name" {
+                            names.push(String::from_utf8(a.value.into_owned()).expect("UTF-8"));
+                        }
+                    }
+                }
+                _ => {}
+            }
+        }
+        assert_eq!(names.len(), 3, "{xml}");
+        assert!(names[2].starts_with("a&lt;b&gt;&amp;"), "{names:?}");
+        assert!(names[2].contains("\\u{1b}[31m\\u{7}\\0"), "{names:?}");
+    }
 }

@@ -52,6 +52,9 @@ pub enum RunStatus {
     Completed,
     /// A signal stopped the run at a step boundary; `sim_time` is the time reached.
     Interrupted,
+    /// The run has not reached its duration yet (a simulation stepped from Python, asked
+    /// for its summary between steps).
+    Running,
 }
 
 /// The arena of a run, as `summary.json` records it.

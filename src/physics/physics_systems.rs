@@ -11,6 +11,7 @@ use swarmsim_api::{
 };
 
 use crate::model::NearestGaps;
+use crate::scenario::numeric_limits::{MAX_COORDINATE, readable_number};
 use swarmsim_api::for_each_robot;
 
 use super::collision_detector::CollisionDetector;
@@ -73,7 +74,8 @@ pub fn step_physics(
     events.0 = physics.step(&grid);
 }
 
-/// Copies positions and velocities back into the ECS; a non-finite state stops the run.
+/// Copies positions and velocities back into the ECS; a non-finite state, or a position
+/// beyond the coordinate bound of scenario values, stops the run.
 pub fn write_back(
     physics: Res<PhysicsWorld>,
     clock: Res<SimClock>,
@@ -83,30 +85,44 @@ pub fn write_back(
     let physics = &*physics;
     // Checked in the parallel pass; only a failed check walks the robots again for the
     // message.
-    let non_finite = AtomicBool::new(false);
+    let out_of_bounds = AtomicBool::new(false);
     for_each_robot!(robots, |(robot, mut k)| {
         let (position, velocity) = physics.robot_state(robot.id);
         k.position = position;
         k.velocity = velocity;
-        if !(position.is_finite() && velocity.is_finite()) {
-            non_finite.store(true, Ordering::Relaxed);
+        if !within_bounds(position, velocity) {
+            out_of_bounds.store(true, Ordering::Relaxed);
         }
     });
-    if !non_finite.into_inner() {
+    if !out_of_bounds.into_inner() {
         return;
     }
     if let Some((robot, k)) = robots
         .iter()
-        .find(|(_, k)| !(k.position.is_finite() && k.velocity.is_finite()))
+        .find(|(_, k)| !within_bounds(k.position, k.velocity))
     {
+        let what = if k.position.is_finite() && k.velocity.is_finite() {
+            format!(
+                "left the coordinate bound (|x| and |y| at most {} m)",
+                readable_number(MAX_COORDINATE)
+            )
+        } else {
+            "has a non-finite state".to_string()
+        };
+        let [x, y, vx, vy] =
+            [k.position.x, k.position.y, k.velocity.x, k.velocity.y].map(readable_number);
         failure.fail(format!(
-            "robot {} has a non-finite state after t = {} s (position {:?}, velocity {:?}); the run is stopped",
+            "robot {} {what} after t = {} s (position [{x}, {y}], velocity [{vx}, {vy}]); the run is stopped",
             robot.id,
             clock.time() + clock.dt,
-            k.position,
-            k.velocity
         ));
     }
+}
+
+/// A finite velocity and a position within the coordinate bound (NaN fails both).
+fn within_bounds(position: DVec2, velocity: DVec2) -> bool {
+    // Written as comparisons so that NaN fails them (`max_element` would skip a NaN).
+    position.x.abs() <= MAX_COORDINATE && position.y.abs() <= MAX_COORDINATE && velocity.is_finite()
 }
 
 /// Turns contact manifolds that reached distance <= 0 into `CollisionStarted` messages.

@@ -3,7 +3,7 @@
 
 use std::path::Path;
 
-use crate::record::{RecordFormat, RecordReadError, RecordReader, TrajectoryRow};
+use crate::record::{RecordFormat, RecordReadError, RecordReader, RecordRow, TrajectoryRow};
 
 use super::plot_error::PlotError;
 
@@ -81,17 +81,7 @@ impl TrajectoryTable {
                 |message: String| RecordReadError::new(&path, Some(location), message);
             let robot = row.robot as usize;
             // The simulator never writes NaN or infinity.
-            let values = [
-                ("t", row.t),
-                ("x", row.x),
-                ("y", row.y),
-                ("vx", row.vx),
-                ("vy", row.vy),
-                ("ux", row.ux),
-                ("uy", row.uy),
-                ("gap", row.gap.unwrap_or(0.0)),
-            ];
-            if let Some((name, value)) = values.iter().find(|(_, v)| !v.is_finite()) {
+            if let Some((name, value)) = row.first_non_finite() {
                 return Err(
                     format_error(format!("{name} is `{value}`, not a finite number")).into(),
                 );

@@ -26,4 +26,15 @@ impl EventRow {
     pub const STEM: &'static str = "events";
     /// Column names, in file order.
     pub const COLUMNS: [&'static str; 7] = ["t", "kind", "robot", "other", "x", "y", "depth"];
+
+    /// Each floating-point value by column name: the simulator writes only finite ones,
+    /// so a reader refuses any other.
+    pub fn named_floats(&self) -> [(&'static str, f64); 4] {
+        [
+            ("t", self.t),
+            ("x", self.x),
+            ("y", self.y),
+            ("depth", self.depth),
+        ]
+    }
 }

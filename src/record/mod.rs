@@ -42,7 +42,8 @@ pub use record_reader::{LocatedRow, RecordLocation, RecordReadError, RecordReade
 pub use record_sink::{RecordMetadata, RecordRow, RecordSink, RecordWriteError};
 pub use recording_plugin::{RecordingPlugin, finish_records};
 pub use run_directory::{
-    CHECKPOINT_FILE, Resumable, RunDirectory, RunDirectoryError, find_resumable, incomplete_path,
+    CHECKPOINT_FILE, OUTCOME_FILE, Resumable, RunDirectory, RunDirectoryError, find_resumable,
+    incomplete_path,
 };
 pub use trajectory_row::TrajectoryRow;
 pub use trajectory_writer::{TrajectoryWriter, record_trajectory, step_time};

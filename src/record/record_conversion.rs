@@ -7,7 +7,7 @@ use serde::Deserialize;
 
 use super::create_sink::create_sink;
 use super::event_row::EventRow;
-use super::record_reader::RecordReader;
+use super::record_reader::{RecordReadError, RecordReader};
 use super::record_sink::{RecordMetadata, RecordRow};
 use super::trajectory_row::TrajectoryRow;
 use crate::model::RecordFormat;
@@ -39,9 +39,12 @@ struct SummaryProvenance {
 /// Rewrites the trajectory and event records of `dir` in `to`; with `replace`, removes
 /// the old files once the new ones are in place, otherwise keeps both.
 ///
-/// Each new file is written under a hidden name and renamed into place before the old
-/// one is removed, so an interrupted conversion leaves the old record intact. A record
-/// found only in `to` is left alone and not listed.
+/// Nothing is moved or removed until every record is copied: each new file is written
+/// under a hidden name first, so a refusal (a value the simulator never writes, such as
+/// NaN) or an interruption leaves the old records intact. A record present in both
+/// formats (a kept earlier conversion) is converted again only when the two files hold
+/// the same rows; otherwise it is refused, naming both files, since one would replace a
+/// different other. A record found only in `to` is left alone and not listed.
 pub fn convert_run(
     dir: &Path,
     to: RecordFormat,
@@ -53,6 +56,8 @@ pub fn convert_run(
             dir.display()
         ));
     }
+    check_both_formats_agree::<TrajectoryRow>(dir)?;
+    check_both_formats_agree::<EventRow>(dir)?;
     let summary_path = dir.join("summary.json");
     let text = std::fs::read_to_string(&summary_path)
         .map_err(|e| format!("cannot read {}: {e}", summary_path.display()))?;
@@ -63,21 +68,88 @@ pub fn convert_run(
         seed: provenance.seed,
         swarmsim_version: provenance.swarmsim_version,
     };
-    let mut converted = Vec::new();
-    converted.extend(convert_record::<TrajectoryRow>(
-        dir, to, &metadata, replace,
-    )?);
-    converted.extend(convert_record::<EventRow>(dir, to, &metadata, replace)?);
-    Ok(converted)
+    let mut staged = Vec::new();
+    let copied = stage_record::<TrajectoryRow>(dir, to, &metadata).and_then(|trajectory| {
+        staged.extend(trajectory);
+        stage_record::<EventRow>(dir, to, &metadata)
+    });
+    match copied {
+        Ok(events) => staged.extend(events),
+        Err(e) => {
+            for record in &staged {
+                let _ = std::fs::remove_file(&record.staging);
+            }
+            return Err(e);
+        }
+    }
+    staged
+        .into_iter()
+        .map(|record| record.move_into_place(replace))
+        .collect()
 }
 
-fn convert_record<R: RecordRow>(
+/// When the record `R` of `dir` is present in both formats, checks that the two files
+/// hold the same rows: a conversion would otherwise replace one record with another.
+fn check_both_formats_agree<R: RecordRow>(dir: &Path) -> Result<(), String> {
+    let [csv, parquet] = RecordFormat::ALL.map(|format| format.path(dir, R::STEM));
+    if !(csv.is_file() && parquet.is_file()) {
+        return Ok(());
+    }
+    let differ = |why: String| {
+        format!(
+            "{} and {} are both present and hold different records ({why}), so converting one would replace the other: remove the one that is not the run's, then convert again",
+            csv.display(),
+            parquet.display()
+        )
+    };
+    let open =
+        |path: &Path, format| RecordReader::<R>::open(path, format).map_err(|e| e.to_string());
+    let mut a = open(&csv, RecordFormat::Csv)?;
+    let mut b = open(&parquet, RecordFormat::Parquet)?;
+    let mut row = 0u64;
+    loop {
+        match (a.next(), b.next()) {
+            (None, None) => return Ok(()),
+            (Some(Err(e)), _) | (_, Some(Err(e))) => return Err(differ(e.to_string())),
+            (Some(Ok((_, x))), Some(Ok((_, y)))) if x == y => row += 1,
+            (Some(_), Some(_)) => return Err(differ(format!("data row {} differs", row + 1))),
+            (Some(_), None) | (None, Some(_)) => {
+                return Err(differ(format!("one ends after {row} data rows")));
+            }
+        }
+    }
+}
+
+/// A record copied into a hidden file beside the one it is converted from.
+struct StagedRecord {
+    staging: PathBuf,
+    record: ConvertedRecord,
+}
+
+impl StagedRecord {
+    /// Moves the new file into place, then, with `replace`, removes the old one.
+    fn move_into_place(mut self, replace: bool) -> Result<ConvertedRecord, String> {
+        let ConvertedRecord { from, to, .. } = &self.record;
+        std::fs::rename(&self.staging, to)
+            .map_err(|e| format!("cannot move {} into place: {e}", to.display()))?;
+        if replace {
+            std::fs::remove_file(from)
+                .map_err(|e| format!("cannot remove {}: {e}", from.display()))?;
+        }
+        self.record.removed = replace;
+        Ok(self.record)
+    }
+}
+
+/// Copies the record `R` of `dir` into a hidden file in `to`; `None` when there is no
+/// such record in another format.
+fn stage_record<R: RecordRow>(
     dir: &Path,
     to: RecordFormat,
     metadata: &RecordMetadata,
-    replace: bool,
-) -> Result<Option<ConvertedRecord>, String> {
-    // Read from the other format even when a kept earlier conversion left both.
+) -> Result<Option<StagedRecord>, String> {
+    // Read from the other format even when a kept earlier conversion left both (they
+    // were checked to agree).
     let Some((from_path, from)) = RecordFormat::ALL
         .into_iter()
         .filter(|&f| f != to)
@@ -86,28 +158,22 @@ fn convert_record<R: RecordRow>(
     else {
         return Ok(None);
     };
-    let target = to.path(dir, R::STEM);
     let staging = dir.join(format!(".{}.{}.partial", R::STEM, to.extension()));
-    let copied = copy_rows::<R>(&from_path, from, &staging, to, metadata);
-    let rows = match copied {
-        Ok(rows) => rows,
+    match copy_rows::<R>(&from_path, from, &staging, to, metadata) {
+        Ok(rows) => Ok(Some(StagedRecord {
+            staging,
+            record: ConvertedRecord {
+                from: from_path,
+                removed: false,
+                to: to.path(dir, R::STEM),
+                rows,
+            },
+        })),
         Err(e) => {
             let _ = std::fs::remove_file(&staging);
-            return Err(e);
+            Err(e)
         }
-    };
-    std::fs::rename(&staging, &target)
-        .map_err(|e| format!("cannot move {} into place: {e}", target.display()))?;
-    if replace {
-        std::fs::remove_file(&from_path)
-            .map_err(|e| format!("cannot remove {}: {e}", from_path.display()))?;
     }
-    Ok(Some(ConvertedRecord {
-        from: from_path,
-        removed: replace,
-        to: target,
-        rows,
-    }))
 }
 
 fn copy_rows<R: RecordRow>(
@@ -122,7 +188,17 @@ fn copy_rows<R: RecordRow>(
     let mut chunk = Vec::with_capacity(CHUNK_ROWS);
     let mut rows = 0u64;
     for row in reader {
-        let (_, row) = row.map_err(|e| e.to_string())?;
+        let (location, row) = row.map_err(|e| e.to_string())?;
+        if let Some((column, value)) = row.first_non_finite() {
+            return Err(RecordReadError::new(
+                from_path,
+                Some(location),
+                format!(
+                    "{column} is `{value}`, not a finite number: swarmsim never writes one, so the file was changed after the run; nothing was converted"
+                ),
+            )
+            .to_string());
+        }
         chunk.push(row);
         rows += 1;
         if chunk.len() == CHUNK_ROWS {

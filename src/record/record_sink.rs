@@ -94,20 +94,43 @@ impl<T> ColumnarWhenEnabled for T {}
 /// A row type the record files hold: its file stem and columns, and (with Parquet) its
 /// typed columnar form.
 pub trait RecordRow:
-    Serialize + serde::de::DeserializeOwned + ColumnarWhenEnabled + Clone + Send + Sync + 'static
+    Serialize
+    + serde::de::DeserializeOwned
+    + ColumnarWhenEnabled
+    + Clone
+    + PartialEq
+    + Send
+    + Sync
+    + 'static
 {
     /// File stem: `<stem>.csv`, `<stem>.parquet`.
     const STEM: &'static str;
     /// Column names, in file order.
     const COLUMNS: &'static [&'static str];
+
+    /// The first floating-point value that is not finite, with its column name: the
+    /// simulator never writes one.
+    fn first_non_finite(&self) -> Option<(&'static str, f64)>;
 }
 
 impl RecordRow for super::TrajectoryRow {
     const STEM: &'static str = super::TrajectoryRow::STEM;
     const COLUMNS: &'static [&'static str] = &super::TrajectoryRow::COLUMNS;
+
+    fn first_non_finite(&self) -> Option<(&'static str, f64)> {
+        self.named_floats()
+            .into_iter()
+            .find(|(_, v)| !v.is_finite())
+    }
 }
 
 impl RecordRow for super::EventRow {
     const STEM: &'static str = super::EventRow::STEM;
     const COLUMNS: &'static [&'static str] = &super::EventRow::COLUMNS;
+
+    fn first_non_finite(&self) -> Option<(&'static str, f64)> {
+        self.named_floats()
+            .into_iter()
+            .find(|(_, v)| !v.is_finite())
+    }
 }

@@ -20,6 +20,43 @@ pub enum RunDirectoryError {
     /// The directory holds files and `--force` was not given.
     #[error("output directory {0} is not empty; pass --force to overwrite it")]
     NotEmpty(PathBuf),
+    /// `--force` was given, but the directory holds files no swarmsim run wrote.
+    #[error(
+        "output directory {0} holds files but is not a swarmsim run directory (it has no summary.json or {outcome} written by swarmsim); --force replaces only an earlier run's directory: move its files away or choose another --out",
+        outcome = OUTCOME_FILE
+    )]
+    NotARun(PathBuf),
+    /// The directory is the current directory or holds it.
+    #[error(
+        "output directory {path} is the current directory or one of its ancestors ({cwd}); a run never replaces it: choose another --out"
+    )]
+    HoldsCurrentDirectory {
+        /// The directory.
+        path: PathBuf,
+        /// The current directory, resolved.
+        cwd: PathBuf,
+    },
+    /// The directory holds a file the run reads.
+    #[error(
+        "output directory {path} holds {input}, which this run reads; a run never replaces its own input: choose another --out"
+    )]
+    HoldsInput {
+        /// The directory.
+        path: PathBuf,
+        /// The input file inside it.
+        input: PathBuf,
+    },
+    /// The directory's name leaves no room for the files kept beside it.
+    #[error(
+        "output directory {path}: its name is {bytes} bytes, and a run keeps files beside it with longer names (.NAME.partial-PID, NAME.interrupted), so names are limited to {limit} bytes; choose a shorter --out or scenario `name`",
+        limit = MAX_TARGET_NAME_BYTES
+    )]
+    NameTooLong {
+        /// The directory.
+        path: PathBuf,
+        /// Length of its name in bytes.
+        bytes: usize,
+    },
     /// The path names no directory a run could be moved to (`/`, `.`, `..`).
     #[error(
         "output directory {0} cannot be replaced by a run: name a directory to create (or to replace with --force), such as {1}"
@@ -91,6 +128,11 @@ pub enum RunDirectoryError {
         "{0} holds no checkpoint.bin: the run did not set [output] checkpoint_every and was not interrupted by SIGINT or SIGTERM, or it was killed before its first checkpoint"
     )]
     NoCheckpoint(PathBuf),
+    /// A run directory to resume writes Parquet records, which checkpoints cannot continue.
+    #[error(
+        "{0} holds Parquet records, and Parquet runs cannot be resumed: a Parquet file is written once, footer last, so such a run writes no checkpoint; start it again (with CSV records, `output.format = \"csv\"`, it can be resumed)"
+    )]
+    Parquet(PathBuf),
     /// More than one run could be resumed.
     #[error("more than one run to resume for {path}: {}; name the one to continue", .candidates.iter().map(|c| c.display().to_string()).collect::<Vec<_>>().join(", "))]
     SeveralToResume {
@@ -108,6 +150,14 @@ pub enum RunDirectoryError {
         source: std::io::Error,
     },
 }
+
+/// File name of a campaign run's outcome inside its run directory; its presence, like a
+/// summary's, marks a directory a run wrote.
+pub const OUTCOME_FILE: &str = "run.json";
+
+/// Longest name of a run directory (bytes): file systems allow 255, and the longest
+/// name kept beside it, `.NAME.replaced-PID`, adds 20.
+pub const MAX_TARGET_NAME_BYTES: usize = 235;
 
 /// A staging directory beside the requested one; dropped without [`Self::commit`] or
 /// [`Self::commit_interrupted`], it is deleted (or, adopted from a run to resume, given
@@ -129,7 +179,17 @@ impl RunDirectory {
     /// Prepares to write into `target`: checks that the target can be created or replaced,
     /// takes the lock on it, and removes staging directories of dead earlier runs.
     pub fn create(target: &Path, force: bool) -> Result<Self, RunDirectoryError> {
-        let prepared = Prepared::new(target, force)?;
+        Self::create_reading(target, force, &[])
+    }
+
+    /// [`Self::create`] for a run that reads `inputs` (its scenario file): a target
+    /// holding one of them is refused, even with `force`.
+    pub fn create_reading(
+        target: &Path,
+        force: bool,
+        inputs: &[&Path],
+    ) -> Result<Self, RunDirectoryError> {
+        let prepared = Prepared::new(target, force, inputs)?;
         let notes = remove_stale_staging(&prepared.parent, &prepared.name, None);
         let staging = sibling(target, "partial");
         let parent_unwritable = |source| prepared.parent_unwritable(source);
@@ -146,10 +206,15 @@ impl RunDirectory {
     /// Prepares to continue the run in `source` (found by [`find_resumable`]) into its
     /// target: the same checks and lock as [`Self::create`], then `source` itself
     /// becomes the staging directory, its files kept. Dropped without a commit (the
-    /// resumed run failed), it goes back to where it was, still resumable.
-    pub fn adopt(resumable: &Resumable, force: bool) -> Result<Self, RunDirectoryError> {
+    /// resumed run failed), it goes back to where it was, still resumable. A target
+    /// holding one of `inputs` is refused.
+    pub fn adopt(
+        resumable: &Resumable,
+        force: bool,
+        inputs: &[&Path],
+    ) -> Result<Self, RunDirectoryError> {
         let target = &resumable.target;
-        let prepared = Prepared::new(target, force)?;
+        let prepared = Prepared::new(target, force, inputs)?;
         let notes = remove_stale_staging(&prepared.parent, &prepared.name, Some(&resumable.dir));
         let staging = sibling(target, "partial");
         let parent_unwritable = |source| prepared.parent_unwritable(source);
@@ -200,7 +265,7 @@ impl RunDirectory {
             path: self.target.clone(),
             source,
         };
-        if self.target.exists() && !self.force && !is_empty(&self.target).unwrap_or(false) {
+        if self.target.exists() && !replaceable(&self.target, self.force) {
             let name = self
                 .target
                 .file_name()
@@ -283,12 +348,23 @@ struct Prepared {
 }
 
 impl Prepared {
-    /// Checks that `target` can be created or replaced and takes the lock on it.
-    fn new(target: &Path, force: bool) -> Result<Self, RunDirectoryError> {
+    /// Checks that `target` can be created or replaced (with `force`, only if it is a
+    /// run's directory holding neither the current directory nor one of `inputs`) and
+    /// takes the lock on it.
+    fn new(target: &Path, force: bool, inputs: &[&Path]) -> Result<Self, RunDirectoryError> {
         let name = target
             .file_name()
             .map(|n| n.to_string_lossy().into_owned())
             .ok_or_else(|| RunDirectoryError::NoName(target.to_path_buf(), target.join("run")))?;
+        // Before the lock file, which has a longer name, is made.
+        if name.len() > MAX_TARGET_NAME_BYTES {
+            return Err(RunDirectoryError::NameTooLong {
+                path: target.to_path_buf(),
+                bytes: name.len(),
+            });
+        }
+        // Before anything (the lock file) is made beside the target.
+        refuse_to_replace(target, inputs)?;
         let parent = parent_of(target);
         if let Some(ancestor) = parent.ancestors().find(|a| a.exists())
             && !ancestor.is_dir()
@@ -317,8 +393,13 @@ impl Prepared {
                     "it exists and is not a directory",
                 )));
             }
-            if !is_empty(target).map_err(unwritable)? && !force {
-                return Err(RunDirectoryError::NotEmpty(target.to_path_buf()));
+            if !is_empty(target).map_err(unwritable)? {
+                if !force {
+                    return Err(RunDirectoryError::NotEmpty(target.to_path_buf()));
+                }
+                if !is_run_directory(target) {
+                    return Err(RunDirectoryError::NotARun(target.to_path_buf()));
+                }
             }
         }
         Ok(Self {
@@ -385,7 +466,7 @@ pub fn find_resumable(run_dir: &Path) -> Result<Resumable, RunDirectoryError> {
         if has_checkpoint(run_dir) {
             Ok(found)
         } else if run_dir.is_dir() {
-            Err(RunDirectoryError::NoCheckpoint(run_dir.to_path_buf()))
+            Err(no_checkpoint(run_dir))
         } else {
             Err(RunDirectoryError::NothingToResume {
                 path: run_dir.to_path_buf(),
@@ -437,7 +518,7 @@ pub fn find_resumable(run_dir: &Path) -> Result<Resumable, RunDirectoryError> {
                 .chain(std::iter::once(interrupted).filter(|d| d.is_dir()))
                 .next();
             if let Some(dir) = without {
-                Err(RunDirectoryError::NoCheckpoint(dir))
+                Err(no_checkpoint(&dir))
             } else if is_completed(run_dir) {
                 Err(RunDirectoryError::Completed(run_dir.to_path_buf()))
             } else {
@@ -456,12 +537,75 @@ pub fn find_resumable(run_dir: &Path) -> Result<Resumable, RunDirectoryError> {
     }
 }
 
+/// Why `dir`, a run to resume, cannot be: it has no checkpoint, or writes Parquet.
+fn no_checkpoint(dir: &Path) -> RunDirectoryError {
+    let parquet = super::RecordFormat::Parquet;
+    if parquet.path(dir, super::EventRow::STEM).is_file()
+        || parquet.path(dir, super::TrajectoryRow::STEM).is_file()
+    {
+        RunDirectoryError::Parquet(dir.to_path_buf())
+    } else {
+        RunDirectoryError::NoCheckpoint(dir.to_path_buf())
+    }
+}
+
 /// Whether `dir` holds a finished run.
 fn is_completed(dir: &Path) -> bool {
     std::fs::read_to_string(dir.join("summary.json"))
         .ok()
         .and_then(|text| serde_json::from_str::<serde_json::Value>(&text).ok())
         .is_some_and(|summary| summary["status"] == "completed")
+}
+
+/// Whether `dir` was written by a swarmsim run: its `summary.json` names the swarmsim
+/// version that wrote it, or it holds the outcome file of a campaign run.
+fn is_run_directory(dir: &Path) -> bool {
+    let json_with = |name: &str, key: &str| {
+        let path = dir.join(name);
+        // A summary is a few KiB; anything far larger is not one.
+        std::fs::metadata(&path)
+            .is_ok_and(|m| {
+                m.is_file() && m.len() <= crate::scenario::numeric_limits::MAX_SCENARIO_BYTES
+            })
+            .then(|| std::fs::read_to_string(&path).ok())
+            .flatten()
+            .and_then(|text| serde_json::from_str::<serde_json::Value>(&text).ok())
+            .is_some_and(|value| value.get(key).is_some())
+    };
+    json_with("summary.json", "swarmsim_version") || json_with(OUTCOME_FILE, "spec_hash")
+}
+
+/// Whether an existing `target` may be replaced at the move: empty, or, with `force`, a
+/// run's directory.
+fn replaceable(target: &Path, force: bool) -> bool {
+    is_empty(target).unwrap_or(false) || (force && is_run_directory(target))
+}
+
+/// Refuses an existing `target` that is (or holds) the current directory or holds one of
+/// `inputs`, however the paths are written: both sides are resolved (`..`, symlinks).
+fn refuse_to_replace(target: &Path, inputs: &[&Path]) -> Result<(), RunDirectoryError> {
+    let Ok(resolved) = target.canonicalize() else {
+        return Ok(());
+    };
+    if let Ok(cwd) = std::env::current_dir().and_then(|d| d.canonicalize())
+        && cwd.starts_with(&resolved)
+    {
+        return Err(RunDirectoryError::HoldsCurrentDirectory {
+            path: target.to_path_buf(),
+            cwd,
+        });
+    }
+    for input in inputs {
+        if let Ok(file) = input.canonicalize()
+            && file.starts_with(&resolved)
+        {
+            return Err(RunDirectoryError::HoldsInput {
+                path: target.to_path_buf(),
+                input: input.to_path_buf(),
+            });
+        }
+    }
+    Ok(())
 }
 
 /// The directory holding `target`; `.` for a bare name.

@@ -63,6 +63,21 @@ impl TrajectoryRow {
         "t", "robot", "x", "y", "vx", "vy", "ux", "uy", "gap", "obstacle",
     ];
 
+    /// Each floating-point value by column name (an absent gap as 0): the simulator
+    /// writes only finite ones, so a reader refuses any other.
+    pub fn named_floats(&self) -> [(&'static str, f64); 8] {
+        [
+            ("t", self.t),
+            ("x", self.x),
+            ("y", self.y),
+            ("vx", self.vx),
+            ("vy", self.vy),
+            ("ux", self.ux),
+            ("uy", self.uy),
+            ("gap", self.gap.unwrap_or(0.0)),
+        ]
+    }
+
     /// What in the row is not a finite number (`"state"`, `"force"` or `"gap"`), if
     /// anything is.
     pub fn non_finite(&self) -> Option<&'static str> {

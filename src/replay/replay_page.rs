@@ -20,8 +20,7 @@ pub fn replay_page(data: &ReplayData) -> String {
     let meta = serde_json::to_string(&data.meta).expect("the replay description serialises");
     let values = [
         escape_html(&data.meta.scenario),
-        // JSON inside <script>: "</" could close the element early; "<\/" means the same.
-        meta.replace("</", "<\\/"),
+        script_safe_json(&meta),
         base64_encode(&data.positions),
         base64_encode(&data.speed_errors),
     ];
@@ -41,6 +40,18 @@ pub fn replay_page(data: &ReplayData) -> String {
     page
 }
 
+/// JSON to embed in a `<script>` element: every `<` (which only a string can hold) as
+/// `\u003c`, which JSON reads the same, so no run-file content can close the element
+/// (`</script>`) or change how it is parsed (`<!--`); `>` and `&` likewise, and the line
+/// separators older JavaScript engines refuse in strings.
+fn script_safe_json(json: &str) -> String {
+    json.replace('<', "\\u003c")
+        .replace('>', "\\u003e")
+        .replace('&', "\\u0026")
+        .replace('\u{2028}', "\\u2028")
+        .replace('\u{2029}', "\\u2029")
+}
+
 fn escape_html(text: &str) -> String {
     text.replace('&', "&amp;")
         .replace('<', "&lt;")
@@ -51,6 +62,18 @@ fn escape_html(text: &str) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn embedded_json_cannot_end_or_change_its_script() {
+        let name = "</script><!--<script>alert(1)</SCRIPT>&\u{2028}";
+        let json = serde_json::to_string(&serde_json::json!({ "scenario": name })).unwrap();
+        let safe = script_safe_json(&json);
+        for needle in ["<", ">", "&", "\u{2028}"] {
+            assert!(!safe.contains(needle), "{needle:?} in {safe}");
+        }
+        let back: serde_json::Value = serde_json::from_str(&safe).unwrap();
+        assert_eq!(back["scenario"], name, "the JSON means the same");
+    }
 
     #[test]
     fn viewer_has_each_placeholder_once_and_no_network_reference() {

@@ -18,6 +18,9 @@ pub enum OpenDirectory {
         target: PathBuf,
         /// Replace a non-empty target.
         force: bool,
+        /// The files the run reads (its scenario): a target holding one is refused,
+        /// even with `force`.
+        inputs: Vec<PathBuf>,
     },
     /// A run being resumed, from the directory holding its checkpoint.
     Adopt {
@@ -25,6 +28,8 @@ pub enum OpenDirectory {
         resumable: Resumable,
         /// Replace a non-empty target.
         force: bool,
+        /// The files the run reads, refused as for [`OpenDirectory::Create`].
+        inputs: Vec<PathBuf>,
     },
 }
 

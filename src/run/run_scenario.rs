@@ -1,7 +1,7 @@
 //! The one way a scenario is run to its end, whoever asks for it.
 
 use std::panic::{AssertUnwindSafe, catch_unwind};
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use indicatif::{ProgressBar, ProgressStyle};
 use swarmsim_api::Plugin;
@@ -146,10 +146,23 @@ pub fn run_scenario(
 /// Takes the lock on the target and makes the staging directory.
 fn open_directory(open: OpenDirectory) -> Result<RunDirectory, RunError> {
     match open {
-        OpenDirectory::Create { target, force } => RunDirectory::create(&target, force),
-        OpenDirectory::Adopt { resumable, force } => RunDirectory::adopt(&resumable, force),
+        OpenDirectory::Create {
+            target,
+            force,
+            inputs,
+        } => RunDirectory::create_reading(&target, force, &paths(&inputs)),
+        OpenDirectory::Adopt {
+            resumable,
+            force,
+            inputs,
+        } => RunDirectory::adopt(&resumable, force, &paths(&inputs)),
     }
     .map_err(|e| RunError::Directory(e.to_string()))
+}
+
+/// The borrowed form [`RunDirectory`] checks.
+fn paths(inputs: &[PathBuf]) -> Vec<&Path> {
+    inputs.iter().map(PathBuf::as_path).collect()
 }
 
 /// Runs the remaining steps, with a progress bar when asked for, stopping at a step

@@ -130,6 +130,31 @@ impl Reader<'_> {
         ScenarioError::new(self.path, key, message).at(location)
     }
 
+    /// A level of dotted keys holding a value under a name one typo from a condition key
+    /// (`{ mni = 0.1 }`) is a misspelt condition, not a summary key.
+    fn refuse_misspelt_condition(
+        &self,
+        table: &dyn TableLike,
+        label: &str,
+    ) -> Result<(), ScenarioError> {
+        for (name, item) in table.iter() {
+            let Some(meant) = CONDITION_KEYS.iter().find(|c| one_typo_apart(name, c)) else {
+                continue;
+            };
+            if item.is_value() && !item.is_inline_table() {
+                return Err(self.key_error(
+                    &format!("{label}.{name}"),
+                    table.key(name).and_then(|k| k.span()),
+                    &format!(
+                        "not a condition key: did you mean `{meant}`? A condition takes {}",
+                        CONDITION_KEYS.join(", ")
+                    ),
+                ));
+            }
+        }
+        Ok(())
+    }
+
     fn walk(
         &self,
         table: &dyn TableLike,
@@ -155,8 +180,14 @@ impl Reader<'_> {
                 Item::Table(t) if is_condition_table(t) => {
                     out.push(self.condition(&key, t, location)?);
                 }
-                Item::Value(Value::InlineTable(t)) => self.walk(t, &key, out)?,
-                Item::Table(t) => self.walk(t, &key, out)?,
+                Item::Value(Value::InlineTable(t)) => {
+                    self.refuse_misspelt_condition(t, &label)?;
+                    self.walk(t, &key, out)?
+                }
+                Item::Table(t) => {
+                    self.refuse_misspelt_condition(t, &label)?;
+                    self.walk(t, &key, out)?
+                }
                 Item::Value(v) => {
                     let exact = self.exact(&label, v)?;
                     out.push(Expectation {
@@ -281,5 +312,50 @@ impl Reader<'_> {
             condition,
             location,
         })
+    }
+}
+
+/// Whether `a` and `b` differ by one typo: one letter changed, added or dropped, or two
+/// neighbours swapped (`mni`, `mn`, `mxa`), but are not equal.
+fn one_typo_apart(a: &str, b: &str) -> bool {
+    let (a, b): (Vec<char>, Vec<char>) = (a.chars().collect(), b.chars().collect());
+    if a == b {
+        return false;
+    }
+    let prefix = a.iter().zip(&b).take_while(|(x, y)| x == y).count();
+    let (ra, rb) = (&a[prefix..], &b[prefix..]);
+    match ra.len() as i64 - rb.len() as i64 {
+        0 => {
+            ra[1..] == rb[1..]
+                || (ra.len() >= 2 && ra[0] == rb[1] && ra[1] == rb[0] && ra[2..] == rb[2..])
+        }
+        1 => ra[1..] == *rb,
+        -1 => *ra == rb[1..],
+        _ => false,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::one_typo_apart;
+
+    #[test]
+    fn one_typo_apart_finds_misspelt_condition_keys() {
+        for (typo, key) in [
+            ("mni", "min"),
+            ("mn", "min"),
+            ("mxa", "max"),
+            ("rell", "rel"),
+        ] {
+            assert!(one_typo_apart(typo, key), "{typo} / {key}");
+        }
+        for (other, key) in [
+            ("min", "min"),
+            ("count", "min"),
+            ("mean", "max"),
+            ("nim", "min"),
+        ] {
+            assert!(!one_typo_apart(other, key), "{other} / {key}");
+        }
     }
 }

@@ -2,6 +2,7 @@
 
 mod arena_record;
 mod bench_scenario;
+mod bounded_text;
 mod expect_table;
 mod fixed_overrides;
 mod key_locator;
@@ -12,10 +13,12 @@ mod obstacle_field;
 mod pair_field;
 mod scenario_error;
 mod schema;
+mod secret_value;
 mod spawn;
 mod validated_scenario;
 
 pub use bench_scenario::{BenchDensity, BenchScenarioParams};
+pub use bounded_text::read_bounded_text;
 pub use expect_table::{
     CONDITION_KEYS, check_expectation_keys, check_scenario_expectations, expectations_for,
     is_condition_table, read_expect_table,

@@ -17,6 +17,13 @@ pub const MAX_LATENCY_STEPS: usize = 10_000;
 /// Largest allowed speed (m/s): `v_des`, initial velocities, speed limits.
 pub const MAX_SPEED: f64 = 1e6;
 
+/// Largest allowed force (N): force noise, forces set from Python.
+pub const MAX_FORCE: f64 = 1e9;
+
+/// Largest allowed dimensionless standard deviation: `range_sigma_rel` and
+/// `force_factor_sigma` (10 is an error ten times the value itself).
+pub const MAX_RELATIVE_SIGMA: f64 = 10.0;
+
 /// Largest scenario file read (bytes): 16 MiB.
 pub const MAX_SCENARIO_BYTES: u64 = 16 << 20;
 
@@ -89,6 +96,17 @@ pub fn packing_bound(area: f64, perimeter: f64, spacing: f64) -> f64 {
     grown / (spacing * spacing * 3f64.sqrt() / 2.0)
 }
 
+/// `x` as a message shows it: plain for everyday magnitudes (`0.5`, `180`), in scientific
+/// notation when huge or tiny (`1e300`, `2.5e-12`), never as hundreds of digits.
+pub fn readable_number(x: f64) -> String {
+    let magnitude = x.abs();
+    if x == 0.0 || !x.is_finite() || (1e-4..1e5).contains(&magnitude) {
+        format!("{x}")
+    } else {
+        format!("{x:e}")
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -113,5 +131,18 @@ mod tests {
     fn human_bytes_picks_the_unit() {
         assert_eq!(human_bytes(2560), "2.5 KiB");
         assert_eq!(human_bytes(3 << 30), "3.0 GiB");
+    }
+
+    #[test]
+    fn readable_number_never_prints_hundreds_of_digits() {
+        assert_eq!(readable_number(180.0), "180");
+        assert_eq!(readable_number(0.05), "0.05");
+        assert_eq!(readable_number(1e300), "1e300");
+        assert_eq!(readable_number(-5e301), "-5e301");
+        assert_eq!(readable_number(1e-300), "1e-300");
+        assert_eq!(readable_number(1e9), "1e9");
+        assert_eq!(readable_number(1e6), "1e6");
+        assert_eq!(readable_number(12345.5), "12345.5");
+        assert_eq!(readable_number(0.0), "0");
     }
 }

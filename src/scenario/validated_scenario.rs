@@ -168,13 +168,16 @@ impl Scenario {
             .map(|s| ((s / self.dt).round() as u64).max(1))
     }
 
-    /// A hash of everything the run is built from: the file's text, the overrides, and
-    /// every resolved value (generated robots and obstacles included), but not the path
-    /// it was read from. A checkpoint records it, so that a run is resumed only with the
-    /// scenario it was written for.
+    /// A hash of every resolved value the run is built from (generated robots and
+    /// obstacles included), but not of the path it was read from, the file's text or
+    /// which values came from `--duration` / `--seed`: a file differing only in comments
+    /// or layout, or an override equal to the file's value, hashes the same. A checkpoint
+    /// records it, so that a run is resumed only with the scenario it was written for.
     pub fn resolved_hash(&self) -> u64 {
         let mut resolved = self.clone();
         resolved.path = std::path::PathBuf::new();
+        resolved.source = String::new();
+        resolved.overrides = super::ScenarioOverrides::default();
         twox_hash::XxHash64::oneshot(0, format!("{resolved:?}").as_bytes())
     }
 

@@ -1,9 +1,11 @@
 //! `checkpoint.bin`: the whole state of a run at a step boundary, and how the run it
 //! came from was started, so that `swarmsim run --resume` can continue it.
 //!
-//! The file is `SWSMCKPT`, the format version (u32, little-endian), then the
-//! [`Checkpoint`] in postcard. It is written to a temporary file, synced and renamed over
-//! the previous one, so a run killed while writing leaves the previous checkpoint whole.
+//! The file is `SWSMCKPT`, the format version (u32, little-endian), the XxHash64 of the
+//! rest of the file (u64, little-endian), then the [`Checkpoint`] in postcard: a file
+//! damaged anywhere after its header is refused instead of resuming a different run. It
+//! is written to a temporary file, synced and renamed over the previous one, so a run
+//! killed while writing leaves the previous checkpoint whole.
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -22,7 +24,15 @@ pub const CHECKPOINT_TEMPORARY: &str = ".checkpoint.bin.tmp";
 const MAGIC: &[u8; 8] = b"SWSMCKPT";
 
 /// The layout of [`Checkpoint`]; a file of another version is refused.
-pub const CHECKPOINT_FORMAT: u32 = 1;
+pub const CHECKPOINT_FORMAT: u32 = 2;
+
+/// Signature, format version and checksum.
+const HEADER_BYTES: usize = MAGIC.len() + 4 + 8;
+
+/// The checksum of a checkpoint's contents.
+fn checksum(contents: &[u8]) -> u64 {
+    twox_hash::XxHash64::oneshot(0, contents)
+}
 
 /// How the run was started: what `--resume` needs to start it again the same way.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -86,7 +96,9 @@ impl Checkpoint {
     pub fn to_bytes(&self) -> Result<Vec<u8>, String> {
         let mut bytes = MAGIC.to_vec();
         bytes.extend_from_slice(&CHECKPOINT_FORMAT.to_le_bytes());
-        bytes.extend(swarmsim_api::snapshot::encode(self)?);
+        let contents = swarmsim_api::snapshot::encode(self)?;
+        bytes.extend_from_slice(&checksum(&contents).to_le_bytes());
+        bytes.extend(contents);
         Ok(bytes)
     }
 
@@ -116,18 +128,33 @@ impl Checkpoint {
             path: path.clone(),
             reason,
         };
-        let header = MAGIC.len() + 4;
-        if bytes.len() < header || &bytes[..MAGIC.len()] != MAGIC {
+        let version_end = MAGIC.len() + 4;
+        if bytes.len() < version_end || &bytes[..MAGIC.len()] != MAGIC {
             return Err(invalid(
                 "it does not start with the checkpoint signature".into(),
             ));
         }
-        let format = u32::from_le_bytes(bytes[MAGIC.len()..header].try_into().expect("4 bytes"));
+        let format =
+            u32::from_le_bytes(bytes[MAGIC.len()..version_end].try_into().expect("4 bytes"));
         if format != CHECKPOINT_FORMAT {
             return Err(invalid(format!(
                 "it has format version {format}; this swarmsim reads version {CHECKPOINT_FORMAT}"
             )));
         }
-        swarmsim_api::snapshot::decode(&bytes[header..]).map_err(invalid)
+        if bytes.len() < HEADER_BYTES {
+            return Err(invalid("it ends inside its header".into()));
+        }
+        let stored = u64::from_le_bytes(
+            bytes[version_end..HEADER_BYTES]
+                .try_into()
+                .expect("8 bytes"),
+        );
+        let contents = &bytes[HEADER_BYTES..];
+        if checksum(contents) != stored {
+            return Err(invalid(
+                "its contents do not match their checksum: the file is damaged (cut short or changed after it was written); start the run again".into(),
+            ));
+        }
+        swarmsim_api::snapshot::decode(contents).map_err(invalid)
     }
 }

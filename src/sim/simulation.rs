@@ -408,9 +408,14 @@ impl Simulation {
         let clock = *self.world.resource::<SimClock>();
         let steps = clock.step.min(self.steps);
         let threads = bevy_tasks::ComputeTaskPool::try_get().map_or(1, |p| p.thread_num().max(1));
+        let status = if clock.step < self.steps {
+            RunStatus::Running
+        } else {
+            RunStatus::Completed
+        };
         RunSummary {
             scenario: self.scenario_name.clone(),
-            status: RunStatus::Completed,
+            status,
             interrupted_by: None,
             warnings: Vec::new(),
             robots,

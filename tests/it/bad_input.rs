@@ -694,7 +694,9 @@ fn output_dir_under_proc() {
 #[test]
 fn non_empty_output_dir_needs_force() {
     let case = Case::new(BASE);
-    fs::create_dir(&case.out).expect("create");
+    // An earlier run, which --force may replace (a directory no run wrote it may not).
+    let (ok, _, stderr) = case.run(&[]);
+    assert!(ok, "{stderr}");
     fs::write(case.out.join("notes.txt"), "an earlier result").expect("write");
     let before = snapshot(&case.out);
 

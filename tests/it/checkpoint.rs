@@ -16,13 +16,13 @@ use tempfile::TempDir;
 use crate::common::scenario_path;
 
 /// The test hook of `swarmsim run`: kill the process right after the k-th checkpoint.
-const KILL_AFTER: &str = "SWARMSIM_TEST_KILL_AFTER_CHECKPOINT";
+pub(crate) const KILL_AFTER: &str = "SWARMSIM_TEST_KILL_AFTER_CHECKPOINT";
 
 /// Output files compared byte for byte when the run writes them.
 const COMPARED: [&str; 4] = ["trajectory.csv", "events.csv", "metrics.csv", "payload.csv"];
 
 /// Runs `swarmsim` with `args` in `dir`, with the environment `env` added.
-fn swarmsim_in(dir: &Path, args: &[&str], env: &[(&str, &str)]) -> Output {
+pub(crate) fn swarmsim_in(dir: &Path, args: &[&str], env: &[(&str, &str)]) -> Output {
     let mut command = Command::new(env!("CARGO_BIN_EXE_swarmsim"));
     command.args(args).current_dir(dir);
     for (k, v) in env {
@@ -31,7 +31,7 @@ fn swarmsim_in(dir: &Path, args: &[&str], env: &[(&str, &str)]) -> Output {
     command.output().expect("the swarmsim binary runs")
 }
 
-fn stderr(out: &Output) -> String {
+pub(crate) fn stderr(out: &Output) -> String {
     String::from_utf8_lossy(&out.stderr).into_owned()
 }
 
@@ -62,7 +62,7 @@ fn summary_without_wall_time(dir: &Path) -> String {
 }
 
 /// Asserts that the run directories `a` and `b` hold the same results.
-fn assert_same_results(a: &Path, b: &Path, case: &str) {
+pub(crate) fn assert_same_results(a: &Path, b: &Path, case: &str) {
     for file in COMPARED {
         let (x, y) = (a.join(file), b.join(file));
         assert_eq!(
@@ -94,7 +94,7 @@ fn assert_same_results(a: &Path, b: &Path, case: &str) {
 }
 
 /// The staging directories `.<name>.partial-<pid>` beside `target`.
-fn staging_dirs(target: &Path) -> Vec<PathBuf> {
+pub(crate) fn staging_dirs(target: &Path) -> Vec<PathBuf> {
     let name = target.file_name().unwrap().to_string_lossy().into_owned();
     let prefix = format!(".{name}.partial-");
     fs::read_dir(target.parent().unwrap())
@@ -354,12 +354,12 @@ fn interrupted_run_resumes_byte_identical() {
 }
 
 /// A one-robot scenario that makes checkpoints every 0.1 s over 1 s, in a fresh directory.
-struct Small {
+pub(crate) struct Small {
     dir: TempDir,
 }
 
 impl Small {
-    const TEXT: &str = r#"name = "small"
+    pub(crate) const TEXT: &str = r#"name = "small"
 
 [simulation]
 dt = 0.01
@@ -386,22 +386,22 @@ radius = 1.0
 checkpoint_every = 0.1
 "#;
 
-    fn new() -> Self {
+    pub(crate) fn new() -> Self {
         let dir = TempDir::new().unwrap();
         fs::write(dir.path().join("s.toml"), Self::TEXT).unwrap();
         Self { dir }
     }
 
-    fn path(&self) -> &Path {
+    pub(crate) fn path(&self) -> &Path {
         self.dir.path()
     }
 
-    fn run(&self, args: &[&str]) -> Output {
+    pub(crate) fn run(&self, args: &[&str]) -> Output {
         swarmsim_in(self.path(), args, &[])
     }
 
     /// Runs into `out` and kills the run after its 3rd checkpoint.
-    fn killed(&self, out: &str) {
+    pub(crate) fn killed(&self, out: &str) {
         let run = swarmsim_in(
             self.path(),
             &["run", "s.toml", "--out", out, "--quiet"],
@@ -412,7 +412,7 @@ checkpoint_every = 0.1
 }
 
 /// Exit 1 and a message containing every one of `parts`.
-fn assert_error(out: &Output, parts: &[&str]) {
+pub(crate) fn assert_error(out: &Output, parts: &[&str]) {
     assert_eq!(out.status.code(), Some(1), "{}", stderr(out));
     let text = stderr(out);
     for part in parts {

@@ -4,7 +4,7 @@
 
 use crate::common::swarmsim;
 
-const BASE: &str = r#"name = "noise-bad-input"
+pub(crate) const BASE: &str = r#"name = "noise-bad-input"
 
 [simulation]
 dt = 0.01
@@ -39,19 +39,19 @@ center = [0.0, 0.0]
 radius = 1.0
 "#;
 
-struct Case {
-    sensor: &'static str,
-    noise: &'static str,
-    spawn: &'static str,
-    key: &'static str,
-    value: &'static str,
+pub(crate) struct Case {
+    pub(crate) sensor: &'static str,
+    pub(crate) noise: &'static str,
+    pub(crate) spawn: &'static str,
+    pub(crate) key: &'static str,
+    pub(crate) value: &'static str,
     /// The line the position points into, and the text the column points at.
-    at_line: &'static str,
-    at: &'static str,
-    says: &'static str,
+    pub(crate) at_line: &'static str,
+    pub(crate) at: &'static str,
+    pub(crate) says: &'static str,
 }
 
-fn check(case: &Case) {
+pub(crate) fn check(case: &Case) {
     let text = BASE
         .replace("#SENSOR", case.sensor)
         .replace("#NOISE", case.noise)

@@ -795,11 +795,11 @@ fn a_negative_seed_says_seeds_are_non_negative() {
 }
 
 #[test]
-fn a_scenario_file_without_end_is_capped() {
+fn a_device_as_scenario_file_is_refused() {
     let (code, _, stderr) = swarmsim_status(&["check", "/dev/zero"]);
     assert_eq!(code, Some(1));
     assert!(
-        stderr.contains("/dev/zero: the scenario file is larger than 16.0 MiB"),
+        stderr.contains("/dev/zero: the scenario file is a device, not a regular file"),
         "{stderr}"
     );
 }

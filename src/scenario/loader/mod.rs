@@ -28,7 +28,6 @@ use std::path::Path;
 pub(crate) use parse_error::parse_error;
 
 use super::expect_table::read_expect_table;
-use super::numeric_limits::{MAX_SCENARIO_BYTES, human_bytes};
 use super::scenario_error::ScenarioError;
 use super::schema::ScenarioFile;
 use super::validated_scenario::Scenario;
@@ -45,54 +44,18 @@ pub struct ScenarioOverrides {
 
 /// Reads and validates the scenario at `path`.
 ///
-/// Files larger than [`MAX_SCENARIO_BYTES`] are refused without being read whole, so a
-/// device such as `/dev/zero` cannot exhaust memory.
+/// Devices and files larger than
+/// [`MAX_SCENARIO_BYTES`](super::numeric_limits::MAX_SCENARIO_BYTES) are refused without
+/// being read, so `/dev/zero` cannot exhaust memory.
 pub fn load_scenario(path: &Path, overrides: ScenarioOverrides) -> Result<Scenario, ScenarioError> {
     parse_scenario(path, read_scenario_source(path)?, overrides)
 }
 
-/// The text of the scenario file at `path`, refused when larger than
-/// [`MAX_SCENARIO_BYTES`] or not UTF-8.
+/// The text of the scenario file at `path`, refused when it is not a regular file, is
+/// larger than [`MAX_SCENARIO_BYTES`](super::numeric_limits::MAX_SCENARIO_BYTES) or is
+/// not UTF-8.
 pub fn read_scenario_source(path: &Path) -> Result<String, ScenarioError> {
-    use std::io::Read;
-    let cannot_read = |e: std::io::Error| {
-        ScenarioError::new(path, "", format!("cannot read the scenario file: {e}"))
-    };
-    let too_large = || {
-        ScenarioError::new(
-            path,
-            "",
-            format!(
-                "the scenario file is larger than {}; scenario files are limited to that size",
-                human_bytes(MAX_SCENARIO_BYTES)
-            ),
-        )
-    };
-    let file = std::fs::File::open(path).map_err(cannot_read)?;
-    if file
-        .metadata()
-        .is_ok_and(|m| m.is_file() && m.len() > MAX_SCENARIO_BYTES)
-    {
-        return Err(too_large());
-    }
-    let mut bytes = Vec::new();
-    file.take(MAX_SCENARIO_BYTES + 1)
-        .read_to_end(&mut bytes)
-        .map_err(cannot_read)?;
-    if bytes.len() as u64 > MAX_SCENARIO_BYTES {
-        return Err(too_large());
-    }
-    let source = String::from_utf8(bytes).map_err(|e| {
-        ScenarioError::new(
-            path,
-            "",
-            format!(
-                "the scenario file is not UTF-8 text (invalid byte at offset {})",
-                e.utf8_error().valid_up_to()
-            ),
-        )
-    })?;
-    Ok(source)
+    super::bounded_text::read_bounded_text(path, "scenario file")
 }
 
 /// Parses and validates scenario text; `path` is used in messages and for provenance.

@@ -1,7 +1,9 @@
 //! `[robot.noise]` and each spawn group's `noise` table.
 
 use crate::model::{NoiseParams, SensorModel};
-use crate::scenario::numeric_limits::MAX_LATENCY_STEPS;
+use crate::scenario::numeric_limits::{
+    MAX_FORCE, MAX_LATENCY_STEPS, MAX_LENGTH, MAX_RELATIVE_SIGMA, MAX_SPEED, readable_number,
+};
 use crate::scenario::scenario_error::ScenarioError;
 use crate::scenario::schema::NoiseSection;
 
@@ -18,14 +20,29 @@ impl Checker<'_> {
         sensor: SensorModel,
     ) -> Result<NoiseParams, ScenarioError> {
         let key = |name: &str| format!("{prefix}.{name}");
-        let sigma = |name: &str, value: Option<f64>, inherited: f64| match value {
-            None => Ok(inherited),
-            Some(v) if v.is_finite() && v >= 0.0 => Ok(v),
-            Some(v) => Err(self.error(
-                &key(name),
-                v,
-                "must be a finite standard deviation, zero or greater",
-            )),
+        // Each standard deviation is bounded like the values of its unit, so the noise
+        // cannot carry a robot past the coordinate bound or make a percept infinite.
+        let sigma = |name: &str, value: Option<f64>, inherited: f64| {
+            let (limit, unit) = match name {
+                "range_sigma" | "range_bias_sigma" => (MAX_LENGTH, " m"),
+                "velocity_sigma" | "velocity_bias_sigma" => (MAX_SPEED, " m/s"),
+                "velocity_bias_walk" => (MAX_SPEED, " m/s per square root of s"),
+                "force_bias_sigma" => (MAX_FORCE, " N"),
+                "bearing_sigma_deg" => (180.0, " degrees"),
+                _ => (MAX_RELATIVE_SIGMA, ""),
+            };
+            match value {
+                None => Ok(inherited),
+                Some(v) if v.is_finite() && (0.0..=limit).contains(&v) => Ok(v),
+                Some(v) => Err(self.error(
+                    &key(name),
+                    v,
+                    &format!(
+                        "must be a finite standard deviation, zero or greater and at most {}{unit}",
+                        readable_number(limit)
+                    ),
+                )),
+            }
         };
         self.exact_sensor_keys(prefix, section, sensor)?;
         let detection_probability = match section.detection_probability {
@@ -55,13 +72,6 @@ impl Checker<'_> {
             section.bearing_sigma_deg,
             base.bearing_sigma_deg,
         )?;
-        if bearing_sigma_deg > 180.0 {
-            return Err(self.error(
-                &key("bearing_sigma_deg"),
-                bearing_sigma_deg,
-                "must be at most 180 degrees",
-            ));
-        }
         Ok(NoiseParams {
             range_sigma: sigma("range_sigma", section.range_sigma, base.range_sigma)?,
             range_sigma_rel: sigma(

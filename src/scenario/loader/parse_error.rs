@@ -34,6 +34,15 @@ pub(crate) fn parse_error(path: &Path, source: &str, error: &toml::de::Error) ->
             location = locate(source, &key);
         }
     }
+    // A file passed by mistake (credentials, configuration) must not have its values
+    // printed: an unknown key that looks like a credential is named without its value.
+    if message.starts_with("unknown field")
+        && value
+            .as_deref()
+            .is_some_and(|v| crate::scenario::secret_value::looks_secret(&key, v))
+    {
+        value = None;
+    }
     let mut err = ScenarioError::new(path, key, message).at(location);
     err.value = value;
     err

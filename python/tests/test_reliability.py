@@ -1,0 +1,63 @@
+"""Long calls, status and bounds of `swarmsim.Simulation`: Ctrl-C stops `step(n)` at a
+step boundary, the summary says "running" before the duration is reached, and forces
+set from Python are bounded like scenario values."""
+
+import os
+import signal
+import threading
+
+import numpy as np
+import pytest
+
+import swarmsim
+from conftest import scenario
+
+
+def external(name: str) -> str:
+    return scenario(name).read_text() + "\n[plugins.external]\n"
+
+
+def test_ctrl_c_interrupts_a_long_step_at_a_step_boundary():
+    sim = swarmsim.Simulation(
+        scenario("paper/fig08_single_ellipse.toml"), overrides={"simulation.duration": 100000.0}
+    )
+    requested = 1_000_000
+
+    def interrupt():
+        # A delay, not a measurement: the signal most likely arrives inside step().
+        threading.Event().wait(0.3)
+        os.kill(os.getpid(), signal.SIGINT)
+
+    thread = threading.Thread(target=interrupt)
+    thread.start()
+    with pytest.raises(KeyboardInterrupt):
+        sim.step(requested)
+    thread.join()
+    reached = sim.steps
+    assert reached < requested
+    # The state is whole: stepping on continues from the boundary reached.
+    sim.step(1)
+    assert sim.steps == reached + 1
+
+
+def test_summary_status_is_running_until_the_duration_is_reached():
+    sim = swarmsim.Simulation(
+        scenario("paper/fig08_single_ellipse.toml"), overrides={"simulation.duration": 0.05}
+    )
+    assert sim.summary()["status"] == "running"
+    sim.step(2)
+    assert sim.summary()["status"] == "running"
+    sim.step(3)
+    assert sim.summary()["status"] == "completed"
+
+
+@pytest.mark.parametrize("value", [1e10, -1e300, np.inf, np.nan])
+def test_forces_beyond_the_force_bound_are_refused(value):
+    sim = swarmsim.Simulation(external("paper/fig08_single_ellipse.toml"))
+    forces = np.zeros((len(sim.positions), 2))
+    forces[0, 1] = value
+    with pytest.raises(ValueError, match=r"each component at most 1e9 N in magnitude; robot 0 has \[0, ") as refused:
+        sim.set_forces(forces)
+    assert "0000000000" not in str(refused.value)
+    forces[0, 1] = 1e9
+    sim.set_forces(forces)
