@@ -14,7 +14,7 @@ pub fn printable(text: &str) -> Cow<'_, str> {
     let mut escaped = String::with_capacity(text.len() + 8);
     for c in text.chars() {
         if unsafe_char(c) {
-            escaped.extend(c.escape_default());
+            escaped.extend(c.escape_debug());
         } else {
             escaped.push(c);
         }

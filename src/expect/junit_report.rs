@@ -20,7 +20,7 @@ pub fn junit_xml(suite: &str, tests: &[ScenarioTest]) -> String {
         xml.chars()
             .map(|c| {
                 if not_xml(c) {
-                    c.escape_default().to_string()
+                    c.escape_debug().to_string()
                 } else {
                     c.to_string()
                 }
