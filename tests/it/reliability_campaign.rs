@@ -35,8 +35,9 @@ fn huge_designs_are_refused_before_allocation() {
     let e = refused(
         "scenario = \"base.toml\"\nreplicates = 1000000000000\n[[axis]]\nkey = \"controller.p\"\nvalues = [0.01]\n",
     );
+    // Placed at the value, like every value error.
     assert!(
-        e.contains("campaign.toml:2:1: `replicates` = 1000000000000"),
+        e.contains("campaign.toml:2:14: `replicates` = 1000000000000"),
         "{e}"
     );
     assert!(
