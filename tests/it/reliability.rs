@@ -14,7 +14,7 @@ use tempfile::TempDir;
 use crate::common::{repo_root, swarmsim_status};
 
 /// One robot crossing open space towards one circle; tests edit one line of it.
-const BASE: &str = r#"name = "probe"
+pub(crate) const BASE: &str = r#"name = "probe"
 
 [simulation]
 dt = 0.01

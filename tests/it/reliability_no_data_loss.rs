@@ -9,35 +9,10 @@ use std::process::{Command, Output};
 
 use tempfile::TempDir;
 
-/// A one-robot scenario of five steps.
-const SCENARIO: &str = r#"name = "tiny"
-
-[simulation]
-dt = 0.01
-duration = 0.05
-seed = 3
-record_every = 1
-
-[robot]
-radius = 0.1
-mass = 1.0
-sensing_range = 0.5
-
-[controller]
-k = 1.0
-k_r = 0.05
-p = 0.4
-v_des = [0.1, 0.0]
-
-[[robots]]
-position = [-3.0, 0.05]
-velocity = [0.0, 0.0]
-
-[[obstacles]]
-shape = "circle"
-center = [0.0, 0.0]
-radius = 1.0
-"#;
+/// The one-robot, five-step scenario of the other probes, named for these tests.
+fn scenario() -> String {
+    crate::reliability::BASE.replace("name = \"probe\"", "name = \"tiny\"")
+}
 
 /// Runs `swarmsim args` in `cwd`.
 fn swarmsim_in(cwd: &Path, args: &[&str]) -> Output {
@@ -64,7 +39,7 @@ fn assert_refused(out: &Output, parts: &[&str]) {
 /// A temporary directory holding `s.toml`.
 fn workspace() -> TempDir {
     let dir = TempDir::new().unwrap();
-    fs::write(dir.path().join("s.toml"), SCENARIO).unwrap();
+    fs::write(dir.path().join("s.toml"), scenario()).unwrap();
     dir
 }
 
@@ -136,7 +111,7 @@ fn force_refuses_the_current_directory_and_its_ancestors_however_written() {
     // A real run directory, so only where the user stands protects it.
     let made = swarmsim_in(w.path(), &["run", "s.toml", "--out", "inner", "--quiet"]);
     assert!(made.status.success(), "{}", stderr(&made));
-    fs::write(inner.join("s.toml"), SCENARIO).unwrap();
+    fs::write(inner.join("s.toml"), scenario()).unwrap();
     std::os::unix::fs::symlink(&inner, w.path().join("link")).unwrap();
     let absolute = inner.to_str().unwrap().to_string();
     let absolute_parent = w.path().to_str().unwrap().to_string();
@@ -163,7 +138,7 @@ fn force_refuses_a_directory_holding_the_scenario_being_run() {
     let made = swarmsim_in(w.path(), &["run", "s.toml", "--out", "d2", "--quiet"]);
     assert!(made.status.success(), "{}", stderr(&made));
     let d2 = w.path().join("d2");
-    fs::write(d2.join("base.toml"), SCENARIO).unwrap();
+    fs::write(d2.join("base.toml"), scenario()).unwrap();
     fs::write(d2.join("notes.txt"), "notes").unwrap();
     let before = listing(&d2);
     let out = swarmsim_in(
@@ -266,7 +241,7 @@ fn a_run_directory_name_too_long_for_its_siblings_is_named_and_leaves_nothing() 
     let w = workspace();
     for bytes in [236, 243, 255] {
         let name = "n".repeat(bytes);
-        let text = SCENARIO.replace("name = \"tiny\"", &format!("name = \"{name}\""));
+        let text = scenario().replace("name = \"tiny\"", &format!("name = \"{name}\""));
         fs::write(w.path().join("long.toml"), text).unwrap();
         let out = swarmsim_in(w.path(), &["run", "long.toml", "--quiet"]);
         assert_refused(
