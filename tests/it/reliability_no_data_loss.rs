@@ -186,8 +186,13 @@ fn convert_refuses_when_both_formats_of_a_record_are_present() {
         "t,robot,x,y,vx,vy,ux,uy,gap,obstacle\n",
     )
     .unwrap();
-    for to in ["csv", "parquet"] {
-        let out = swarmsim_in(w.path(), &["convert", "run", "--to", to]);
+    for args in [
+        &["--to", "csv"][..],
+        &["--to", "parquet"],
+        &["--to", "csv", "--replace"],
+        &["--to", "parquet", "--replace"],
+    ] {
+        let out = swarmsim_in(w.path(), &[&["convert", "run"][..], args].concat());
         assert_refused(
             &out,
             &[
@@ -226,12 +231,18 @@ fn convert_refuses_values_plot_rejects_before_removing_anything() {
         };
         fs::write(&path, &damaged).unwrap();
         let before = listing(&run);
-        let out = swarmsim_in(w.path(), &["convert", "run", "--to", "parquet"]);
-        assert_refused(
-            &out,
-            &[file, "not a finite number", "nothing was converted"],
-        );
-        assert_eq!(listing(&run), before, "{file} = {bad}: nothing changed");
+        for replace in [false, true] {
+            let mut args = vec!["convert", "run", "--to", "parquet"];
+            if replace {
+                args.push("--replace");
+            }
+            let out = swarmsim_in(w.path(), &args);
+            assert_refused(
+                &out,
+                &[file, "not a finite number", "nothing was converted"],
+            );
+            assert_eq!(listing(&run), before, "{file} = {bad}: nothing changed");
+        }
         assert_eq!(fs::read_to_string(&path).unwrap(), damaged);
     }
 }
