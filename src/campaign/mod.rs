@@ -6,6 +6,7 @@ mod axis;
 mod campaign_error;
 mod campaign_file;
 mod campaign_loader;
+mod campaign_lock;
 mod campaign_manifest;
 mod campaign_plan;
 mod campaign_status;

@@ -6,7 +6,8 @@ use std::time::Instant;
 use swarmsim_api::Plugin;
 
 use super::campaign_error::CampaignError;
-use super::campaign_manifest::CampaignManifest;
+use super::campaign_lock::lock_campaign;
+use super::campaign_manifest::{CampaignManifest, MANIFEST_FILE};
 use super::campaign_plan::{CampaignPlan, RunSpec};
 use super::run_outcome::{COMPLETED, FAILED, OUTCOME_FILE, RunOutcome, spec_hash};
 use super::shard::Shard;
@@ -64,7 +65,11 @@ pub fn run_sweep(
     let runs = runs_dir(&options.out);
     std::fs::create_dir_all(&runs)
         .map_err(|e| CampaignError::Io(format!("cannot create {}: {e}", runs.display())))?;
+    let _lock = lock_campaign(&options.out, options.shard)?;
     let mut manifest = CampaignManifest::of(plan);
+    if !options.force {
+        refuse_another_campaign(&options.out, &manifest)?;
+    }
     manifest.shards = options.shard.map(|s| s.count);
     manifest.write(&options.out)?;
     // Each simulation runs on its worker's thread; the campaign's parallelism is the pool.
@@ -122,6 +127,25 @@ pub fn run_sweep(
     report.failed.sort();
     report.wall_s = start.elapsed().as_secs_f64();
     Ok(report)
+}
+
+/// Refuses a campaign directory that holds another campaign's manifest (or one that
+/// cannot be read): the sweep would replace its table and redo its runs.
+fn refuse_another_campaign(out: &Path, manifest: &CampaignManifest) -> Result<(), CampaignError> {
+    if !out.join(MANIFEST_FILE).exists() {
+        return Ok(());
+    }
+    let earlier = CampaignManifest::read(out)
+        .map_err(|e| CampaignError::Io(format!("{e}; --force replaces it")))?;
+    if earlier.campaign == manifest.campaign {
+        return Ok(());
+    }
+    Err(CampaignError::Io(format!(
+        "{} holds the campaign {}, not {}: sweeping into it would replace that campaign's table and runs; choose another --out, or pass --force to replace them",
+        out.display(),
+        earlier.campaign,
+        manifest.campaign
+    )))
 }
 
 /// Whether a run finished before with the same resolved scenario.

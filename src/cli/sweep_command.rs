@@ -53,7 +53,8 @@ pub struct SweepRunArgs {
     /// SLURM_ARRAY_TASK_COUNT when set].
     #[arg(long, value_name = "I/N")]
     pub shard: Option<String>,
-    /// Rerun runs that are already complete.
+    /// Rerun runs that are already complete; replace a directory holding another
+    /// campaign.
     #[arg(long)]
     pub force: bool,
     /// No progress bar (on a terminal) and no line per run (elsewhere).

@@ -11,6 +11,7 @@ mod event_log;
 mod event_row;
 #[cfg(feature = "parquet")]
 mod float_encoding;
+mod lock_file;
 #[cfg(feature = "parquet")]
 mod parquet_sink;
 mod record_conversion;
@@ -35,6 +36,7 @@ pub use create_sink::create_sink;
 pub use csv_sink::CsvSink;
 pub use event_log::{EventLog, record_events};
 pub use event_row::EventRow;
+pub use lock_file::{LockError, LockFile, LockMode};
 #[cfg(feature = "parquet")]
 pub use parquet_sink::{ParquetSink, ROW_GROUP_ROWS};
 pub use record_conversion::{ConvertedRecord, convert_run};

@@ -7,8 +7,7 @@
 //! holds only runs. Staging directories left by killed runs are cleaned up by the next
 //! run into the same target.
 
-use std::fs::{File, OpenOptions, TryLockError};
-use std::io::{Read, Seek, Write};
+use super::lock_file::{LockError, LockFile, LockMode, process_is_alive};
 use std::path::{Path, PathBuf};
 
 /// The checkpoint file inside a run directory (`run --resume` continues from it).
@@ -381,8 +380,13 @@ impl Prepared {
         };
         std::fs::create_dir_all(&parent).map_err(parent_unwritable)?;
         let lock_path = parent.join(format!(".{name}.lock"));
-        let lock =
-            take_lock(target, &lock_path).map_err(|e| e.unwrap_or_else(&parent_unwritable))?;
+        let lock = LockFile::take(&lock_path, LockMode::Exclusive).map_err(|e| match e {
+            LockError::Held { pid } => RunDirectoryError::InUse {
+                path: target.to_path_buf(),
+                pid,
+            },
+            LockError::Io(e) => parent_unwritable(e),
+        })?;
         let unwritable = |source| RunDirectoryError::Unwritable {
             path: target.to_path_buf(),
             source,
@@ -407,10 +411,7 @@ impl Prepared {
             name,
             parent,
             force,
-            lock: LockFile {
-                _file: lock,
-                path: lock_path,
-            },
+            lock,
         })
     }
 
@@ -620,73 +621,6 @@ fn is_empty(dir: &Path) -> std::io::Result<bool> {
     Ok(std::fs::read_dir(dir)?.next().is_none())
 }
 
-/// A lock file `flock`ed by this run; dropped, it is removed while still locked (the
-/// file closes after), so no other run holds a lock on it when it goes and a directory
-/// of runs holds only runs.
-#[derive(Debug)]
-struct LockFile {
-    /// Open, and so locked, until dropped.
-    _file: File,
-    path: PathBuf,
-}
-
-impl Drop for LockFile {
-    fn drop(&mut self) {
-        // The other run holding the file open, if any, has not locked it: `take_lock` sees
-        // it gone and makes a new one.
-        let _ = std::fs::remove_file(&self.path);
-    }
-}
-
-/// Opens and `flock`s the lock file, writing this process's id into it. `Err(Some(_))` is
-/// a lock held by another run, `Err(None)` an I/O failure.
-///
-/// A run that ends removes its lock file while it still holds the lock, so a lock taken
-/// on a file that is no longer at `path` protects nothing: it is let go, and the file at
-/// `path` (made anew if need be) is tried again.
-fn take_lock(
-    target: &Path,
-    path: &Path,
-) -> Result<File, Result<RunDirectoryError, std::io::Error>> {
-    use std::os::unix::fs::MetadataExt;
-    loop {
-        let mut file = OpenOptions::new()
-            .read(true)
-            .write(true)
-            .create(true)
-            .truncate(false)
-            .open(path)
-            .map_err(Err)?;
-        match file.try_lock() {
-            Ok(()) => {}
-            Err(TryLockError::WouldBlock) => {
-                let mut pid = String::new();
-                let _ = file.read_to_string(&mut pid);
-                let pid = pid.trim();
-                return Err(Ok(RunDirectoryError::InUse {
-                    path: target.to_path_buf(),
-                    pid: if pid.is_empty() { "unknown" } else { pid }.to_string(),
-                }));
-            }
-            Err(TryLockError::Error(e)) => return Err(Err(e)),
-        }
-        let locked = file.metadata().map_err(Err)?;
-        let still_there = match std::fs::metadata(path) {
-            Ok(now) => now.dev() == locked.dev() && now.ino() == locked.ino(),
-            Err(e) if e.kind() == std::io::ErrorKind::NotFound => false,
-            Err(e) => return Err(Err(e)),
-        };
-        if !still_there {
-            continue;
-        }
-        file.set_len(0).map_err(Err)?;
-        file.rewind().map_err(Err)?;
-        writeln!(file, "{}", std::process::id()).map_err(Err)?;
-        file.flush().map_err(Err)?;
-        return Ok(file);
-    }
-}
-
 /// Removes `.<name>.partial-<pid>` and `.<name>.replaced-<pid>` directories whose process
 /// is gone (a run killed by SIGKILL leaves one); reports those whose process still runs.
 fn remove_stale_staging(parent: &Path, name: &str, keep: Option<&Path>) -> Vec<String> {
@@ -735,15 +669,6 @@ fn remove_stale_staging(parent: &Path, name: &str, keep: Option<&Path>) -> Vec<S
         }
     }
     notes
-}
-
-/// `true` unless the system says there is no process `pid` (a process of another user
-/// counts as alive).
-fn process_is_alive(pid: i32) -> bool {
-    use nix::errno::Errno;
-    use nix::sys::signal::kill;
-    use nix::unistd::Pid;
-    pid > 0 && !matches!(kill(Pid::from_raw(pid), None), Err(Errno::ESRCH))
 }
 
 /// `<target>.incomplete`: where a run that stopped early leaves its records.

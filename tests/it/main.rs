@@ -46,6 +46,7 @@ mod reference_integrator;
 mod reliability;
 mod reliability_bounds;
 mod reliability_campaign;
+mod reliability_campaign_dir;
 mod reliability_checkpoint;
 mod reliability_messages;
 mod reliability_no_data_loss;

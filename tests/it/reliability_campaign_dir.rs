@@ -1,0 +1,184 @@
+//! A campaign directory belongs to one campaign and one sweep at a time: a sweep into a
+//! directory holding another campaign's manifest is refused without `--force`, and a
+//! second sweep of the same runs while the first is going is refused naming the first's
+//! process id. Shards of one campaign still run at once.
+
+use std::fs;
+use std::path::Path;
+use std::process::{Child, Command, Stdio};
+use std::time::{Duration, Instant};
+
+use crate::campaign_fixture::{CampaignFolder, column, table_without_wall_time};
+
+/// Two runs of the one-robot probe: run 0 long (10^7 steps), run 1 five steps.
+const LONG_AND_SHORT: &str = "scenario = \"base.toml\"\n[[axis]]\nkey = \"simulation.duration\"\nvalues = [100000.0, 0.05]\n";
+
+/// Two five-step runs.
+const TWO_SHORT: &str =
+    "scenario = \"base.toml\"\n[[axis]]\nkey = \"controller.p\"\nvalues = [0.3, 0.4]\n";
+
+fn folder(campaign: &str) -> CampaignFolder {
+    CampaignFolder::new(campaign, Some(crate::reliability::BASE))
+}
+
+/// Starts `swarmsim sweep` of `folder` into `out` in the background.
+fn spawn_sweep(folder: &CampaignFolder, out: &str, extra: &[&str]) -> Child {
+    Command::new(env!("CARGO_BIN_EXE_swarmsim"))
+        .arg("sweep")
+        .arg(folder.campaign())
+        .arg("--out")
+        .arg(folder.out(out))
+        .args(["--quiet", "--jobs", "1"])
+        .args(extra)
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+        .expect("spawn swarmsim")
+}
+
+/// Waits until the long run 0 of `out` is being written (its staging directory exists;
+/// a campaign keeps no trajectory by default).
+fn wait_until_running(out: &Path) {
+    let start = Instant::now();
+    while !fs::read_dir(out.join("runs")).is_ok_and(|mut entries| {
+        entries.any(|e| {
+            e.is_ok_and(|e| {
+                e.file_name()
+                    .to_string_lossy()
+                    .starts_with(".r00000.partial-")
+            })
+        })
+    }) {
+        assert!(
+            start.elapsed() < Duration::from_secs(60),
+            "the sweep never started"
+        );
+        std::thread::sleep(Duration::from_millis(20));
+    }
+}
+
+fn stop(mut child: Child) {
+    let _ = child.kill();
+    let _ = child.wait();
+}
+
+#[test]
+fn a_second_sweep_into_a_busy_directory_is_refused_naming_the_first() {
+    let folder = folder(LONG_AND_SHORT);
+    let first = spawn_sweep(&folder, "c", &[]);
+    wait_until_running(&folder.out("c"));
+    for extra in [&[][..], &["--shard", "1/2"]] {
+        let (ok, stdout, stderr) = folder.sweep("c", extra);
+        assert!(!ok, "{extra:?}: accepted\n{stdout}");
+        assert!(
+            stderr.contains(&format!("{} is in use by ", folder.out("c").display()))
+                && stderr.contains(&format!("(PID {})", first.id())),
+            "{extra:?}: {stderr}"
+        );
+    }
+    // The refused sweeps left the running one's staging directory alone.
+    wait_until_running(&folder.out("c"));
+    stop(first);
+}
+
+#[test]
+fn shards_run_at_once_but_one_shard_only_once() {
+    let folder = folder(LONG_AND_SHORT);
+    let first = spawn_sweep(&folder, "c", &["--shard", "0/2"]);
+    wait_until_running(&folder.out("c"));
+    let (ok, stdout, stderr) = folder.sweep("c", &["--shard", "1/2"]);
+    assert!(ok, "the other shard: {stdout}{stderr}");
+    assert!(folder.out("c").join("runs/r00001/summary.json").is_file());
+    let (ok, _, stderr) = folder.sweep("c", &["--shard", "0/2"]);
+    assert!(!ok);
+    assert!(
+        stderr.contains(&format!(
+            "in use by another sweep of shard 0/2 (PID {})",
+            first.id()
+        )),
+        "{stderr}"
+    );
+    let (ok, _, stderr) = folder.sweep("c", &[]);
+    assert!(!ok);
+    assert!(
+        stderr.contains(&format!("(PID {})", first.id())),
+        "{stderr}"
+    );
+    stop(first);
+}
+
+#[test]
+fn a_lock_left_by_a_killed_sweep_does_not_block_the_next() {
+    let folder = folder(LONG_AND_SHORT);
+    let first = spawn_sweep(&folder, "c", &[]);
+    wait_until_running(&folder.out("c"));
+    stop(first);
+    assert!(
+        folder.out("c").join(".sweep.lock").is_file(),
+        "left by SIGKILL"
+    );
+    // Shard 1 holds only the short run.
+    let (ok, stdout, stderr) = folder.sweep("c", &["--shard", "1/2"]);
+    assert!(ok, "{stdout}{stderr}");
+    assert!(
+        !folder.out("c").join(".sweep.lock").exists()
+            && !folder.out("c").join(".sweep-shard-1-of-2.lock").exists(),
+        "the last holder removes the lock files"
+    );
+}
+
+#[test]
+fn a_sweep_into_another_campaigns_directory_is_refused_without_force() {
+    let a = folder(TWO_SHORT);
+    let (ok, stdout, stderr) = a.sweep("c", &[]);
+    assert!(ok, "{stdout}{stderr}");
+    let table = table_without_wall_time(&a.out("c"));
+    // Campaign B, another file, into A's directory.
+    let b_path = a.dir.path().join("other.toml");
+    fs::write(&b_path, TWO_SHORT.replace("0.3, 0.4", "0.1, 0.2")).unwrap();
+    let out = a.out("c");
+    let sweep_b = |extra: &[&str]| {
+        let mut args = vec![
+            "sweep",
+            b_path.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+            "--quiet",
+        ];
+        args.extend_from_slice(extra);
+        crate::common::swarmsim(&args)
+    };
+    let (ok, stdout, stderr) = sweep_b(&[]);
+    assert!(!ok, "{stdout}");
+    assert!(
+        stderr.contains("holds the campaign ")
+            && stderr.contains("campaign.toml, not ")
+            && stderr.contains("other.toml")
+            && stderr.contains("pass --force to replace them"),
+        "{stderr}"
+    );
+    assert_eq!(table_without_wall_time(&out), table, "A's table is kept");
+    let (ok, stdout, stderr) = sweep_b(&["--force"]);
+    assert!(ok, "{stdout}{stderr}");
+    assert_eq!(
+        column(&table_without_wall_time(&out), "controller.p"),
+        ["0.1", "0.2"]
+    );
+}
+
+#[test]
+fn a_tampered_manifest_is_named_not_replaced() {
+    let a = folder(TWO_SHORT);
+    let (ok, stdout, stderr) = a.sweep("c", &[]);
+    assert!(ok, "{stdout}{stderr}");
+    let manifest = a.out("c").join("campaign.json");
+    fs::write(&manifest, "{\"campaign\": 3").unwrap();
+    let (ok, _, stderr) = a.sweep("c", &[]);
+    assert!(!ok);
+    assert!(
+        stderr.contains(&format!("{}: not a campaign manifest", manifest.display()))
+            && stderr.contains("--force replaces it"),
+        "{stderr}"
+    );
+    assert_eq!(fs::read_to_string(&manifest).unwrap(), "{\"campaign\": 3");
+}
