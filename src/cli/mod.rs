@@ -5,6 +5,7 @@ mod bench_command;
 mod check_command;
 mod convert_command;
 mod entry_point;
+mod input_overwrite;
 mod plot_command;
 mod plugins_command;
 mod printable_text;

@@ -29,6 +29,21 @@ pub fn replay_command(args: &ReplayArgs) -> Result<(), String> {
         .out
         .clone()
         .unwrap_or_else(|| args.run_dir.join("replay.html"));
+    // The run's records and summary are the page's inputs; an earlier page is not.
+    let run_files: Vec<PathBuf> = std::fs::read_dir(&args.run_dir)
+        .map(|entries| {
+            entries
+                .flatten()
+                .map(|e| e.path())
+                .filter(|p| p.extension().is_none_or(|e| e != "html"))
+                .collect()
+        })
+        .unwrap_or_default();
+    super::input_overwrite::refuse_input_as_output(
+        "--out",
+        &out,
+        run_files.iter().map(PathBuf::as_path),
+    )?;
     if let Some(parent) = out.parent().filter(|p| !p.as_os_str().is_empty()) {
         std::fs::create_dir_all(parent)
             .map_err(|e| format!("cannot create {}: {e}", parent.display()))?;

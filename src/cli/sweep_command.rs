@@ -296,6 +296,12 @@ fn plan_command(args: &SweepPlanArgs, plugins: &[Box<dyn Plugin>]) -> Result<(),
         campaign: &campaign_file,
         out: &out,
     };
+    let inputs = [campaign.path.as_path(), campaign.scenario_path.as_path()];
+    for (flag, path) in [("--slurm", &args.slurm), ("--commands", &args.commands)] {
+        if let Some(path) = path {
+            super::input_overwrite::refuse_input_as_output(flag, path, inputs)?;
+        }
+    }
     let write = |path: &Path, text: String| {
         std::fs::write(path, text).map_err(|e| format!("cannot write {}: {e}", path.display()))
     };

@@ -48,6 +48,14 @@ pub fn test_command(args: &TestArgs, plugins: &[Box<dyn Plugin>]) -> Result<Test
     }
     .jobs();
     let files = scenario_files(&args.paths)?;
+    if let Some(junit) = &args.junit {
+        // Checked before anything runs.
+        super::input_overwrite::refuse_input_as_output(
+            "--junit",
+            junit,
+            files.iter().map(PathBuf::as_path),
+        )?;
+    }
     let mut selected = Vec::new();
     let mut skipped = 0;
     for path in files {
@@ -336,7 +344,18 @@ fn scenario_files(paths: &[PathBuf]) -> Result<Vec<PathBuf>, String> {
         } else if path.is_file() {
             files.push(path.clone());
         } else {
-            return Err(format!("{}: no such file or directory", path.display()));
+            use std::os::unix::fs::FileTypeExt;
+            match std::fs::metadata(path).map(|m| m.file_type()) {
+                // A pipe (`<(generate)`) is read like a file, up to the size limit.
+                Ok(kind) if kind.is_fifo() => files.push(path.clone()),
+                Ok(_) => {
+                    return Err(format!(
+                        "{}: a device or other special file, not a scenario file or a directory of them",
+                        path.display()
+                    ));
+                }
+                Err(e) => return Err(format!("{}: {e}", path.display())),
+            }
         }
     }
     files.sort();
@@ -359,7 +378,7 @@ fn collect_toml(dir: &Path, files: &mut Vec<PathBuf>) -> std::io::Result<()> {
 /// Whether the file has a top-level `[expect]` table; `None` when it cannot be read as
 /// TOML (the test then reports why).
 fn has_expect_table(path: &Path) -> Option<bool> {
-    let text = std::fs::read_to_string(path).ok()?;
+    let text = crate::scenario::read_bounded_text(path, "scenario file").ok()?;
     let table: toml::Table = text.parse().ok()?;
     Some(table.contains_key("expect"))
 }

@@ -79,3 +79,19 @@ fn a_misspelt_condition_key_is_named_as_such() {
         "{stderr}"
     );
 }
+
+#[test]
+fn test_names_a_device_as_such_and_a_missing_path_as_missing() {
+    let (code, _, stderr) = swarmsim_status(&["test", "/dev/zero"]);
+    assert_ne!(code, Some(0));
+    assert!(
+        stderr.contains("/dev/zero: a device or other special file, not a scenario file"),
+        "{stderr}"
+    );
+    let (code, _, stderr) = swarmsim_status(&["test", "/nonexistent/s.toml"]);
+    assert_ne!(code, Some(0));
+    assert!(
+        stderr.contains("/nonexistent/s.toml: No such file or directory"),
+        "{stderr}"
+    );
+}

@@ -272,3 +272,54 @@ fn a_run_directory_name_too_long_for_its_siblings_is_named_and_leaves_nothing() 
         assert!(left.is_empty(), "{bytes} bytes: left {left:?}");
     }
 }
+
+#[test]
+fn no_command_writes_its_output_over_its_own_input() {
+    let w = workspace();
+    let run = finished_run(&w);
+    let expect = format!("{}\n[expect]\nsteps = {{ min = 1 }}\n", scenario());
+    fs::write(w.path().join("t.toml"), &expect).unwrap();
+    fs::write(
+        w.path().join("c.toml"),
+        "scenario = \"s.toml\"\n[[axis]]\nkey = \"controller.p\"\nvalues = [0.3, 0.4]\n",
+    )
+    .unwrap();
+    fs::create_dir(w.path().join("link")).unwrap();
+    std::os::unix::fs::symlink("../c.toml", w.path().join("link/c.toml")).unwrap();
+    for (args, input) in [
+        (
+            &["sweep", "plan", "c.toml", "--slurm", "c.toml"][..],
+            "c.toml",
+        ),
+        (
+            &["sweep", "plan", "c.toml", "--commands", "s.toml"],
+            "s.toml",
+        ),
+        // The same file through a link.
+        (
+            &["sweep", "plan", "c.toml", "--slurm", "link/c.toml"],
+            "c.toml",
+        ),
+        (&["test", "t.toml", "--junit", "t.toml"], "t.toml"),
+        (
+            &["replay", "run", "--out", "run/summary.json"],
+            "run/summary.json",
+        ),
+    ] {
+        let before = fs::read(w.path().join(input)).unwrap();
+        let out = swarmsim_in(w.path(), args);
+        let text = stderr(&out);
+        assert!(!out.status.success(), "{args:?}: accepted");
+        assert!(
+            text.contains("an input of this command: writing it would destroy the input"),
+            "{args:?}: {text}"
+        );
+        assert_eq!(fs::read(w.path().join(input)).unwrap(), before, "{args:?}");
+    }
+    // Other files are written as before.
+    let out = swarmsim_in(w.path(), &["sweep", "plan", "c.toml", "--slurm", "c.sh"]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let out = swarmsim_in(w.path(), &["replay", "run"]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    assert!(run.join("replay.html").is_file());
+}
