@@ -125,8 +125,38 @@ impl CampaignManifest {
                 dir.display()
             ))
         })?;
-        serde_json::from_str(&text).map_err(|e| {
+        let manifest: Self = serde_json::from_str(&text).map_err(|e| {
             CampaignError::Io(format!("{}: not a campaign manifest: {e}", path.display()))
-        })
+        })?;
+        manifest.check().map_err(|why| {
+            CampaignError::Io(format!(
+                "{}: {why}: the file was changed after the sweep wrote it; sweep the campaign into this directory again to rewrite it",
+                path.display()
+            ))
+        })?;
+        Ok(manifest)
+    }
+
+    /// The shape a sweep writes: one value per axis in every run, distinct run names.
+    fn check(&self) -> Result<(), String> {
+        let mut names = std::collections::HashSet::new();
+        for (i, run) in self.runs.iter().enumerate() {
+            if run.values.len() != self.axes.len() {
+                return Err(format!(
+                    "runs[{i}] ({}) has {} values for {} axes",
+                    run.run,
+                    run.values.len(),
+                    self.axes.len()
+                ));
+            }
+            // Run names are directory names under runs/, never paths out of it.
+            if run.run.is_empty() || run.run.contains(['/', '\\']) || run.run.starts_with('.') {
+                return Err(format!("runs[{i}]: {:?} is not a run name", run.run));
+            }
+            if !names.insert(run.run.as_str()) {
+                return Err(format!("runs[{i}]: run {} is listed twice", run.run));
+            }
+        }
+        Ok(())
     }
 }

@@ -182,3 +182,38 @@ fn a_tampered_manifest_is_named_not_replaced() {
     );
     assert_eq!(fs::read_to_string(&manifest).unwrap(), "{\"campaign\": 3");
 }
+
+#[test]
+fn merge_names_a_tampered_manifest_instead_of_failing_on_the_table() {
+    let a = folder(TWO_SHORT);
+    let (ok, stdout, stderr) = a.sweep("c", &[]);
+    assert!(ok, "{stdout}{stderr}");
+    let dir = a.out("c");
+    let path = dir.join("campaign.json");
+    let original: serde_json::Value =
+        serde_json::from_str(&fs::read_to_string(&path).unwrap()).unwrap();
+    for (tamper, says) in [
+        ("/runs/0/values", "runs[0] (r00000) has 2 values for 1 axes"),
+        ("/runs/1/run", "runs[1]: run r00000 is listed twice"),
+        ("/runs/0/run", "runs[0]: \"../x\" is not a run name"),
+    ] {
+        let mut manifest = original.clone();
+        let field = manifest.pointer_mut(tamper).unwrap();
+        *field = match tamper {
+            "/runs/0/values" => serde_json::json!(["0.3", "9"]),
+            "/runs/1/run" => serde_json::json!("r00000"),
+            _ => serde_json::json!("../x"),
+        };
+        fs::write(&path, manifest.to_string()).unwrap();
+        for args in [&["sweep", "merge"][..], &["sweep", "status"]] {
+            let (ok, _, stderr) =
+                crate::common::swarmsim(&[args, &[dir.to_str().unwrap()]].concat());
+            assert!(!ok, "{args:?} {tamper}");
+            assert!(
+                stderr.contains(&format!("{}: {says}", path.display()))
+                    && stderr.contains("changed after the sweep wrote it"),
+                "{args:?} {tamper}: {stderr}"
+            );
+        }
+    }
+}
