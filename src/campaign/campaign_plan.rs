@@ -85,12 +85,18 @@ impl CampaignPlan {
     }
 }
 
+/// Designs of at least this many points report their check on stderr.
+pub const REPORTED_DESIGN_POINTS: usize = 10_000;
+
 /// Expands the design and validates every point, so a bad value fails the campaign
 /// before any run starts; `plugins` (the list the runs will use) check axes inside
-/// `[plugins]`.
+/// `[plugins]`. With `progress`, a design of [`REPORTED_DESIGN_POINTS`] or more says on
+/// stderr that it is being checked, and how far, every tenth of the way: each point is
+/// resolved and validated as a whole scenario (0.1 to 0.2 ms for a small one).
 pub fn plan_campaign(
     campaign: Campaign,
     plugins: &[Box<dyn Plugin>],
+    progress: bool,
 ) -> Result<CampaignPlan, CampaignError> {
     // Reported with the base file's line and column, before any override sees it.
     campaign
@@ -146,7 +152,7 @@ pub fn plan_campaign(
         points,
         runs,
     };
-    validate_points(&plan, plugins)?;
+    validate_points(&plan, plugins, progress)?;
     Ok(plan)
 }
 
@@ -219,12 +225,27 @@ fn key_error(campaign: &Campaign, e: &KeyOverrideError) -> CampaignError {
 
 /// Loads every point's scenario (its first replicate); with an axis inside
 /// `[plugins]`, also builds its world, since plugins check their own keys there.
-fn validate_points(plan: &CampaignPlan, plugins: &[Box<dyn Plugin>]) -> Result<(), CampaignError> {
+fn validate_points(
+    plan: &CampaignPlan,
+    plugins: &[Box<dyn Plugin>],
+    progress: bool,
+) -> Result<(), CampaignError> {
     let axes = &plan.campaign.axes;
     let builds_world = axes.iter().any(|a| a.key.starts_with("plugins."));
     let plugins = builds_world.then_some(plugins);
     let replicates = plan.campaign.file.replicates as usize;
+    let total = plan.points.len();
+    let report = progress && total >= REPORTED_DESIGN_POINTS;
+    if report {
+        eprintln!("checking {total} design points");
+    }
     for (p, point) in plan.points.iter().enumerate() {
+        if report && p > 0 && p % total.div_ceil(10) == 0 {
+            eprintln!(
+                "checked {p} of {total} design points ({}%)",
+                p * 100 / total
+            );
+        }
         let run = plan.runs[p * replicates];
         let result = plan
             .scenario(&run)

@@ -138,9 +138,13 @@ fn default_out(campaign: &Path) -> PathBuf {
     PathBuf::from("runs").join(stem)
 }
 
-fn planned(campaign: &Path, plugins: &[Box<dyn Plugin>]) -> Result<CampaignPlan, String> {
+fn planned(
+    campaign: &Path,
+    plugins: &[Box<dyn Plugin>],
+    progress: bool,
+) -> Result<CampaignPlan, String> {
     let campaign = load_campaign(campaign).map_err(|e| e.to_string())?;
-    plan_campaign(campaign, plugins).map_err(|e| e.to_string())
+    plan_campaign(campaign, plugins, progress).map_err(|e| e.to_string())
 }
 
 fn run_command(args: &SweepRunArgs, plugins: &[Box<dyn Plugin>]) -> Result<(), String> {
@@ -154,7 +158,7 @@ fn run_command(args: &SweepRunArgs, plugins: &[Box<dyn Plugin>]) -> Result<(), S
         None => WorkerPool::per_core(),
     }
     .jobs();
-    let plan = planned(campaign, plugins)?;
+    let plan = planned(campaign, plugins, !args.quiet)?;
     let out = args.out.clone().unwrap_or_else(|| default_out(campaign));
     let report = run_sweep(
         &plan,
@@ -230,7 +234,7 @@ fn merge_verdict(report: &MergeReport) -> Result<(), String> {
 }
 
 fn plan_command(args: &SweepPlanArgs, plugins: &[Box<dyn Plugin>]) -> Result<(), String> {
-    let plan = planned(&args.campaign, plugins)?;
+    let plan = planned(&args.campaign, plugins, true)?;
     let campaign = &plan.campaign;
     println!(
         "{}: {} design points x {} replicates = {} runs of {}",

@@ -6,7 +6,8 @@ use std::path::{Path, PathBuf};
 use swarmsim_api::Plugin;
 
 use crate::campaign::{
-    CampaignManifest, CampaignPlan, RESULTS_FILE, load_campaign, plan_campaign, value_text,
+    CampaignManifest, CampaignPlan, RESULTS_FILE, load_campaign, plan_campaign, spec_hash,
+    value_text,
 };
 use crate::plot::{
     ByKind, FigureFormat, ReferencePlacement, SweepFigure, SweepQuery, SweepReference, SweepSeries,
@@ -255,6 +256,33 @@ impl CellReports {
     }
 }
 
+/// Warns when the campaign's files now give other scenarios than the runs were made
+/// from (a base scenario or `[set]` edited since the sweep): the `--check` references
+/// come from today's files, the plotted metric from the runs.
+fn warn_if_changed_since_the_sweep(manifest: &CampaignManifest, plan: &CampaignPlan) {
+    let made: std::collections::HashMap<&str, &str> = manifest
+        .runs
+        .iter()
+        .filter_map(|r| Some((r.run.as_str(), r.spec_hash.as_deref()?)))
+        .collect();
+    let changed = plan
+        .runs
+        .iter()
+        .filter(|run| {
+            made.get(plan.run_id(run.index).as_str())
+                .is_some_and(|&hash| hash != spec_hash(&plan.scenario_text(run)))
+        })
+        .count();
+    if changed > 0 {
+        eprintln!(
+            "warning: --check: {changed} of {} runs were made from another scenario than {} and {} give now (edited since the sweep); the check references are computed from the files as they are now, the metric from the runs: sweep again to bring them together",
+            made.len(),
+            plan.campaign.path.display(),
+            plan.campaign.scenario_path.display()
+        );
+    }
+}
+
 /// Each `--check` quantity, placed by its unit.
 fn check_references(
     manifest: &CampaignManifest,
@@ -301,7 +329,8 @@ fn check_references(
         })
         .collect::<Result<_, String>>()?;
     let campaign = load_campaign(Path::new(&manifest.campaign)).map_err(|e| e.to_string())?;
-    let plan = plan_campaign(campaign, plugins).map_err(|e| e.to_string())?;
+    let plan = plan_campaign(campaign, plugins, true).map_err(|e| e.to_string())?;
+    warn_if_changed_since_the_sweep(manifest, &plan);
     let reports = CellReports::compute(&plan, args, filters, series)?;
     let series_label = args.series.as_deref().map(|key| axis_label(manifest, key));
     let mut references = Vec::new();

@@ -11,7 +11,7 @@ fn plan(campaign: &str) -> CampaignPlan {
     let folder = CampaignFolder::new(campaign, Some(SPAWN_SCENARIO));
     let path = folder.campaign();
     let campaign = parse_campaign(&path, campaign.to_string()).unwrap_or_else(|e| panic!("{e}"));
-    plan_campaign(campaign, &swarmsim::default_plugins()).unwrap_or_else(|e| panic!("{e}"))
+    plan_campaign(campaign, &swarmsim::default_plugins(), false).unwrap_or_else(|e| panic!("{e}"))
 }
 
 fn floats(plan: &CampaignPlan, axis: usize) -> Vec<f64> {

@@ -149,3 +149,72 @@ fn an_integer_range_that_rounds_to_repeated_values_is_refused() {
     assert!(e.contains("`axis[0].num` = 5"), "{e}");
     assert!(e.contains("use at most 3 values"), "{e}");
 }
+
+#[test]
+fn sweep_plot_check_warns_when_the_base_scenario_changed_since_the_sweep() {
+    let base = std::fs::read_to_string(crate::common::scenario_path(
+        "theory/trap_channel_theorem_p.toml",
+    ))
+    .unwrap();
+    let folder = CampaignFolder::new(
+        "scenario = \"base.toml\"\n[set]\nsimulation.duration = 20.0\n[[axis]]\nkey = \"controller.p\"\nvalues = [0.015, 0.15]\n",
+        Some(&base),
+    );
+    let (ok, stdout, stderr) = folder.sweep("c", &[]);
+    assert!(ok, "{stdout}{stderr}");
+    let dir = folder.out("c");
+    let plot = || {
+        swarmsim(&[
+            "sweep",
+            "plot",
+            dir.to_str().unwrap(),
+            "--x",
+            "controller.p",
+            "--metric",
+            "min_gap",
+            "--check",
+            "delta_e",
+            "--format",
+            "svg",
+        ])
+    };
+    let (ok, _, stderr) = plot();
+    assert!(ok, "{stderr}");
+    assert!(!stderr.contains("warning"), "unchanged: {stderr}");
+    // The channel widened after the sweep: delta_e of today's file is not the runs'.
+    let edited = base.replacen("center = [0.0, 0.41]", "center = [0.0, 0.45]", 1);
+    assert_ne!(edited, base);
+    std::fs::write(folder.dir.path().join("base.toml"), edited).unwrap();
+    let (ok, _, stderr) = plot();
+    assert!(ok, "{stderr}");
+    assert!(
+        stderr.contains("warning: --check: 2 of 2 runs were made from another scenario than")
+            && stderr.contains("base.toml give now (edited since the sweep)"),
+        "{stderr}"
+    );
+}
+
+#[test]
+fn planning_a_large_design_reports_its_progress() {
+    let folder = CampaignFolder::new(
+        "scenario = \"base.toml\"\n[[axis]]\nkey = \"controller.p\"\nstart = 0.01\nstop = 0.02\nnum = 100\n[[axis]]\nkey = \"controller.k\"\nstart = 1.0\nstop = 2.0\nnum = 100\n",
+        Some(SPAWN_SCENARIO),
+    );
+    let (ok, stdout, stderr) = swarmsim(&["sweep", "plan", folder.campaign().to_str().unwrap()]);
+    assert!(ok, "{stderr}");
+    assert!(stdout.contains("10000 design points"), "{stdout}");
+    let lines: Vec<&str> = stderr.lines().collect();
+    assert_eq!(lines[0], "checking 10000 design points", "{stderr}");
+    for tenth in 1..10 {
+        let line = format!(
+            "checked {} of 10000 design points ({}%)",
+            tenth * 1000,
+            tenth * 10
+        );
+        assert!(lines.contains(&line.as_str()), "{line}: {stderr}");
+    }
+    // A small design says nothing.
+    let small = CampaignFolder::new(TWO_RUNS, Some(SPAWN_SCENARIO));
+    let (ok, _, stderr) = swarmsim(&["sweep", "plan", small.campaign().to_str().unwrap()]);
+    assert!(ok && stderr.is_empty(), "{stderr}");
+}
