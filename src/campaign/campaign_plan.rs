@@ -91,8 +91,8 @@ pub const REPORTED_DESIGN_POINTS: usize = 10_000;
 /// Expands the design and validates every point, so a bad value fails the campaign
 /// before any run starts; `plugins` (the list the runs will use) check axes inside
 /// `[plugins]`. With `progress`, a design of [`REPORTED_DESIGN_POINTS`] or more says on
-/// stderr that it is being checked, and how far, every tenth of the way: each point is
-/// resolved and validated as a whole scenario (0.1 to 0.2 ms for a small one).
+/// stderr that it is being checked, and how far, every tenth of the way: each point's
+/// text is resolved, then validated as a whole scenario (0.1 to 0.2 ms for a small one).
 pub fn plan_campaign(
     campaign: Campaign,
     plugins: &[Box<dyn Plugin>],
@@ -113,9 +113,11 @@ pub fn plan_campaign(
     )?;
     let base = fixed_base(&campaign)?;
     let values = expand_design(&campaign.axes, campaign.file.design, campaign.file.seed);
+    let report = PlanProgress::new(progress, values.len());
     let output = campaign.file.output;
     let mut points = Vec::with_capacity(values.len());
-    for point_values in values {
+    for (p, point_values) in values.into_iter().enumerate() {
+        report.at(p, "resolved");
         let mut overrides: Vec<(String, toml::Value)> = campaign
             .axes
             .iter()
@@ -152,7 +154,7 @@ pub fn plan_campaign(
         points,
         runs,
     };
-    validate_points(&plan, plugins, progress)?;
+    validate_points(&plan, plugins, &report)?;
     Ok(plan)
 }
 
@@ -228,24 +230,14 @@ fn key_error(campaign: &Campaign, e: &KeyOverrideError) -> CampaignError {
 fn validate_points(
     plan: &CampaignPlan,
     plugins: &[Box<dyn Plugin>],
-    progress: bool,
+    report: &PlanProgress,
 ) -> Result<(), CampaignError> {
     let axes = &plan.campaign.axes;
     let builds_world = axes.iter().any(|a| a.key.starts_with("plugins."));
     let plugins = builds_world.then_some(plugins);
     let replicates = plan.campaign.file.replicates as usize;
-    let total = plan.points.len();
-    let report = progress && total >= REPORTED_DESIGN_POINTS;
-    if report {
-        eprintln!("checking {total} design points");
-    }
     for (p, point) in plan.points.iter().enumerate() {
-        if report && p > 0 && p % total.div_ceil(10) == 0 {
-            eprintln!(
-                "checked {p} of {total} design points ({}%)",
-                p * 100 / total
-            );
-        }
+        report.at(p, "checked");
         let run = plan.runs[p * replicates];
         let result = plan
             .scenario(&run)
@@ -283,6 +275,34 @@ fn validate_points(
         }
     }
     Ok(())
+}
+
+/// Lines on stderr while a large design is planned: one at the start, then one every
+/// tenth of the way through each phase (resolving each point's text, checking it).
+struct PlanProgress {
+    total: usize,
+    on: bool,
+}
+
+impl PlanProgress {
+    fn new(progress: bool, total: usize) -> Self {
+        let on = progress && total >= REPORTED_DESIGN_POINTS;
+        if on {
+            eprintln!("checking {total} design points");
+        }
+        Self { total, on }
+    }
+
+    /// Point `p` (from 0) of the phase `done` ("resolved", "checked") is next.
+    fn at(&self, p: usize, done: &str) {
+        if self.on && p > 0 && p % self.total.div_ceil(10) == 0 {
+            eprintln!(
+                "{done} {p} of {} design points ({}%)",
+                self.total,
+                p * 100 / self.total
+            );
+        }
+    }
 }
 
 /// The axis (or `[set]` key) an error is about: the one whose key is, or contains, the

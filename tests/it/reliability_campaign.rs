@@ -205,14 +205,17 @@ fn planning_a_large_design_reports_its_progress() {
     assert!(stdout.contains("10000 design points"), "{stdout}");
     let lines: Vec<&str> = stderr.lines().collect();
     assert_eq!(lines[0], "checking 10000 design points", "{stderr}");
-    for tenth in 1..10 {
-        let line = format!(
-            "checked {} of 10000 design points ({}%)",
-            tenth * 1000,
-            tenth * 10
-        );
-        assert!(lines.contains(&line.as_str()), "{line}: {stderr}");
+    for phase in ["resolved", "checked"] {
+        for tenth in 1..10 {
+            let line = format!(
+                "{phase} {} of 10000 design points ({}%)",
+                tenth * 1000,
+                tenth * 10
+            );
+            assert!(lines.contains(&line.as_str()), "{line}: {stderr}");
+        }
     }
+    assert_eq!(lines.len(), 19, "{stderr}");
     // A small design says nothing.
     let small = CampaignFolder::new(TWO_RUNS, Some(SPAWN_SCENARIO));
     let (ok, _, stderr) = swarmsim(&["sweep", "plan", small.campaign().to_str().unwrap()]);
