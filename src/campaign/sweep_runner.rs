@@ -162,8 +162,9 @@ fn is_complete(plan: &CampaignPlan, run: &RunSpec, runs: &Path) -> bool {
         && super::run_outcome::read_run_summary(&dir).is_some()
 }
 
-/// Staging directories left by a killed sweep, for this shard's runs only: another
-/// shard may be writing its own at this moment.
+/// Staging directories (`.<run>.partial-<pid>`, `.<run>.replaced-<pid>`) left by a
+/// killed sweep, for this shard's runs only: another shard may be writing its own at this
+/// moment. Done once for the sweep, so its runs need not list `runs/` each.
 fn remove_stale_staging(plan: &CampaignPlan, runs: &Path, selected: &[RunSpec]) {
     let Ok(entries) = std::fs::read_dir(runs) else {
         return;
@@ -172,10 +173,10 @@ fn remove_stale_staging(plan: &CampaignPlan, runs: &Path, selected: &[RunSpec]) 
         selected.iter().map(|r| plan.run_id(r.index)).collect();
     for entry in entries.flatten() {
         let name = entry.file_name().to_string_lossy().into_owned();
-        if let Some(id) = name
-            .strip_prefix('.')
-            .and_then(|n| n.split(".partial-").next())
-            && name.contains(".partial-")
+        let staged = [".partial-", ".replaced-"]
+            .into_iter()
+            .find_map(|mark| name.strip_prefix('.')?.split_once(mark));
+        if let Some((id, _)) = staged
             && ids.contains(id)
         {
             let _ = std::fs::remove_dir_all(entry.path());
@@ -227,12 +228,7 @@ fn execute_run(
             return Err(message);
         }
     };
-    let open = OpenDirectory::Create {
-        target: dir,
-        force: true,
-        // The campaign's scenario is read before any run starts, into the plan.
-        inputs: Vec::new(),
-    };
+    let open = OpenDirectory::CampaignRun { target: dir };
     let target = OutputTarget::Directory {
         open,
         finish: Some(&finish as &FinishFiles<'_>),

@@ -188,8 +188,28 @@ impl RunDirectory {
         force: bool,
         inputs: &[&Path],
     ) -> Result<Self, RunDirectoryError> {
+        Self::create_cleaning(target, force, inputs, true)
+    }
+
+    /// [`Self::create`] for a target whose stale staging siblings the caller removed
+    /// already: a sweep does so once for all its runs, under its campaign lock, rather
+    /// than list the directory holding every run of the campaign again for each run.
+    pub fn create_swept(target: &Path, force: bool) -> Result<Self, RunDirectoryError> {
+        Self::create_cleaning(target, force, &[], false)
+    }
+
+    fn create_cleaning(
+        target: &Path,
+        force: bool,
+        inputs: &[&Path],
+        clean: bool,
+    ) -> Result<Self, RunDirectoryError> {
         let prepared = Prepared::new(target, force, inputs)?;
-        let notes = remove_stale_staging(&prepared.parent, &prepared.name, None);
+        let notes = if clean {
+            remove_stale_staging(&prepared.parent, &prepared.name, None)
+        } else {
+            Vec::new()
+        };
         let staging = sibling(target, "partial");
         let parent_unwritable = |source| prepared.parent_unwritable(source);
         if staging.exists() {

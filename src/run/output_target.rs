@@ -22,6 +22,13 @@ pub enum OpenDirectory {
         /// even with `force`.
         inputs: Vec<PathBuf>,
     },
+    /// A campaign run into `target`, replacing what is there: its sweep removed the stale
+    /// staging directories beside it already, and it reads no file (the campaign read
+    /// its scenario into the plan).
+    CampaignRun {
+        /// The directory the run ends up in.
+        target: PathBuf,
+    },
     /// A run being resumed, from the directory holding its checkpoint.
     Adopt {
         /// The checkpoint's directory and the target it belongs to.

@@ -151,6 +151,7 @@ fn open_directory(open: OpenDirectory) -> Result<RunDirectory, RunError> {
             force,
             inputs,
         } => RunDirectory::create_reading(&target, force, &paths(&inputs)),
+        OpenDirectory::CampaignRun { target } => RunDirectory::create_swept(&target, true),
         OpenDirectory::Adopt {
             resumable,
             force,

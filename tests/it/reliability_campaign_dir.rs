@@ -217,3 +217,27 @@ fn merge_names_a_tampered_manifest_instead_of_failing_on_the_table() {
         }
     }
 }
+
+#[test]
+fn a_sweep_removes_the_staging_left_by_a_killed_one_for_its_runs_only() {
+    let a = folder(TWO_SHORT);
+    let runs = a.out("c").join("runs");
+    // Left by killed sweeps: a run being written and a run's old directory moved aside.
+    let left = [".r00000.partial-999999999", ".r00001.replaced-999999999"];
+    for name in left {
+        fs::create_dir_all(runs.join(name).join("sub")).unwrap();
+    }
+    // Shard 0 of 2 holds run 0 only: run 1's leftovers are shard 1's to clear.
+    let (ok, stdout, stderr) = a.sweep("c", &["--shard", "0/2"]);
+    assert!(ok, "{stdout}{stderr}");
+    assert!(!runs.join(left[0]).exists() && runs.join(left[1]).exists());
+    let (ok, stdout, stderr) = a.sweep("c", &[]);
+    assert!(ok, "{stdout}{stderr}");
+    assert!(!runs.join(left[1]).exists());
+    let mut names: Vec<String> = fs::read_dir(&runs)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    assert_eq!(names, ["r00000", "r00001"]);
+}
