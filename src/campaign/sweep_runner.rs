@@ -14,7 +14,9 @@ use super::shard::Shard;
 use super::sweep_progress::SweepProgress;
 use crate::parallel::WorkerPool;
 use crate::record::{RunDirectory, RunSummary};
-use crate::run::{FinishFiles, OpenDirectory, OutputTarget, RunError, RunOptions, run_scenario};
+use crate::run::{
+    FinishFiles, InterruptSignal, OpenDirectory, OutputTarget, RunError, RunOptions, run_scenario,
+};
 use crate::sim::init_thread_pool;
 
 /// How to run a sweep.
@@ -31,6 +33,8 @@ pub struct SweepOptions {
     /// Report runs as they finish: a progress bar when stderr is a terminal, a line per
     /// run otherwise.
     pub progress: bool,
+    /// Once one of these signals came, no further run starts; those in progress finish.
+    pub signals: Option<InterruptSignal>,
 }
 
 /// What a sweep did.
@@ -48,6 +52,10 @@ pub struct SweepReport {
     pub simulation_s: f64,
     /// Wall-clock time of the whole sweep (s).
     pub wall_s: f64,
+    /// The signal that stopped the sweep before every run was started, if one did.
+    pub interrupted_by: Option<i32>,
+    /// Runs not started because of that signal.
+    pub not_started: usize,
 }
 
 /// The `runs/` directory of a campaign directory.
@@ -93,16 +101,20 @@ pub fn run_sweep(
     };
     let mut progress = SweepProgress::new(options.progress, pending.len());
     let pool = WorkerPool::new(options.jobs).map_err(|e| CampaignError::Argument(e.to_string()))?;
+    let stopped = || options.signals.as_ref().and_then(InterruptSignal::received);
     let results = pool.map(
         pending.clone(),
         |run| {
-            (
-                plan.run_id(run.index),
-                execute_run(plan, &run, &runs, plugins),
-            )
+            let id = plan.run_id(run.index);
+            if stopped().is_some() {
+                return (id, None);
+            }
+            let outcome = execute_run(plan, &run, &runs, plugins);
+            (id, Some(outcome))
         },
         |result| match result {
-            Ok((id, outcome)) => progress.finished(id, outcome),
+            Ok((_, None)) => {}
+            Ok((id, Some(outcome))) => progress.finished(id, outcome),
             // A panicking run is reported like a failed one; its id comes from its index.
             Err(panic) => progress.finished(
                 &plan.run_id(pending[panic.index].index),
@@ -112,11 +124,12 @@ pub fn run_sweep(
     );
     for (run, result) in pending.iter().zip(results) {
         match result {
-            Ok((_, Ok(simulation_s))) => {
+            Ok((_, None)) => report.not_started += 1,
+            Ok((_, Some(Ok(simulation_s)))) => {
                 report.completed += 1;
                 report.simulation_s += simulation_s;
             }
-            Ok((id, Err(message))) => report.failed.push((id, message)),
+            Ok((id, Some(Err(message)))) => report.failed.push((id, message)),
             Err(panic) => report.failed.push((
                 plan.run_id(run.index),
                 format!("the run panicked: {}", panic.message),
@@ -124,6 +137,7 @@ pub fn run_sweep(
         }
     }
     progress.finish();
+    report.interrupted_by = stopped();
     report.failed.sort();
     report.wall_s = start.elapsed().as_secs_f64();
     Ok(report)

@@ -159,6 +159,9 @@ fn run_command(args: &SweepRunArgs, plugins: &[Box<dyn Plugin>]) -> Result<(), S
     }
     .jobs();
     let plan = planned(campaign, plugins, !args.quiet)?;
+    // A first SIGINT or SIGTERM lets the runs in progress finish; a second ends at once.
+    let signals = crate::run::InterruptSignal::install()
+        .map_err(|e| format!("cannot install the signal handlers: {e}"))?;
     let out = args.out.clone().unwrap_or_else(|| default_out(campaign));
     let report = run_sweep(
         &plan,
@@ -169,6 +172,7 @@ fn run_command(args: &SweepRunArgs, plugins: &[Box<dyn Plugin>]) -> Result<(), S
             shard,
             force: args.force,
             progress: !args.quiet,
+            signals: Some(signals),
         },
     )
     .map_err(|e| e.to_string())?;
@@ -186,6 +190,16 @@ fn run_command(args: &SweepRunArgs, plugins: &[Box<dyn Plugin>]) -> Result<(), S
     );
     for (id, error) in report.failed.iter().take(10) {
         println!("  failed: {id}: {error}");
+    }
+    if let Some(signal) = report.interrupted_by {
+        let done = report.skipped + report.completed;
+        return Err(format!(
+            "sweep interrupted by {}: {done} of {} runs done ({} failed), {} left; the runs in progress were finished. Run the same command again to continue: complete runs are kept",
+            crate::run::InterruptSignal::name(signal),
+            report.selected,
+            report.failed.len(),
+            report.selected - done,
+        ));
     }
     let merged = if shard.is_none() {
         let merge = merge_results(&out).map_err(|e| e.to_string())?;

@@ -6,8 +6,8 @@ use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 
 use signal_hook::consts::{SIGINT, SIGTERM};
 
-/// The interrupt handlers of one run.
-#[derive(Debug)]
+/// The interrupt handlers of one run (or sweep); a clone sees the same signals.
+#[derive(Debug, Clone)]
 pub struct InterruptSignal {
     received: Arc<AtomicUsize>,
 }

@@ -241,3 +241,37 @@ fn a_sweep_removes_the_staging_left_by_a_killed_one_for_its_runs_only() {
     names.sort();
     assert_eq!(names, ["r00000", "r00001"]);
 }
+
+#[test]
+fn an_interrupted_sweep_says_what_is_done_and_left_and_how_to_continue() {
+    // Run 0 takes a second or two, run 1 as long, run 2 five steps; one job.
+    let a = folder(
+        "scenario = \"base.toml\"\n[[axis]]\nkey = \"simulation.duration\"\nvalues = [20000.0, 20000.0, 0.05]\n",
+    );
+    let child = Command::new(env!("CARGO_BIN_EXE_swarmsim"))
+        .arg("sweep")
+        .arg(a.campaign())
+        .arg("--out")
+        .arg(a.out("c"))
+        .args(["--jobs", "1"])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("spawn swarmsim");
+    wait_until_running(&a.out("c"));
+    nix::sys::signal::kill(
+        nix::unistd::Pid::from_raw(child.id() as i32),
+        nix::sys::signal::Signal::SIGINT,
+    )
+    .unwrap();
+    let out = child.wait_with_output().unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{stderr}");
+    assert!(
+        stderr.contains("sweep interrupted by SIGINT: 1 of 3 runs done (0 failed), 2 left; the runs in progress were finished. Run the same command again to continue"),
+        "{stderr}"
+    );
+    let runs = a.out("c").join("runs");
+    assert!(runs.join("r00000/summary.json").is_file());
+    assert!(!runs.join("r00001").exists() && !runs.join("r00002").exists());
+}
