@@ -295,7 +295,7 @@ impl PlanProgress {
 
     /// Point `p` (from 0) of the phase `done` ("resolved", "checked") is next.
     fn at(&self, p: usize, done: &str) {
-        if self.on && p > 0 && p % self.total.div_ceil(10) == 0 {
+        if self.on && p > 0 && p.is_multiple_of(self.total.div_ceil(10)) {
             eprintln!(
                 "{done} {p} of {} design points ({}%)",
                 self.total,

@@ -145,7 +145,7 @@ impl Reader<'_> {
                 return Err(self.key_error(
                     &format!("{label}.{name}"),
                     table.key(name).and_then(|k| k.span()),
-                    &format!(
+                    format!(
                         "not a condition key: did you mean `{meant}`? A condition takes {}",
                         CONDITION_KEYS.join(", ")
                     ),
