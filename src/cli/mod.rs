@@ -129,11 +129,6 @@ pub fn threads_arg(text: &str) -> Result<usize, String> {
     at_least_one(text, "--threads", "a thread count")
 }
 
-/// Parses `--jobs` of `swarmsim test`: at least 1, as for `sweep --jobs`.
-pub fn jobs_arg(text: &str) -> Result<usize, String> {
-    at_least_one(text, "--jobs", "a job count")
-}
-
 /// A whole number from 1 for `flag`, which left out means one per core.
 fn at_least_one(text: &str, flag: &str, what: &str) -> Result<usize, String> {
     match text.trim().parse::<usize>() {
@@ -158,7 +153,8 @@ pub struct TestArgs {
     #[arg(long, value_name = "FILE")]
     pub junit: Option<PathBuf>,
     /// Scenarios run side by side, each on one thread, at least 1 [default: all cores].
-    #[arg(long, value_name = "N", value_parser = jobs_arg)]
+    // Zero is refused by the worker pool, with the same message as `sweep --jobs 0`.
+    #[arg(long, value_name = "N")]
     pub jobs: Option<usize>,
     /// Rewrite each `[expect]` table to the measured values (in place; prints a diff).
     #[arg(long)]

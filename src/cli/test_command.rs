@@ -354,6 +354,9 @@ fn scenario_files(paths: &[PathBuf]) -> Result<Vec<PathBuf>, String> {
                         path.display()
                     ));
                 }
+                Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
+                    return Err(format!("{}: no such file or directory", path.display()));
+                }
                 Err(e) => return Err(format!("{}: {e}", path.display())),
             }
         }

@@ -17,7 +17,9 @@ pub struct JobPanic {
 
 /// A worker count of zero was asked for.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, thiserror::Error)]
-#[error("--jobs must be at least 1 (0 jobs would run nothing)")]
+#[error(
+    "--jobs must be at least 1; leave --jobs out to use one worker per core (0 jobs would run nothing)"
+)]
 pub struct ZeroJobs;
 
 /// Runs jobs on up to `jobs` threads; one job runs inline, on the calling thread.

@@ -91,7 +91,7 @@ fn test_names_a_device_as_such_and_a_missing_path_as_missing() {
     let (code, _, stderr) = swarmsim_status(&["test", "/nonexistent/s.toml"]);
     assert_ne!(code, Some(0));
     assert!(
-        stderr.contains("/nonexistent/s.toml: No such file or directory"),
+        stderr.contains("/nonexistent/s.toml: no such file or directory"),
         "{stderr}"
     );
 }
