@@ -291,9 +291,15 @@ fn bless(test: &mut ScenarioTest, plugins: &[Box<dyn Plugin>]) {
     let BlessedFile {
         text, not_blessed, ..
     } = &blessed;
+    // The file is still rewritten for the other conditions: say so, not just "not blessed".
+    let others = if *text != source {
+        "; the file's other conditions are rewritten (diff below)"
+    } else {
+        ""
+    };
     for key in not_blessed {
         say_line(&format!(
-            "not blessed: {}: `{key}` has no measured number to bless to",
+            "{}: `{key}` kept as written: the run measured no number to bless it to{others}",
             path.display()
         ));
     }

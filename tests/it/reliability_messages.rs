@@ -95,3 +95,27 @@ fn test_names_a_device_as_such_and_a_missing_path_as_missing() {
         "{stderr}"
     );
 }
+
+#[test]
+fn bless_says_which_condition_it_kept_and_that_it_rewrote_the_others() {
+    let dir = tempfile::TempDir::new().unwrap();
+    let file = dir.path().join("s.toml");
+    // The robot never comes within sensing range: `min_gap` has no measured number.
+    let text = format!(
+        "{}\n[expect]\nsteps = 1\nmin_gap = {{ min = 0.1 }}\n",
+        crate::reliability::BASE
+    );
+    std::fs::write(&file, &text).unwrap();
+    let (_, stdout, stderr) =
+        crate::common::swarmsim_status(&["test", file.to_str().unwrap(), "--bless"]);
+    assert!(
+        stdout.contains("`min_gap` kept as written: the run measured no number to bless it to; the file's other conditions are rewritten (diff below)"),
+        "{stdout}{stderr}"
+    );
+    assert!(!stdout.contains("not blessed"), "{stdout}");
+    let blessed = std::fs::read_to_string(&file).unwrap();
+    assert!(
+        blessed.contains("steps = 5") && blessed.contains("min_gap = { min = 0.1 }"),
+        "{blessed}"
+    );
+}
