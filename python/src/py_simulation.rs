@@ -16,6 +16,9 @@ use swarmsim_core::control::PaperControl;
 use swarmsim_core::goals::{assign_goals, goal_of, has_arrived};
 use swarmsim_core::record::EventLog;
 use swarmsim_core::scenario::Scenario;
+use swarmsim_core::scenario::numeric_limits::{
+    MAX_COORDINATE, MAX_FORCE, MAX_SPEED, readable_number,
+};
 use swarmsim_core::sensing::{rebuild_neighbor_grid, sense};
 use swarmsim_core::sim::{Simulation, SimulationOptions};
 
@@ -185,7 +188,8 @@ impl PySimulation {
     }
 
     /// Advances `n` steps (default 1) with the GIL released. Forces set with
-    /// `set_forces` are held for all `n` steps.
+    /// `set_forces` are held for all `n` steps. Signals are checked between steps, so
+    /// Ctrl-C raises `KeyboardInterrupt` with the state at a step boundary.
     #[pyo3(signature = (n=1))]
     fn step(&mut self, py: Python<'_>, n: u64) -> PyResult<()> {
         let done = self.step_count();
@@ -197,7 +201,11 @@ impl PySimulation {
             )));
         }
         self.sensed_step = None;
-        py.detach(|| without_panic(|| self.run_steps(n)))
+        for _ in 0..n {
+            py.check_signals()?;
+            py.detach(|| without_panic(|| self.run_steps(1)))?;
+        }
+        Ok(())
     }
 
     /// Simulation time (s).
@@ -297,7 +305,7 @@ impl PySimulation {
                 "set_forces needs `[plugins.{EXTERNAL}]` in the scenario; without it the paper's controller sets the forces"
             )));
         }
-        let values = finite_vectors(forces, n, "forces")?;
+        let values = finite_vectors(forces, n, "forces", (MAX_FORCE, "N"))?;
         self.sim.world_mut().resource_mut::<ExternalForces>().0 = values;
         Ok(())
     }
@@ -328,7 +336,7 @@ impl PySimulation {
     /// where it is now: waypoints and earlier arrivals are dropped. Needs ``[goals]`` in
     /// the scenario (``v0`` and the radii).
     fn set_goals(&mut self, goals: &Bound<'_, PyAny>) -> PyResult<()> {
-        let goals = finite_vectors(goals, self.entities.len(), "goals")?;
+        let goals = finite_vectors(goals, self.entities.len(), "goals", (MAX_COORDINATE, "m"))?;
         assign_goals(self.sim.world_mut(), &goals).map_err(PyValueError::new_err)
     }
 
@@ -343,6 +351,7 @@ impl PySimulation {
                 velocities,
                 self.entities.len(),
                 "desired velocities",
+                (MAX_SPEED, "m/s"),
             )?)
         };
         let world = self.sim.world_mut();
@@ -389,7 +398,8 @@ impl PySimulation {
     }
 
     /// The summary of the state reached so far, with the keys of summary.json
-    /// (``wall_time_s`` is 0: only ``swarmsim.run`` times a run).
+    /// (``wall_time_s`` is 0: only ``swarmsim.run`` times a run); ``status`` is
+    /// ``"running"`` until the last step has run.
     fn summary<'py>(&mut self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
         let summary = without_panic(|| Ok(self.sim.summary()))?;
         to_python(py, &summary)
@@ -434,9 +444,14 @@ fn percept(world: &World, entity: Entity) -> &Percept {
 }
 
 /// `dtype int64 and shape (3,)` for an array, the type name for anything else.
-/// A finite float64 array of shape (n, 2) as one vector per robot; `what` names it in
-/// the error.
-fn finite_vectors(value: &Bound<'_, PyAny>, n: usize, what: &str) -> PyResult<Vec<DVec2>> {
+/// A float64 array of shape (n, 2) as one vector per robot, each component finite and at
+/// most `bound.0` (in `bound.1` units) in magnitude; `what` names it in the error.
+fn finite_vectors(
+    value: &Bound<'_, PyAny>,
+    n: usize,
+    what: &str,
+    bound: (f64, &str),
+) -> PyResult<Vec<DVec2>> {
     let expected = || format!("{what} must be a float64 numpy array of shape ({n}, 2)");
     // float32 arrays are widened to float64 (exactly); other dtypes are refused.
     let widened;
@@ -462,10 +477,14 @@ fn finite_vectors(value: &Bound<'_, PyAny>, n: usize, what: &str) -> PyResult<Ve
     let mut values = Vec::with_capacity(n);
     for (i, row) in array.as_array().rows().into_iter().enumerate() {
         let v = DVec2::new(row[0], row[1]);
-        if !v.is_finite() {
+        // NaN fails the comparison too.
+        if !(v.x.abs() <= bound.0 && v.y.abs() <= bound.0) {
             return Err(PyValueError::new_err(format!(
-                "{what} must be finite; robot {i} has [{}, {}]",
-                v.x, v.y
+                "{what} must be finite, each component at most {} {} in magnitude; robot {i} has [{}, {}]",
+                readable_number(bound.0),
+                bound.1,
+                readable_number(v.x),
+                readable_number(v.y)
             )));
         }
         values.push(v);

@@ -57,7 +57,7 @@ def test_set_forces_names_the_expected_shape():
         sim.set_forces(np.zeros((1, 2), dtype=np.int64))
     with pytest.raises(ValueError, match=expected + ".*a list"):
         sim.set_forces([[0.0, 0.0]])
-    with pytest.raises(ValueError, match="finite; robot 0"):
+    with pytest.raises(ValueError, match=r"finite, each component at most \S+ N in magnitude; robot 0"):
         sim.set_forces(np.array([[np.nan, 0.0]]))
     sim.set_forces(np.zeros((1, 2)))
     sim.set_forces(np.zeros((2, 1)).T)  # a non-contiguous view is fine

@@ -30,6 +30,11 @@ pub struct ManifestRun {
     pub seed: u64,
     /// Axis values as table cells, in axis order.
     pub values: Vec<String>,
+    /// [`spec_hash`](super::spec_hash) of the run's resolved scenario text, so that
+    /// `merge` can tell a run made by an edited campaign (absent in manifests written
+    /// before it was recorded).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub spec_hash: Option<String>,
 }
 
 /// The whole manifest.
@@ -97,6 +102,7 @@ impl CampaignManifest {
                     index: r.index,
                     seed: r.seed,
                     values: plan.points[r.point].values.iter().map(value_text).collect(),
+                    spec_hash: Some(super::spec_hash(&plan.scenario_text(r))),
                 })
                 .collect(),
         }
@@ -119,8 +125,38 @@ impl CampaignManifest {
                 dir.display()
             ))
         })?;
-        serde_json::from_str(&text).map_err(|e| {
+        let manifest: Self = serde_json::from_str(&text).map_err(|e| {
             CampaignError::Io(format!("{}: not a campaign manifest: {e}", path.display()))
-        })
+        })?;
+        manifest.check().map_err(|why| {
+            CampaignError::Io(format!(
+                "{}: {why}: the file was changed after the sweep wrote it; sweep the campaign into this directory again to rewrite it",
+                path.display()
+            ))
+        })?;
+        Ok(manifest)
+    }
+
+    /// The shape a sweep writes: one value per axis in every run, distinct run names.
+    fn check(&self) -> Result<(), String> {
+        let mut names = std::collections::HashSet::new();
+        for (i, run) in self.runs.iter().enumerate() {
+            if run.values.len() != self.axes.len() {
+                return Err(format!(
+                    "runs[{i}] ({}) has {} values for {} axes",
+                    run.run,
+                    run.values.len(),
+                    self.axes.len()
+                ));
+            }
+            // Run names are directory names under runs/, never paths out of it.
+            if run.run.is_empty() || run.run.contains(['/', '\\']) || run.run.starts_with('.') {
+                return Err(format!("runs[{i}]: {:?} is not a run name", run.run));
+            }
+            if !names.insert(run.run.as_str()) {
+                return Err(format!("runs[{i}]: run {} is listed twice", run.run));
+            }
+        }
+        Ok(())
     }
 }

@@ -6,14 +6,17 @@ use std::time::Instant;
 use swarmsim_api::Plugin;
 
 use super::campaign_error::CampaignError;
-use super::campaign_manifest::CampaignManifest;
+use super::campaign_lock::lock_campaign;
+use super::campaign_manifest::{CampaignManifest, MANIFEST_FILE};
 use super::campaign_plan::{CampaignPlan, RunSpec};
 use super::run_outcome::{COMPLETED, FAILED, OUTCOME_FILE, RunOutcome, spec_hash};
 use super::shard::Shard;
 use super::sweep_progress::SweepProgress;
 use crate::parallel::WorkerPool;
 use crate::record::{RunDirectory, RunSummary};
-use crate::run::{FinishFiles, OpenDirectory, OutputTarget, RunError, RunOptions, run_scenario};
+use crate::run::{
+    FinishFiles, InterruptSignal, OpenDirectory, OutputTarget, RunError, RunOptions, run_scenario,
+};
 use crate::sim::init_thread_pool;
 
 /// How to run a sweep.
@@ -30,6 +33,8 @@ pub struct SweepOptions {
     /// Report runs as they finish: a progress bar when stderr is a terminal, a line per
     /// run otherwise.
     pub progress: bool,
+    /// Once one of these signals came, no further run starts; those in progress finish.
+    pub signals: Option<InterruptSignal>,
 }
 
 /// What a sweep did.
@@ -47,6 +52,10 @@ pub struct SweepReport {
     pub simulation_s: f64,
     /// Wall-clock time of the whole sweep (s).
     pub wall_s: f64,
+    /// The signal that stopped the sweep before every run was started, if one did.
+    pub interrupted_by: Option<i32>,
+    /// Runs not started because of that signal.
+    pub not_started: usize,
 }
 
 /// The `runs/` directory of a campaign directory.
@@ -64,7 +73,11 @@ pub fn run_sweep(
     let runs = runs_dir(&options.out);
     std::fs::create_dir_all(&runs)
         .map_err(|e| CampaignError::Io(format!("cannot create {}: {e}", runs.display())))?;
+    let _lock = lock_campaign(&options.out, options.shard)?;
     let mut manifest = CampaignManifest::of(plan);
+    if !options.force {
+        refuse_another_campaign(&options.out, &manifest)?;
+    }
     manifest.shards = options.shard.map(|s| s.count);
     manifest.write(&options.out)?;
     // Each simulation runs on its worker's thread; the campaign's parallelism is the pool.
@@ -88,16 +101,20 @@ pub fn run_sweep(
     };
     let mut progress = SweepProgress::new(options.progress, pending.len());
     let pool = WorkerPool::new(options.jobs).map_err(|e| CampaignError::Argument(e.to_string()))?;
+    let stopped = || options.signals.as_ref().and_then(InterruptSignal::received);
     let results = pool.map(
         pending.clone(),
         |run| {
-            (
-                plan.run_id(run.index),
-                execute_run(plan, &run, &runs, plugins),
-            )
+            let id = plan.run_id(run.index);
+            if stopped().is_some() {
+                return (id, None);
+            }
+            let outcome = execute_run(plan, &run, &runs, plugins);
+            (id, Some(outcome))
         },
         |result| match result {
-            Ok((id, outcome)) => progress.finished(id, outcome),
+            Ok((_, None)) => {}
+            Ok((id, Some(outcome))) => progress.finished(id, outcome),
             // A panicking run is reported like a failed one; its id comes from its index.
             Err(panic) => progress.finished(
                 &plan.run_id(pending[panic.index].index),
@@ -107,11 +124,12 @@ pub fn run_sweep(
     );
     for (run, result) in pending.iter().zip(results) {
         match result {
-            Ok((_, Ok(simulation_s))) => {
+            Ok((_, None)) => report.not_started += 1,
+            Ok((_, Some(Ok(simulation_s)))) => {
                 report.completed += 1;
                 report.simulation_s += simulation_s;
             }
-            Ok((id, Err(message))) => report.failed.push((id, message)),
+            Ok((id, Some(Err(message)))) => report.failed.push((id, message)),
             Err(panic) => report.failed.push((
                 plan.run_id(run.index),
                 format!("the run panicked: {}", panic.message),
@@ -119,9 +137,29 @@ pub fn run_sweep(
         }
     }
     progress.finish();
+    report.interrupted_by = stopped();
     report.failed.sort();
     report.wall_s = start.elapsed().as_secs_f64();
     Ok(report)
+}
+
+/// Refuses a campaign directory that holds another campaign's manifest (or one that
+/// cannot be read): the sweep would replace its table and redo its runs.
+fn refuse_another_campaign(out: &Path, manifest: &CampaignManifest) -> Result<(), CampaignError> {
+    if !out.join(MANIFEST_FILE).exists() {
+        return Ok(());
+    }
+    let earlier = CampaignManifest::read(out)
+        .map_err(|e| CampaignError::Io(format!("{e}; --force replaces it")))?;
+    if earlier.campaign == manifest.campaign {
+        return Ok(());
+    }
+    Err(CampaignError::Io(format!(
+        "{} holds the campaign {}, not {}: sweeping into it would replace that campaign's table and runs; choose another --out, or pass --force to replace them",
+        out.display(),
+        earlier.campaign,
+        manifest.campaign
+    )))
 }
 
 /// Whether a run finished before with the same resolved scenario.
@@ -135,11 +173,12 @@ fn is_complete(plan: &CampaignPlan, run: &RunSpec, runs: &Path) -> bool {
     };
     outcome.status == COMPLETED
         && outcome.spec_hash == spec_hash(&plan.scenario_text(run))
-        && dir.join("summary.json").is_file()
+        && super::run_outcome::read_run_summary(&dir).is_some()
 }
 
-/// Staging directories left by a killed sweep, for this shard's runs only: another
-/// shard may be writing its own at this moment.
+/// Staging directories (`.<run>.partial-<pid>`, `.<run>.replaced-<pid>`) left by a
+/// killed sweep, for this shard's runs only: another shard may be writing its own at this
+/// moment. Done once for the sweep, so its runs need not list `runs/` each.
 fn remove_stale_staging(plan: &CampaignPlan, runs: &Path, selected: &[RunSpec]) {
     let Ok(entries) = std::fs::read_dir(runs) else {
         return;
@@ -148,10 +187,10 @@ fn remove_stale_staging(plan: &CampaignPlan, runs: &Path, selected: &[RunSpec]) 
         selected.iter().map(|r| plan.run_id(r.index)).collect();
     for entry in entries.flatten() {
         let name = entry.file_name().to_string_lossy().into_owned();
-        if let Some(id) = name
-            .strip_prefix('.')
-            .and_then(|n| n.split(".partial-").next())
-            && name.contains(".partial-")
+        let staged = [".partial-", ".replaced-"]
+            .into_iter()
+            .find_map(|mark| name.strip_prefix('.')?.split_once(mark));
+        if let Some((id, _)) = staged
             && ids.contains(id)
         {
             let _ = std::fs::remove_dir_all(entry.path());
@@ -203,10 +242,7 @@ fn execute_run(
             return Err(message);
         }
     };
-    let open = OpenDirectory::Create {
-        target: dir,
-        force: true,
-    };
+    let open = OpenDirectory::CampaignRun { target: dir };
     let target = OutputTarget::Directory {
         open,
         finish: Some(&finish as &FinishFiles<'_>),

@@ -78,6 +78,7 @@ pub fn run_command(args: &RunArgs, plugins: &[Box<dyn Plugin>]) -> Result<Finish
         let open = OpenDirectory::Create {
             target,
             force: args.force,
+            inputs: vec![path.clone()],
         };
         let target = OutputTarget::Directory { open, finish: None };
         return run_scenario(&scenario, plugins, options, target).map_err(|e| e.to_string());
@@ -115,7 +116,7 @@ pub fn run_command(args: &RunArgs, plugins: &[Box<dyn Plugin>]) -> Result<Finish
         ));
     }
     let origin = checkpoint.origin.clone();
-    let scenario = match given {
+    let mut scenario = match given {
         Some(scenario) => scenario,
         None => parse_scenario(
             &origin.scenario_path,
@@ -136,6 +137,9 @@ pub fn run_command(args: &RunArgs, plugins: &[Box<dyn Plugin>]) -> Result<Finish
             override_text(&origin.overrides)
         ));
     }
+    // The same resolved scenario: the run keeps the text it was started from (its
+    // scenario.toml), whatever comments or layout the file has now.
+    scenario.source = origin.source.clone();
     check_scenario_expectations(&scenario, plugins).map_err(|e| e.to_string())?;
     let threads = threads_warned(args.threads.or(origin.threads));
     let force = args.force || origin.force;
@@ -156,7 +160,11 @@ pub fn run_command(args: &RunArgs, plugins: &[Box<dyn Plugin>]) -> Result<Finish
         resume_from: Some(&checkpoint),
         signals: Some(&signal),
     };
-    let open = OpenDirectory::Adopt { resumable, force };
+    let open = OpenDirectory::Adopt {
+        resumable,
+        force,
+        inputs: args.scenario.iter().cloned().collect(),
+    };
     let target = OutputTarget::Directory { open, finish: None };
     run_scenario(&scenario, plugins, options, target).map_err(|e| e.to_string())
 }

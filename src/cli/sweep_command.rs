@@ -53,7 +53,8 @@ pub struct SweepRunArgs {
     /// SLURM_ARRAY_TASK_COUNT when set].
     #[arg(long, value_name = "I/N")]
     pub shard: Option<String>,
-    /// Rerun runs that are already complete.
+    /// Rerun runs that are already complete; replace a directory holding another
+    /// campaign.
     #[arg(long)]
     pub force: bool,
     /// No progress bar (on a terminal) and no line per run (elsewhere).
@@ -137,9 +138,13 @@ fn default_out(campaign: &Path) -> PathBuf {
     PathBuf::from("runs").join(stem)
 }
 
-fn planned(campaign: &Path, plugins: &[Box<dyn Plugin>]) -> Result<CampaignPlan, String> {
+fn planned(
+    campaign: &Path,
+    plugins: &[Box<dyn Plugin>],
+    progress: bool,
+) -> Result<CampaignPlan, String> {
     let campaign = load_campaign(campaign).map_err(|e| e.to_string())?;
-    plan_campaign(campaign, plugins).map_err(|e| e.to_string())
+    plan_campaign(campaign, plugins, progress).map_err(|e| e.to_string())
 }
 
 fn run_command(args: &SweepRunArgs, plugins: &[Box<dyn Plugin>]) -> Result<(), String> {
@@ -153,7 +158,10 @@ fn run_command(args: &SweepRunArgs, plugins: &[Box<dyn Plugin>]) -> Result<(), S
         None => WorkerPool::per_core(),
     }
     .jobs();
-    let plan = planned(campaign, plugins)?;
+    let plan = planned(campaign, plugins, !args.quiet)?;
+    // A first SIGINT or SIGTERM lets the runs in progress finish; a second ends at once.
+    let signals = crate::run::InterruptSignal::install()
+        .map_err(|e| format!("cannot install the signal handlers: {e}"))?;
     let out = args.out.clone().unwrap_or_else(|| default_out(campaign));
     let report = run_sweep(
         &plan,
@@ -164,6 +172,7 @@ fn run_command(args: &SweepRunArgs, plugins: &[Box<dyn Plugin>]) -> Result<(), S
             shard,
             force: args.force,
             progress: !args.quiet,
+            signals: Some(signals),
         },
     )
     .map_err(|e| e.to_string())?;
@@ -181,6 +190,16 @@ fn run_command(args: &SweepRunArgs, plugins: &[Box<dyn Plugin>]) -> Result<(), S
     );
     for (id, error) in report.failed.iter().take(10) {
         println!("  failed: {id}: {error}");
+    }
+    if let Some(signal) = report.interrupted_by {
+        let done = report.skipped + report.completed;
+        return Err(format!(
+            "sweep interrupted by {}: {done} of {} runs done ({} failed), {} left; the runs in progress were finished. Run the same command again to continue: complete runs are kept",
+            crate::run::InterruptSignal::name(signal),
+            report.selected,
+            report.failed.len(),
+            report.selected - done,
+        ));
     }
     let merged = if shard.is_none() {
         let merge = merge_results(&out).map_err(|e| e.to_string())?;
@@ -213,19 +232,23 @@ fn merge_verdict(report: &MergeReport) -> Result<(), String> {
     for duplicate in &report.duplicates {
         println!("  duplicate: {duplicate}");
     }
+    for stale in report.stale.iter().take(20) {
+        println!("  stale (made from another spec than the design's): {stale}");
+    }
     if report.is_whole() {
         Ok(())
     } else {
         Err(format!(
-            "{} runs missing and {} duplicated in the merged table",
+            "{} runs missing, {} duplicated and {} made from another spec than the design's in the merged table",
             report.missing.len(),
-            report.duplicates.len()
+            report.duplicates.len(),
+            report.stale.len()
         ))
     }
 }
 
 fn plan_command(args: &SweepPlanArgs, plugins: &[Box<dyn Plugin>]) -> Result<(), String> {
-    let plan = planned(&args.campaign, plugins)?;
+    let plan = planned(&args.campaign, plugins, true)?;
     let campaign = &plan.campaign;
     println!(
         "{}: {} design points x {} replicates = {} runs of {}",
@@ -291,6 +314,12 @@ fn plan_command(args: &SweepPlanArgs, plugins: &[Box<dyn Plugin>]) -> Result<(),
         campaign: &campaign_file,
         out: &out,
     };
+    let inputs = [campaign.path.as_path(), campaign.scenario_path.as_path()];
+    for (flag, path) in [("--slurm", &args.slurm), ("--commands", &args.commands)] {
+        if let Some(path) = path {
+            super::input_overwrite::refuse_input_as_output(flag, path, inputs)?;
+        }
+    }
     let write = |path: &Path, text: String| {
         std::fs::write(path, text).map_err(|e| format!("cannot write {}: {e}", path.display()))
     };

@@ -11,6 +11,7 @@ mod event_log;
 mod event_row;
 #[cfg(feature = "parquet")]
 mod float_encoding;
+mod lock_file;
 #[cfg(feature = "parquet")]
 mod parquet_sink;
 mod record_conversion;
@@ -35,6 +36,7 @@ pub use create_sink::create_sink;
 pub use csv_sink::CsvSink;
 pub use event_log::{EventLog, record_events};
 pub use event_row::EventRow;
+pub use lock_file::{LockError, LockFile, LockMode};
 #[cfg(feature = "parquet")]
 pub use parquet_sink::{ParquetSink, ROW_GROUP_ROWS};
 pub use record_conversion::{ConvertedRecord, convert_run};
@@ -42,7 +44,8 @@ pub use record_reader::{LocatedRow, RecordLocation, RecordReadError, RecordReade
 pub use record_sink::{RecordMetadata, RecordRow, RecordSink, RecordWriteError};
 pub use recording_plugin::{RecordingPlugin, finish_records};
 pub use run_directory::{
-    CHECKPOINT_FILE, Resumable, RunDirectory, RunDirectoryError, find_resumable, incomplete_path,
+    CHECKPOINT_FILE, OUTCOME_FILE, Resumable, RunDirectory, RunDirectoryError, find_resumable,
+    incomplete_path,
 };
 pub use trajectory_row::TrajectoryRow;
 pub use trajectory_writer::{TrajectoryWriter, record_trajectory, step_time};

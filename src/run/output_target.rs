@@ -18,6 +18,16 @@ pub enum OpenDirectory {
         target: PathBuf,
         /// Replace a non-empty target.
         force: bool,
+        /// The files the run reads (its scenario): a target holding one is refused,
+        /// even with `force`.
+        inputs: Vec<PathBuf>,
+    },
+    /// A campaign run into `target`, replacing what is there: its sweep removed the stale
+    /// staging directories beside it already, and it reads no file (the campaign read
+    /// its scenario into the plan).
+    CampaignRun {
+        /// The directory the run ends up in.
+        target: PathBuf,
     },
     /// A run being resumed, from the directory holding its checkpoint.
     Adopt {
@@ -25,6 +35,8 @@ pub enum OpenDirectory {
         resumable: Resumable,
         /// Replace a non-empty target.
         force: bool,
+        /// The files the run reads, refused as for [`OpenDirectory::Create`].
+        inputs: Vec<PathBuf>,
     },
 }
 

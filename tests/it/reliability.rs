@@ -14,7 +14,7 @@ use tempfile::TempDir;
 use crate::common::{repo_root, swarmsim_status};
 
 /// One robot crossing open space towards one circle; tests edit one line of it.
-const BASE: &str = r#"name = "probe"
+pub(crate) const BASE: &str = r#"name = "probe"
 
 [simulation]
 dt = 0.01
@@ -795,11 +795,11 @@ fn a_negative_seed_says_seeds_are_non_negative() {
 }
 
 #[test]
-fn a_scenario_file_without_end_is_capped() {
+fn a_device_as_scenario_file_is_refused() {
     let (code, _, stderr) = swarmsim_status(&["check", "/dev/zero"]);
     assert_eq!(code, Some(1));
     assert!(
-        stderr.contains("/dev/zero: the scenario file is larger than 16.0 MiB"),
+        stderr.contains("/dev/zero: the scenario file is a device, not a regular file"),
         "{stderr}"
     );
 }
