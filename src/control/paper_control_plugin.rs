@@ -1,4 +1,5 @@
-//! The paper's controller's set-up: its law in Control, the actuator limits in Actuate.
+//! The control stage's set-up: the law `[controller] law` chooses in Control (the
+//! paper's by default), the actuator limits in Actuate whatever the law.
 
 use bevy_ecs::prelude::IntoScheduleConfigs;
 use swarmsim_api::{ActuateSystems, Plugin, PluginContext, PluginError, StepSystems};
@@ -6,21 +7,26 @@ use swarmsim_api::{ActuateSystems, Plugin, PluginContext, PluginError, StepSyste
 use super::actuator_limits::ActuatorLimits;
 use super::control_systems::{PaperControl, accumulate_paper_control, saturate_forces};
 use super::paper_controller::PaperController;
+use super::social_force::SocialForce;
+use super::social_force_systems::{SocialForceControl, accumulate_social_force};
 use crate::model::{core_stage_identity, refuse_stage_keys};
-use crate::scenario::Scenario;
+use crate::scenario::{ControllerLaw, Scenario};
 
-/// The paper's law `u = -k (v - v_des) - k_R phi'(delta*) e_d*` from each robot's
-/// percept, and the `[controller]` force and speed limits.
+/// The law `[controller] law` names, from each robot's percept: the paper's
+/// `u = -k (v - v_des) - k_R phi'(delta*) e_d*` ([`accumulate_paper_control`]) or the
+/// social force ([`accumulate_social_force`]), in [`StepSystems::Control`]; and the
+/// `[controller]` force and speed limits ([`saturate_forces`], in
+/// [`ActuateSystems::Limit`]) for either.
 ///
-/// Installs [`PaperControl`]; runs [`accumulate_paper_control`] in
-/// [`StepSystems::Control`] and [`saturate_forces`] in [`ActuateSystems::Limit`].
+/// Installs [`PaperControl`] always (its limits serve every law), and
+/// [`SocialForceControl`] under the social force.
 #[derive(Debug, Default, Clone, Copy)]
 pub struct PaperControlPlugin;
 
 impl Plugin for PaperControlPlugin {
     core_stage_identity!(
         "paper_controller",
-        "the paper's velocity regulation and obstacle term, actuator limits (core stage, always built)",
+        "the control law [controller] law chooses (the paper's by default, or social_force), actuator limits (core stage, always built)",
     );
 
     fn build(&self, config: toml::Value, ctx: &mut PluginContext<'_>) -> Result<(), PluginError> {
@@ -38,9 +44,22 @@ impl Plugin for PaperControlPlugin {
                 max_speed: c.max_speed,
             },
         };
+        let law = c.law;
+        let social_force = SocialForce {
+            params: c.social_force,
+        };
         ctx.world.insert_resource(control);
-        ctx.step
-            .add_systems(accumulate_paper_control.in_set(StepSystems::Control));
+        match law {
+            ControllerLaw::Paper => {
+                ctx.step
+                    .add_systems(accumulate_paper_control.in_set(StepSystems::Control));
+            }
+            ControllerLaw::SocialForce => {
+                ctx.world.insert_resource(SocialForceControl(social_force));
+                ctx.step
+                    .add_systems(accumulate_social_force.in_set(StepSystems::Control));
+            }
+        }
         ctx.step
             .add_systems(saturate_forces.in_set(ActuateSystems::Limit));
         Ok(())

@@ -36,22 +36,15 @@ impl PaperController {
 
 #[cfg(test)]
 mod tests {
+    use super::super::test_contact::contact;
     use super::*;
-    use swarmsim_api::{ContactSource, ForceLaw, SensedContact};
+    use swarmsim_api::{ContactSource, ForceLaw};
 
     fn controller() -> PaperController {
         PaperController {
             k: 1.0,
             k_r: 0.05,
             field: PotentialField::new(0.4, 0.5, ForceLaw::Gradient),
-        }
-    }
-
-    fn contact(gap: f64, direction: DVec2, source: ContactSource) -> SensedContact {
-        SensedContact {
-            collision_vector: direction * (gap + 0.1),
-            gap,
-            source,
         }
     }
 

@@ -2,6 +2,7 @@
 
 mod arena_record;
 mod bench_scenario;
+mod controller_law;
 mod expect_table;
 mod fixed_overrides;
 mod goal_rules;
@@ -15,10 +16,12 @@ mod obstacle_field;
 mod pair_field;
 mod scenario_error;
 mod schema;
+mod social_force_params;
 mod spawn;
 mod validated_scenario;
 
 pub use bench_scenario::{BenchDensity, BenchScenarioParams};
+pub use controller_law::ControllerLaw;
 pub use expect_table::{
     CONDITION_KEYS, check_expectation_keys, check_scenario_expectations, expectations_for,
     is_condition_table, read_expect_table,
@@ -36,6 +39,7 @@ pub use scenario_error::ScenarioError;
 pub use schema::{
     ControllerSection, EngineBodies, ObstacleEntry, ObstacleFieldEntry, ObstacleFields,
     OutputSection, RobotDefaults, RobotEntry, ScenarioFile, ShapeKind, SimulationSection,
-    SpawnEntry, SpawnKind,
+    SocialForceSection, SpawnEntry, SpawnKind,
 };
+pub use social_force_params::SocialForceParams;
 pub use validated_scenario::{ControllerParams, RobotInit, Scenario, SimulationParams};

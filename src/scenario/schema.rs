@@ -9,6 +9,7 @@ use serde::de::{Error as _, MapAccess, Visitor};
 use serde::{Deserialize, Deserializer, Serialize};
 use swarmsim_api::ForceLaw;
 
+use super::controller_law::ControllerLaw;
 use super::pair_field::{optional_pair, pair};
 
 /// A whole scenario file.
@@ -243,6 +244,35 @@ pub struct ControllerSection {
     /// Speed limit (m/s) enforced through the force; off when absent.
     #[serde(default)]
     pub max_speed: Option<f64>,
+    /// The control law: `paper` (default) or `social_force`.
+    #[serde(default, skip_serializing_if = "ControllerLaw::is_paper")]
+    pub law: ControllerLaw,
+    /// `[controller.social_force]`: the social force's parameters (read under any law, so
+    /// a campaign can sweep `law` over one file).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub social_force: Option<SocialForceSection>,
+}
+
+/// `[controller.social_force]`; every key optional, defaults in
+/// [`super::SocialForceParams`].
+#[derive(Clone, Debug, Default, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct SocialForceSection {
+    /// Relaxation time (s).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tau: Option<f64>,
+    /// Robot-robot strength (m/s^2).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub a: Option<f64>,
+    /// Robot-robot range (m).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub b: Option<f64>,
+    /// Robot-obstacle strength (m/s^2).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub a_obstacle: Option<f64>,
+    /// Robot-obstacle range (m).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub b_obstacle: Option<f64>,
 }
 
 /// One `[[robots]]` entry.

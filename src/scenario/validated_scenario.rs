@@ -41,6 +41,10 @@ pub struct ControllerParams {
     pub max_force: Option<f64>,
     /// Speed limit (m/s).
     pub max_speed: Option<f64>,
+    /// The control law.
+    pub law: super::ControllerLaw,
+    /// The social force's parameters (used when `law` is `social_force`).
+    pub social_force: super::SocialForceParams,
 }
 
 /// The `[simulation]` values the stages use, checked and with defaults applied.

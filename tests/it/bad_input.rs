@@ -314,6 +314,24 @@ const KEY_CASES: &[KeyCase] = &[
         says: "",
     },
     KeyCase {
+        line: "avoid_robots = false",
+        replacement: "avoid_robots = false\nlaw = \"orca\"",
+        key: "controller.law",
+        value: "\"orca\"",
+        at_line: "law = \"orca\"",
+        at: "\"",
+        says: "social_force",
+    },
+    KeyCase {
+        line: "avoid_robots = false",
+        replacement: "avoid_robots = false\n[controller.social_force]\nrange = 0.1",
+        key: "controller.social_force.range",
+        value: "0.1",
+        at_line: "range = 0.1",
+        at: "range",
+        says: "unknown field",
+    },
+    KeyCase {
         line: "force_law = \"gradient\"",
         replacement: "force_law = \"steepest\"",
         key: "controller.force_law",
@@ -422,6 +440,23 @@ const NON_POSITIVE: &[(&str, &str, &str, &[&str])] = &[
     ),
     ("mass = 1.0", "mass = {}", "robot.mass", &["-1.0", "0.0"]),
 ];
+
+#[test]
+fn non_positive_social_force_parameters_are_rejected() {
+    for key in ["tau", "a", "b", "a_obstacle", "b_obstacle"] {
+        for value in ["-0.5", "0.0"] {
+            let line = format!("{key} = {value}");
+            let table = format!("avoid_robots = false\n\n[controller.social_force]\n{line}");
+            let text = edit("avoid_robots = false", &table);
+            let stderr = Case::new(&text).fails_naming(
+                &format!("controller.social_force.{key}"),
+                value,
+                &position(&text, &line, value),
+            );
+            assert!(stderr.contains("must be"), "{key} = {value}: {stderr}");
+        }
+    }
+}
 
 #[test]
 fn non_positive_values_are_rejected() {

@@ -51,6 +51,7 @@ mod replay_browser;
 mod scale_bench_cli;
 mod scale_determinism;
 mod scale_obstacle_field;
+mod social_force;
 mod spawn_generators;
 mod theory_check_cli;
 mod theory_clearance;

@@ -12,7 +12,6 @@ use swarmsim::default_plugins;
 use swarmsim::reference::ReferenceIntegrator;
 use swarmsim::scenario::Scenario;
 use swarmsim::sim::{Simulation, SimulationOptions};
-use swarmsim_api::{Kinematics, Robot};
 
 /// Robots that crash: they do not sense each other, start fast towards obstacles and each
 /// other, and collide with both.
@@ -49,18 +48,6 @@ min_gap = 0.3
 size = [0.3, 0.6]
 "#;
 
-/// Final `(position, velocity)` of every robot, by id.
-fn final_states(sim: &mut Simulation) -> Vec<(DVec2, DVec2)> {
-    let world = sim.world_mut();
-    let mut rows: Vec<(u32, DVec2, DVec2)> = world
-        .query::<(&Robot, &Kinematics)>()
-        .iter(world)
-        .map(|(r, k)| (r.id, k.position, k.velocity))
-        .collect();
-    rows.sort_by_key(|r| r.0);
-    rows.into_iter().map(|(_, p, v)| (p, v)).collect()
-}
-
 fn run_pipeline(
     scenario: &Scenario,
     every_robot_in_engine: bool,
@@ -75,7 +62,7 @@ fn run_pipeline(
     for volatile in ["wall_time_s", "robot_steps_per_s", "threads"] {
         summary.as_object_mut().unwrap().remove(volatile);
     }
-    (final_states(&mut sim), summary)
+    (common::final_states(&mut sim), summary)
 }
 
 #[test]
@@ -139,7 +126,7 @@ fn largest_deviation(scenario: &Scenario) -> (f64, f64, swarmsim::record::RunSum
     for _ in 0..sim.steps() {
         sim.step().unwrap();
         reference.step();
-        for (id, (q, v)) in final_states(&mut sim).iter().enumerate() {
+        for (id, (q, v)) in common::final_states(&mut sim).iter().enumerate() {
             worst.0 = worst.0.max((*q - reference.positions()[id]).length());
             worst.1 = worst.1.max((*v - reference.velocities()[id]).length());
         }

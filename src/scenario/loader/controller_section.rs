@@ -1,7 +1,8 @@
 //! `[controller]`: the paper's gains, the desired velocity and the actuator limits.
 
 use crate::scenario::scenario_error::ScenarioError;
-use crate::scenario::schema::ControllerSection;
+use crate::scenario::schema::{ControllerSection, SocialForceSection};
+use crate::scenario::social_force_params::SocialForceParams;
 use crate::scenario::validated_scenario::ControllerParams;
 
 use super::checker::Checker;
@@ -30,6 +31,30 @@ impl Checker<'_> {
                         .and_then(|s| self.speed("controller.max_speed", s))
                 })
                 .transpose()?,
+            law: c.law,
+            social_force: self.social_force(c.social_force.as_ref())?,
+        })
+    }
+
+    /// Checks `[controller.social_force]`: every value given must be positive; the
+    /// others take the published defaults.
+    fn social_force(
+        &self,
+        s: Option<&SocialForceSection>,
+    ) -> Result<SocialForceParams, ScenarioError> {
+        let d = SocialForceParams::default();
+        let Some(s) = s else { return Ok(d) };
+        let value = |key: &str, given: Option<f64>, default: f64| {
+            given.map_or(Ok(default), |v| {
+                self.positive(&format!("controller.social_force.{key}"), v)
+            })
+        };
+        Ok(SocialForceParams {
+            tau: value("tau", s.tau, d.tau)?,
+            a: value("a", s.a, d.a)?,
+            b: value("b", s.b, d.b)?,
+            a_obstacle: value("a_obstacle", s.a_obstacle, d.a_obstacle)?,
+            b_obstacle: value("b_obstacle", s.b_obstacle, d.b_obstacle)?,
         })
     }
 }

@@ -44,6 +44,19 @@ pub fn run(scenario: &Scenario) -> (Simulation, RunSummary) {
     (sim, summary)
 }
 
+/// Final `(position, velocity)` of every robot, by id.
+pub fn final_states(sim: &mut Simulation) -> Vec<(glam::DVec2, glam::DVec2)> {
+    use swarmsim_api::{Kinematics, Robot};
+    let world = sim.world_mut();
+    let mut rows: Vec<(u32, glam::DVec2, glam::DVec2)> = world
+        .query::<(&Robot, &Kinematics)>()
+        .iter(world)
+        .map(|(r, k)| (r.id, k.position, k.velocity))
+        .collect();
+    rows.sort_by_key(|r| r.0);
+    rows.into_iter().map(|(_, p, v)| (p, v)).collect()
+}
+
 /// Runs the `swarmsim` binary with `args`; returns (exit success, stdout, stderr).
 pub fn swarmsim(args: &[&str]) -> (bool, String, String) {
     let out = Command::new(env!("CARGO_BIN_EXE_swarmsim"))

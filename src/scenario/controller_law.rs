@@ -1,0 +1,23 @@
+//! `[controller] law`: which control law drives every robot.
+
+use serde::{Deserialize, Serialize};
+
+/// The control law of a scenario, chosen by `[controller] law`. Every law reads the same
+/// percepts and acts through the same actuator limits and physics, so two runs that
+/// differ only in this key differ only in the law.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Deserialize, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ControllerLaw {
+    /// The paper's velocity regulation and closest-contact repulsion (the default).
+    #[default]
+    Paper,
+    /// Helbing & Molnár's social force, with `[controller.social_force]`.
+    SocialForce,
+}
+
+impl ControllerLaw {
+    /// True for the default law, which a written scenario leaves out.
+    pub fn is_paper(&self) -> bool {
+        *self == Self::Paper
+    }
+}
