@@ -84,6 +84,12 @@ pub fn check_table(report: &CheckReport) -> String {
         report.robot_radius,
         report.v_des
     );
+    if !report.law.is_paper() {
+        let _ = writeln!(
+            out,
+            "law: this scenario runs [controller] law = \"social_force\"; the quantities below are of the paper's law"
+        );
+    }
     let widths = rows
         .iter()
         .fold((8, 5), |(a, b), r| (a.max(r.0.len()), b.max(r.1.len())));

@@ -44,6 +44,9 @@ pub struct CheckReport {
     pub scenario: String,
     /// `gradient` or `as-printed`.
     pub force_law: String,
+    /// `[controller] law`; every quantity here is of the paper's law, whichever runs.
+    #[serde(skip_serializing_if = "crate::scenario::ControllerLaw::is_paper")]
+    pub law: crate::scenario::ControllerLaw,
     /// Velocity gain `k` (1/s).
     pub k: f64,
     /// Repulsion gain `k_R`.
@@ -272,6 +275,7 @@ impl CheckReport {
         Self {
             scenario: scenario.name.clone(),
             force_law: params.field.law.name().to_string(),
+            law: scenario.controller.law,
             k: params.k,
             k_r: params.k_r,
             p,

@@ -160,3 +160,23 @@ fn a_campaign_axis_sweeps_the_law() {
     let gaps = column(&table, "min_gap");
     assert_ne!(gaps[0], gaps[1], "the two laws ran the same: {gaps:?}");
 }
+
+#[test]
+fn check_says_its_theory_is_of_the_papers_law() {
+    let dir = tempfile::tempdir().unwrap();
+    let source = std::fs::read_to_string(common::scenario_path("benchmarks/doorway.toml")).unwrap();
+    let social = source.replacen(
+        "avoid_robots = true\n",
+        "avoid_robots = true\nlaw = \"social_force\"\n",
+        1,
+    );
+    assert_ne!(social, source);
+    let path = dir.path().join("doorway_social_force.toml");
+    std::fs::write(&path, social).unwrap();
+    let note =
+        "runs [controller] law = \"social_force\"; the quantities below are of the paper's law";
+    let (_, stdout, stderr) = common::swarmsim(&["check", path.to_str().unwrap()]);
+    assert!(stdout.contains(note), "{stdout}{stderr}");
+    let (_, paper, _) = common::swarmsim(&["check", "scenarios/benchmarks/doorway.toml"]);
+    assert!(!paper.contains(note), "{paper}");
+}
