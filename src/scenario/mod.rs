@@ -3,6 +3,7 @@
 mod arena_record;
 mod bench_scenario;
 mod bounded_text;
+mod controller_law;
 mod expect_table;
 mod fixed_overrides;
 mod goal_rules;
@@ -17,11 +18,13 @@ mod pair_field;
 mod scenario_error;
 mod schema;
 mod secret_value;
+mod social_force_params;
 mod spawn;
 mod validated_scenario;
 
 pub use bench_scenario::{BenchDensity, BenchScenarioParams};
 pub use bounded_text::read_bounded_text;
+pub use controller_law::ControllerLaw;
 pub use expect_table::{
     CONDITION_KEYS, check_expectation_keys, check_scenario_expectations, expectations_for,
     is_condition_table, read_expect_table,
@@ -39,6 +42,7 @@ pub use scenario_error::ScenarioError;
 pub use schema::{
     ControllerSection, EngineBodies, ObstacleEntry, ObstacleFieldEntry, ObstacleFields,
     OutputSection, RobotDefaults, RobotEntry, ScenarioFile, ShapeKind, SimulationSection,
-    SpawnEntry, SpawnKind,
+    SocialForceSection, SpawnEntry, SpawnKind,
 };
+pub use social_force_params::SocialForceParams;
 pub use validated_scenario::{ControllerParams, RobotInit, Scenario, SimulationParams};
