@@ -295,27 +295,27 @@ impl Tally {
                 shown.join("; ")
             );
         }
+        let matching = if filters.is_empty() {
+            ""
+        } else {
+            " matching --where"
+        };
         if self.completed == 0 {
-            return format!(
-                "none of the {} rows{} is a completed run",
-                self.matched,
-                if filters.is_empty() {
-                    ""
-                } else {
-                    " matching --where"
-                }
-            );
+            return match self.matched {
+                1 => format!("the one row{matching} is not a completed run"),
+                n => format!("none of the {n} rows{matching} is a completed run"),
+            };
         }
-        format!(
-            "none of the {} completed runs{} has a value of `{}`",
-            self.completed,
-            if filters.is_empty() {
-                ""
-            } else {
-                " matching --where"
-            },
-            query.metric
-        )
+        match self.completed {
+            1 => format!(
+                "the one completed run{matching} has no value of `{}`",
+                query.metric
+            ),
+            n => format!(
+                "none of the {n} completed runs{matching} has a value of `{}`",
+                query.metric
+            ),
+        }
     }
 }
 
@@ -409,7 +409,7 @@ mod tests {
             .expect_err("no completed run")
             .to_string();
         assert!(
-            e.contains("none of the 1 rows matching --where is a completed run"),
+            e.contains("the one row matching --where is not a completed run"),
             "{e}"
         );
         let e = read(SweepQuery {
