@@ -8,7 +8,7 @@ use glam::DVec2;
 use swarmsim_api::{Kinematics, Robot, SimClock};
 
 use super::goal_progress::GoalProgress;
-use super::goal_systems::{GoalTable, advance};
+use super::goal_systems::{GoalTable, start_task};
 use crate::scenario::RobotTask;
 
 /// Robot `entity`'s last goal, if it has a task.
@@ -62,8 +62,7 @@ pub fn assign_goals(world: &mut World, goals: &[DVec2]) -> Result<(), String> {
             points: vec![goals[id as usize]],
             looping: false,
         };
-        let mut progress = GoalProgress::new(position);
-        advance(&mut progress, &task, position, time, params.arrival_radius);
+        let progress = start_task(&task, position, time, params.arrival_radius);
         world.entity_mut(entity).insert(progress);
         tasks[id as usize] = Some(task);
     }

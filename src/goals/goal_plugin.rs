@@ -12,7 +12,7 @@ use swarmsim_api::{
 
 use super::goal_progress::GoalProgress;
 use super::goal_results_table::{GoalResultRow, write_goal_results};
-use super::goal_systems::{GoalTable, advance, seek_goals, track_goals};
+use super::goal_systems::{GoalTable, seek_goals, start_task, track_goals};
 use super::navigation_metrics::{NavigationSummary, RobotOutcome, navigation_summary};
 use super::stuck_detector::StuckDetector;
 use crate::scenario::Scenario;
@@ -85,16 +85,11 @@ impl Plugin for GoalsPlugin {
             .map(|(e, r, k)| (e, r.id, k.position))
             .collect();
         if stuck.snapshot_step == 0 {
-            let mut snapshot = vec![DVec2::ZERO; robots.len()];
-            for &(_, id, position) in &robots {
-                snapshot[id as usize] = position;
-            }
-            stuck.snapshot = snapshot;
+            stuck.take_snapshot(robots.iter().map(|&(_, id, position)| (id, position)));
         }
         for &(entity, id, position) in &robots {
             if let Some(task) = table.task(id) {
-                let mut progress = GoalProgress::new(position);
-                advance(&mut progress, task, position, 0.0, params.arrival_radius);
+                let progress = start_task(task, position, 0.0, params.arrival_radius);
                 world.entity_mut(entity).insert(progress);
             }
         }

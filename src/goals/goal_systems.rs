@@ -62,6 +62,19 @@ pub fn advance(
     }
 }
 
+/// The progress of a robot that starts `task` at `position` at `time`: already past
+/// every point within the arrival radius.
+pub fn start_task(
+    task: &RobotTask,
+    position: DVec2,
+    time: f64,
+    arrival_radius: f64,
+) -> GoalProgress {
+    let mut progress = GoalProgress::new(position);
+    advance(&mut progress, task, position, time, arrival_radius);
+    progress
+}
+
 /// `Plan`: each robot with a task regulates to [`goal_velocity`] towards the point it
 /// heads for (after arrival, its last goal: it holds there).
 pub fn seek_goals(
@@ -103,11 +116,7 @@ pub fn track_goals(
         }
     });
     if clock.step + 1 == stuck.snapshot_step {
-        let mut snapshot = vec![DVec2::ZERO; robots.iter().len()];
-        for (robot, k, _) in &robots {
-            snapshot[robot.id as usize] = k.position;
-        }
-        stuck.snapshot = snapshot;
+        stuck.take_snapshot(robots.iter().map(|(r, k, _)| (r.id, k.position)));
     }
     if table.params.stop_when_arrived {
         let mut finite_tasks = robots

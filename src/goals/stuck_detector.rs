@@ -30,6 +30,15 @@ impl StuckDetector {
         }
     }
 
+    /// Takes the snapshot: every robot's position, by id.
+    pub fn take_snapshot(&mut self, robots: impl ExactSizeIterator<Item = (u32, DVec2)>) {
+        let mut snapshot = vec![DVec2::ZERO; robots.len()];
+        for (id, position) in robots {
+            snapshot[id as usize] = position;
+        }
+        self.snapshot = snapshot;
+    }
+
     /// Net displacement of robot `id` over the window, given its final position; `None`
     /// when the run ended before the window began.
     pub fn displacement(&self, id: u32, final_position: DVec2) -> Option<f64> {
