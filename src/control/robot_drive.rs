@@ -102,7 +102,14 @@ pub fn limit_wheels(
 /// `angle` wrapped into `[-pi, pi)`.
 pub fn wrap_angle(angle: f64) -> f64 {
     use std::f64::consts::{PI, TAU};
-    (angle + PI).rem_euclid(TAU) - PI
+    let shifted = angle + PI;
+    // A heading that stays in range, the usual case, skips the division of `rem_euclid`;
+    // `rem_euclid` returns such a value unchanged, so the result is the same bits.
+    if (0.0..TAU).contains(&shifted) {
+        shifted - PI
+    } else {
+        shifted.rem_euclid(TAU) - PI
+    }
 }
 
 #[cfg(test)]

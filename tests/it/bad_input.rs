@@ -459,19 +459,30 @@ fn non_positive_social_force_parameters_are_rejected() {
 }
 
 #[test]
-fn bad_orca_and_cbf_parameters_are_rejected() {
+fn bad_baseline_parameters_are_rejected() {
+    // ORCA's tracking force changes the velocity by dt / tau of the difference per step:
+    // below dt it overshoots, and at 1e-300 it overflowed into a panic. The lengths have
+    // the bound of every other length.
+    let at_least_dt = "must be at least the step";
+    let too_long = "lengths are limited to 1e6 m";
     let cases = [
-        ("orca", "neighbor_dist", "0.0"),
-        ("orca", "time_horizon", "-1.0"),
-        ("orca", "time_horizon_obst", "0.0"),
-        ("orca", "max_speed", "-2.0"),
-        ("orca", "tracking_time", "0.0"),
-        ("orca", "max_neighbors", "0"),
-        ("cbf", "max_acceleration", "0.0"),
-        ("cbf", "safety_distance", "-0.1"),
-        ("cbf", "gamma", "0.0"),
+        ("orca", "neighbor_dist", "0.0", "must be"),
+        ("orca", "neighbor_dist", "1e300", too_long),
+        ("orca", "time_horizon", "-1.0", "must be"),
+        ("orca", "time_horizon_obst", "0.0", "must be"),
+        ("orca", "max_speed", "-2.0", "must be"),
+        ("orca", "tracking_time", "0.0", "must be"),
+        ("orca", "tracking_time", "0.005", at_least_dt),
+        ("orca", "tracking_time", "1e-300", at_least_dt),
+        ("orca", "max_neighbors", "0", "must be"),
+        ("cbf", "max_acceleration", "0.0", "must be"),
+        ("cbf", "safety_distance", "-0.1", "must be"),
+        ("cbf", "safety_distance", "1e300", too_long),
+        ("cbf", "gamma", "0.0", "must be"),
+        ("social_force", "b", "1e300", too_long),
+        ("social_force", "b_obstacle", "1e300", too_long),
     ];
-    for (law, key, value) in cases {
+    for (law, key, value, why) in cases {
         let line = format!("{key} = {value}");
         let table = format!("avoid_robots = false\n\n[controller.{law}]\n{line}");
         let text = edit("avoid_robots = false", &table);
@@ -480,8 +491,15 @@ fn bad_orca_and_cbf_parameters_are_rejected() {
             value,
             &position(&text, &line, value),
         );
-        assert!(stderr.contains("must be"), "{key} = {value}: {stderr}");
+        assert!(stderr.contains(why), "{key} = {value}: {stderr}");
     }
+    // A tracking time of exactly one step is the default, and is accepted.
+    let text = edit(
+        "avoid_robots = false",
+        "avoid_robots = false\nlaw = \"orca\"\n\n[controller.orca]\ntracking_time = 0.01",
+    );
+    let (ok, _, stderr) = Case::new(&text).run(&[]);
+    assert!(ok, "{stderr}");
 }
 
 #[test]

@@ -221,6 +221,16 @@ fn one_group_name_with_different_values_is_an_error() {
             && message.contains("names a group whose robots differ"),
         "{message}"
     );
+    // It names each value that differs, and only those.
+    for difference in [
+        "`radius` = 0.3 (earlier: 0.1)",
+        "`mass` = 3.0 (earlier: 1.0)",
+        "`k` = 2.0 (earlier: 1.0)",
+        "`max_speed` = 0.5 (earlier: none)",
+    ] {
+        assert!(message.contains(difference), "{difference}: {message}");
+    }
+    assert!(!message.contains("sensing_range"), "{message}");
 }
 
 #[test]

@@ -11,10 +11,11 @@ use crate::scenario::validated_scenario::ControllerParams;
 use super::checker::Checker;
 
 impl Checker<'_> {
-    /// Checks every `[controller]` key.
+    /// Checks every `[controller]` key; `dt` is the step.
     pub(super) fn controller(
         &self,
         c: &ControllerSection,
+        dt: f64,
     ) -> Result<ControllerParams, ScenarioError> {
         Ok(ControllerParams {
             k: self.gain("controller.k", c.k)?,
@@ -33,7 +34,7 @@ impl Checker<'_> {
                 .transpose()?,
             law: c.law,
             social_force: self.social_force(c.social_force.as_ref())?,
-            orca: self.orca(c.orca.as_ref())?,
+            orca: self.orca(c.orca.as_ref(), dt)?,
             cbf: self.cbf(c.cbf.as_ref())?,
         })
     }
@@ -73,18 +74,24 @@ impl Checker<'_> {
                 self.positive(&format!("controller.social_force.{key}"), v)
             })
         };
+        let length = |key: &str, given: Option<f64>, default: f64| {
+            given.map_or(Ok(default), |v| {
+                self.length(&format!("controller.social_force.{key}"), v)
+            })
+        };
         Ok(SocialForceParams {
             tau: value("tau", s.tau, d.tau)?,
             a: value("a", s.a, d.a)?,
-            b: value("b", s.b, d.b)?,
+            b: length("b", s.b, d.b)?,
             a_obstacle: value("a_obstacle", s.a_obstacle, d.a_obstacle)?,
-            b_obstacle: value("b_obstacle", s.b_obstacle, d.b_obstacle)?,
+            b_obstacle: length("b_obstacle", s.b_obstacle, d.b_obstacle)?,
         })
     }
 
-    /// Checks `[controller.orca]`: distances, horizons, speed and tracking time must be
-    /// positive and `max_neighbors` at least 1; the others take RVO2's defaults.
-    fn orca(&self, s: Option<&OrcaSection>) -> Result<OrcaParams, ScenarioError> {
+    /// Checks `[controller.orca]`: distances, horizons and speed must be positive,
+    /// `max_neighbors` at least 1 and the tracking time at least the step `dt`; the
+    /// others take RVO2's defaults.
+    fn orca(&self, s: Option<&OrcaSection>, dt: f64) -> Result<OrcaParams, ScenarioError> {
         let d = OrcaParams::default();
         let Some(s) = s else { return Ok(d) };
         let key = |k: &str| format!("controller.orca.{k}");
@@ -103,7 +110,10 @@ impl Checker<'_> {
             }
         };
         Ok(OrcaParams {
-            neighbor_dist: value("neighbor_dist", s.neighbor_dist, d.neighbor_dist)?,
+            neighbor_dist: match s.neighbor_dist {
+                None => d.neighbor_dist,
+                Some(v) => self.length(&key("neighbor_dist"), v)?,
+            },
             max_neighbors,
             time_horizon: value("time_horizon", s.time_horizon, d.time_horizon)?,
             time_horizon_obst: value(
@@ -119,9 +129,26 @@ impl Checker<'_> {
             },
             tracking_time: s
                 .tracking_time
-                .map(|t| self.positive(&key("tracking_time"), t))
+                .map(|t| self.tracking_time(&key("tracking_time"), t, dt))
                 .transpose()?,
         })
+    }
+
+    /// ORCA's tracking time: the force `m (v_new - v) / tau` changes the velocity by
+    /// `dt / tau` of the difference in one step, so a `tau` below `dt` overshoots the new
+    /// velocity (below `dt / 2` the overshoot grows every step).
+    fn tracking_time(&self, key: &str, tau: f64, dt: f64) -> Result<f64, ScenarioError> {
+        let tau = self.positive(key, tau)?;
+        if tau < dt {
+            return Err(self.error(
+                key,
+                tau,
+                &format!(
+                    "must be at least the step `simulation.dt` = {dt} s: a shorter time overshoots ORCA's new velocity within one step"
+                ),
+            ));
+        }
+        Ok(tau)
     }
 
     /// Checks `[controller.cbf]`: every value given must be positive; the others take
@@ -136,7 +163,10 @@ impl Checker<'_> {
         };
         Ok(CbfParams {
             max_acceleration: value("max_acceleration", s.max_acceleration, d.max_acceleration)?,
-            safety_distance: value("safety_distance", s.safety_distance, d.safety_distance)?,
+            safety_distance: match s.safety_distance {
+                None => d.safety_distance,
+                Some(v) => self.length("controller.cbf.safety_distance", v)?,
+            },
             gamma: value("gamma", s.gamma, d.gamma)?,
         })
     }

@@ -156,9 +156,8 @@ impl Checker<'_> {
                 &key("group"),
                 format!("{:?}", group.name),
                 &format!(
-                    "names a group whose robots differ: an earlier entry (or `[robot]`/`[controller]` for {DEFAULT_GROUP:?}) gave it {:?}, this entry {:?}; give the same values or another name",
-                    table.groups[g].body_and_gains(),
-                    group.body_and_gains()
+                    "names a group whose robots differ from an earlier entry's (or, for {DEFAULT_GROUP:?}, from `[robot]`/`[controller]`): {}; give the same values or another name",
+                    group.differences(&table.groups[g]).join(", ")
                 ),
             )),
         }
@@ -181,8 +180,41 @@ impl Checker<'_> {
 }
 
 impl RobotGroup {
-    /// The values that make two groups the same, for messages.
-    fn body_and_gains(&self) -> (RobotModel, GroupGains, KinematicsModel) {
-        (self.body, self.gains, self.kinematics)
+    /// Each value in which this entry's group differs from `earlier`, as
+    /// "`key` = this entry's (earlier: the other's)", for the message that refuses it.
+    fn differences(&self, earlier: &RobotGroup) -> Vec<String> {
+        let mut found = Vec::new();
+        let mut compare = |key: &str, this: String, other: String| {
+            if this != other {
+                found.push(format!("`{key}` = {this} (earlier: {other})"));
+            }
+        };
+        let number = |v: f64| format!("{v:?}");
+        let limit = |v: Option<f64>| v.map_or_else(|| "none".to_owned(), number);
+        let (a, b) = (self, earlier);
+        compare("radius", number(a.body.radius), number(b.body.radius));
+        compare("mass", number(a.body.mass), number(b.body.mass));
+        let range = (a.body.sensing_range, b.body.sensing_range);
+        compare("sensing_range", number(range.0), number(range.1));
+        compare("k", number(a.gains.k), number(b.gains.k));
+        compare("k_r", number(a.gains.k_r), number(b.gains.k_r));
+        compare("p", number(a.gains.p), number(b.gains.p));
+        let speed = (a.gains.max_speed, b.gains.max_speed);
+        compare("max_speed", limit(speed.0), limit(speed.1));
+        let force = (a.gains.max_force, b.gains.max_force);
+        compare("max_force", limit(force.0), limit(force.1));
+        let name = |k: &KinematicsModel| format!("{:?}", k.name());
+        compare("kinematics", name(&a.kinematics), name(&b.kinematics));
+        if let (KinematicsModel::DifferentialDrive(x), KinematicsModel::DifferentialDrive(y)) =
+            (a.kinematics, b.kinematics)
+        {
+            compare("wheel_base", number(x.wheel_base), number(y.wheel_base));
+            let speed = (x.max_wheel_speed, y.max_wheel_speed);
+            compare("max_wheel_speed", limit(speed.0), limit(speed.1));
+            let accel = (x.max_wheel_acceleration, y.max_wheel_acceleration);
+            compare("max_wheel_acceleration", limit(accel.0), limit(accel.1));
+            compare("look_ahead", number(x.look_ahead), number(y.look_ahead));
+        }
+        found
     }
 }

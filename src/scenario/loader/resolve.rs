@@ -23,7 +23,7 @@ impl Checker<'_> {
         let timing = self.simulation(&file.simulation)?;
         let robot = self.robot(&file)?;
         let noise = self.noise_sections(&file, robot.sensor)?;
-        let controller = self.controller(&file.controller)?;
+        let controller = self.controller(&file.controller, timing.dt)?;
         let table = self.robot_groups(&file, &robot, &controller)?;
         let max_radius = table.max_radius();
         let listed = self.listed_entries(&file, &table)?;
