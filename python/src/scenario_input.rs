@@ -6,9 +6,7 @@ use std::path::{Path, PathBuf};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyList, PyString, PyTuple};
-use swarmsim_core::scenario::{
-    Scenario, ScenarioOverrides, apply_fixed_overrides, parse_scenario, read_scenario_source,
-};
+use swarmsim_core::scenario::{Scenario, ScenarioOverrides, parse_with_sets, read_scenario_source};
 
 use crate::errors::scenario_error;
 
@@ -35,8 +33,14 @@ pub fn load(
     }
     // The function `swarmsim run --set` and a campaign's `[set]` use, so a bad key
     // path gives the same message here.
-    let source = apply_fixed_overrides(&path, source, &pairs).map_err(|e| scenario_error(&e))?;
-    parse_scenario(&path, source, ScenarioOverrides::default()).map_err(|e| scenario_error(&e))
+    parse_with_sets(
+        &path,
+        source,
+        &pairs,
+        ScenarioOverrides::default(),
+        "overrides",
+    )
+    .map_err(|e| scenario_error(&e))
 }
 
 /// The scenario's name for messages and its text. A string is a path when a file is

@@ -12,8 +12,7 @@ use crate::run::{
     FinishedRun, InterruptSignal, OpenDirectory, OutputTarget, RunOptions, run_scenario,
 };
 use crate::scenario::{
-    Scenario, ScenarioOverrides, apply_fixed_overrides, check_scenario_expectations,
-    parse_scenario, read_scenario_source,
+    Scenario, ScenarioOverrides, check_scenario_expectations, parse_with_sets, read_scenario_source,
 };
 use crate::sim::{CHECKPOINT_FILE, Checkpoint, CheckpointPlan, RunOrigin, capped_threads};
 
@@ -118,14 +117,15 @@ pub fn run_command(args: &RunArgs, plugins: &[Box<dyn Plugin>]) -> Result<Finish
     let origin = checkpoint.origin.clone();
     let mut scenario = match given {
         Some(scenario) => scenario,
-        None => parse_scenario(
+        None => parse_with_sets(
             &origin.scenario_path,
-            apply_fixed_overrides(&origin.scenario_path, origin.source.clone(), &args.set)
-                .map_err(|e| e.to_string())?,
+            origin.source.clone(),
+            &args.set,
             ScenarioOverrides {
                 duration: args.duration.or(origin.overrides.duration),
                 seed: args.seed.or(origin.overrides.seed),
             },
+            "--set",
         )
         .map_err(|e| e.to_string())?,
     };
@@ -177,8 +177,7 @@ fn load_with_sets(
     sets: &[(String, toml::Value)],
 ) -> Result<Scenario, String> {
     let source = read_scenario_source(path).map_err(|e| e.to_string())?;
-    let source = apply_fixed_overrides(path, source, sets).map_err(|e| e.to_string())?;
-    parse_scenario(path, source, overrides).map_err(|e| e.to_string())
+    parse_with_sets(path, source, sets, overrides, "--set").map_err(|e| e.to_string())
 }
 
 /// Checkpoints continue CSV files only: a Parquet file gets its footer once, at the end.

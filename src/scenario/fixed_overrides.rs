@@ -5,7 +5,10 @@
 use std::path::Path;
 
 use super::key_override::override_text;
+use super::loader::{ScenarioOverrides, parse_scenario};
+use super::override_locations::relocate_error;
 use super::scenario_error::ScenarioError;
+use super::validated_scenario::Scenario;
 
 /// Parses one `--set KEY=VALUE`. VALUE is a TOML value (`0.5`, `true`, `[1.0, 2.0]`,
 /// `"text"`); a bare word that is not one (`--set name=trial`) is taken as a string, so
@@ -73,6 +76,24 @@ pub fn apply_fixed_overrides(
             format!("unknown scenario key path: {}", e.message),
         )
     })
+}
+
+/// The scenario `source` (read from `path`) with `sets` applied, parsed and checked. An
+/// error gives its position in the file as written, or, for a value `sets` gave, names
+/// it as coming from `origin` (`--set`, `overrides`).
+pub fn parse_with_sets(
+    path: &Path,
+    source: String,
+    sets: &[(String, toml::Value)],
+    overrides: ScenarioOverrides,
+    origin: &str,
+) -> Result<Scenario, ScenarioError> {
+    let edited = apply_fixed_overrides(path, source.clone(), sets)?;
+    if sets.is_empty() {
+        return parse_scenario(path, edited, overrides);
+    }
+    parse_scenario(path, edited.clone(), overrides)
+        .map_err(|e| relocate_error(e, &source, &edited, sets, origin))
 }
 
 #[cfg(test)]

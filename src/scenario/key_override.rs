@@ -78,14 +78,31 @@ pub fn override_text(
             message,
         };
         let path = segments(key).map_err(error)?;
-        // A `toml::Value` prints as an inline TOML value, which `toml_edit` parses back.
-        let new: toml_edit::Value = value
-            .to_string()
+        let new: toml_edit::Value = inline_toml(value)
             .parse()
             .map_err(|e: toml_edit::TomlError| error(format!("not a TOML value: {e}")))?;
         set(document.as_item_mut(), &path, new).map_err(error)?;
     }
     Ok(document.to_string())
+}
+
+/// `value` as inline TOML text, which `toml_edit` parses back. Floats are written in
+/// their shortest exact form (`1e-300`, not 300 zeros and a one), so a message quoting
+/// the value reads as the user wrote it.
+pub fn inline_toml(value: &toml::Value) -> String {
+    match value {
+        toml::Value::Float(x) if x.is_nan() => "nan".to_owned(),
+        toml::Value::Float(x) if x.is_infinite() => {
+            if *x > 0.0 { "inf" } else { "-inf" }.to_owned()
+        }
+        // `{:?}` keeps a fractional part or an exponent, so the text stays a TOML float.
+        toml::Value::Float(x) => format!("{x:?}"),
+        toml::Value::Array(items) => {
+            let items: Vec<String> = items.iter().map(inline_toml).collect();
+            format!("[{}]", items.join(", "))
+        }
+        other => other.to_string(),
+    }
 }
 
 /// Walks `path` from `item` and stores `value` at its end, keeping the comment and
@@ -174,6 +191,23 @@ mod tests {
                 .count(),
             1
         );
+    }
+
+    #[test]
+    fn floats_are_written_as_short_as_they_are_exact() {
+        for (x, text) in [
+            (1e-300, "1e-300"),
+            (0.005, "0.005"),
+            (2.0, "2.0"),
+            (1e20, "1e20"),
+        ] {
+            assert_eq!(inline_toml(&toml::Value::Float(x)), text);
+            let back: toml_edit::Value = text.parse().expect("TOML");
+            assert_eq!(back.as_float(), Some(x));
+        }
+        let pair = toml::Value::Array(vec![toml::Value::Float(-1e-9), toml::Value::Float(3.5)]);
+        assert_eq!(inline_toml(&pair), "[-1e-9, 3.5]");
+        assert_eq!(inline_toml(&toml::Value::Float(f64::NEG_INFINITY)), "-inf");
     }
 
     #[test]

@@ -16,6 +16,7 @@ mod navigation_plan;
 pub mod numeric_limits;
 mod obstacle_field;
 mod orca_params;
+mod override_locations;
 mod pair_field;
 mod robot_group;
 mod robot_presets;
@@ -34,7 +35,9 @@ pub use expect_table::{
     CONDITION_KEYS, check_expectation_keys, check_scenario_expectations, expectations_for,
     is_condition_table, read_expect_table,
 };
-pub use fixed_overrides::{apply_fixed_overrides, flatten_set_table, parse_set_argument};
+pub use fixed_overrides::{
+    apply_fixed_overrides, flatten_set_table, parse_set_argument, parse_with_sets,
+};
 pub use goal_schema::{
     GOALS_TABLE, GoalRuleEntry, GoalRuleKind, GoalsSection, MirrorAxis, OnArrival,
 };

@@ -156,3 +156,41 @@ fn run_set_rejects_bad_keys_and_values_by_name_and_leaves_nothing() {
         );
     }
 }
+
+#[test]
+fn run_set_errors_point_into_the_file_as_written() {
+    let dir = tempfile::tempdir().expect("dir");
+    let scenario = dir.path().join("s.toml");
+    // The bad value is on line 7 of the file; `--set robot.mass` adds a line above it.
+    std::fs::write(
+        &scenario,
+        "name = \"s\"\n[simulation]\ndt = 0.01\nduration = 0.1\n[robot]\nradius = 0.1\n[controller]\nk = 1.0\nk_r = 0.05\np = -0.32\nv_des = [0.1, 0.0]\n[[robots]]\nposition = [0.0, 0.0]\n",
+    )
+    .expect("write");
+    let run = |set: &str| {
+        let (ok, _, stderr) = swarmsim(&[
+            "run",
+            scenario.to_str().expect("utf-8"),
+            "--set",
+            set,
+            "--out",
+            dir.path().join("run").to_str().expect("utf-8"),
+            "--quiet",
+        ]);
+        assert!(!ok, "{set}: {stderr}");
+        stderr
+    };
+    let stderr = run("robot.mass=2.0");
+    assert!(
+        stderr.contains("s.toml:10:5: `controller.p` = -0.32"),
+        "{stderr}"
+    );
+    // A value `--set` gave is on no line of the file: the message says where it is from,
+    // with the value as typed (not written out in 300 decimals).
+    let stderr = run("robot.radius=-1e-300");
+    assert!(
+        stderr.contains("s.toml: `robot.radius` = -1e-300")
+            && stderr.contains("(the value is from --set robot.radius=-1e-300)"),
+        "{stderr}"
+    );
+}

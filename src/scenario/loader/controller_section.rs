@@ -144,7 +144,7 @@ impl Checker<'_> {
                 key,
                 tau,
                 &format!(
-                    "must be at least the step `simulation.dt` = {dt} s: a shorter time overshoots ORCA's new velocity within one step"
+                    "must be at least the step `simulation.dt` = {dt:?} s: a shorter time overshoots ORCA's new velocity within one step"
                 ),
             ));
         }

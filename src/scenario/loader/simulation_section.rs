@@ -64,7 +64,7 @@ impl Checker<'_> {
             return Err(self.error(
                 "simulation.dt",
                 dt,
-                &format!("is longer than the whole run (`simulation.duration` = {duration} s): the run would have no step"),
+                &format!("is longer than the whole run (`simulation.duration` = {duration:?} s): the run would have no step"),
             ));
         }
         let steps = (duration / dt).round();
@@ -79,7 +79,9 @@ impl Checker<'_> {
             return Err(self.error(
                 "simulation.duration",
                 duration,
-                &format!("needs {steps:e} steps of dt = {dt} s; at most {MAX_STEPS:e} are allowed"),
+                &format!(
+                    "needs {steps:e} steps of dt = {dt:?} s; at most {MAX_STEPS:e} are allowed"
+                ),
             ));
         }
         Ok(steps as u64)
