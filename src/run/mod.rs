@@ -3,10 +3,13 @@
 //! Above the simulation and its outputs (record, expect, theory), below campaign and the
 //! command line: `swarmsim run`, `swarmsim sweep`, `swarmsim test` and Python's `run()`
 //! all finish a run through [`run_scenario`], so staging, locking, signals, checkpoints,
-//! status, warnings, expectations and the summary are handled in one place.
+//! status, warnings, expectations and the summary are handled in one place. A caller that
+//! drives the steps itself (Python's `Simulation` writing a run directory) goes through
+//! the same [`OpenRun`] that [`run_scenario`] uses.
 
 mod finished_run;
 mod interrupt_signal;
+mod open_run;
 mod output_target;
 mod program_name;
 mod run_error;
@@ -16,6 +19,7 @@ mod scenario_test_run;
 
 pub use finished_run::FinishedRun;
 pub use interrupt_signal::InterruptSignal;
+pub use open_run::OpenRun;
 pub use output_target::{FinishFiles, OpenDirectory, OutputTarget};
 pub use program_name::{program_name, set_program_name};
 pub use run_error::RunError;

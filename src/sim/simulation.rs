@@ -322,20 +322,52 @@ impl Simulation {
                 status = RunStatus::Interrupted;
                 break;
             }
-            self.step()?;
-            let step = self.world.resource::<SimClock>().step;
-            progress(step);
-            if self.world.resource::<RunStop>().requested() {
+            let go_on = self.advance(|| wall_before + start.elapsed().as_secs_f64())?;
+            progress(self.world.resource::<SimClock>().step);
+            if !go_on {
                 break;
-            }
-            if let Some(every) = self.checkpoint_steps
-                && step.is_multiple_of(every)
-                && step < self.steps
-            {
-                self.write_checkpoint(wall_before + start.elapsed().as_secs_f64())?;
             }
         }
         self.wall_time_s = wall_before + start.elapsed().as_secs_f64();
+        self.finish_run(status)
+    }
+
+    /// One step of a run as [`Self::run_until`] takes it: the step, then a checkpoint
+    /// when one is due (`wall_time_s` gives the stepping time so far, for it). Returns
+    /// `false` once the run should end early (a stage asked it to stop: every goal
+    /// reached); a caller that drives the steps itself stops there too.
+    pub fn advance(&mut self, wall_time_s: impl FnOnce() -> f64) -> Result<bool, SimError> {
+        self.step()?;
+        if self.world.resource::<RunStop>().requested() {
+            return Ok(false);
+        }
+        let step = self.world.resource::<SimClock>().step;
+        if let Some(every) = self.checkpoint_steps
+            && step.is_multiple_of(every)
+            && step < self.steps
+        {
+            self.write_checkpoint(wall_time_s())?;
+        }
+        Ok(true)
+    }
+
+    /// Whether the run has ended: every step ran, or a stage asked it to stop.
+    pub fn ended(&self) -> bool {
+        self.world.resource::<SimClock>().step >= self.steps
+            || self.world.resource::<RunStop>().requested()
+    }
+
+    /// Adds `seconds` of stepping to the wall time the summary reports, for a caller that
+    /// drives the steps itself (only [`Self::run_until`] times its own).
+    pub fn add_wall_time(&mut self, seconds: f64) {
+        self.wall_time_s += seconds;
+    }
+
+    /// Ends the run where it is, as [`Self::run_until`] does after its last step: an
+    /// interrupted run writes its checkpoint (when it writes any), the final state is
+    /// observed (its last trajectory rows), every stage finishes its output, and the
+    /// summary says `status`.
+    pub fn finish_run(&mut self, status: RunStatus) -> Result<RunSummary, SimError> {
         if status == RunStatus::Interrupted {
             // An interrupted run can always be resumed from where it stopped, before the
             // final observation below writes its last rows.

@@ -51,6 +51,7 @@ mod noise_check;
 mod noise_distributions;
 mod noise_sensing;
 mod one_run_path;
+mod open_run;
 mod orca;
 mod orca_rvo2_circle;
 mod paper_scenarios;
