@@ -5,6 +5,7 @@ use std::panic::{AssertUnwindSafe, catch_unwind};
 
 use pyo3::exceptions::{PyOSError, PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
+use swarmsim_core::run::RunError;
 use swarmsim_core::scenario::ScenarioError as CoreScenarioError;
 use swarmsim_core::sim::SimError;
 
@@ -62,4 +63,13 @@ pub fn directory_error(message: &str) -> PyErr {
             .replace("--force", "force=True")
             .replace("another --out", "another out="),
     )
+}
+
+/// An error of the library's run path as the Python exception of its cause.
+pub fn run_error(error: RunError) -> PyErr {
+    match error {
+        RunError::Sim(e) => sim_error(e),
+        RunError::Stopped { source, kept } => stopped_error(source, &kept),
+        e @ RunError::Directory(_) => directory_error(&e.to_string()),
+    }
 }

@@ -4,10 +4,13 @@
 mod errors;
 mod external_control;
 mod json_value;
+mod obstacle_geometry;
 mod py_simulation;
 mod python_planner;
 mod run_function;
+mod run_recording;
 mod scenario_input;
+mod sensed_contacts;
 mod thread_count;
 
 use pyo3::prelude::*;

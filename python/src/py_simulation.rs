@@ -5,7 +5,9 @@ use bevy_ecs::prelude::{Entity, IntoScheduleConfigs, Schedule, World};
 use bevy_ecs::schedule::{ScheduleLabel, SingleThreadedExecutor};
 use numpy::ndarray::{Array1, Array2};
 use numpy::{PyArray1, PyArray2, PyReadonlyArray2, PyUntypedArrayMethods};
+use std::path::PathBuf;
 use std::sync::{Mutex, MutexGuard, TryLockError};
+use std::time::Instant;
 
 use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
@@ -28,6 +30,7 @@ use crate::errors::{sim_error, without_panic};
 use crate::external_control::{EXTERNAL, ExternalForces};
 use crate::json_value::to_python;
 use crate::python_planner::{PlannedVelocities, PythonPlannerPlugin};
+use crate::run_recording::{RunRecording, SIGINT};
 use crate::scenario_input::load;
 use crate::thread_count::pool_with;
 
@@ -73,6 +76,22 @@ struct SimState {
     /// Each robot's desired velocity as the scenario set it, by id, given back when a
     /// Python plan is cleared (robots with goals get theirs from the goal stage).
     scenario_v_des: Vec<DVec2>,
+    /// The run directory being written (`out=`), if any.
+    recording: Option<RunRecording>,
+}
+
+impl Drop for SimState {
+    /// A run directory not finished is kept as `<out>.incomplete` without a summary, as
+    /// for a run that failed: nothing unfinished poses as a result.
+    fn drop(&mut self) {
+        if let Some(mut recording) = self.recording.take() {
+            let reason =
+                "the swarmsim.Simulation writing it was released before finish() was called";
+            if let Some(kept) = recording.abandon(&mut self.sim, reason) {
+                eprintln!("{reason}; {kept}");
+            }
+        }
+    }
 }
 
 impl PySimulation {
@@ -140,11 +159,34 @@ impl SimState {
         Ok(())
     }
 
-    fn build(scenario: &Scenario) -> Result<Self, swarmsim_core::sim::SimError> {
+    /// The plugins of a simulation stepped from Python: the shipped ones, external
+    /// forces and the Python planner.
+    fn plugins() -> Vec<Box<dyn swarmsim_api::Plugin>> {
         let mut plugins = swarmsim_core::default_plugins();
         plugins.push(Box::new(crate::external_control::ExternalControlPlugin));
         plugins.push(Box::new(PythonPlannerPlugin));
-        let mut sim = Simulation::new(scenario, &plugins, SimulationOptions::default())?;
+        plugins
+    }
+
+    fn build(scenario: &Scenario) -> Result<Self, swarmsim_core::sim::SimError> {
+        let sim = Simulation::new(scenario, &Self::plugins(), SimulationOptions::default())?;
+        Ok(Self::around(sim, scenario, None))
+    }
+
+    /// A simulation that writes the run directory `out` as it steps.
+    fn build_recording(
+        scenario: &Scenario,
+        out: PathBuf,
+        force: bool,
+        threads: usize,
+    ) -> PyResult<Self> {
+        let (recording, sim) =
+            RunRecording::open(scenario, &Self::plugins(), out, force, Some(threads))?;
+        Ok(Self::around(sim, scenario, Some(recording)))
+    }
+
+    /// The state around a built simulation.
+    fn around(mut sim: Simulation, scenario: &Scenario, recording: Option<RunRecording>) -> Self {
         let world = sim.world_mut();
         let mut rows: Vec<(u32, Entity)> = world
             .query::<(Entity, &Robot)>()
@@ -160,7 +202,8 @@ impl SimState {
             .iter()
             .map(|&(_, e)| world.get::<DesiredVelocity>(e).map_or(c.v_des, |v| v.0))
             .collect();
-        Ok(Self {
+        Self {
+            recording,
             scenario_v_des,
             external: world.get_resource::<ExternalForces>().is_some(),
             entities: rows.into_iter().map(|(_, e)| e).collect(),
@@ -179,18 +222,40 @@ impl SimState {
                 sensing_range: scenario.sensing_range,
             },
             sim,
-        })
+        }
     }
 
-    /// Steps `n` times, keeping every collision that starts.
-    fn run_steps(&mut self, n: u64) -> PyResult<()> {
-        for _ in 0..n {
-            self.sim.step().map_err(sim_error)?;
+    /// Steps `n` times, keeping every collision that starts. A run writing a directory
+    /// stops where `swarmsim run` would (a stage asked it to: every goal reached), and
+    /// adds the time spent to its summary's `wall_time_s`; returns the steps run.
+    fn run_steps(&mut self, n: u64) -> PyResult<u64> {
+        // Only a run directory's summary reports the stepping time.
+        let start = self.recording.is_some().then(Instant::now);
+        let mut done = 0;
+        while done < n {
+            if self.recording.is_some() && self.sim.ended() {
+                break;
+            }
+            // The run loop's own step (no checkpoint is due: none are written from here).
+            self.sim.advance(|| 0.0).map_err(sim_error)?;
+            done += 1;
             // Messages live for two steps: read them after every one.
             let messages = self.sim.world().resource::<Messages<CollisionStarted>>();
             self.events.extend(self.cursor.read(messages).copied());
         }
-        Ok(())
+        if let Some(start) = start {
+            self.sim.add_wall_time(start.elapsed().as_secs_f64());
+        }
+        Ok(done)
+    }
+
+    /// An error when the run directory being written has been finished (or given up):
+    /// the simulation behind it has observed its final state.
+    fn check_open(&self, call: &str) -> PyResult<()> {
+        match &self.recording {
+            Some(recording) if !recording.is_open() => Err(recording.closed_error(call)),
+            _ => Ok(()),
+        }
     }
 }
 
@@ -198,32 +263,43 @@ impl SimState {
 impl PySimulation {
     /// Builds a simulation of `scenario` (a path or TOML text), with `overrides`
     /// (dotted keys such as ``{"controller.p": 0.3}``) set before validation and
-    /// `threads` worker threads (the pool is sized once per process).
+    /// `threads` worker threads (the pool is sized once per process). With `out`, it
+    /// writes that run directory as it steps, as ``swarmsim run --out OUT`` does
+    /// (refusing a non-empty one unless `force`); ``finish()`` ends the run.
     #[new]
-    #[pyo3(signature = (scenario, overrides=None, threads=None))]
+    #[pyo3(signature = (scenario, overrides=None, threads=None, out=None, force=false))]
     fn new(
         py: Python<'_>,
         scenario: &Bound<'_, PyAny>,
         overrides: Option<&Bound<'_, PyDict>>,
         threads: Option<usize>,
+        out: Option<PathBuf>,
+        force: bool,
     ) -> PyResult<Self> {
         without_panic(|| {
             let scenario = load(scenario, overrides)?;
-            pool_with(threads)?;
-            let state =
-                py.detach(|| without_panic(|| SimState::build(&scenario).map_err(sim_error)))?;
+            let threads = pool_with(threads)?;
+            let state = py.detach(|| {
+                without_panic(|| match out {
+                    None => SimState::build(&scenario).map_err(sim_error),
+                    Some(out) => SimState::build_recording(&scenario, out, force, threads),
+                })
+            })?;
             Ok(Self {
                 state: Mutex::new(state),
             })
         })
     }
 
-    /// Advances `n` steps (default 1) with the GIL released. Forces set with
-    /// `set_forces` are held for all `n` steps. Signals are checked between steps, so
-    /// Ctrl-C raises `KeyboardInterrupt` with the state at a step boundary.
+    /// Advances `n` steps (default 1) with the GIL released and returns the steps run.
+    /// Forces set with `set_forces` are held for all `n` steps. Signals are checked
+    /// between steps, so Ctrl-C raises `KeyboardInterrupt` with the state at a step
+    /// boundary. A run writing a directory stops early where ``swarmsim run`` does
+    /// (every goal reached, when the scenario stops there): fewer than `n` steps.
     #[pyo3(signature = (n=1))]
-    fn step(&self, py: Python<'_>, n: u64) -> PyResult<()> {
+    fn step(&self, py: Python<'_>, n: u64) -> PyResult<u64> {
         let mut this = self.lock()?;
+        this.check_open("step()")?;
         let done = this.step_count();
         let total = this.sim.steps();
         if n > total - done.min(total) {
@@ -234,11 +310,91 @@ impl PySimulation {
         }
         this.sensed_step = None;
         let state = &mut *this;
+        let mut ran = 0;
         for _ in 0..n {
             py.check_signals()?;
-            py.detach(|| without_panic(|| state.run_steps(1)))?;
+            let stepped = py.detach(|| without_panic(|| state.run_steps(1)))?;
+            ran += stepped;
+            if stepped == 0 {
+                break;
+            }
         }
-        Ok(())
+        Ok(ran)
+    }
+
+    /// Ends the run directory given as `out`, as ``swarmsim run`` ends a run: the final
+    /// state is observed (the last trajectory rows), ``summary.json`` is written (with
+    /// the run's warnings and ``[expect]`` outcomes) and the directory moves from its
+    /// staging place to `out`; returns the summary as a dict. Before the scenario's end
+    /// (and before every goal is reached, where the scenario stops there) the run is
+    /// ``"interrupted"`` and goes to ``<out>.interrupted``, as a stopped command-line run.
+    /// The simulation steps no further afterwards.
+    fn finish<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
+        self.finish_with(py, None)
+    }
+
+    /// Where the run directory went once finished (`out`, or ``<out>.interrupted``);
+    /// ``None`` before, and for a simulation that writes none.
+    #[getter]
+    fn run_directory(&self) -> PyResult<Option<PathBuf>> {
+        let this = self.lock()?;
+        Ok(this.recording.as_ref().and_then(RunRecording::finished_in))
+    }
+
+    fn __enter__(slf: Py<Self>) -> Py<Self> {
+        slf
+    }
+
+    /// Leaving a ``with`` block finishes the run directory: normally with ``finish()``;
+    /// on ``KeyboardInterrupt`` as an interrupted run (``interrupted_by`` is SIGINT, as
+    /// for Ctrl-C on the command line); on any other exception the records are closed
+    /// and kept as ``<out>.incomplete`` with ``incomplete.txt`` naming the exception and
+    /// no summary. The exception propagates.
+    #[pyo3(signature = (exc_type=None, exc=None, traceback=None))]
+    fn __exit__(
+        &self,
+        py: Python<'_>,
+        exc_type: Option<&Bound<'_, PyAny>>,
+        exc: Option<&Bound<'_, PyAny>>,
+        traceback: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<bool> {
+        let _ = traceback;
+        let Some(exc_type) = exc_type.filter(|t| !t.is_none()) else {
+            if self
+                .lock()?
+                .recording
+                .as_ref()
+                .is_some_and(RunRecording::is_open)
+            {
+                self.finish_with(py, None)?;
+            }
+            return Ok(false);
+        };
+        let interrupt = py.get_type::<pyo3::exceptions::PyKeyboardInterrupt>();
+        if exc_type.is(&interrupt) {
+            if self
+                .lock()?
+                .recording
+                .as_ref()
+                .is_some_and(RunRecording::is_open)
+            {
+                self.finish_with(py, Some(SIGINT))?;
+            }
+            return Ok(false);
+        }
+        let mut guard = self.lock()?;
+        let this = &mut *guard;
+        if let Some(recording) = this.recording.as_mut() {
+            let name = exc_type
+                .getattr("__name__")
+                .map_or_else(|_| "an exception".to_string(), |n| n.to_string());
+            let text = exc.map(|e| e.to_string()).unwrap_or_default();
+            let reason = format!("the Python code stepping the run raised {name}: {text}");
+            if let Some(kept) = recording.abandon(&mut this.sim, &reason) {
+                eprintln!("{reason}; {kept}");
+            }
+        }
+        Ok(false)
     }
 
     /// Simulation time (s).
@@ -332,6 +488,42 @@ impl PySimulation {
         let controller = this.world().resource::<PaperControl>().controller;
         let mass = this.world().resource::<RobotModel>().mass;
         Ok(this.vectors(py, |w, e| mass * controller.repulsion(percept(w, e))))
+    }
+
+    /// The paper's repulsive term as an acceleration (m/s^2), ``-k_R phi'(delta*) e_d*``,
+    /// shape (N, 2): ``mass * (-k * (v - v_des) + a)`` is the built-in law's force with
+    /// the same rounding, so a Python controller written this way steps the built-in
+    /// trajectories bit for bit.
+    fn paper_obstacle_acceleration<'py>(
+        &self,
+        py: Python<'py>,
+    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let mut this = self.lock()?;
+        this.ensure_sensed(py)?;
+        let controller = this.world().resource::<PaperControl>().controller;
+        Ok(this.vectors(py, |w, e| controller.repulsion(percept(w, e))))
+    }
+
+    /// Everything each robot senses in the current state, one row per sensed contact
+    /// (obstacles, and other robots where the scenario has robots sense each other),
+    /// with the paper's collision vector: ``robot``, ``source`` (obstacle index or robot
+    /// id), ``is_robot``, ``gap``, ``collision_vector`` (M, 2), and ``offsets`` (N + 1,):
+    /// robot i's rows are ``offsets[i]:offsets[i + 1]``.
+    #[getter]
+    fn contacts<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let mut this = self.lock()?;
+        this.ensure_sensed(py)?;
+        crate::sensed_contacts::contacts_dict(py, this.world(), &this.entities)
+    }
+
+    /// Every obstacle's geometry in index order (the indices of ``percepts`` and
+    /// ``contacts``): kind, center, rotation, the shape's parameters and the contact
+    /// polygon the engine uses.
+    #[getter]
+    fn obstacles<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyList>> {
+        let this = self.lock()?;
+        let scenario = this.world().resource::<Scenario>();
+        crate::obstacle_geometry::obstacles_list(py, scenario)
     }
 
     /// Sets the force (N) each robot applies from the next step on, a float64 array of
@@ -483,6 +675,26 @@ impl PySimulation {
             ),
             Err(_) => "Simulation(in use by another thread)".to_string(),
         }
+    }
+}
+
+impl PySimulation {
+    /// [`PySimulation::finish`], with the signal that ended the run, if one did.
+    fn finish_with<'py>(
+        &self,
+        py: Python<'py>,
+        signal: Option<i32>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let mut guard = self.lock()?;
+        let this = &mut *guard;
+        let Some(recording) = this.recording.as_mut() else {
+            return Err(PyRuntimeError::new_err(
+                "finish() ends a run directory, and this Simulation writes none: give it out=DIR",
+            ));
+        };
+        let sim = &mut this.sim;
+        let (summary, _) = py.detach(|| without_panic(|| recording.finish(sim, signal)))?;
+        to_python(py, &summary)
     }
 }
 

@@ -6,10 +6,10 @@ use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use swarmsim_core::default_plugins;
-use swarmsim_core::run::{OpenDirectory, OutputTarget, RunError, RunOptions, run_scenario};
+use swarmsim_core::run::{OpenDirectory, OutputTarget, RunOptions, run_scenario};
 use swarmsim_core::scenario::check_scenario_expectations;
 
-use crate::errors::{directory_error, scenario_error, sim_error, stopped_error, without_panic};
+use crate::errors::{run_error, scenario_error, without_panic};
 use crate::external_control::EXTERNAL;
 use crate::json_value::to_python;
 use crate::scenario_input::load;
@@ -66,12 +66,9 @@ pub fn run<'py>(
                     finish: None,
                 },
             };
-            match run_scenario(&scenario, &plugins, options, target) {
-                Ok(finished) => Ok(finished.summary),
-                Err(RunError::Sim(e)) => Err(sim_error(e)),
-                Err(RunError::Stopped { source, kept }) => Err(stopped_error(source, &kept)),
-                Err(e @ RunError::Directory(_)) => Err(directory_error(&e.to_string())),
-            }
+            run_scenario(&scenario, &plugins, options, target)
+                .map(|finished| finished.summary)
+                .map_err(run_error)
         })
     })?;
     to_python(py, &summary)

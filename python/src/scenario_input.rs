@@ -69,7 +69,8 @@ fn read(path: &Path) -> PyResult<(PathBuf, String)> {
 }
 
 /// A Python value as a TOML value: bool, int, float, str, and lists, tuples and dicts of
-/// them (numpy scalars through `__index__` and `__float__`).
+/// them, and numpy arrays and scalars of any float or int dtype (float32 widened to
+/// float64 exactly).
 fn toml_value(value: &Bound<'_, PyAny>) -> Result<toml::Value, String> {
     if let Ok(b) = value.cast::<PyBool>() {
         return Ok(toml::Value::Boolean(b.is_true()));
@@ -96,6 +97,15 @@ fn toml_value(value: &Bound<'_, PyAny>) -> Result<toml::Value, String> {
             .map(|item| toml_value(&item.map_err(|e| e.to_string())?))
             .collect::<Result<Vec<_>, _>>()
             .map(toml::Value::Array);
+    }
+    // A numpy array (any float or int dtype, float32 included) is its nested list:
+    // `tolist()` widens float32 to Python's float64 exactly.
+    if value.hasattr("ndim").unwrap_or(false)
+        && value.hasattr("tolist").unwrap_or(false)
+        && let Ok(list) = value.call_method0("tolist")
+        && !list.hasattr("ndim").unwrap_or(true)
+    {
+        return toml_value(&list);
     }
     if let Ok(dict) = value.cast::<PyDict>() {
         let mut table = toml::Table::new();

@@ -3,8 +3,10 @@ robots from Python controllers.
 
 - ``swarmsim.run(scenario, out=None, overrides=None)`` runs a scenario to its end and
   returns the contents of ``summary.json`` as a dict.
-- ``swarmsim.Simulation(scenario, overrides=None, threads=None)`` steps a scenario from
-  Python; positions, velocities and percepts are numpy arrays.
+- ``swarmsim.Simulation(scenario, overrides=None, threads=None, out=None)`` steps a
+  scenario from Python; positions, velocities, percepts, sensed contacts and obstacle
+  geometry are numpy arrays. With ``out`` it writes the run directory ``swarmsim run``
+  writes, ended by ``finish()`` or a ``with`` block.
 - A scenario with a ``[plugins.external]`` table takes its forces from
   ``Simulation.set_forces`` instead of the paper's controller;
   ``Simulation.paper_obstacle_force()`` gives the paper's obstacle term to keep.

@@ -27,6 +27,51 @@ class Percepts(TypedDict):
     obstacle: npt.NDArray[np.int64]
     """(N,) obstacle index in scenario order; -1 when none."""
 
+class Contacts(TypedDict):
+    """Everything each robot senses, one row per contact, robot by robot (in id order),
+    each robot's contacts ordered by source (obstacles first, then robots)."""
+
+    robot: npt.NDArray[np.int64]
+    """(M,) the sensing robot's id."""
+    source: npt.NDArray[np.int64]
+    """(M,) what is sensed: an obstacle index (``is_robot`` false) or a robot id."""
+    is_robot: npt.NDArray[np.bool_]
+    """(M,) whether the contact is another robot (sensed when ``avoid_robots``)."""
+    gap: npt.NDArray[np.float64]
+    """(M,) rim-to-boundary gap (m), <= 0 in contact."""
+    collision_vector: npt.NDArray[np.float64]
+    """(M, 2) the paper's ``d = q - q_P``, from the sensed boundary point to the centre (m)."""
+    offsets: npt.NDArray[np.int64]
+    """(N + 1,) robot i's rows are ``offsets[i]:offsets[i + 1]``."""
+
+class ObstacleGeometry(TypedDict, total=False):
+    """One obstacle's shape and placement; the shape's keys depend on ``kind``."""
+
+    index: int
+    """Index in ``percepts``, ``contacts`` and events.csv."""
+    kind: str
+    """``circle``, ``ellipse``, ``superellipse``, ``box``, ``segment`` or ``polygon``."""
+    center: tuple[float, float]
+    """World position of the shape's centre (m)."""
+    rotation: float
+    """Counter-clockwise rotation (rad)."""
+    radius: float
+    """circle; segment (its thickness radius)."""
+    semi_axes: tuple[float, float]
+    """ellipse, superellipse."""
+    exponent: float
+    """superellipse."""
+    half_extents: tuple[float, float]
+    """box."""
+    half_length: float
+    """segment."""
+    vertices: npt.NDArray[np.float64]
+    """polygon: (K, 2) world vertices, counter-clockwise."""
+    contact_polygon: Optional[npt.NDArray[np.float64]]
+    """(K, 2) world vertices, counter-clockwise, of the convex polygon the contact
+    engine uses (a box's corners, a polygon's vertices, the circumscribed polygon of an
+    ellipse or superellipse); None for a circle or a segment, held exactly."""
+
 class Collisions(TypedDict):
     """Collisions counted so far from the engine's contacts."""
 
@@ -84,7 +129,11 @@ class Simulation:
 
     Positions, velocities and percepts are numpy arrays with one row per robot, in robot
     id order. With ``[plugins.external]`` in the scenario, the forces come from
-    `set_forces` instead of the paper's controller.
+    `set_forces` instead of the paper's controller. Arrays passed in may be float32:
+    they are widened to float64 exactly; other dtypes are refused.
+
+    With `out`, it writes a run directory as it steps, through the run path of
+    ``swarmsim run``; ``finish()`` (or leaving a ``with`` block) ends it.
     """
 
     def __init__(
@@ -92,16 +141,43 @@ class Simulation:
         scenario: Scenario,
         overrides: Optional[Mapping[str, OverrideValue]] = None,
         threads: Optional[int] = None,
+        out: Optional[Union[str, "os.PathLike[str]"]] = None,
+        force: bool = False,
     ) -> None:
         """Builds the simulation. `threads` sizes the worker pool, once per process.
 
-        Raises ScenarioError for a bad scenario, ValueError for a thread count the pool
-        cannot have.
+        With `out`, the run directory is opened as ``swarmsim run --out OUT`` opens it
+        (staged beside OUT and locked, a non-empty OUT refused unless `force`) and the
+        records are written as the simulation steps; `finish` writes summary.json and
+        moves the directory to OUT. No checkpoints are written.
+
+        Raises ScenarioError for a bad scenario (an ``[expect]`` key no summary has
+        included, before anything is written), ValueError for a thread count the pool
+        cannot have, OSError for a directory that cannot be used.
         """
-    def step(self, n: int = 1) -> None:
-        """Advances `n` steps with the GIL released; forces set by `set_forces` hold for
-        all of them. Raises ValueError past the scenario's duration, RuntimeError when
-        the state becomes non-finite."""
+    def step(self, n: int = 1) -> int:
+        """Advances `n` steps with the GIL released and returns the steps run; forces
+        set by `set_forces` hold for all of them. With `out`, a run stops where
+        ``swarmsim run`` stops (every goal reached, with ``[goals] stop_when_arrived``):
+        fewer than `n` steps, then 0. Raises ValueError past the scenario's duration,
+        RuntimeError when the state becomes non-finite or after `finish`."""
+    def finish(self) -> dict[str, Any]:
+        """Ends the run directory given as `out` and returns its summary.json: the final
+        state is observed, the summary (warnings and ``[expect]`` outcomes included)
+        written, the directory moved to `out`. Before the end (neither the duration nor
+        a stop reached) the run is ``"interrupted"`` and goes to ``<out>.interrupted``.
+        Raises RuntimeError without `out`, or when already finished."""
+    @property
+    def run_directory(self) -> Optional[os.PathLike[str]]:
+        """Where the finished run directory went (`out` or ``<out>.interrupted``);
+        None before `finish`, or without `out`."""
+    def __enter__(self) -> "Simulation": ...
+    def __exit__(self, exc_type: Any, exc: Any, traceback: Any) -> bool:
+        """Finishes the run directory: as `finish` without an exception, as an
+        interrupted run (``interrupted_by`` SIGINT) on KeyboardInterrupt; on any other
+        exception the records are kept in ``<out>.incomplete`` with incomplete.txt
+        naming it, and no summary. A Simulation released unfinished is kept the same
+        way. Never suppresses the exception."""
     @property
     def time(self) -> float:
         """Simulation time (s)."""
@@ -130,6 +206,18 @@ class Simulation:
         """The paper's repulsive term ``-m k_R phi'(delta*) e_d*`` (N) for the closest
         sensed contact of each robot in the current state, (N, 2); zero rows where
         nothing is sensed."""
+    def paper_obstacle_acceleration(self) -> npt.NDArray[np.float64]:
+        """The paper's repulsive term as an acceleration ``-k_R phi'(delta*) e_d*``
+        (m/s^2), (N, 2): ``mass * (-k * (v - v_des) + a)`` rounds as the built-in law,
+        so it reproduces the built-in records bit for bit."""
+    @property
+    def contacts(self) -> Contacts:
+        """Everything each robot senses in the current state (obstacles, and robots
+        when they sense each other), with the collision vectors."""
+    @property
+    def obstacles(self) -> list[ObstacleGeometry]:
+        """Every obstacle's geometry, in index order (listed, generated fields, arena
+        walls)."""
     def set_forces(self, forces: npt.NDArray[np.float64]) -> None:
         """Sets the force (N) of every robot from the next step on: a float64 array of
         shape (N, 2), finite. Needs ``[plugins.external]``; actuator limits still apply.
