@@ -98,6 +98,17 @@ def test_the_paper_obstacle_acceleration_is_the_force_over_the_mass():
     assert sensed > 0, "the robot senses an obstacle on its way"
 
 
+def test_parquet_records_are_those_of_swarmsim_run(tmp_path, swarmsim_bin):
+    path = scenario("paper/fig12_four_convex.toml")
+    with swarmsim.Simulation(path, overrides={"output.format": "parquet"}, out=tmp_path / "py") as sim:
+        step_to_end(sim, chunk=250)
+    threads = sim.summary()["threads"]
+    cli_run(swarmsim_bin, path, tmp_path / "cli", threads, "--set", 'output.format="parquet"')
+    for file in ["trajectory.parquet", "events.parquet"]:
+        assert (tmp_path / "py" / file).read_bytes() == (tmp_path / "cli" / file).read_bytes(), file
+    assert not (tmp_path / "py" / "trajectory.csv").exists()
+
+
 def test_plot_replay_and_convert_read_a_python_run(tmp_path, swarmsim_bin):
     out = tmp_path / "run"
     with swarmsim.Simulation(scenario("paper/fig12_four_convex.toml"), out=out) as sim:
