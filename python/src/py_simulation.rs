@@ -26,7 +26,7 @@ use swarmsim_core::scenario::numeric_limits::{
 use swarmsim_core::sensing::{rebuild_neighbor_grid, sense};
 use swarmsim_core::sim::{Simulation, SimulationOptions};
 
-use crate::errors::{sim_error, without_panic};
+use crate::errors::{sim_error, stopped_error, without_panic};
 use crate::external_control::{EXTERNAL, ExternalForces};
 use crate::json_value::to_python;
 use crate::python_planner::{PlannedVelocities, PythonPlannerPlugin};
@@ -237,7 +237,9 @@ impl SimState {
                 break;
             }
             // The run loop's own step (no checkpoint is due: none are written from here).
-            self.sim.advance(|| 0.0).map_err(sim_error)?;
+            if let Err(failure) = self.sim.advance(|| 0.0) {
+                return Err(self.stopped(failure));
+            }
             done += 1;
             // Messages live for two steps: read them after every one.
             let messages = self.sim.world().resource::<Messages<CollisionStarted>>();
@@ -247,6 +249,21 @@ impl SimState {
             self.sim.add_wall_time(start.elapsed().as_secs_f64());
         }
         Ok(done)
+    }
+
+    /// The error of a step that failed; a run directory being written is kept as
+    /// `<out>.incomplete` without a summary, as `swarmsim run` keeps it, and the message
+    /// says where.
+    fn stopped(&mut self, failure: swarmsim_core::sim::SimError) -> PyErr {
+        match self.recording.as_mut() {
+            Some(recording) if recording.is_open() => {
+                match recording.abandon(&mut self.sim, &failure.to_string()) {
+                    Some(kept) => stopped_error(failure, &kept),
+                    None => sim_error(failure),
+                }
+            }
+            _ => sim_error(failure),
+        }
     }
 
     /// An error when the run directory being written has been finished (or given up):

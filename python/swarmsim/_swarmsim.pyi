@@ -160,7 +160,8 @@ class Simulation:
         set by `set_forces` hold for all of them. With `out`, a run stops where
         ``swarmsim run`` stops (every goal reached, with ``[goals] stop_when_arrived``):
         fewer than `n` steps, then 0. Raises ValueError past the scenario's duration,
-        RuntimeError when the state becomes non-finite or after `finish`."""
+        RuntimeError when the state becomes non-finite (with `out`, the records are
+        then kept in ``<out>.incomplete`` and the message says so) or after `finish`."""
     def finish(self) -> dict[str, Any]:
         """Ends the run directory given as `out` and returns its summary.json: the final
         state is observed, the summary (warnings and ``[expect]`` outcomes included)

@@ -187,6 +187,22 @@ def test_keyboard_interrupt_in_the_with_block_is_an_interrupted_run(tmp_path):
     assert summary["steps"] == 20
 
 
+def test_a_step_that_fails_keeps_the_records_as_incomplete_and_says_where(tmp_path):
+    from test_errors import RUNAWAY
+
+    out = tmp_path / "runaway"
+    sim = swarmsim.Simulation(RUNAWAY, out=out)
+    with pytest.raises(RuntimeError, match="non-finite") as stopped:
+        sim.step(100)
+    kept = tmp_path / "runaway.incomplete"
+    assert str(kept) in str(stopped.value)
+    assert not out.exists() and not (kept / "summary.json").exists()
+    assert "non-finite" in (kept / "incomplete.txt").read_text()
+    assert (kept / "trajectory.csv").read_text().count("\n") > 10
+    with pytest.raises(RuntimeError, match="has ended"):
+        sim.finish()
+
+
 def test_a_released_simulation_leaves_no_finished_result(tmp_path):
     out = tmp_path / "run"
     sim = swarmsim.Simulation(scenario("paper/fig10_six_circles.toml"), out=out)
