@@ -62,6 +62,26 @@ def test_a_stepped_run_writes_the_directory_swarmsim_run_writes(tmp_path, swarms
     assert sorted(p.name for p in py_out.iterdir()) == sorted(p.name for p in (tmp_path / "cli").iterdir())
 
 
+def test_reading_what_robots_sense_between_steps_changes_nothing_recorded(tmp_path, swarmsim_bin):
+    # Percepts are sensed again between steps for the accessors; the records and the
+    # summary (gaps, switches, analytic collisions) must not see it.
+    path = REPO / "tests" / "it" / "open_run_swap.toml"
+    sensed = {False: 0, True: 0}
+    with swarmsim.Simulation(path, out=tmp_path / "py") as sim:
+        while sim.steps < sim.total_steps and not all(sim.arrived):
+            for is_robot in sim.contacts["is_robot"]:
+                sensed[bool(is_robot)] += 1
+            sim.percepts, sim.paper_obstacle_force()
+            sim.step(min(7, sim.total_steps - sim.steps))
+    assert sensed[False] > 0 and sensed[True] > 0, sensed
+    summary = sim.summary()
+    cli = cli_run(swarmsim_bin, path, tmp_path / "cli", summary["threads"])
+    for file in RECORDS:
+        assert (tmp_path / "py" / file).read_bytes() == (tmp_path / "cli" / file).read_bytes(), file
+    written = json.loads((tmp_path / "py" / "summary.json").read_text())
+    assert without_wall(written) == without_wall(cli)
+
+
 def test_a_python_controller_with_the_papers_arithmetic_writes_the_builtin_records(tmp_path, swarmsim_bin):
     # The law in numpy with the built-in rounding, m * (-k (v - v_des) + a_R), through
     # [plugins.external], against the built-in controller from the command line.
