@@ -88,7 +88,7 @@ impl Drop for SimState {
             let reason =
                 "the swarmsim.Simulation writing it was released before finish() was called";
             if let Some(kept) = recording.abandon(&mut self.sim, reason) {
-                eprintln!("{reason}; {kept}");
+                note(&format!("{reason}; {kept}"));
             }
         }
     }
@@ -408,7 +408,7 @@ impl PySimulation {
             let text = exc.map(|e| e.to_string()).unwrap_or_default();
             let reason = format!("the Python code stepping the run raised {name}: {text}");
             if let Some(kept) = recording.abandon(&mut this.sim, &reason) {
-                eprintln!("{reason}; {kept}");
+                note(&format!("{reason}; {kept}"));
             }
         }
         Ok(false)
@@ -713,6 +713,13 @@ impl PySimulation {
         let (summary, _) = py.detach(|| without_panic(|| recording.finish(sim, signal)))?;
         to_python(py, &summary)
     }
+}
+
+/// A line on stderr that cannot fail: at interpreter exit stderr may be gone, and
+/// `eprintln!` would panic inside a drop.
+fn note(line: &str) {
+    use std::io::Write;
+    let _ = writeln!(std::io::stderr(), "{line}");
 }
 
 fn kinematics(world: &World, entity: Entity) -> Kinematics {

@@ -3,6 +3,7 @@ run path of `swarmsim run`."""
 
 import json
 import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -249,6 +250,23 @@ def test_a_run_that_stops_when_every_goal_is_reached_stops_where_swarmsim_run_do
     for file in RECORDS:
         assert (tmp_path / "py" / file).read_bytes() == (tmp_path / "cli" / file).read_bytes(), file
     assert without_wall(summary) == without_wall(cli)
+
+
+def test_an_interpreter_that_exits_mid_run_leaves_no_finished_result(tmp_path):
+    out = tmp_path / "run"
+    code = (
+        "import swarmsim\n"
+        f"sim = swarmsim.Simulation({str(scenario('paper/fig10_six_circles.toml'))!r}, out={str(out)!r})\n"
+        "sim.step(10)\n"
+    )
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=REPO)
+    assert done.returncode == 0, done.stderr
+    assert not out.exists()
+    left = sorted(p.name for p in tmp_path.iterdir())
+    # Released at exit: kept as incomplete; not released: the staging directory, which
+    # the next run into the target removes. Neither holds a summary.
+    assert len(left) == 1 and (left[0] == "run.incomplete" or left[0].startswith(".run.partial-")), left
+    assert not (tmp_path / left[0] / "summary.json").exists()
 
 
 def test_a_non_empty_target_is_refused_without_force(tmp_path):
