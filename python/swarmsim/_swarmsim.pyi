@@ -1,6 +1,7 @@
 """Type stubs of the swarmsim extension module."""
 
 import os
+import pathlib
 from typing import Any, Mapping, Optional, TypedDict, Union
 
 import numpy as np
@@ -169,7 +170,7 @@ class Simulation:
         a stop reached) the run is ``"interrupted"`` and goes to ``<out>.interrupted``.
         Raises RuntimeError without `out`, or when already finished."""
     @property
-    def run_directory(self) -> Optional[os.PathLike[str]]:
+    def run_directory(self) -> Optional[pathlib.Path]:
         """Where the finished run directory went (`out` or ``<out>.interrupted``);
         None before `finish`, or without `out`."""
     def __enter__(self) -> "Simulation": ...
