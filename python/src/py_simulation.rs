@@ -29,6 +29,7 @@ use swarmsim_core::sim::{Simulation, SimulationOptions};
 use crate::errors::{sim_error, stopped_error, without_panic};
 use crate::external_control::{EXTERNAL, ExternalForces};
 use crate::json_value::to_python;
+use crate::obstacle_geometry::{ContactPolygons, obstacles_list};
 use crate::python_planner::{PlannedVelocities, PythonPlannerPlugin};
 use crate::run_recording::{RunRecording, SIGINT};
 use crate::scenario_input::load;
@@ -78,6 +79,8 @@ struct SimState {
     scenario_v_des: Vec<DVec2>,
     /// The run directory being written (`out=`), if any.
     recording: Option<RunRecording>,
+    /// The obstacles' contact polygons, once `obstacles` has been read.
+    contact_polygons: Option<ContactPolygons>,
 }
 
 impl Drop for SimState {
@@ -204,6 +207,7 @@ impl SimState {
             .collect();
         Self {
             recording,
+            contact_polygons: None,
             scenario_v_des,
             external: world.get_resource::<ExternalForces>().is_some(),
             entities: rows.into_iter().map(|(_, e)| e).collect(),
@@ -538,9 +542,13 @@ impl PySimulation {
     /// polygon the engine uses.
     #[getter]
     fn obstacles<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyList>> {
-        let this = self.lock()?;
-        let scenario = this.world().resource::<Scenario>();
-        crate::obstacle_geometry::obstacles_list(py, scenario)
+        let mut guard = self.lock()?;
+        let this = &mut *guard;
+        let scenario = this.sim.world().resource::<Scenario>();
+        let polygons = this
+            .contact_polygons
+            .get_or_insert_with(|| py.detach(|| ContactPolygons::of(scenario)));
+        obstacles_list(py, scenario, polygons)
     }
 
     /// Sets the force (N) each robot applies from the next step on, a float64 array of

@@ -150,3 +150,13 @@ def test_overrides_take_numpy_arrays_and_scalars():
     assert numpy.parameters["v_des"] == listed.parameters["v_des"] == (0.25, 0.0)
     # float32's 0.3 widened exactly is not 0.3: the value given is the value used.
     assert numpy.parameters["p"] == float(np.float32(0.3))
+
+
+def test_obstacles_are_fresh_each_read():
+    sim = swarmsim.Simulation(scenario("paper/fig12_four_convex.toml"))
+    first = sim.obstacles
+    first[0]["contact_polygon"][:] = 0.0
+    first[0]["center"] = None
+    again = sim.obstacles
+    assert again[0]["center"] == (0.0, 0.95)
+    assert np.all(again[0]["contact_polygon"] != 0.0)
