@@ -1,5 +1,6 @@
-//! The `swarmsim` Python package: run scenarios, step simulations with numpy state, and
-//! drive robots from Python controllers through `[plugins.external]`.
+//! The `swarmsim` Python package: run scenarios, step simulations with numpy state (and
+//! write their run directories as they step), and drive robots from Python controllers
+//! through `[plugins.external]`.
 
 mod errors;
 mod external_control;
