@@ -140,7 +140,8 @@ def test_plot_replay_and_convert_read_a_python_run(tmp_path, swarmsim_bin):
     subprocess.run([swarmsim_bin, "replay", out], check=True, cwd=REPO, capture_output=True)
     assert (out / "replay.html").stat().st_size > 0
     subprocess.run([swarmsim_bin, "convert", out, "--to", "parquet"], check=True, cwd=REPO, capture_output=True)
-    pyarrow = pytest.importorskip("pyarrow.parquet")
+    assert (out / "trajectory.parquet").stat().st_size > 0 and (out / "events.parquet").is_file()
+    pyarrow = pytest.importorskip("pyarrow.parquet", reason="reading the converted file needs pyarrow")
     table = pyarrow.read_table(out / "trajectory.parquet")
     rows = (out / "trajectory.csv").read_text().count("\n") - 1
     assert table.num_rows == rows
