@@ -1,13 +1,17 @@
-//! The `swarmsim` Python package: run scenarios, step simulations with numpy state, and
-//! drive robots from Python controllers through `[plugins.external]`.
+//! The `swarmsim` Python package: run scenarios, step simulations with numpy state (and
+//! write their run directories as they step), and drive robots from Python controllers
+//! through `[plugins.external]`.
 
 mod errors;
 mod external_control;
 mod json_value;
+mod obstacle_geometry;
 mod py_simulation;
 mod python_planner;
 mod run_function;
+mod run_recording;
 mod scenario_input;
+mod sensed_contacts;
 mod thread_count;
 
 use pyo3::prelude::*;
