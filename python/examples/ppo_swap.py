@@ -10,11 +10,12 @@ torch thread, the same seed).
 
 Parameter sharing: every robot of every world is one slot of a stable-baselines3
 ``VecEnv`` (``SharedPolicyVecEnv`` below), so one policy and one value function learn from
-all of them. SuperSuit's ``pettingzoo_env_to_vec_env_v1`` does the same for a
-PettingZoo env, but refuses agents that leave before the episode ends ("environment has
-agent death") unless every agent stays to the end, and ``NavigationEnv`` ends an agent
-when it arrives; the wrapper here gives such a slot SuperSuit's "black death" instead
-(zero observation, zero reward) until its world resets.
+all of them. SuperSuit 3.11 (``pettingzoo_env_to_vec_env_v1`` + ``concat_vec_envs_v1``)
+does the same for a PettingZoo env, but refuses one whose agents leave before the
+episode ends, as ``NavigationEnv``'s do on arrival, unless ``black_death_v3`` is put in
+front; and its stable-baselines3 wrapper then reports a time limit as a terminal state.
+The wrapper here gives an arrived robot's slot the same black death (zero observation,
+zero reward) until its world resets, and passes time limits as truncations.
 
 The scenario (``scenarios/learning/circle_swap_4.toml``) starts the four robots evenly on
 a 1 m circle, each bound for the antipodal point. Without a policy, the paper's law
