@@ -1,11 +1,18 @@
 //! The `swarmsim` Python package: run scenarios, step simulations with numpy state, and
 //! drive robots from Python controllers through `[plugins.external]`.
 
+mod action_kind;
+mod batched_env;
+mod env_episode;
+mod env_world;
 mod errors;
 mod external_control;
 mod json_value;
+mod observation_layout;
+mod parallel_envs;
 mod py_simulation;
 mod python_planner;
+mod reward_terms;
 mod run_function;
 mod scenario_input;
 mod thread_count;
@@ -28,6 +35,7 @@ fn dtypes<'py, R: ColumnarRow>(py: Python<'py>) -> PyResult<Bound<'py, PyDict>> 
 fn _swarmsim(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("ScenarioError", m.py().get_type::<errors::ScenarioError>())?;
     m.add_class::<py_simulation::PySimulation>()?;
+    m.add_class::<batched_env::PyBatchedEnv>()?;
     m.add_function(wrap_pyfunction!(run_function::run, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add("TRAJECTORY_DTYPES", dtypes::<TrajectoryRow>(m.py())?)?;

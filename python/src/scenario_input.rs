@@ -7,7 +7,8 @@ use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyList, PyString, PyTuple};
 use swarmsim_core::scenario::{
-    Scenario, ScenarioOverrides, apply_fixed_overrides, parse_scenario, read_scenario_source,
+    Scenario, ScenarioError as CoreScenarioError, ScenarioOverrides, apply_fixed_overrides,
+    parse_scenario, read_scenario_source,
 };
 
 use crate::errors::scenario_error;
@@ -21,22 +22,74 @@ pub fn load(
     scenario: &Bound<'_, PyAny>,
     overrides: Option<&Bound<'_, PyDict>>,
 ) -> PyResult<Scenario> {
-    let (path, source) = scenario_source(scenario)?;
-    let mut pairs = Vec::new();
-    if let Some(overrides) = overrides {
-        for (key, value) in overrides.iter() {
-            let key: String = key.extract().map_err(|_| {
-                PyValueError::new_err(format!("override keys must be strings, got {key}"))
-            })?;
-            let value = toml_value(&value)
-                .map_err(|message| PyValueError::new_err(format!("override `{key}`: {message}")))?;
-            pairs.push((key, value));
+    ScenarioText::read(scenario, overrides)?
+        .parse()
+        .map_err(|e| scenario_error(&e))
+}
+
+/// A scenario's text and overrides before validation, kept to validate again with other
+/// override values (a batched environment's seeds) without Python.
+#[derive(Clone, Debug)]
+pub struct ScenarioText {
+    path: PathBuf,
+    source: String,
+    overrides: Vec<(String, toml::Value)>,
+}
+
+impl ScenarioText {
+    /// Reads `scenario` (a path, `os.PathLike`, or TOML text) and `overrides`.
+    pub fn read(
+        scenario: &Bound<'_, PyAny>,
+        overrides: Option<&Bound<'_, PyDict>>,
+    ) -> PyResult<Self> {
+        let (path, source) = scenario_source(scenario)?;
+        let mut pairs = Vec::new();
+        if let Some(overrides) = overrides {
+            for (key, value) in overrides.iter() {
+                let key: String = key.extract().map_err(|_| {
+                    PyValueError::new_err(format!("override keys must be strings, got {key}"))
+                })?;
+                let value = toml_value(&value).map_err(|message| {
+                    PyValueError::new_err(format!("override `{key}`: {message}"))
+                })?;
+                pairs.push((key, value));
+            }
         }
+        Ok(Self {
+            path,
+            source,
+            overrides: pairs,
+        })
     }
-    // The function `swarmsim run --set` and a campaign's `[set]` use, so a bad key
-    // path gives the same message here.
-    let source = apply_fixed_overrides(&path, source, &pairs).map_err(|e| scenario_error(&e))?;
-    parse_scenario(&path, source, ScenarioOverrides::default()).map_err(|e| scenario_error(&e))
+
+    /// The text itself.
+    pub fn source(&self) -> &str {
+        &self.source
+    }
+
+    /// Appends `extra` to the text (a table the scenario lacks).
+    pub fn append(&mut self, extra: &str) {
+        self.source.push_str(extra);
+    }
+
+    /// The same scenario with `key` set to `value`: in place of an override of the same
+    /// key (as a Python dict would replace it), else after the others.
+    pub fn with_override(&self, key: &str, value: toml::Value) -> Self {
+        let mut copy = self.clone();
+        match copy.overrides.iter_mut().find(|(k, _)| k == key) {
+            Some(pair) => pair.1 = value,
+            None => copy.overrides.push((key.to_string(), value)),
+        }
+        copy
+    }
+
+    /// Applies the overrides and validates.
+    pub fn parse(&self) -> Result<Scenario, CoreScenarioError> {
+        // The function `swarmsim run --set` and a campaign's `[set]` use, so a bad key
+        // path gives the same message here.
+        let source = apply_fixed_overrides(&self.path, self.source.clone(), &self.overrides)?;
+        parse_scenario(&self.path, source, ScenarioOverrides::default())
+    }
 }
 
 /// The scenario's name for messages and its text. A string is a path when a file is

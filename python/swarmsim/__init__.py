@@ -10,14 +10,18 @@ robots from Python controllers.
   ``Simulation.paper_obstacle_force()`` gives the paper's obstacle term to keep.
 - ``swarmsim.pettingzoo_env.NavigationEnv``: a PettingZoo ``ParallelEnv`` over any
   scenario, one agent per robot (the ``learning`` extra).
+- ``swarmsim.BatchedEnv(scenario, num_envs, ...)``: ``num_envs`` worlds stepped together
+  in Rust with numpy arrays of shape ``(num_envs, n_agents, dim)``, and
+  ``swarmsim.vector_env.NavigationVectorEnv``, its Gymnasium ``VectorEnv``.
 - ``swarmsim.TRAJECTORY_DTYPES`` and ``swarmsim.EVENT_DTYPES``: the records' column types,
   for reading a CSV record with the types its Parquet twin has.
 """
 
-from ._swarmsim import ScenarioError, Simulation, __version__, run
+from ._swarmsim import BatchedEnv, ScenarioError, Simulation, __version__, run
 from .record_dtypes import EVENT_DTYPES, TRAJECTORY_DTYPES
 
 __all__ = [
+    "BatchedEnv",
     "EVENT_DTYPES",
     "ScenarioError",
     "Simulation",

@@ -169,3 +169,69 @@ class Simulation:
     @property
     def parameters(self) -> Parameters:
         """Scenario values a controller needs."""
+
+class BatchedEnv:
+    """``num_envs`` navigation environments over one scenario, one agent per robot,
+    stepped together in Rust on the worker pool with the GIL released. Observations,
+    rewards, terminations and truncation are ``NavigationEnv``'s; finished worlds reset
+    on the next step (Gymnasium's next-step autoreset), with seed ``previous + num_envs``."""
+
+    DEFAULT_REWARD_WEIGHTS: dict[str, float]
+    """The reward terms and their default weights."""
+
+    def __init__(
+        self,
+        scenario: Scenario,
+        num_envs: int,
+        *,
+        action: str = "desired_velocity",
+        k_robots: int = 4,
+        robot_range: Optional[float] = None,
+        frame_skip: int = 10,
+        max_steps: Optional[int] = None,
+        action_bound: Optional[float] = None,
+        reward_weights: Optional[Mapping[str, float]] = None,
+        overrides: Optional[Mapping[str, OverrideValue]] = None,
+        threads: Optional[int] = None,
+    ) -> None: ...
+    def reset(
+        self, seed: Union[None, int, list[int]] = None
+    ) -> tuple[npt.NDArray[np.float64], dict[str, npt.NDArray[Any]]]:
+        """Starts every world: observations (num_envs, n_agents, observation_dim) and
+        infos ``active`` (num_envs, n_agents) and ``seeds`` (num_envs,). World ``i`` gets
+        ``seed + i`` (the scenario's seed when None), or ``seed[i]`` for a list."""
+    def step(
+        self, actions: npt.NDArray[np.floating[Any]]
+    ) -> tuple[
+        npt.NDArray[np.float64],
+        npt.NDArray[np.float64],
+        npt.NDArray[np.bool_],
+        npt.NDArray[np.bool_],
+        dict[str, npt.NDArray[Any]],
+    ]:
+        """One step of every world with actions (num_envs, n_agents, 2): observations,
+        rewards (num_envs, n_agents), terminations (arrived) and truncations, and infos
+        ``active``, ``autoreset`` (num_envs,) and ``seeds``."""
+    @property
+    def num_envs(self) -> int: ...
+    @property
+    def n_agents(self) -> int: ...
+    @property
+    def observation_dim(self) -> int:
+        """``7 + 5 k_robots``."""
+    @property
+    def k_robots(self) -> int: ...
+    @property
+    def robot_range(self) -> float: ...
+    @property
+    def action_bound(self) -> float: ...
+    @property
+    def action(self) -> str: ...
+    @property
+    def max_steps(self) -> int: ...
+    @property
+    def frame_skip(self) -> int: ...
+    @property
+    def threads(self) -> int: ...
+    @property
+    def reward_weights(self) -> dict[str, float]: ...

@@ -37,17 +37,11 @@ import numpy as np
 from gymnasium import spaces
 from pettingzoo import ParallelEnv
 
-from ._swarmsim import Simulation
+from ._swarmsim import BatchedEnv, Simulation
 
-#: Weights of the reward terms; ``reward_weights`` replaces any of them.
-DEFAULT_REWARD_WEIGHTS = {
-    "progress": 1.0,
-    "arrival": 10.0,
-    "robot_collision": -5.0,
-    "obstacle_collision": -5.0,
-    "time": -0.01,
-    "effort": 0.0,
-}
+#: Weights of the reward terms; ``reward_weights`` replaces any of them. Defined in Rust
+#: with the terms, which :class:`swarmsim.BatchedEnv` computes the same way.
+DEFAULT_REWARD_WEIGHTS = dict(BatchedEnv.DEFAULT_REWARD_WEIGHTS)
 
 ACTIONS = ("desired_velocity", "force")
 

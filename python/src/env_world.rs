@@ -1,0 +1,151 @@
+//! One world of a learning environment: a scenario built as `swarmsim.Simulation` builds
+//! it, stepped with an action held, counting the collisions each robot took part in.
+
+use bevy_ecs::message::{MessageCursor, Messages};
+use bevy_ecs::prelude::{Entity, IntoScheduleConfigs, Schedule, World};
+use bevy_ecs::schedule::{ScheduleLabel, SingleThreadedExecutor};
+use swarmsim_api::{CollisionKind, CollisionStarted, DVec2, DesiredVelocity, Kinematics, Robot};
+use swarmsim_core::goals::{goal_of, has_arrived};
+use swarmsim_core::scenario::Scenario;
+use swarmsim_core::sensing::{rebuild_neighbor_grid, sense};
+use swarmsim_core::sim::{SimError, Simulation, SimulationOptions};
+
+use crate::action_kind::ActionKind;
+use crate::external_control::ExternalForces;
+use crate::python_planner::{PlannedVelocities, PythonPlannerPlugin};
+
+/// Senses the current state without stepping, for observations between steps.
+#[derive(ScheduleLabel, Debug, Clone, PartialEq, Eq, Hash)]
+struct SenseForObservation;
+
+/// A simulation with its robots in id order and the collisions of the last `advance`.
+pub struct EnvWorld {
+    sim: Simulation,
+    entities: Vec<Entity>,
+    sense_now: Schedule,
+    cursor: MessageCursor<CollisionStarted>,
+    /// Robot-robot contacts that started in the last `advance`, per robot (each contact
+    /// counts for both robots).
+    pub robot_hits: Vec<f64>,
+    /// Robot-obstacle contacts that started in the last `advance`, per robot.
+    pub obstacle_hits: Vec<f64>,
+}
+
+impl EnvWorld {
+    /// Builds `scenario` with the plugins `swarmsim.Simulation` has (the default ones,
+    /// `[plugins.external]` forces and desired velocities from Python).
+    pub fn build(scenario: &Scenario) -> Result<Self, SimError> {
+        let mut plugins = swarmsim_core::default_plugins();
+        plugins.push(Box::new(crate::external_control::ExternalControlPlugin));
+        plugins.push(Box::new(PythonPlannerPlugin));
+        let mut sim = Simulation::new(scenario, &plugins, SimulationOptions::default())?;
+        let world = sim.world_mut();
+        let mut rows: Vec<(u32, Entity)> = world
+            .query::<(Entity, &Robot)>()
+            .iter(world)
+            .map(|(e, r)| (r.id, e))
+            .collect();
+        rows.sort_unstable_by_key(|&(id, _)| id);
+        let mut sense_now = Schedule::new(SenseForObservation);
+        sense_now.set_executor(SingleThreadedExecutor::new());
+        sense_now.add_systems((rebuild_neighbor_grid, sense).chain());
+        let n = rows.len();
+        Ok(Self {
+            sim,
+            entities: rows.into_iter().map(|(_, e)| e).collect(),
+            sense_now,
+            cursor: MessageCursor::default(),
+            robot_hits: vec![0.0; n],
+            obstacle_hits: vec![0.0; n],
+        })
+    }
+
+    /// The world itself.
+    pub fn world(&self) -> &World {
+        self.sim.world()
+    }
+
+    /// Robot entities by robot id.
+    pub fn entities(&self) -> &[Entity] {
+        &self.entities
+    }
+
+    /// Steps in the scenario's whole duration.
+    pub fn total_steps(&self) -> u64 {
+        self.sim.steps()
+    }
+
+    /// Each robot's (position, velocity), by id.
+    pub fn kinematics(&self) -> Vec<Kinematics> {
+        let world = self.world();
+        self.entities
+            .iter()
+            .map(|&e| *world.get::<Kinematics>(e).expect("robots have Kinematics"))
+            .collect()
+    }
+
+    /// Each robot's goal, by id.
+    pub fn goals(&self) -> Vec<Option<DVec2>> {
+        let world = self.world();
+        self.entities.iter().map(|&e| goal_of(world, e)).collect()
+    }
+
+    /// Whether each robot has reached its goal, by id.
+    pub fn arrived(&self) -> Vec<bool> {
+        let world = self.world();
+        self.entities
+            .iter()
+            .map(|&e| has_arrived(world, e))
+            .collect()
+    }
+
+    /// Each robot's desired velocity as its controller last read it (NaN when it has
+    /// none).
+    pub fn desired_velocities(&self) -> Vec<DVec2> {
+        let world = self.world();
+        self.entities
+            .iter()
+            .map(|&e| world.get::<DesiredVelocity>(e).map_or(DVec2::NAN, |v| v.0))
+            .collect()
+    }
+
+    /// Makes the percepts describe the current state (each step senses at its start, so
+    /// after a step they describe the state before it). Sensing is a pure function of
+    /// the state, so the next step's own sensing gives the same percepts.
+    pub fn sense(&mut self) {
+        self.sense_now.run(self.sim.world_mut());
+    }
+
+    /// Holds `command` (one vector per robot, by id) as the action of `kind`.
+    pub fn set_action(&mut self, kind: ActionKind, command: Vec<DVec2>) {
+        let world = self.sim.world_mut();
+        match kind {
+            ActionKind::DesiredVelocity => {
+                world.resource_mut::<PlannedVelocities>().0 = Some(command)
+            }
+            ActionKind::Force => world.resource_mut::<ExternalForces>().0 = command,
+        }
+    }
+
+    /// Steps `n` times, counting the collisions that start.
+    pub fn advance(&mut self, n: u64) -> Result<(), SimError> {
+        self.robot_hits.fill(0.0);
+        self.obstacle_hits.fill(0.0);
+        for _ in 0..n {
+            self.sim.step()?;
+            // Messages live for two steps: read them after every one.
+            let messages = self.sim.world().resource::<Messages<CollisionStarted>>();
+            for e in self.cursor.read(messages) {
+                match e.kind {
+                    CollisionKind::RobotRobot => {
+                        self.robot_hits[e.robot as usize] += 1.0;
+                        self.robot_hits[e.other as usize] += 1.0;
+                    }
+                    CollisionKind::RobotObstacle => self.obstacle_hits[e.robot as usize] += 1.0,
+                    CollisionKind::PayloadObstacle | CollisionKind::RobotPayload => {}
+                }
+            }
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,42 @@
+//! Running one job per environment of a batch on the worker pool.
+
+use std::panic::{AssertUnwindSafe, catch_unwind};
+
+use bevy_tasks::ComputeTaskPool;
+
+/// Calls `f(i, &mut items[i])` for every item and returns the results in item order: on
+/// the worker pool when it has more than one thread and there is more than one item,
+/// else on the calling thread. Each call only touches its own item, so the results do
+/// not depend on the thread count. A panic becomes an `Err` with its message.
+pub fn map_envs<T, R, F>(items: &mut [T], f: F) -> Vec<Result<R, String>>
+where
+    T: Send,
+    R: Send + 'static,
+    F: Fn(usize, &mut T) -> Result<R, String> + Sync,
+{
+    let guarded = |i: usize, item: &mut T| {
+        catch_unwind(AssertUnwindSafe(|| f(i, item))).unwrap_or_else(|payload| {
+            let what = payload
+                .downcast_ref::<String>()
+                .cloned()
+                .or_else(|| payload.downcast_ref::<&str>().map(|s| s.to_string()))
+                .unwrap_or_else(|| "unknown cause".to_string());
+            Err(format!("internal error in swarmsim: {what}"))
+        })
+    };
+    match ComputeTaskPool::try_get() {
+        Some(pool) if pool.thread_num() > 1 && items.len() > 1 => {
+            let guarded = &guarded;
+            pool.scope(|scope| {
+                for (i, item) in items.iter_mut().enumerate() {
+                    scope.spawn(async move { guarded(i, item) });
+                }
+            })
+        }
+        _ => items
+            .iter_mut()
+            .enumerate()
+            .map(|(i, item)| guarded(i, item))
+            .collect(),
+    }
+}

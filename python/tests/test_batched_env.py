@@ -1,0 +1,269 @@
+"""The batched environment: each world equals a PettingZoo NavigationEnv with its seed,
+number for number; the thread count changes nothing; spaces, autoreset, Gymnasium's
+vector API and argument checks."""
+
+import hashlib
+import subprocess
+import sys
+import textwrap
+
+import numpy as np
+import pytest
+
+pytest.importorskip("pettingzoo", reason="the learning extra (pettingzoo) is not installed")
+gymnasium = pytest.importorskip("gymnasium", reason="the learning extra (gymnasium) is not installed")
+
+import swarmsim  # noqa: E402
+from swarmsim import BatchedEnv  # noqa: E402
+from swarmsim.pettingzoo_env import NavigationEnv  # noqa: E402
+from swarmsim.vector_env import NavigationVectorEnv  # noqa: E402
+
+from test_pettingzoo_env import HEAD_ON, SWAP  # noqa: E402
+
+# Six robots cross a disk past an ellipse: obstacle percepts, robot neighbours, arrivals.
+CROSSING = """
+name = "crossing"
+[simulation]
+dt = 0.01
+duration = 40.0
+seed = 11
+[controller]
+k = 1.0
+k_r = 0.05
+p = 0.4
+v_des = [0.0, 0.0]
+[goals]
+v0 = 0.4
+[[spawn]]
+kind = "disk"
+count = 6
+center = [0.0, 0.0]
+radius = 1.6
+min_spacing = 0.5
+goal = { rule = "antipodal" }
+[[obstacles]]
+shape = "ellipse"
+center = [0.0, 0.0]
+semi_axes = [0.4, 0.25]
+"""
+
+
+def noisy_goal_seeking(rng, obs, bound):
+    """Toward the goal at up to 0.4 m/s, plus noise; some components exceed the bound and
+    are clipped."""
+    to_goal = obs[:, :, 2:4]
+    speed = np.linalg.norm(to_goal, axis=2, keepdims=True)
+    return 0.4 * to_goal / np.maximum(speed, 0.4) + rng.uniform(-bound, bound, to_goal.shape)
+
+
+def compare_with_navigation_envs(scenario, seeds, steps, policy=None, **kwargs):
+    """Steps a batch and one NavigationEnv per seed with the same actions; asserts every
+    observation, reward, termination and truncation is the same float, bit for bit.
+    Returns the number of agent values compared and the largest mask counts seen."""
+    batch = BatchedEnv(scenario, len(seeds), **kwargs)
+    envs = [NavigationEnv(scenario, **kwargs) for _ in seeds]
+    obs, infos = batch.reset(seed=list(seeds))
+    singles = [env.reset(seed=s)[0] for env, s in zip(envs, seeds)]
+    names = envs[0].possible_agents
+    compared = 0
+    seen = {"obstacle": 0, "neighbours": 0, "arrived": 0, "robot_hits": 0}
+    for e, single in enumerate(singles):
+        assert [a for i, a in enumerate(names) if infos["active"][e, i]] == envs[e].agents
+        for i, agent in enumerate(names):
+            if agent in single:
+                assert np.array_equal(obs[e, i], single[agent]), (e, agent)
+    rng = np.random.default_rng(5)
+    for step in range(steps):
+        actions = (policy or noisy_goal_seeking)(rng, obs, batch.action_bound)
+        obs, rewards, terms, truncs, infos = batch.step(actions)
+        assert not infos["autoreset"].any()
+        for e, env in enumerate(envs):
+            live = list(env.agents)
+            o, r, te, tr, _ = env.step({a: actions[e, names.index(a)] for a in live})
+            assert [a for i, a in enumerate(names) if infos["active"][e, i]] == live
+            for agent in live:
+                i = names.index(agent)
+                assert np.array_equal(obs[e, i], o[agent]), (step, e, agent, obs[e, i] - o[agent])
+                assert rewards[e, i] == r[agent], (step, e, agent)
+                assert bool(terms[e, i]) == te[agent] and bool(truncs[e, i]) == tr[agent]
+                compared += 1
+                seen["obstacle"] += int(o[agent][6])
+                seen["neighbours"] += int(o[agent][11::5].sum())
+            seen["arrived"] += int(sum(te.values()))
+            seen["robot_hits"] = max(seen["robot_hits"], env.simulation.collisions["robot_robot"])
+            if not env.agents:
+                return compared, seen
+    return compared, seen
+
+
+def test_each_world_equals_a_navigation_env_with_its_seed():
+    compared, seen = compare_with_navigation_envs(CROSSING, [3, 8, 21], 400, k_robots=3)
+    assert compared > 1500
+    assert seen["obstacle"] > 0 and seen["neighbours"] > 0 and seen["arrived"] > 0, seen
+
+
+def test_force_actions_and_collisions_equal_the_navigation_env():
+    def head_on(rng, obs, bound):
+        return np.array([[[1.0, 0.0], [-1.0, 0.0]]]) + rng.uniform(-0.1, 0.1, (1, 2, 2))
+
+    compared, seen = compare_with_navigation_envs(
+        HEAD_ON, [0], 200, head_on, action="force", k_robots=1, frame_skip=5
+    )
+    assert compared > 0 and seen["robot_hits"] > 0, seen
+
+
+def test_the_default_bounds_and_limits_are_the_navigation_env_s():
+    for scenario in (SWAP, CROSSING):
+        batch, env = BatchedEnv(scenario, 2), NavigationEnv(scenario)
+        assert batch.action_bound == env.action_bound
+        assert batch.max_steps == env.max_steps
+        assert batch.robot_range == env._range
+        assert batch.n_agents == len(env.possible_agents)
+    assert BatchedEnv.DEFAULT_REWARD_WEIGHTS == swarmsim.pettingzoo_env.DEFAULT_REWARD_WEIGHTS
+
+
+def episode_digest(threads):
+    """Runs a batch in a fresh process (the pool is sized once per process) with
+    `threads` threads and returns a digest of everything it produced."""
+    script = textwrap.dedent(
+        f"""
+        import hashlib, numpy as np, swarmsim
+        batch = swarmsim.BatchedEnv({CROSSING!r}, 4, k_robots=2, max_steps=30, threads={threads})
+        assert batch.threads == {threads}
+        h = hashlib.sha256()
+        obs, infos = batch.reset(seed=40)
+        h.update(obs.tobytes())
+        rng = np.random.default_rng(1)
+        for _ in range(70):  # crosses two autoresets
+            out = batch.step(rng.uniform(-0.5, 0.5, (4, 6, 2)))
+            for a in out[:4]:
+                h.update(a.tobytes())
+            h.update(out[4]["seeds"].tobytes())
+        print(h.hexdigest())
+        """
+    )
+    done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, check=True)
+    return done.stdout.strip()
+
+
+def test_the_same_seed_gives_the_same_batch_for_one_and_two_threads():
+    one, two = episode_digest(1), episode_digest(2)
+    assert len(one) == 64 and one == two
+
+
+def test_autoreset_starts_the_next_seed_on_the_step_after_the_end():
+    batch = BatchedEnv(SWAP, 2, max_steps=4)
+    obs, infos = batch.reset(seed=10)
+    assert infos["seeds"].tolist() == [10, 11]
+    zeros = np.zeros((2, 4, 2))
+    for step in range(1, 5):
+        obs, rewards, terms, truncs, infos = batch.step(zeros)
+        assert truncs.all() == (step == 4) and not infos["autoreset"].any()
+    last = obs.copy()
+    # The reset step: actions are ignored (NaN allowed), the worlds start seeds 12 and 13.
+    obs, rewards, terms, truncs, infos = batch.step(np.full((2, 4, 2), np.nan))
+    assert infos["autoreset"].all() and infos["seeds"].tolist() == [12, 13]
+    assert not terms.any() and not truncs.any() and (rewards == 0).all()
+    assert not np.array_equal(obs, last)
+    for e, seed in enumerate([12, 13]):
+        fresh, _ = NavigationEnv(SWAP, max_steps=4).reset(seed=seed)
+        for i in range(4):
+            assert np.array_equal(obs[e, i], fresh[f"robot_{i}"])
+    obs, rewards, *_ , infos = batch.step(zeros)
+    assert not infos["autoreset"].any() and (rewards != 0).all()
+
+
+def test_a_world_whose_agents_all_arrived_resets_alone():
+    batch = BatchedEnv(SWAP, 2)
+    obs, _ = batch.reset(seed=[1, 2])
+    for _ in range(batch.max_steps - 1):
+        # World 0 heads for the goals (the paper's law keeps them apart); world 1 stands.
+        to_goal = obs[:, :, 2:4]
+        speed = np.linalg.norm(to_goal, axis=2, keepdims=True)
+        actions = 0.3 * to_goal / np.maximum(speed, 0.3)
+        actions[1] = 0.0
+        obs, rewards, terms, truncs, infos = batch.step(actions)
+        if terms[0].all():
+            break
+    assert terms[0].all() and not truncs.any() and not terms[1].any()
+    obs, rewards, terms, truncs, infos = batch.step(np.zeros((2, 4, 2)))
+    assert infos["autoreset"].tolist() == [True, False]
+    assert infos["seeds"].tolist() == [3, 2]
+    assert infos["active"][0].all() and (rewards[0] == 0).all() and (rewards[1] != 0).all()
+
+
+def test_spaces_hold_every_value_produced_including_padding():
+    env = NavigationVectorEnv(SWAP, 3, k_robots=5, max_steps=12)  # 5 slots, 3 neighbours
+    obs, infos = env.reset(seed=0)
+    assert obs.shape == (3, 4, 7 + 5 * 5) and obs.dtype == np.float64
+    padded = 0
+    for _ in range(30):
+        assert env.observation_space.contains(obs)
+        padded += int((obs[:, :, 7:].reshape(3, 4, 5, 5)[..., 4] == 0).sum())
+        actions = env.action_space.sample()
+        assert env.action_space.contains(actions)
+        obs, reward, terminated, truncated, infos = env.step(actions)
+        assert reward.shape == (3,) and terminated.shape == (3,) and truncated.shape == (3,)
+        assert np.array_equal(reward, infos["agent_rewards"].sum(axis=1))
+        assert infos["agent_rewards"].shape == (3, 4) and infos["_agent_rewards"].all()
+    assert padded > 0
+
+
+def test_gymnasium_vector_wrappers_run_on_it():
+    from gymnasium.wrappers.vector import RecordEpisodeStatistics
+
+    env = RecordEpisodeStatistics(NavigationVectorEnv(SWAP, 2, max_steps=5))
+    assert env.metadata["autoreset_mode"] == gymnasium.vector.AutoresetMode.NEXT_STEP
+    env.reset(seed=3)
+    episodes = []
+    for _ in range(12):
+        *_, infos = env.step(env.action_space.sample())
+        if "episode" in infos:
+            episodes.append(infos["episode"]["l"][infos["_episode"]].tolist())
+    assert episodes == [[5, 5], [5, 5]]
+
+
+def test_bad_arguments_are_refused_with_their_names():
+    cases = [
+        (dict(num_envs=0), "num_envs must be at least 1; got 0"),
+        (dict(action="wheels"), "action must be one of"),
+        (dict(k_robots=-1), "k_robots must be at least 0; got -1"),
+        (dict(frame_skip=0), "frame_skip must be at least 1; got 0"),
+        (dict(max_steps=0), "max_steps must be at least 1"),
+        (dict(max_steps=10_000), "exceeds the scenario's 6000 steps"),
+        (dict(reward_weights={"speed": 1.0}), r"unknown reward terms \['speed'\]"),
+        (dict(reward_weights={"time": float("nan")}), "reward weight \"time\" must be finite"),
+        (dict(robot_range=float("inf")), "robot_range must be a finite number"),
+        (dict(action_bound=0.0), "action_bound must be > 0"),
+    ]
+    for kwargs, message in cases:
+        args = {"num_envs": 2, **kwargs}
+        with pytest.raises(ValueError, match=message):
+            BatchedEnv(SWAP, args.pop("num_envs"), **args)
+    batch = BatchedEnv(SWAP, 2)
+    with pytest.raises(RuntimeError, match=r"call reset\(\) before step\(\)"):
+        batch.step(np.zeros((2, 4, 2)))
+    with pytest.raises(ValueError, match="a sequence of 2 such ints; got 3 seeds"):
+        batch.reset(seed=[1, 2, 3])
+    with pytest.raises(ValueError, match=r"seed must be None, an int in \[0, 2\^63\)"):
+        batch.reset(seed=-1)
+    batch.reset(seed=0)
+    with pytest.raises(ValueError, match=r"shape \(2, 4, 2\); got shape \[2, 4, 3\]"):
+        batch.step(np.zeros((2, 4, 3)))
+    with pytest.raises(ValueError, match="got dtype int64"):
+        batch.step(np.zeros((2, 4, 2), dtype=np.int64))
+    bad = np.zeros((2, 4, 2))
+    bad[1, 2, 0] = np.nan
+    with pytest.raises(ValueError, match=r"env 1 agent 2 has \[NaN, 0\]"):
+        batch.step(bad)
+    with pytest.raises(swarmsim.ScenarioError):
+        BatchedEnv(SWAP, 1, overrides={"controller.k": -1.0})
+
+
+def test_float32_actions_are_widened_exactly():
+    a, b = BatchedEnv(SWAP, 1), BatchedEnv(SWAP, 1)
+    a.reset(seed=2)
+    b.reset(seed=2)
+    actions = np.random.default_rng(0).uniform(-0.2, 0.2, (1, 4, 2)).astype(np.float32)
+    out32, out64 = a.step(actions), b.step(actions.astype(np.float64))
+    assert hashlib.sha256(out32[0].tobytes()).digest() == hashlib.sha256(out64[0].tobytes()).digest()
