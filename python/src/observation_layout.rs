@@ -40,6 +40,7 @@ impl ObservationLayout {
         let x: Vec<DVec2> = kinematics.iter().map(|k| k.position).collect();
         let v: Vec<DVec2> = kinematics.iter().map(|k| k.velocity).collect();
         let mut near: Vec<(f64, usize)> = Vec::with_capacity(self.k_robots + 1);
+        let cells = (self.k_robots > 0).then(|| Cells::new(&x, self.robot_range));
         for (i, row) in out.chunks_exact_mut(dim).enumerate() {
             row.fill(0.0);
             row[0] = v[i].x;
@@ -61,7 +62,13 @@ impl ObservationLayout {
             if self.k_robots == 0 {
                 continue;
             }
-            self.nearest(&x, i, &mut near);
+            near.clear();
+            match &cells {
+                Some(Some(cells)) => cells.for_each_candidate(x[i], |j| {
+                    self.consider(&x, i, j, &mut near);
+                }),
+                _ => (0..x.len()).for_each(|j| self.consider(&x, i, j, &mut near)),
+            }
             for (slot, &(_, j)) in near.iter().enumerate() {
                 let at = OWN_NUMBERS + NEIGHBOUR_NUMBERS * slot;
                 let rel = x[j] - x[i];
@@ -71,27 +78,102 @@ impl ObservationLayout {
         }
     }
 
-    /// The up to `k_robots` robots nearest to robot `i` within range, as (distance, id)
-    /// from the nearest, ties by id (a stable sort by distance would give the same).
-    fn nearest(&self, x: &[DVec2], i: usize, near: &mut Vec<(f64, usize)>) {
-        near.clear();
-        for (j, &xj) in x.iter().enumerate() {
-            if j == i {
-                continue;
+    /// Keeps in `near` (sorted, nearest first, ties by id) the up to `k_robots` robots
+    /// nearest to robot `i` within range, `j` considered; the result does not depend on
+    /// the order robots are considered in (a stable sort by distance gives the same).
+    fn consider(&self, x: &[DVec2], i: usize, j: usize, near: &mut Vec<(f64, usize)>) {
+        if j == i {
+            return;
+        }
+        let rel = x[j] - x[i];
+        // sqrt(x² + y²) in this order, as numpy's norm computes it.
+        let d = (rel.x * rel.x + rel.y * rel.y).sqrt();
+        if d.is_nan() || d > self.robot_range {
+            return;
+        }
+        if near.len() == self.k_robots && !closer((d, j), near[self.k_robots - 1]) {
+            return;
+        }
+        let at = near.partition_point(|&other| closer(other, (d, j)));
+        near.insert(at, (d, j));
+        near.truncate(self.k_robots);
+    }
+}
+
+/// Robots binned in square cells one `robot_range` wide, so that every robot within range
+/// of a point is in the 3 x 3 cells around it: the neighbour search visits those instead
+/// of every robot.
+struct Cells {
+    size: f64,
+    origin: DVec2,
+    columns: i64,
+    rows: i64,
+    /// Robot ids by cell (row-major), each cell's in id order.
+    starts: Vec<usize>,
+    ids: Vec<usize>,
+}
+
+impl Cells {
+    /// Below this many robots scanning all of them is as fast; `None` then, or when the
+    /// range or a position leaves nothing to bin.
+    const MIN_ROBOTS: usize = 64;
+
+    fn new(x: &[DVec2], range: f64) -> Option<Self> {
+        if x.len() < Self::MIN_ROBOTS || range <= 0.0 || x.iter().any(|p| !p.is_finite()) {
+            return None;
+        }
+        // A little wider than the range, so that rounding in the cell arithmetic can never
+        // put a robot within range two cells away.
+        let size = range * (1.0 + 1e-6);
+        let origin = x.iter().fold(DVec2::INFINITY, |a, &p| a.min(p));
+        let extent = x.iter().fold(DVec2::NEG_INFINITY, |a, &p| a.max(p)) - origin;
+        let columns = (extent.x / size).floor() as i64 + 1;
+        let rows = (extent.y / size).floor() as i64 + 1;
+        if columns.saturating_mul(rows) > 4 * x.len() as i64 {
+            return None;
+        }
+        let mut cells = Self {
+            size,
+            origin,
+            columns,
+            rows,
+            starts: vec![0; (columns * rows) as usize + 1],
+            ids: vec![0; x.len()],
+        };
+        let of: Vec<usize> = x.iter().map(|&p| cells.index(cells.cell(p))).collect();
+        for &c in &of {
+            cells.starts[c + 1] += 1;
+        }
+        for c in 0..cells.starts.len() - 1 {
+            cells.starts[c + 1] += cells.starts[c];
+        }
+        let mut fill = cells.starts.clone();
+        for (id, &c) in of.iter().enumerate() {
+            cells.ids[fill[c]] = id;
+            fill[c] += 1;
+        }
+        Some(cells)
+    }
+
+    fn cell(&self, p: DVec2) -> (i64, i64) {
+        let c = (p - self.origin) / self.size;
+        (c.x.floor() as i64, c.y.floor() as i64)
+    }
+
+    fn index(&self, (cx, cy): (i64, i64)) -> usize {
+        (cy.clamp(0, self.rows - 1) * self.columns + cx.clamp(0, self.columns - 1)) as usize
+    }
+
+    /// Calls `f` with every robot in the 3 x 3 cells around `p` (a robot's own position).
+    fn for_each_candidate(&self, p: DVec2, mut f: impl FnMut(usize)) {
+        let (cx, cy) = self.cell(p);
+        for y in (cy - 1).max(0)..=(cy + 1).min(self.rows - 1) {
+            for x in (cx - 1).max(0)..=(cx + 1).min(self.columns - 1) {
+                let c = (y * self.columns + x) as usize;
+                self.ids[self.starts[c]..self.starts[c + 1]]
+                    .iter()
+                    .for_each(|&j| f(j));
             }
-            let rel = xj - x[i];
-            // sqrt(x² + y²) in this order, as numpy's norm computes it.
-            let d = (rel.x * rel.x + rel.y * rel.y).sqrt();
-            if d.is_nan() || d > self.robot_range {
-                continue;
-            }
-            let full = near.len() == self.k_robots;
-            if full && !closer((d, j), near[self.k_robots - 1]) {
-                continue;
-            }
-            let at = near.partition_point(|&other| closer(other, (d, j)));
-            near.insert(at, (d, j));
-            near.truncate(self.k_robots);
         }
     }
 }

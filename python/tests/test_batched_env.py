@@ -267,3 +267,10 @@ def test_float32_actions_are_widened_exactly():
     actions = np.random.default_rng(0).uniform(-0.2, 0.2, (1, 4, 2)).astype(np.float32)
     out32, out64 = a.step(actions), b.step(actions.astype(np.float64))
     assert hashlib.sha256(out32[0].tobytes()).digest() == hashlib.sha256(out64[0].tobytes()).digest()
+
+
+def test_a_large_swarm_s_neighbours_equal_the_navigation_env_s():
+    # 120 robots: the neighbour search bins robots in cells instead of scanning them all.
+    crowd = SWAP.replace("count = 4", "count = 120").replace("radius = 1.0", "radius = 3.0")
+    compared, seen = compare_with_navigation_envs(crowd, [4, 5], 15, k_robots=6, robot_range=0.9)
+    assert compared == 2 * 15 * 120 and seen["neighbours"] > 2 * 15 * 120, seen
