@@ -12,8 +12,9 @@ runs, interleaved) of:
   built in Python);
 - python-loop: one ``Simulation`` per world, ``set_desired_velocities`` + ``step`` +
   reading positions and velocities (no observation built);
-- rust: the same scenario run by ``swarmsim.run`` (one world, the built-in controller
-  seeking the goals; no Python per step), as robot-steps/s of its own timing.
+- rust: one world of the same scenario stepped by one ``Simulation.step(n)`` call (the
+  Rust loop, the built-in controller seeking the goals, no Python per step), as
+  robot-steps/s.
 
 An environment step is ``frame_skip`` simulation steps; agent-steps/s counts environment
 steps times agents, so with ``--frame-skip 1`` it compares with robot-steps/s directly.
@@ -105,9 +106,12 @@ def python_loop(n_envs, n, steps, frame_skip, threads):
     return time.perf_counter() - start
 
 
-def rust_robot_steps_per_s(n, steps):
-    summary = swarmsim.run(navigation(n, steps * 0.01))
-    return summary["robot_steps_per_s"]
+def rust_robot_steps_per_s(n, steps, threads):
+    # One step(steps) call: the Rust world's loop, no Python per step.
+    sim = swarmsim.Simulation(navigation(n, steps * 0.01 + 1.0), threads=threads)
+    start = time.perf_counter()
+    sim.step(steps)
+    return n * steps / (time.perf_counter() - start)
 
 
 def main():
@@ -130,7 +134,7 @@ def main():
             py_steps = max(3, steps // (10 if n >= 100 else 1))
             times["pettingzoo"].append(pettingzoo(n_envs, n, py_steps, fs, args.threads) * steps / py_steps)
             times["python-loop"].append(python_loop(n_envs, n, steps, fs, args.threads))
-            rust.append(rust_robot_steps_per_s(n, max(200, steps * fs * n_envs // 10)))
+            rust.append(rust_robot_steps_per_s(n, max(500, steps * fs * n_envs // 4), args.threads))
         rust_rate = statistics.median(rust)
         for loop, t in times.items():
             env_rate = n_envs * steps / statistics.median(t)

@@ -14,7 +14,7 @@ use crate::action_kind::{ActionKind, EXTERNAL_TABLE};
 use crate::env_episode::{EnvConfig, Episode, StepOutput};
 use crate::env_world::EnvWorld;
 use crate::errors::{scenario_error, sim_error, without_panic};
-use crate::observation_layout::ObservationLayout;
+use crate::observation_layout::{Frame, ObservationLayout};
 use crate::parallel_envs::map_envs;
 use crate::reward_terms::{DEFAULT_WEIGHTS, RewardWeights};
 use crate::scenario_input::ScenarioText;
@@ -81,7 +81,9 @@ impl PyBatchedEnv {
     /// ``action`` is ``"desired_velocity"`` (m/s, tracked by the paper's law with its
     /// obstacle term) or ``"force"`` (N, in place of the law; the scenario gets
     /// ``[plugins.external]``). ``k_robots`` neighbour slots within ``robot_range`` (m;
-    /// default ``2 radius + sensing_range``); ``frame_skip`` simulation steps per
+    /// default ``2 radius + sensing_range``); ``frame`` ``"world"`` or ``"robot"`` (vectors
+    /// and actions in axes along a differential-drive robot's heading; a holonomic robot's
+    /// are the world's); ``frame_skip`` simulation steps per
     /// environment step; truncation after ``max_steps`` (default: the scenario's
     /// duration); ``action_bound`` per component (default: twice the fastest desired
     /// speed, at least 0.1 m/s, or 1 N); ``reward_weights`` replaces any of
@@ -89,7 +91,7 @@ impl PyBatchedEnv {
     /// the worker pool (once per process).
     #[new]
     #[pyo3(signature = (scenario, num_envs, *, action="desired_velocity", k_robots=4,
-        robot_range=None, frame_skip=10, max_steps=None, action_bound=None,
+        robot_range=None, frame="world", frame_skip=10, max_steps=None, action_bound=None,
         reward_weights=None, overrides=None, threads=None))]
     #[expect(clippy::too_many_arguments, reason = "Python keyword arguments")]
     fn new(
@@ -99,6 +101,7 @@ impl PyBatchedEnv {
         action: &str,
         k_robots: i64,
         robot_range: Option<f64>,
+        frame: &str,
         frame_skip: i64,
         max_steps: Option<i64>,
         action_bound: Option<f64>,
@@ -109,6 +112,7 @@ impl PyBatchedEnv {
         without_panic(|| {
             let num_envs = at_least("num_envs", num_envs, 1)?;
             let action = ActionKind::parse(action)?;
+            let frame = Frame::parse(frame)?;
             let k_robots = at_least("k_robots", k_robots, 0)?;
             let frame_skip = at_least("frame_skip", frame_skip, 1)? as u64;
             let weights = RewardWeights::from_dict(reward_weights)?;
@@ -163,6 +167,7 @@ impl PyBatchedEnv {
                         layout: ObservationLayout {
                             k_robots,
                             robot_range,
+                            frame,
                         },
                         frame_skip,
                         max_steps,
@@ -327,6 +332,12 @@ impl PyBatchedEnv {
     #[getter]
     fn robot_range(&self) -> PyResult<f64> {
         Ok(self.lock()?.config.layout.robot_range)
+    }
+
+    /// ``"world"`` or ``"robot"``: the axes of observation vectors and actions.
+    #[getter]
+    fn frame(&self) -> PyResult<&'static str> {
+        Ok(self.lock()?.config.layout.frame.name())
     }
 
     /// Each action component is clipped to ``[-action_bound, action_bound]``.

@@ -5,7 +5,7 @@ use swarmsim_api::DVec2;
 
 use crate::action_kind::{ActionKind, clipped};
 use crate::env_world::EnvWorld;
-use crate::observation_layout::ObservationLayout;
+use crate::observation_layout::{Frame, ObservationLayout, from_frame};
 use crate::reward_terms::{RewardInputs, RewardWeights, goal_distance};
 use crate::scenario_input::ScenarioText;
 
@@ -112,7 +112,16 @@ impl Episode {
         if command.iter().any(|c| c.is_nan()) {
             return Err("actions of active agents must be finite".to_string());
         }
-        self.world.set_action(config.action, command.clone());
+        // Clipped in the observation's axes, applied in the world's.
+        let applied = match config.layout.frame {
+            Frame::World => command.clone(),
+            Frame::Robot => command
+                .iter()
+                .zip(self.world.headings())
+                .map(|(&c, heading)| heading.map_or(c, |h| from_frame(c, h)))
+                .collect(),
+        };
+        self.world.set_action(config.action, applied);
         self.world
             .advance(config.frame_skip)
             .map_err(|e| e.to_string())?;

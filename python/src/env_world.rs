@@ -4,7 +4,9 @@
 use bevy_ecs::message::{MessageCursor, Messages};
 use bevy_ecs::prelude::{Entity, IntoScheduleConfigs, Schedule, World};
 use bevy_ecs::schedule::{ScheduleLabel, SingleThreadedExecutor};
-use swarmsim_api::{CollisionKind, CollisionStarted, DVec2, DesiredVelocity, Kinematics, Robot};
+use swarmsim_api::{
+    CollisionKind, CollisionStarted, DVec2, DesiredVelocity, DriveState, Kinematics, Robot,
+};
 use swarmsim_core::goals::{goal_of, has_arrived};
 use swarmsim_core::scenario::Scenario;
 use swarmsim_core::sensing::{rebuild_neighbor_grid, sense};
@@ -88,6 +90,15 @@ impl EnvWorld {
     pub fn goals(&self) -> Vec<Option<DVec2>> {
         let world = self.world();
         self.entities.iter().map(|&e| goal_of(world, e)).collect()
+    }
+
+    /// Each differential-drive robot's heading (rad), by id; `None` for holonomic robots.
+    pub fn headings(&self) -> Vec<Option<f64>> {
+        let world = self.world();
+        self.entities
+            .iter()
+            .map(|&e| world.get::<DriveState>(e).map(|d| d.heading))
+            .collect()
     }
 
     /// Whether each robot has reached its goal, by id.

@@ -1,12 +1,19 @@
 //! Each agent's observation in a learning environment: a fixed-size float64 vector in
-//! the world frame.
+//! the world frame or the robot's.
 //!
 //! In order: own velocity (2); the vector to the goal (2; zero without one); the
 //! collision vector to the closest sensed obstacle and a mask (3; zeros and mask 0 when
 //! nothing is sensed); for the `k_robots` nearest other robots within `robot_range`, their
 //! position and velocity relative to the agent and a mask (5 each; zeros and mask 0 where
 //! fewer are in range). Neighbours are ordered by distance, ties by robot id.
+//!
+//! In the robot frame every one of those vectors is rotated into axes whose x axis is
+//! the robot's heading: a differential-drive robot's `DriveState` heading. A holonomic
+//! robot (double or single integrator) has no orientation, so its frame is the world's
+//! axes: a velocity-direction frame would be undefined at rest and flip with noise.
 
+use pyo3::exceptions::PyValueError;
+use pyo3::prelude::*;
 use swarmsim_api::{DVec2, Percept};
 
 use crate::env_world::EnvWorld;
@@ -16,6 +23,38 @@ pub const OWN_NUMBERS: usize = 7;
 /// Numbers per neighbour slot: relative position, relative velocity, mask.
 pub const NEIGHBOUR_NUMBERS: usize = 5;
 
+/// The axes observation vectors (and actions) are written in.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Frame {
+    /// The world's axes.
+    World,
+    /// The robot's: x along a differential-drive robot's heading, the world's axes for a
+    /// holonomic robot.
+    Robot,
+}
+
+impl Frame {
+    /// The names the `frame` argument accepts.
+    pub const NAMES: [&'static str; 2] = ["world", "robot"];
+
+    /// The frame named `name`, or an error listing the names.
+    pub fn parse(name: &str) -> PyResult<Self> {
+        match name {
+            "world" => Ok(Self::World),
+            "robot" => Ok(Self::Robot),
+            _ => Err(PyValueError::new_err(format!(
+                "frame must be one of {:?}; got {name:?}",
+                Self::NAMES
+            ))),
+        }
+    }
+
+    /// This frame's name.
+    pub fn name(self) -> &'static str {
+        Self::NAMES[usize::from(self == Self::Robot)]
+    }
+}
+
 /// The observation's shape: how many neighbour slots and how far neighbours are seen.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ObservationLayout {
@@ -23,6 +62,8 @@ pub struct ObservationLayout {
     pub k_robots: usize,
     /// Neighbours farther than this (m, centre to centre) are not observed.
     pub robot_range: f64,
+    /// The axes vectors are written in.
+    pub frame: Frame,
 }
 
 impl ObservationLayout {
@@ -39,6 +80,10 @@ impl ObservationLayout {
         let goals = world.goals();
         let x: Vec<DVec2> = kinematics.iter().map(|k| k.position).collect();
         let v: Vec<DVec2> = kinematics.iter().map(|k| k.velocity).collect();
+        let headings = match self.frame {
+            Frame::World => None,
+            Frame::Robot => Some(world.headings()),
+        };
         let mut near: Vec<(f64, usize)> = Vec::with_capacity(self.k_robots + 1);
         let cells = (self.k_robots > 0).then(|| Cells::new(&x, self.robot_range));
         for (i, row) in out.chunks_exact_mut(dim).enumerate() {
@@ -74,6 +119,9 @@ impl ObservationLayout {
                 let rel = x[j] - x[i];
                 let dv = v[j] - v[i];
                 row[at..at + NEIGHBOUR_NUMBERS].copy_from_slice(&[rel.x, rel.y, dv.x, dv.y, 1.0]);
+            }
+            if let Some(Some(heading)) = headings.as_ref().map(|h| h[i]) {
+                into_frame(row, heading, near.len());
             }
         }
     }
@@ -176,6 +224,31 @@ impl Cells {
             }
         }
     }
+}
+
+/// Rotates the vectors of one observation row (own, then `filled` neighbour slots) by
+/// `-heading`, into the axes of a robot heading that way.
+fn into_frame(row: &mut [f64], heading: f64, filled: usize) {
+    let (sin, cos) = heading.sin_cos();
+    let mut rotate = |at: usize| {
+        let (x, y) = (row[at], row[at + 1]);
+        row[at] = cos * x + sin * y;
+        row[at + 1] = cos * y - sin * x;
+    };
+    for at in [0, 2, 4] {
+        rotate(at);
+    }
+    for slot in 0..filled {
+        let at = OWN_NUMBERS + NEIGHBOUR_NUMBERS * slot;
+        rotate(at);
+        rotate(at + 2);
+    }
+}
+
+/// A vector given in the axes of a robot heading `heading`, in the world's.
+pub fn from_frame(v: DVec2, heading: f64) -> DVec2 {
+    let (sin, cos) = heading.sin_cos();
+    DVec2::new(cos * v.x - sin * v.y, sin * v.x + cos * v.y)
 }
 
 /// Whether `a` comes before `b`: nearer, or as near with a lower id.

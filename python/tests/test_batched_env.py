@@ -19,6 +19,7 @@ from swarmsim.pettingzoo_env import NavigationEnv  # noqa: E402
 from swarmsim.vector_env import NavigationVectorEnv  # noqa: E402
 
 from test_pettingzoo_env import HEAD_ON, SWAP  # noqa: E402
+from conftest import scenario  # noqa: E402
 
 # Six robots cross a disk past an ellipse: obstacle percepts, robot neighbours, arrivals.
 CROSSING = """
@@ -235,6 +236,7 @@ def test_bad_arguments_are_refused_with_their_names():
         (dict(reward_weights={"time": float("nan")}), "reward weight \"time\" must be finite"),
         (dict(robot_range=float("inf")), "robot_range must be a finite number"),
         (dict(action_bound=0.0), "action_bound must be > 0"),
+        (dict(frame="body"), r"frame must be one of \[.world., .robot.\]"),
     ]
     for kwargs, message in cases:
         args = {"num_envs": 2, **kwargs}
@@ -274,3 +276,86 @@ def test_a_large_swarm_s_neighbours_equal_the_navigation_env_s():
     crowd = SWAP.replace("count = 4", "count = 120").replace("radius = 1.0", "radius = 3.0")
     compared, seen = compare_with_navigation_envs(crowd, [4, 5], 15, k_robots=6, robot_range=0.9)
     assert compared == 2 * 15 * 120 and seen["neighbours"] > 2 * 15 * 120, seen
+
+
+def test_the_robot_frame_of_holonomic_robots_is_the_world_frame():
+    world, robot = BatchedEnv(CROSSING, 2, frame="world"), BatchedEnv(CROSSING, 2, frame="robot")
+    assert robot.frame == "robot"
+    a, _ = world.reset(seed=1)
+    b, _ = robot.reset(seed=1)
+    rng = np.random.default_rng(2)
+    for _ in range(30):
+        assert np.array_equal(a, b)
+        actions = rng.uniform(-0.4, 0.4, (2, 6, 2))
+        a, *_ = world.step(actions)
+        b, *_ = robot.step(actions)
+
+
+def rotation_of(world_vectors, robot_vectors):
+    """The angle taking each robot-frame vector to its world-frame twin."""
+    return np.arctan2(world_vectors[..., 1], world_vectors[..., 0]) - np.arctan2(
+        robot_vectors[..., 1], robot_vectors[..., 0]
+    )
+
+
+DRIVES = """
+name = "drives"
+[simulation]
+dt = 0.01
+duration = 20.0
+[robot]
+radius = 0.05
+sensing_range = 0.4
+[controller]
+k = 1.0
+k_r = 0.05
+p = 0.32
+v_des = [0.0, 0.0]
+[[robots]]
+position = [0.0, 0.0]
+preset = "foot-bot"
+look_ahead = 0.05
+heading = 0.7
+[[robots]]
+position = [0.3, 0.25]
+preset = "foot-bot"
+look_ahead = 0.05
+heading = -2.0
+[[robots]]
+position = [-0.3, 0.2]
+"""
+
+
+def test_differential_drive_robots_observe_and_act_along_their_heading():
+    world = BatchedEnv(DRIVES, 1, frame="world", k_robots=2, frame_skip=5)
+    robot = BatchedEnv(DRIVES, 1, frame="robot", k_robots=2, frame_skip=5)
+    robot.reset()
+    for _ in range(10):  # straight ahead in the robot frame: velocity along the heading
+        b, *_ = robot.step(np.array([[[0.1, 0.0]] * 3]))
+        assert (b[0, :2, 0] > 0.05).all() and np.abs(b[0, :2, 1]).max() < 1e-9
+    a, _ = world.reset()
+    b, _ = robot.reset()
+    # Ahead along each foot-bot's heading (0.7 and -2.0 rad); the double integrator at +x.
+    headings = np.array([0.7, -2.0])
+    ahead_world = np.array([[[np.cos(h), np.sin(h)] for h in headings] + [[1.0, 0.0]]]) * 0.1
+    ahead_robot = np.array([[[1.0, 0.0], [1.0, 0.0], [1.0, 0.0]]]) * 0.1
+    a, *_ = world.step(ahead_world)
+    b, *_ = robot.step(ahead_robot)
+    checked = 0
+    for _ in range(25):
+        assert np.allclose(a[0, 2], b[0, 2], atol=1e-12), "the double integrator keeps world axes"
+        # Both frames see one state: every vector of a foot-bot turns by one angle.
+        turn = rotation_of(a[0, :2, 0:2], b[0, :2, 0:2])
+        for i in range(2):
+            for slot in range(2):
+                at = 7 + 5 * slot
+                if b[0, i, at + 4]:
+                    for pair in (at, at + 2):
+                        if np.linalg.norm(a[0, i, pair:pair + 2]) > 1e-6:
+                            other = rotation_of(a[0, i, pair:pair + 2], b[0, i, pair:pair + 2])
+                            assert np.cos(other - turn[i]) == pytest.approx(1.0, abs=1e-9)
+                            checked += 1
+        # Keep going the way each robot moves: the same action written in either frame.
+        a, *_ = world.step(0.1 * a[:, :, 0:2] / np.linalg.norm(a[:, :, 0:2], axis=2, keepdims=True))
+        b, *_ = robot.step(0.1 * b[:, :, 0:2] / np.linalg.norm(b[:, :, 0:2], axis=2, keepdims=True))
+    assert checked > 50
