@@ -1,5 +1,5 @@
 //! What a learning environment's action is: a desired velocity the paper's law tracks,
-//! or the force itself.
+//! the force itself, or a differential-drive robot's wheel speeds.
 
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
@@ -18,17 +18,21 @@ pub enum ActionKind {
     /// The force (N), in place of the paper's law (the scenario gets
     /// `[plugins.external]`); actuator limits still apply.
     Force,
+    /// The left and right wheel ground speeds (m/s) of a differential-drive robot, in
+    /// place of its hand-point command; the wheel limits still apply.
+    WheelSpeeds,
 }
 
 impl ActionKind {
     /// The names the `action` argument accepts, in the order messages list them.
-    pub const NAMES: [&'static str; 2] = ["desired_velocity", "force"];
+    pub const NAMES: [&'static str; 3] = ["desired_velocity", "force", "wheel_speeds"];
 
     /// The kind named `name`, or an error listing the names.
     pub fn parse(name: &str) -> PyResult<Self> {
         match name {
             "desired_velocity" => Ok(Self::DesiredVelocity),
             "force" => Ok(Self::Force),
+            "wheel_speeds" => Ok(Self::WheelSpeeds),
             _ => Err(PyValueError::new_err(format!(
                 "action must be one of {:?}; got {name:?}",
                 Self::NAMES
@@ -36,20 +40,25 @@ impl ActionKind {
         }
     }
 
-    /// The default bound of each component: twice the fastest desired speed (at least
-    /// 0.1 m/s) for velocities, 1 N for forces.
-    pub fn default_bound(self, speed: f64) -> f64 {
+    /// This kind's name.
+    pub fn name(self) -> &'static str {
         match self {
-            Self::DesiredVelocity => 2.0 * speed.max(0.1),
-            Self::Force => 1.0,
+            Self::DesiredVelocity => Self::NAMES[0],
+            Self::Force => Self::NAMES[1],
+            Self::WheelSpeeds => Self::NAMES[2],
         }
+    }
+
+    /// Whether the two numbers are a vector (turned with the observation's frame).
+    pub fn is_vector(self) -> bool {
+        self != Self::WheelSpeeds
     }
 
     /// Checks a bound given for this kind: positive and within what the simulator
     /// accepts.
     pub fn check_bound(self, bound: f64) -> PyResult<f64> {
         let (limit, unit) = match self {
-            Self::DesiredVelocity => (MAX_SPEED, "m/s"),
+            Self::DesiredVelocity | Self::WheelSpeeds => (MAX_SPEED, "m/s"),
             Self::Force => (MAX_FORCE, "N"),
         };
         if bound > 0.0 && bound <= limit {

@@ -9,6 +9,7 @@ use numpy::{PyArray1, PyArray2, PyArray3, PyReadonlyArray3, PyUntypedArrayMethod
 use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyTuple};
+use swarmsim_api::KinematicsModel;
 
 use crate::action_kind::{ActionKind, EXTERNAL_TABLE};
 use crate::env_episode::{EnvConfig, Episode, StepOutput};
@@ -79,8 +80,9 @@ impl PyBatchedEnv {
     /// Builds a batch of `num_envs` environments over `scenario` (a path or TOML text).
     ///
     /// ``action`` is ``"desired_velocity"`` (m/s, tracked by the paper's law with its
-    /// obstacle term) or ``"force"`` (N, in place of the law; the scenario gets
-    /// ``[plugins.external]``). ``k_robots`` neighbour slots within ``robot_range`` (m;
+    /// obstacle term), ``"force"`` (N, in place of the law; the scenario gets
+    /// ``[plugins.external]``) or ``"wheel_speeds"`` (left and right, m/s, for scenarios
+    /// of differential-drive robots only; default bound their ``max_wheel_speed``). ``k_robots`` neighbour slots within ``robot_range`` (m;
     /// default ``2 radius + sensing_range``); ``frame`` ``"world"`` or ``"robot"`` (vectors
     /// and actions in axes along a differential-drive robot's heading; a holonomic robot's
     /// are the world's); ``frame_skip`` simulation steps per
@@ -149,11 +151,20 @@ impl PyBatchedEnv {
                     max_steps * frame_skip
                 )));
             }
-            let action_bound = match action_bound {
-                Some(b) => action.check_bound(b)?,
-                None => {
+            let wheel_limit = if action == ActionKind::WheelSpeeds {
+                Some(fastest_wheel(&probe)?)
+            } else {
+                None
+            };
+            let action_bound = match (action_bound, action) {
+                (Some(b), _) => action.check_bound(b)?,
+                (None, ActionKind::DesiredVelocity) => {
                     let speed = fastest_desired_speed(py, &mut probe, &scenario)?;
-                    action.check_bound(action.default_bound(speed))?
+                    action.check_bound(2.0 * speed.max(0.1))?
+                }
+                (None, ActionKind::Force) => 1.0,
+                (None, ActionKind::WheelSpeeds) => {
+                    action.check_bound(wheel_limit.expect("checked above"))?
                 }
             };
             let robot_range =
@@ -346,13 +357,10 @@ impl PyBatchedEnv {
         Ok(self.lock()?.config.action_bound)
     }
 
-    /// ``"desired_velocity"`` or ``"force"``.
+    /// ``"desired_velocity"``, ``"force"`` or ``"wheel_speeds"``.
     #[getter]
     fn action(&self) -> PyResult<&'static str> {
-        Ok(match self.lock()?.config.action {
-            ActionKind::DesiredVelocity => ActionKind::NAMES[0],
-            ActionKind::Force => ActionKind::NAMES[1],
-        })
+        Ok(self.lock()?.config.action.name())
     }
 
     /// Environment steps after which every agent is truncated.
@@ -401,7 +409,7 @@ impl PyBatchedEnv {
                 "BatchedEnv(num_envs={}, n_agents={}, action={:?}, observation_dim={})",
                 s.num_envs,
                 s.config.agents,
-                ActionKind::NAMES[usize::from(s.config.action == ActionKind::Force)],
+                s.config.action.name(),
                 s.config.layout.dim()
             ),
             Err(_) => "BatchedEnv(in use by another thread)".to_string(),
@@ -467,6 +475,27 @@ fn fastest_desired_speed(
         }
     }
     Ok(speed)
+}
+
+/// The largest `max_wheel_speed` of the robots (the default wheel-speed bound), or an
+/// error naming a robot that is not a differential drive.
+fn fastest_wheel(probe: &EnvWorld) -> PyResult<f64> {
+    let mut fastest: f64 = 0.0;
+    for (id, model) in probe.models().into_iter().enumerate() {
+        match model {
+            KinematicsModel::DifferentialDrive(drive) => {
+                fastest = fastest.max(drive.max_wheel_speed.unwrap_or(1.0));
+            }
+            other => {
+                return Err(PyValueError::new_err(format!(
+                    "action=\"wheel_speeds\" needs every robot to be a differential drive; \
+                     robot {id} is a {}",
+                    other.name()
+                )));
+            }
+        }
+    }
+    Ok(fastest)
 }
 
 fn at_least(name: &str, value: i64, min: i64) -> PyResult<usize> {

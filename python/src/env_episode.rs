@@ -114,12 +114,12 @@ impl Episode {
         }
         // Clipped in the observation's axes, applied in the world's.
         let applied = match config.layout.frame {
-            Frame::World => command.clone(),
-            Frame::Robot => command
+            Frame::Robot if config.action.is_vector() => command
                 .iter()
                 .zip(self.world.headings())
                 .map(|(&c, heading)| heading.map_or(c, |h| from_frame(c, h)))
                 .collect(),
+            _ => command.clone(),
         };
         self.world.set_action(config.action, applied);
         self.world

@@ -5,7 +5,8 @@ use bevy_ecs::message::{MessageCursor, Messages};
 use bevy_ecs::prelude::{Entity, IntoScheduleConfigs, Schedule, World};
 use bevy_ecs::schedule::{ScheduleLabel, SingleThreadedExecutor};
 use swarmsim_api::{
-    CollisionKind, CollisionStarted, DVec2, DesiredVelocity, DriveState, Kinematics, Robot,
+    CollisionKind, CollisionStarted, DVec2, DesiredVelocity, DriveState, Kinematics,
+    KinematicsModel, Robot, WheelCommand,
 };
 use swarmsim_core::goals::{goal_of, has_arrived};
 use swarmsim_core::scenario::Scenario;
@@ -101,6 +102,15 @@ impl EnvWorld {
             .collect()
     }
 
+    /// Each robot's model, by id (a robot without the component is a double integrator).
+    pub fn models(&self) -> Vec<KinematicsModel> {
+        let world = self.world();
+        self.entities
+            .iter()
+            .map(|&e| world.get::<KinematicsModel>(e).copied().unwrap_or_default())
+            .collect()
+    }
+
     /// Whether each robot has reached its goal, by id.
     pub fn arrived(&self) -> Vec<bool> {
         let world = self.world();
@@ -135,6 +145,14 @@ impl EnvWorld {
                 world.resource_mut::<PlannedVelocities>().0 = Some(command)
             }
             ActionKind::Force => world.resource_mut::<ExternalForces>().0 = command,
+            ActionKind::WheelSpeeds => {
+                for (&entity, c) in self.entities.iter().zip(command) {
+                    world.entity_mut(entity).insert(WheelCommand {
+                        left: c.x,
+                        right: c.y,
+                    });
+                }
+            }
         }
     }
 

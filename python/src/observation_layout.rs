@@ -104,15 +104,13 @@ impl ObservationLayout {
                 row[5] = finite_or_zero(contact.collision_vector.y);
                 row[6] = 1.0;
             }
-            if self.k_robots == 0 {
-                continue;
-            }
             near.clear();
             match &cells {
+                None => {}
                 Some(Some(cells)) => cells.for_each_candidate(x[i], |j| {
                     self.consider(&x, i, j, &mut near);
                 }),
-                _ => (0..x.len()).for_each(|j| self.consider(&x, i, j, &mut near)),
+                Some(None) => (0..x.len()).for_each(|j| self.consider(&x, i, j, &mut near)),
             }
             for (slot, &(_, j)) in near.iter().enumerate() {
                 let at = OWN_NUMBERS + NEIGHBOUR_NUMBERS * slot;

@@ -359,3 +359,24 @@ def test_differential_drive_robots_observe_and_act_along_their_heading():
         a, *_ = world.step(0.1 * a[:, :, 0:2] / np.linalg.norm(a[:, :, 0:2], axis=2, keepdims=True))
         b, *_ = robot.step(0.1 * b[:, :, 0:2] / np.linalg.norm(b[:, :, 0:2], axis=2, keepdims=True))
     assert checked > 50
+
+
+def test_wheel_speeds_drive_differential_drive_robots():
+    # The two foot-bots only, apart so that robot 0 drives on freely.
+    foot_bots = DRIVES[: DRIVES.rindex("[[robots]]")].replace("[0.3, 0.25]", "[-1.0, -1.0]")
+    env = BatchedEnv(foot_bots, 1, action="wheel_speeds", frame="robot", frame_skip=5, k_robots=0)
+    assert env.action == "wheel_speeds" and env.action_bound == 0.3  # the preset's wheels
+    obs, _ = env.reset()
+    for _ in range(10):
+        # Robot 0: both wheels 0.1 m/s, straight ahead; robot 1: in opposite senses, a spin.
+        obs, *_ = env.step(np.array([[[0.1, 0.1], [-0.1, 0.1]]]))
+    assert obs[0, 0, 0] == pytest.approx(0.1, abs=1e-9) and abs(obs[0, 0, 1]) < 1e-9
+    assert np.linalg.norm(obs[0, 1, 0:2]) < 1e-9, "a spin on the spot does not move the centre"
+    # Wheel speeds are clipped to the bound: 1 m/s is held at the preset's 0.3 m/s.
+    fast = BatchedEnv(foot_bots, 1, action="wheel_speeds", frame="robot", frame_skip=5, k_robots=0)
+    fast.reset()
+    for _ in range(10):
+        obs, *_ = fast.step(np.array([[[1.0, 1.0], [0.0, 0.0]]]))
+    assert obs[0, 0, 0] == pytest.approx(0.3, abs=1e-9)
+    with pytest.raises(ValueError, match="needs every robot to be a differential drive; robot 2 is a double-integrator"):
+        BatchedEnv(DRIVES, 1, action="wheel_speeds")
