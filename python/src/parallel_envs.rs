@@ -5,7 +5,8 @@ use std::panic::{AssertUnwindSafe, catch_unwind};
 use bevy_tasks::ComputeTaskPool;
 
 /// Calls `f(i, &mut items[i])` for every item and returns the results in item order: on
-/// the worker pool when it has more than one thread and there is more than one item,
+/// the worker pool (one run of consecutive items per thread) when it has more than one
+/// thread and there is more than one item,
 /// else on the calling thread. Each call only touches its own item, so the results do
 /// not depend on the thread count. A panic becomes an `Err` with its message.
 pub fn map_envs<T, R, F>(items: &mut [T], f: F) -> Vec<Result<R, String>>
@@ -26,12 +27,23 @@ where
     };
     match ComputeTaskPool::try_get() {
         Some(pool) if pool.thread_num() > 1 && items.len() > 1 => {
+            // One task per thread, each on a run of consecutive worlds: a task per world
+            // costs more in waking and switching than a small world's step.
+            let chunk = items.len().div_ceil(pool.thread_num());
             let guarded = &guarded;
             pool.scope(|scope| {
-                for (i, item) in items.iter_mut().enumerate() {
-                    scope.spawn(async move { guarded(i, item) });
+                for (c, part) in items.chunks_mut(chunk).enumerate() {
+                    scope.spawn(async move {
+                        part.iter_mut()
+                            .enumerate()
+                            .map(|(k, item)| guarded(c * chunk + k, item))
+                            .collect::<Vec<_>>()
+                    });
                 }
             })
+            .into_iter()
+            .flatten()
+            .collect()
         }
         _ => items
             .iter_mut()
