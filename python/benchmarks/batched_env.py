@@ -26,9 +26,13 @@ import os
 import statistics
 import time
 
-import numpy as np
-import swarmsim
-from swarmsim.pettingzoo_env import NavigationEnv
+# numpy's BLAS threads spin between calls and take cores from the worlds; the loops here
+# use no BLAS.
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+
+import numpy as np  # noqa: E402
+import swarmsim  # noqa: E402
+from swarmsim.pettingzoo_env import NavigationEnv  # noqa: E402
 
 CASES = [(1, 10), (64, 10), (16, 100), (1, 1000)]
 

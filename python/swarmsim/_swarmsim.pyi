@@ -187,13 +187,18 @@ class BatchedEnv:
         action: str = "desired_velocity",
         k_robots: int = 4,
         robot_range: Optional[float] = None,
+        frame: str = "world",
         frame_skip: int = 10,
         max_steps: Optional[int] = None,
         action_bound: Optional[float] = None,
         reward_weights: Optional[Mapping[str, float]] = None,
         overrides: Optional[Mapping[str, OverrideValue]] = None,
         threads: Optional[int] = None,
-    ) -> None: ...
+    ) -> None:
+        """``action``: ``"desired_velocity"`` (m/s), ``"force"`` (N) or
+        ``"wheel_speeds"`` (m/s, differential drives only). ``frame``: ``"world"`` or
+        ``"robot"`` (axes along a differential-drive robot's heading; a holonomic robot's
+        are the world's), for observation vectors and vector actions."""
     def reset(
         self, seed: Union[None, int, list[int]] = None
     ) -> tuple[npt.NDArray[np.float64], dict[str, npt.NDArray[Any]]]:
@@ -227,6 +232,8 @@ class BatchedEnv:
     def action_bound(self) -> float: ...
     @property
     def action(self) -> str: ...
+    @property
+    def frame(self) -> str: ...
     @property
     def max_steps(self) -> int: ...
     @property
