@@ -315,6 +315,28 @@ impl PyBatchedEnv {
         )
     }
 
+    /// Every robot's position and velocity (m, m/s) in the world's axes, shape
+    /// (num_envs, n_agents, 4): ``x, y, vx, vy`` (row ``e`` flattened is
+    /// ``NavigationEnv.state()``), for a centralised critic.
+    fn state<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray3<f64>>> {
+        let state = self.lock()?;
+        if state.envs.is_empty() {
+            return Err(PyRuntimeError::new_err("call reset() before state()"));
+        }
+        let rows: Vec<Vec<f64>> = state
+            .envs
+            .iter()
+            .map(|slot| {
+                let kinematics = slot.episode.world().kinematics();
+                kinematics
+                    .iter()
+                    .flat_map(|k| [k.position.x, k.position.y, k.velocity.x, k.velocity.y])
+                    .collect()
+            })
+            .collect();
+        observation_array(py, &rows, 4)
+    }
+
     /// Worlds in the batch.
     #[getter]
     fn num_envs(&self) -> PyResult<usize> {

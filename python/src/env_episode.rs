@@ -90,6 +90,11 @@ impl Episode {
         Ok((episode, observations))
     }
 
+    /// The episode's world.
+    pub fn world(&self) -> &EnvWorld {
+        &self.world
+    }
+
     /// Whether the episode has ended: truncated, or no agent left active.
     pub fn is_over(&self, config: &EnvConfig) -> bool {
         self.steps >= config.max_steps || !self.active.contains(&true)

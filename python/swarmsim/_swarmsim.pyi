@@ -217,6 +217,8 @@ class BatchedEnv:
         """One step of every world with actions (num_envs, n_agents, 2): observations,
         rewards (num_envs, n_agents), terminations (arrived) and truncations, and infos
         ``active``, ``autoreset`` (num_envs,) and ``seeds``."""
+    def state(self) -> npt.NDArray[np.float64]:
+        """Every robot's ``x, y, vx, vy``, shape (num_envs, n_agents, 4)."""
     @property
     def num_envs(self) -> int: ...
     @property

@@ -90,6 +90,7 @@ def compare_with_navigation_envs(scenario, seeds, steps, policy=None, **kwargs):
                 compared += 1
                 seen["obstacle"] += int(o[agent][6])
                 seen["neighbours"] += int(o[agent][11::5].sum())
+            assert np.array_equal(batch.state()[e].ravel(), env.state())
             seen["arrived"] += int(sum(te.values()))
             seen["robot_hits"] = max(seen["robot_hits"], env.simulation.collisions["robot_robot"])
             if not env.agents:
@@ -245,6 +246,8 @@ def test_bad_arguments_are_refused_with_their_names():
     batch = BatchedEnv(SWAP, 2)
     with pytest.raises(RuntimeError, match=r"call reset\(\) before step\(\)"):
         batch.step(np.zeros((2, 4, 2)))
+    with pytest.raises(RuntimeError, match=r"call reset\(\) before state\(\)"):
+        batch.state()
     with pytest.raises(ValueError, match="a sequence of 2 such ints; got 3 seeds"):
         batch.reset(seed=[1, 2, 3])
     with pytest.raises(ValueError, match=r"seed must be None, an int in \[0, 2\^63\)"):
