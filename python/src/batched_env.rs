@@ -208,10 +208,9 @@ impl PyBatchedEnv {
     ) -> PyResult<Bound<'py, PyTuple>> {
         let mut guard = self.lock()?;
         let state = &mut *guard;
-        let seeds = seeds_of(seed, state.num_envs, state.scenario_seed)?;
+        let mut seeds = seeds_of(seed, state.num_envs, state.scenario_seed)?;
         let config = &state.config;
-        let mut starts: Vec<u64> = seeds;
-        let results = py.detach(|| map_envs(&mut starts, |_, &mut s| Episode::start(config, s)));
+        let results = py.detach(|| map_envs(&mut seeds, |_, &mut s| Episode::start(config, s)));
         let mut envs = Vec::with_capacity(state.num_envs);
         let mut observations = Vec::with_capacity(state.num_envs);
         for result in results {
