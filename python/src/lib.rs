@@ -2,12 +2,19 @@
 //! write their run directories as they step), and drive robots from Python controllers
 //! through `[plugins.external]`.
 
+mod action_kind;
+mod batched_env;
+mod env_episode;
+mod env_world;
 mod errors;
 mod external_control;
 mod json_value;
 mod obstacle_geometry;
+mod observation_layout;
+mod parallel_envs;
 mod py_simulation;
 mod python_planner;
+mod reward_terms;
 mod run_function;
 mod run_recording;
 mod scenario_input;
@@ -32,6 +39,7 @@ fn dtypes<'py, R: ColumnarRow>(py: Python<'py>) -> PyResult<Bound<'py, PyDict>> 
 fn _swarmsim(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("ScenarioError", m.py().get_type::<errors::ScenarioError>())?;
     m.add_class::<py_simulation::PySimulation>()?;
+    m.add_class::<batched_env::PyBatchedEnv>()?;
     m.add_function(wrap_pyfunction!(run_function::run, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add("TRAJECTORY_DTYPES", dtypes::<TrajectoryRow>(m.py())?)?;

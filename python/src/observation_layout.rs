@@ -1,0 +1,260 @@
+//! Each agent's observation in a learning environment: a fixed-size float64 vector in
+//! the world frame or the robot's.
+//!
+//! In order: own velocity (2); the vector to the goal (2; zero without one); the
+//! collision vector to the closest sensed obstacle and a mask (3; zeros and mask 0 when
+//! nothing is sensed); for the `k_robots` nearest other robots within `robot_range`, their
+//! position and velocity relative to the agent and a mask (5 each; zeros and mask 0 where
+//! fewer are in range). Neighbours are ordered by distance, ties by robot id.
+//!
+//! In the robot frame every one of those vectors is rotated into axes whose x axis is
+//! the robot's heading: a differential-drive robot's `DriveState` heading. A holonomic
+//! robot (double or single integrator) has no orientation, so its frame is the world's
+//! axes: a velocity-direction frame would be undefined at rest and flip with noise.
+
+use pyo3::exceptions::PyValueError;
+use pyo3::prelude::*;
+use swarmsim_api::{DVec2, Percept};
+
+use crate::env_world::EnvWorld;
+
+/// Numbers before the neighbour slots: velocity, goal vector, obstacle vector and mask.
+pub const OWN_NUMBERS: usize = 7;
+/// Numbers per neighbour slot: relative position, relative velocity, mask.
+pub const NEIGHBOUR_NUMBERS: usize = 5;
+
+/// The axes observation vectors (and actions) are written in.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Frame {
+    /// The world's axes.
+    World,
+    /// The robot's: x along a differential-drive robot's heading, the world's axes for a
+    /// holonomic robot.
+    Robot,
+}
+
+impl Frame {
+    /// The names the `frame` argument accepts.
+    pub const NAMES: [&'static str; 2] = ["world", "robot"];
+
+    /// The frame named `name`, or an error listing the names.
+    pub fn parse(name: &str) -> PyResult<Self> {
+        match name {
+            "world" => Ok(Self::World),
+            "robot" => Ok(Self::Robot),
+            _ => Err(PyValueError::new_err(format!(
+                "frame must be one of {:?}; got {name:?}",
+                Self::NAMES
+            ))),
+        }
+    }
+
+    /// This frame's name.
+    pub fn name(self) -> &'static str {
+        Self::NAMES[usize::from(self == Self::Robot)]
+    }
+}
+
+/// The observation's shape: how many neighbour slots and how far neighbours are seen.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ObservationLayout {
+    /// Neighbour slots.
+    pub k_robots: usize,
+    /// Neighbours farther than this (m, centre to centre) are not observed.
+    pub robot_range: f64,
+    /// The axes vectors are written in.
+    pub frame: Frame,
+}
+
+impl ObservationLayout {
+    /// Numbers per agent.
+    pub fn dim(&self) -> usize {
+        OWN_NUMBERS + NEIGHBOUR_NUMBERS * self.k_robots
+    }
+
+    /// Writes every agent's observation, agent after agent, into `out` (`n * dim()`
+    /// numbers). The percepts must describe the current state ([`EnvWorld::sense`]).
+    pub fn write(&self, world: &EnvWorld, out: &mut [f64]) {
+        let dim = self.dim();
+        let kinematics = world.kinematics();
+        let goals = world.goals();
+        let x: Vec<DVec2> = kinematics.iter().map(|k| k.position).collect();
+        let v: Vec<DVec2> = kinematics.iter().map(|k| k.velocity).collect();
+        let headings = match self.frame {
+            Frame::World => None,
+            Frame::Robot => Some(world.headings()),
+        };
+        let mut near: Vec<(f64, usize)> = Vec::with_capacity(self.k_robots + 1);
+        let cells = (self.k_robots > 0).then(|| Cells::new(&x, self.robot_range));
+        for (i, row) in out.chunks_exact_mut(dim).enumerate() {
+            row.fill(0.0);
+            row[0] = v[i].x;
+            row[1] = v[i].y;
+            if let Some(goal) = goals[i] {
+                let to_goal = goal - x[i];
+                row[2] = finite_or_zero(to_goal.x);
+                row[3] = finite_or_zero(to_goal.y);
+            }
+            let percept = world
+                .world()
+                .get::<Percept>(world.entities()[i])
+                .expect("robots have a Percept");
+            if let Some(contact) = percept.closest_obstacle() {
+                row[4] = finite_or_zero(contact.collision_vector.x);
+                row[5] = finite_or_zero(contact.collision_vector.y);
+                row[6] = 1.0;
+            }
+            near.clear();
+            match &cells {
+                None => {}
+                Some(Some(cells)) => cells.for_each_candidate(x[i], |j| {
+                    self.consider(&x, i, j, &mut near);
+                }),
+                Some(None) => (0..x.len()).for_each(|j| self.consider(&x, i, j, &mut near)),
+            }
+            for (slot, &(_, j)) in near.iter().enumerate() {
+                let at = OWN_NUMBERS + NEIGHBOUR_NUMBERS * slot;
+                let rel = x[j] - x[i];
+                let dv = v[j] - v[i];
+                row[at..at + NEIGHBOUR_NUMBERS].copy_from_slice(&[rel.x, rel.y, dv.x, dv.y, 1.0]);
+            }
+            if let Some(Some(heading)) = headings.as_ref().map(|h| h[i]) {
+                into_frame(row, heading, near.len());
+            }
+        }
+    }
+
+    /// Keeps in `near` (sorted, nearest first, ties by id) the up to `k_robots` robots
+    /// nearest to robot `i` within range, `j` considered; the result does not depend on
+    /// the order robots are considered in (a stable sort by distance gives the same).
+    fn consider(&self, x: &[DVec2], i: usize, j: usize, near: &mut Vec<(f64, usize)>) {
+        if j == i {
+            return;
+        }
+        let rel = x[j] - x[i];
+        // sqrt(x² + y²) in this order, as numpy's norm computes it.
+        let d = (rel.x * rel.x + rel.y * rel.y).sqrt();
+        if d.is_nan() || d > self.robot_range {
+            return;
+        }
+        if near.len() == self.k_robots && !closer((d, j), near[self.k_robots - 1]) {
+            return;
+        }
+        let at = near.partition_point(|&other| closer(other, (d, j)));
+        near.insert(at, (d, j));
+        near.truncate(self.k_robots);
+    }
+}
+
+/// Robots binned in square cells one `robot_range` wide, so that every robot within range
+/// of a point is in the 3 x 3 cells around it: the neighbour search visits those instead
+/// of every robot.
+struct Cells {
+    size: f64,
+    origin: DVec2,
+    columns: i64,
+    rows: i64,
+    /// Robot ids by cell (row-major), each cell's in id order.
+    starts: Vec<usize>,
+    ids: Vec<usize>,
+}
+
+impl Cells {
+    /// Below this many robots scanning all of them is as fast; `None` then, or when the
+    /// range or a position leaves nothing to bin.
+    const MIN_ROBOTS: usize = 64;
+
+    fn new(x: &[DVec2], range: f64) -> Option<Self> {
+        if x.len() < Self::MIN_ROBOTS || range <= 0.0 || x.iter().any(|p| !p.is_finite()) {
+            return None;
+        }
+        // A little wider than the range, so that rounding in the cell arithmetic can never
+        // put a robot within range two cells away.
+        let size = range * (1.0 + 1e-6);
+        let origin = x.iter().fold(DVec2::INFINITY, |a, &p| a.min(p));
+        let extent = x.iter().fold(DVec2::NEG_INFINITY, |a, &p| a.max(p)) - origin;
+        let columns = (extent.x / size).floor() as i64 + 1;
+        let rows = (extent.y / size).floor() as i64 + 1;
+        if columns.saturating_mul(rows) > 4 * x.len() as i64 {
+            return None;
+        }
+        let mut cells = Self {
+            size,
+            origin,
+            columns,
+            rows,
+            starts: vec![0; (columns * rows) as usize + 1],
+            ids: vec![0; x.len()],
+        };
+        let of: Vec<usize> = x.iter().map(|&p| cells.index(cells.cell(p))).collect();
+        for &c in &of {
+            cells.starts[c + 1] += 1;
+        }
+        for c in 0..cells.starts.len() - 1 {
+            cells.starts[c + 1] += cells.starts[c];
+        }
+        let mut fill = cells.starts.clone();
+        for (id, &c) in of.iter().enumerate() {
+            cells.ids[fill[c]] = id;
+            fill[c] += 1;
+        }
+        Some(cells)
+    }
+
+    fn cell(&self, p: DVec2) -> (i64, i64) {
+        let c = (p - self.origin) / self.size;
+        (c.x.floor() as i64, c.y.floor() as i64)
+    }
+
+    fn index(&self, (cx, cy): (i64, i64)) -> usize {
+        (cy.clamp(0, self.rows - 1) * self.columns + cx.clamp(0, self.columns - 1)) as usize
+    }
+
+    /// Calls `f` with every robot in the 3 x 3 cells around `p` (a robot's own position).
+    fn for_each_candidate(&self, p: DVec2, mut f: impl FnMut(usize)) {
+        let (cx, cy) = self.cell(p);
+        for y in (cy - 1).max(0)..=(cy + 1).min(self.rows - 1) {
+            for x in (cx - 1).max(0)..=(cx + 1).min(self.columns - 1) {
+                let c = (y * self.columns + x) as usize;
+                self.ids[self.starts[c]..self.starts[c + 1]]
+                    .iter()
+                    .for_each(|&j| f(j));
+            }
+        }
+    }
+}
+
+/// Rotates the vectors of one observation row (own, then `filled` neighbour slots) by
+/// `-heading`, into the axes of a robot heading that way.
+fn into_frame(row: &mut [f64], heading: f64, filled: usize) {
+    let (sin, cos) = heading.sin_cos();
+    let mut rotate = |at: usize| {
+        let (x, y) = (row[at], row[at + 1]);
+        row[at] = cos * x + sin * y;
+        row[at + 1] = cos * y - sin * x;
+    };
+    for at in [0, 2, 4] {
+        rotate(at);
+    }
+    for slot in 0..filled {
+        let at = OWN_NUMBERS + NEIGHBOUR_NUMBERS * slot;
+        rotate(at);
+        rotate(at + 2);
+    }
+}
+
+/// A vector given in the axes of a robot heading `heading`, in the world's.
+pub fn from_frame(v: DVec2, heading: f64) -> DVec2 {
+    let (sin, cos) = heading.sin_cos();
+    DVec2::new(cos * v.x - sin * v.y, sin * v.x + cos * v.y)
+}
+
+/// Whether `a` comes before `b`: nearer, or as near with a lower id.
+fn closer(a: (f64, usize), b: (f64, usize)) -> bool {
+    a.0 < b.0 || (a.0 == b.0 && a.1 < b.1)
+}
+
+/// `np.nan_to_num` for the finite values these vectors have, with NaN as zero.
+fn finite_or_zero(value: f64) -> f64 {
+    if value.is_nan() { 0.0 } else { value }
+}
