@@ -90,7 +90,6 @@ impl ScenarioText {
             self.source.clone(),
             &self.overrides,
             ScenarioOverrides::default(),
-            "overrides",
         )
     }
 }

@@ -125,7 +125,6 @@ pub fn run_command(args: &RunArgs, plugins: &[Box<dyn Plugin>]) -> Result<Finish
                 duration: args.duration.or(origin.overrides.duration),
                 seed: args.seed.or(origin.overrides.seed),
             },
-            "--set",
         )
         .map_err(|e| e.to_string())?,
     };
@@ -177,7 +176,7 @@ fn load_with_sets(
     sets: &[(String, toml::Value)],
 ) -> Result<Scenario, String> {
     let source = read_scenario_source(path).map_err(|e| e.to_string())?;
-    parse_with_sets(path, source, sets, overrides, "--set").map_err(|e| e.to_string())
+    parse_with_sets(path, source, sets, overrides).map_err(|e| e.to_string())
 }
 
 /// Checkpoints continue CSV files only: a Parquet file gets its footer once, at the end.

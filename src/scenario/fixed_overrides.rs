@@ -79,21 +79,20 @@ pub fn apply_fixed_overrides(
 }
 
 /// The scenario `source` (read from `path`) with `sets` applied, parsed and checked. An
-/// error gives its position in the file as written, or, for a value `sets` gave, names
-/// it as coming from `origin` (`--set`, `overrides`).
+/// error gives its position in the file as written, and an error about a value `sets`
+/// gave says so.
 pub fn parse_with_sets(
     path: &Path,
     source: String,
     sets: &[(String, toml::Value)],
     overrides: ScenarioOverrides,
-    origin: &str,
 ) -> Result<Scenario, ScenarioError> {
     let edited = apply_fixed_overrides(path, source.clone(), sets)?;
     if sets.is_empty() {
         return parse_scenario(path, edited, overrides);
     }
     parse_scenario(path, edited.clone(), overrides)
-        .map_err(|e| relocate_error(e, &source, &edited, sets, origin))
+        .map_err(|e| relocate_error(e, &source, &edited, sets))
 }
 
 #[cfg(test)]

@@ -7,25 +7,28 @@
 
 use similar::{ChangeTag, TextDiff};
 
+use super::key_locator::{locate, written_value};
 use super::key_override::inline_toml;
 use super::scenario_error::ScenarioError;
 
 /// `error`, found in `edited` (the file's text `original` with `sets` applied), with its
-/// position moved to the same line of `original`. An error about a key `sets` gave, or
-/// on a line the overrides wrote, loses the position and says where the value came from;
-/// `origin` names the overrides in that message (`--set`, `overrides`).
+/// position moved to the same line of `original`. An error about a key `sets` gave points
+/// at that key in `original` (when the file has it) and says where the value came from;
+/// one on another line the overrides wrote loses its position. `swarmsim run --set` and
+/// Python's `overrides` give the same messages.
 pub fn relocate_error(
     mut error: ScenarioError,
     original: &str,
     edited: &str,
     sets: &[(String, toml::Value)],
-    origin: &str,
 ) -> ScenarioError {
     let key = dotted(&error.key);
     if let Some((given, value)) = sets.iter().find(|(k, _)| dotted(k) == key) {
-        error.location = None;
+        // Where the file has the key, with the note that the value is not the one
+        // written there; a key the file lacks has no place in it.
+        error.location = written_value(original, &error.key).and(locate(original, &error.key));
         error.message += &format!(
-            " (the value is from {origin} {given}={})",
+            " (the value is the override {given}={})",
             inline_toml(value)
         );
         return error;
@@ -37,7 +40,7 @@ pub fn relocate_error(
         Some(line) => error.location = Some((line, column)),
         None => {
             error.location = None;
-            error.message += &format!(" (on a line {origin} wrote)");
+            error.message += " (on a line the overrides wrote)";
         }
     }
     error
@@ -73,7 +76,7 @@ mod tests {
         let original = "[a]\nx = 1\n[b]\ny = -1\n";
         let edited = "[a]\nx = 1\nz = 2\n[b]\ny = -1\n";
         let sets = [("a.z".to_string(), toml::Value::Integer(2))];
-        let moved = relocate_error(error("b.y", 5), original, edited, &sets, "--set");
+        let moved = relocate_error(error("b.y", 5), original, edited, &sets);
         assert_eq!(moved.location, Some((4, 3)));
         assert_eq!(moved.message, "bad");
     }
@@ -81,17 +84,26 @@ mod tests {
     #[test]
     fn a_value_the_overrides_gave_names_them_instead_of_a_line() {
         let original = "[a]\nx = 1\n";
+        let edited = "[a]\nx = -1\n";
+        let sets = [("a.x".to_string(), toml::Value::Integer(-1))];
+        let blamed = relocate_error(error("a.x", 2), original, edited, &sets);
+        assert_eq!(blamed.location, Some((2, 5)));
+        assert!(
+            blamed
+                .message
+                .ends_with("(the value is the override a.x=-1)")
+        );
         let edited = "[a]\nx = 1\n[spawn]\n";
         let sets = [("spawn.0.count".to_string(), toml::Value::Integer(-3))];
-        let blamed = relocate_error(error("spawn[0].count", 9), original, edited, &sets, "--set");
+        let blamed = relocate_error(error("spawn[0].count", 9), original, edited, &sets);
         assert_eq!(blamed.location, None);
         assert!(
             blamed
                 .message
-                .ends_with("(the value is from --set spawn.0.count=-3)")
+                .ends_with("(the value is the override spawn.0.count=-3)")
         );
-        let written = relocate_error(error("a.w", 3), original, edited, &[], "--set");
+        let written = relocate_error(error("a.w", 3), original, edited, &[]);
         assert_eq!(written.location, None);
-        assert!(written.message.ends_with("(on a line --set wrote)"));
+        assert!(written.message.ends_with("(on a line the overrides wrote)"));
     }
 }

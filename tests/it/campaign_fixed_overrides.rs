@@ -185,12 +185,12 @@ fn run_set_errors_point_into_the_file_as_written() {
         stderr.contains("s.toml:10:5: `controller.p` = -0.32"),
         "{stderr}"
     );
-    // A value `--set` gave is on no line of the file: the message says where it is from,
-    // with the value as typed (not written out in 300 decimals).
+    // A value `--set` gave is not the one on the key's line: the message says where it
+    // is from, with the value as typed (not written out in 300 decimals).
     let stderr = run("robot.radius=-1e-300");
     assert!(
-        stderr.contains("s.toml: `robot.radius` = -1e-300")
-            && stderr.contains("(the value is from --set robot.radius=-1e-300)"),
+        stderr.contains("s.toml:6:10: `robot.radius` = -1e-300")
+            && stderr.contains("(the value is the override robot.radius=-1e-300)"),
         "{stderr}"
     );
 }
