@@ -21,9 +21,8 @@ A batch step advances all ``num_envs`` worlds once; env-steps/s is batch steps/s
   desired velocities (``set_desired_velocities``) and ``step(10)``, reading positions,
   velocities and arrivals back, with no observation built: the floor a Python-side
   environment pays.
-- **batched**: the batched Rust environment, when the package has one
-  (``swarmsim.batched_env``); otherwise reported as not available. Fill
-  ``bench_batched`` in when it lands.
+- **batched**: ``swarmsim.BatchedEnv``, the ``num_envs`` worlds stepped together in
+  Rust (``k_robots = 4``), given uniform random desired velocities.
 
 swarmsim's worlds are the same square at the same density, with ``[[spawn]]`` random
 starts and antipodal goals (VMAS draws its goals at random), the paper's law with
@@ -47,8 +46,9 @@ import time
 import numpy as np
 
 CONFIGS = [(1, 10), (64, 10), (16, 100), (1, 1000)]
-SIM_DT = 0.01
-FRAME_SKIP = 10  # 10 x 0.01 s = VMAS's one 0.1 s step
+ENV_STEP = 0.1  # s of simulated time per environment step, VMAS's dt
+SIM_DT = 0.01  # swarmsim's step; --sim-dt changes it
+FRAME_SKIP = 10  # ENV_STEP / SIM_DT
 
 
 def half_side(n_agents: int) -> float:
@@ -163,19 +163,24 @@ class LoopBench(Bench):
             sim.positions, sim.velocities, sim.arrived
 
 
-def bench_batched(num_envs: int, n_agents: int, seed: int, threads: int) -> Bench | None:
-    """The batched Rust environment, once the package has one; ``None`` until then.
+class BatchedBench(Bench):
+    """``swarmsim.BatchedEnv``: the ``num_envs`` worlds stepped together in Rust, each
+    batch step given a ``(num_envs, n_agents, 2)`` array of uniform random desired
+    velocities, the observations and rewards read back as arrays."""
 
-    Expected shape of the call (adapt to the real API when it lands): build
-    ``num_envs`` worlds of ``swarmsim_scenario(n_agents)``, and in ``step()`` pass a
-    ``(num_envs, n_agents, 2)`` array of uniform random actions and read the
-    observations back.
-    """
-    try:
-        import swarmsim.batched_env  # noqa: F401
-    except ImportError:
-        return None
-    return None
+    def __init__(self, num_envs: int, n_agents: int, seed: int, threads: int):
+        import swarmsim
+
+        self.env = swarmsim.BatchedEnv(
+            swarmsim_scenario(n_agents), num_envs, k_robots=4, frame_skip=FRAME_SKIP, threads=threads
+        )
+        self.env.reset(seed=seed)
+        self.rng = np.random.default_rng(seed)
+        self.shape = (num_envs, n_agents, 2)
+
+    def step(self) -> None:
+        b = self.env.action_bound
+        self.env.step(self.rng.uniform(-b, b, self.shape))
 
 
 def make(backend: str, num_envs: int, n_agents: int, seed: int, threads: int) -> Bench | None:
@@ -186,7 +191,7 @@ def make(backend: str, num_envs: int, n_agents: int, seed: int, threads: int) ->
     if backend == "loop":
         return LoopBench(num_envs, n_agents, seed, threads)
     if backend == "batched":
-        return bench_batched(num_envs, n_agents, seed, threads)
+        return BatchedBench(num_envs, n_agents, seed, threads)
     raise ValueError(f"unknown backend {backend!r}")
 
 
@@ -232,7 +237,17 @@ def main() -> None:
     )
     parser.add_argument("--configs", default=",".join(f"{e}x{n}" for e, n in CONFIGS))
     parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument(
+        "--sim-dt",
+        type=float,
+        default=SIM_DT,
+        help="swarmsim's step (s); an env step is 0.1 s, so 0.05 takes VMAS's 2 physics steps",
+    )
     args = parser.parse_args()
+    global SIM_DT, FRAME_SKIP
+    SIM_DT, FRAME_SKIP = args.sim_dt, round(ENV_STEP / args.sim_dt)
+    if abs(FRAME_SKIP * SIM_DT - ENV_STEP) > 1e-12:
+        parser.error(f"--sim-dt {args.sim_dt} does not divide the 0.1 s environment step")
     backends = args.only.split(",")
     configs = [tuple(int(v) for v in c.split("x")) for c in args.configs.split(",")]
 
@@ -241,7 +256,7 @@ def main() -> None:
         import vmas
 
         print(f"vmas {vmas.__version__}, torch {torch.__version__}")
-    print(f"cpus {os.cpu_count()}; before: {uptime()}")
+    print(f"cpus {os.cpu_count()}; swarmsim dt {SIM_DT} s x {FRAME_SKIP}; before: {uptime()}")
     results: dict[tuple[str, int, int], list[float]] = {}
     for num_envs, n_agents in configs:
         benches: dict[str, Bench] = {}

@@ -2,24 +2,19 @@
 //! it, stepped with an action held, counting the collisions each robot took part in.
 
 use bevy_ecs::message::{MessageCursor, Messages};
-use bevy_ecs::prelude::{Entity, IntoScheduleConfigs, Schedule, World};
-use bevy_ecs::schedule::{ScheduleLabel, SingleThreadedExecutor};
+use bevy_ecs::prelude::{Entity, Schedule, World};
 use swarmsim_api::{
     CollisionKind, CollisionStarted, DVec2, DesiredVelocity, DriveState, Kinematics,
-    KinematicsModel, Robot, WheelCommand,
+    KinematicsModel, WheelCommand,
 };
 use swarmsim_core::goals::{goal_of, has_arrived};
 use swarmsim_core::scenario::Scenario;
-use swarmsim_core::sensing::{rebuild_neighbor_grid, sense};
 use swarmsim_core::sim::{SimError, Simulation, SimulationOptions};
 
 use crate::action_kind::ActionKind;
 use crate::external_control::ExternalForces;
-use crate::python_planner::{PlannedVelocities, PythonPlannerPlugin};
-
-/// Senses the current state without stepping, for observations between steps.
-#[derive(ScheduleLabel, Debug, Clone, PartialEq, Eq, Hash)]
-struct SenseForObservation;
+use crate::python_planner::PlannedVelocities;
+use crate::python_world::{python_plugins, robots_by_id, sense_now_schedule};
 
 /// A simulation with its robots in id order and the collisions of the last `advance`.
 pub struct EnvWorld {
@@ -38,25 +33,13 @@ impl EnvWorld {
     /// Builds `scenario` with the plugins `swarmsim.Simulation` has (the default ones,
     /// `[plugins.external]` forces and desired velocities from Python).
     pub fn build(scenario: &Scenario) -> Result<Self, SimError> {
-        let mut plugins = swarmsim_core::default_plugins();
-        plugins.push(Box::new(crate::external_control::ExternalControlPlugin));
-        plugins.push(Box::new(PythonPlannerPlugin));
-        let mut sim = Simulation::new(scenario, &plugins, SimulationOptions::default())?;
-        let world = sim.world_mut();
-        let mut rows: Vec<(u32, Entity)> = world
-            .query::<(Entity, &Robot)>()
-            .iter(world)
-            .map(|(e, r)| (r.id, e))
-            .collect();
-        rows.sort_unstable_by_key(|&(id, _)| id);
-        let mut sense_now = Schedule::new(SenseForObservation);
-        sense_now.set_executor(SingleThreadedExecutor::new());
-        sense_now.add_systems((rebuild_neighbor_grid, sense).chain());
-        let n = rows.len();
+        let mut sim = Simulation::new(scenario, &python_plugins(), SimulationOptions::default())?;
+        let entities = robots_by_id(sim.world_mut());
+        let n = entities.len();
         Ok(Self {
             sim,
-            entities: rows.into_iter().map(|(_, e)| e).collect(),
-            sense_now,
+            entities,
+            sense_now: sense_now_schedule(),
             cursor: MessageCursor::default(),
             robot_hits: vec![0.0; n],
             obstacle_hits: vec![0.0; n],

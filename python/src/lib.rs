@@ -14,6 +14,7 @@ mod obstacle_geometry;
 mod parallel_envs;
 mod py_simulation;
 mod python_planner;
+mod python_world;
 mod reward_terms;
 mod run_function;
 mod run_recording;

@@ -1,8 +1,7 @@
 //! `swarmsim.Simulation`: a scenario stepped from Python, with its state as numpy arrays.
 
 use bevy_ecs::message::{MessageCursor, Messages};
-use bevy_ecs::prelude::{Entity, IntoScheduleConfigs, Schedule, World};
-use bevy_ecs::schedule::{ScheduleLabel, SingleThreadedExecutor};
+use bevy_ecs::prelude::{Entity, Schedule, World};
 use numpy::ndarray::{Array1, Array2};
 use numpy::{PyArray1, PyArray2, PyReadonlyArray2, PyUntypedArrayMethods};
 use std::path::PathBuf;
@@ -13,8 +12,7 @@ use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 use swarmsim_api::{
-    CollisionStarted, DVec2, DesiredVelocity, Kinematics, Percept, Robot, RobotModel, SimClock,
-    step_time,
+    CollisionStarted, DVec2, DesiredVelocity, Kinematics, Percept, RobotModel, SimClock, step_time,
 };
 use swarmsim_core::control::PaperControl;
 use swarmsim_core::goals::{assign_goals, goal_of, has_arrived};
@@ -23,21 +21,17 @@ use swarmsim_core::scenario::Scenario;
 use swarmsim_core::scenario::numeric_limits::{
     MAX_COORDINATE, MAX_FORCE, MAX_SPEED, readable_number,
 };
-use swarmsim_core::sensing::{rebuild_neighbor_grid, sense};
 use swarmsim_core::sim::{Simulation, SimulationOptions};
 
 use crate::errors::{sim_error, stopped_error, without_panic};
 use crate::external_control::{EXTERNAL, ExternalForces};
 use crate::json_value::to_python;
 use crate::obstacle_geometry::{ContactPolygons, obstacles_list};
-use crate::python_planner::{PlannedVelocities, PythonPlannerPlugin};
+use crate::python_planner::PlannedVelocities;
+use crate::python_world::{python_plugins, robots_by_id, sense_now_schedule};
 use crate::run_recording::{RunRecording, SIGINT};
 use crate::scenario_input::load;
 use crate::thread_count::pool_with;
-
-/// Senses the current state without stepping: percepts between steps.
-#[derive(ScheduleLabel, Debug, Clone, PartialEq, Eq, Hash)]
-struct SenseNow;
 
 /// The scenario values a Python controller needs.
 #[derive(Clone, Copy, Debug)]
@@ -162,17 +156,8 @@ impl SimState {
         Ok(())
     }
 
-    /// The plugins of a simulation stepped from Python: the shipped ones, external
-    /// forces and the Python planner.
-    fn plugins() -> Vec<Box<dyn swarmsim_api::Plugin>> {
-        let mut plugins = swarmsim_core::default_plugins();
-        plugins.push(Box::new(crate::external_control::ExternalControlPlugin));
-        plugins.push(Box::new(PythonPlannerPlugin));
-        plugins
-    }
-
     fn build(scenario: &Scenario) -> Result<Self, swarmsim_core::sim::SimError> {
-        let sim = Simulation::new(scenario, &Self::plugins(), SimulationOptions::default())?;
+        let sim = Simulation::new(scenario, &python_plugins(), SimulationOptions::default())?;
         Ok(Self::around(sim, scenario, None))
     }
 
@@ -184,34 +169,26 @@ impl SimState {
         threads: usize,
     ) -> PyResult<Self> {
         let (recording, sim) =
-            RunRecording::open(scenario, &Self::plugins(), out, force, Some(threads))?;
+            RunRecording::open(scenario, &python_plugins(), out, force, Some(threads))?;
         Ok(Self::around(sim, scenario, Some(recording)))
     }
 
     /// The state around a built simulation.
     fn around(mut sim: Simulation, scenario: &Scenario, recording: Option<RunRecording>) -> Self {
-        let world = sim.world_mut();
-        let mut rows: Vec<(u32, Entity)> = world
-            .query::<(Entity, &Robot)>()
-            .iter(world)
-            .map(|(e, r)| (r.id, e))
-            .collect();
-        rows.sort_unstable_by_key(|&(id, _)| id);
-        let mut sense_now = Schedule::new(SenseNow);
-        sense_now.set_executor(SingleThreadedExecutor::new());
-        sense_now.add_systems((rebuild_neighbor_grid, sense).chain());
+        let entities = robots_by_id(sim.world_mut());
+        let world = sim.world();
         let c = scenario.controller;
-        let scenario_v_des = rows
+        let scenario_v_des = entities
             .iter()
-            .map(|&(_, e)| world.get::<DesiredVelocity>(e).map_or(c.v_des, |v| v.0))
+            .map(|&e| world.get::<DesiredVelocity>(e).map_or(c.v_des, |v| v.0))
             .collect();
         Self {
             recording,
             contact_polygons: None,
             scenario_v_des,
             external: world.get_resource::<ExternalForces>().is_some(),
-            entities: rows.into_iter().map(|(_, e)| e).collect(),
-            sense_now,
+            entities,
+            sense_now: sense_now_schedule(),
             sensed_step: None,
             cursor: MessageCursor::default(),
             events: Vec::new(),
