@@ -225,6 +225,7 @@ def uptime() -> str:
 
 
 def main() -> None:
+    global SIM_DT, FRAME_SKIP
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--runs", type=int, default=5)
     parser.add_argument("--seconds", type=float, default=1.5, help="timed seconds per run")
@@ -244,7 +245,6 @@ def main() -> None:
         help="swarmsim's step (s); an env step is 0.1 s, so 0.05 takes VMAS's 2 physics steps",
     )
     args = parser.parse_args()
-    global SIM_DT, FRAME_SKIP
     SIM_DT, FRAME_SKIP = args.sim_dt, round(ENV_STEP / args.sim_dt)
     if abs(FRAME_SKIP * SIM_DT - ENV_STEP) > 1e-12:
         parser.error(f"--sim-dt {args.sim_dt} does not divide the 0.1 s environment step")
