@@ -86,7 +86,7 @@ impl Episode {
             seed,
             world,
         };
-        let observations = episode.observe(config);
+        let observations = episode.observe(config)?;
         Ok((episode, observations))
     }
 
@@ -156,7 +156,7 @@ impl Episode {
         self.distance = distance;
         self.arrived.clone_from(&arrived);
         Ok(StepOutput {
-            observations: self.observe(config),
+            observations: self.observe(config)?,
             rewards,
             terminations: arrived,
             truncated,
@@ -164,11 +164,11 @@ impl Episode {
         })
     }
 
-    fn observe(&mut self, config: &EnvConfig) -> Vec<f64> {
-        self.world.sense();
+    fn observe(&mut self, config: &EnvConfig) -> Result<Vec<f64>, String> {
+        self.world.sense().map_err(|e| e.to_string())?;
         let mut out = vec![0.0; config.agents * config.layout.dim()];
         config.layout.write(&self.world, &mut out);
-        out
+        Ok(out)
     }
 }
 

@@ -2,7 +2,7 @@
 //! it, stepped with an action held, counting the collisions each robot took part in.
 
 use bevy_ecs::message::{MessageCursor, Messages};
-use bevy_ecs::prelude::{Entity, Schedule, World};
+use bevy_ecs::prelude::{Entity, World};
 use swarmsim_api::{
     CollisionKind, CollisionStarted, DVec2, DesiredVelocity, DriveState, Kinematics,
     KinematicsModel, WheelCommand,
@@ -14,13 +14,12 @@ use swarmsim_core::sim::{SimError, Simulation, SimulationOptions};
 use crate::action_kind::ActionKind;
 use crate::external_control::ExternalForces;
 use crate::python_planner::PlannedVelocities;
-use crate::python_world::{python_plugins, robots_by_id, sense_now_schedule};
+use crate::python_world::{python_plugins, robots_by_id};
 
 /// A simulation with its robots in id order and the collisions of the last `advance`.
 pub struct EnvWorld {
     sim: Simulation,
     entities: Vec<Entity>,
-    sense_now: Schedule,
     cursor: MessageCursor<CollisionStarted>,
     /// Robot-robot contacts that started in the last `advance`, per robot (each contact
     /// counts for both robots).
@@ -39,7 +38,6 @@ impl EnvWorld {
         Ok(Self {
             sim,
             entities,
-            sense_now: sense_now_schedule(),
             cursor: MessageCursor::default(),
             robot_hits: vec![0.0; n],
             obstacle_hits: vec![0.0; n],
@@ -113,11 +111,10 @@ impl EnvWorld {
             .collect()
     }
 
-    /// Makes the percepts describe the current state (each step senses at its start, so
-    /// after a step they describe the state before it). Sensing is a pure function of
-    /// the state, so the next step's own sensing gives the same percepts.
-    pub fn sense(&mut self) {
-        self.sense_now.run(self.sim.world_mut());
+    /// Makes the percepts describe the current state: the next step's `Sense` stage runs
+    /// now (noise and delay included), and that step then skips it.
+    pub fn sense(&mut self) -> Result<(), SimError> {
+        self.sim.sense_ahead()
     }
 
     /// Holds `command` (one vector per robot, by id) as the action of `kind`.

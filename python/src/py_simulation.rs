@@ -1,7 +1,7 @@
 //! `swarmsim.Simulation`: a scenario stepped from Python, with its state as numpy arrays.
 
 use bevy_ecs::message::{MessageCursor, Messages};
-use bevy_ecs::prelude::{Entity, Schedule, World};
+use bevy_ecs::prelude::{Entity, World};
 use numpy::ndarray::{Array1, Array2};
 use numpy::{PyArray1, PyArray2, PyReadonlyArray2, PyUntypedArrayMethods};
 use std::path::PathBuf;
@@ -28,7 +28,7 @@ use crate::external_control::{EXTERNAL, ExternalForces};
 use crate::json_value::to_python;
 use crate::obstacle_geometry::{ContactPolygons, obstacles_list};
 use crate::python_planner::PlannedVelocities;
-use crate::python_world::{python_plugins, robots_by_id, sense_now_schedule};
+use crate::python_world::{python_plugins, robots_by_id};
 use crate::run_recording::{RunRecording, SIGINT};
 use crate::scenario_input::load;
 use crate::thread_count::pool_with;
@@ -61,9 +61,6 @@ struct SimState {
     sim: Simulation,
     /// Robot entities by robot id.
     entities: Vec<Entity>,
-    sense_now: Schedule,
-    /// The step whose state the percepts describe.
-    sensed_step: Option<u64>,
     cursor: MessageCursor<CollisionStarted>,
     events: Vec<CollisionStarted>,
     external: bool,
@@ -138,22 +135,12 @@ impl SimState {
         PyArray2::from_owned_array(py, array)
     }
 
-    /// Makes the percepts describe the current state (they are sensed at the start of
-    /// each step, so after a step they describe the state before it). Sensing is a pure
-    /// function of the state: sensing again in the next step gives the same percepts.
+    /// Makes the percepts describe the current state: the next step's `Sense` stage runs
+    /// now (noise and delay included, as the controllers will read them), and that step
+    /// then skips it, so the records stay those of `swarmsim run`.
     fn ensure_sensed(&mut self, py: Python<'_>) -> PyResult<()> {
-        let step = self.step_count();
-        if self.sensed_step != Some(step) {
-            let (schedule, sim) = (&mut self.sense_now, &mut self.sim);
-            py.detach(|| {
-                without_panic(|| {
-                    schedule.run(sim.world_mut());
-                    Ok(())
-                })
-            })?;
-            self.sensed_step = Some(step);
-        }
-        Ok(())
+        let sim = &mut self.sim;
+        py.detach(|| without_panic(|| sim.sense_ahead().map_err(sim_error)))
     }
 
     fn build(scenario: &Scenario) -> Result<Self, swarmsim_core::sim::SimError> {
@@ -188,8 +175,6 @@ impl SimState {
             scenario_v_des,
             external: world.get_resource::<ExternalForces>().is_some(),
             entities,
-            sense_now: sense_now_schedule(),
-            sensed_step: None,
             cursor: MessageCursor::default(),
             events: Vec::new(),
             values: ControllerValues {
@@ -306,7 +291,6 @@ impl PySimulation {
                  (override `simulation.duration` for a longer run)"
             )));
         }
-        this.sensed_step = None;
         let state = &mut *this;
         let mut ran = 0;
         for _ in 0..n {

@@ -22,7 +22,7 @@ use super::checkpoint::{Checkpoint, RunOrigin};
 use super::plugin_list::PluginList;
 use super::sim_error::SimError;
 use super::stage_timer::StageTimer;
-use super::step_schedule::step_schedules;
+use super::step_schedule::{StepPart, step_schedules};
 
 /// How to run.
 #[derive(Clone, Debug, Default)]
@@ -73,6 +73,8 @@ pub struct Simulation {
     checkpoints: Option<CheckpointPlan>,
     scenario_hash: u64,
     checkpoint_stats: CheckpointStats,
+    /// The next step's `Sense` stage has run ([`Self::sense_ahead`]).
+    sensed_ahead: bool,
 }
 
 impl Simulation {
@@ -124,6 +126,7 @@ impl Simulation {
             checkpoints,
             output_dir: options.output_dir,
             checkpoint_stats: CheckpointStats::default(),
+            sensed_ahead: false,
         })
     }
 
@@ -290,14 +293,44 @@ impl Simulation {
         self.steps
     }
 
-    /// Runs one step.
+    /// Runs one step (without its `Sense` stage when [`Self::sense_ahead`] ran it).
     pub fn step(&mut self) -> Result<(), SimError> {
-        self.step.run(&mut self.world);
-        if let Some(message) = self.world.resource::<RunFailure>().0.clone() {
-            return Err(SimError::Run(message));
-        }
+        self.run_rest_of_step()?;
         self.world.resource_mut::<SimClock>().step += 1;
         Ok(())
+    }
+
+    /// Runs the next step's `Sense` stage now, once: every robot's percept is then what
+    /// that step's controllers will read (noise and delay included), and the step itself
+    /// skips the stage. Between steps, this is how a caller observes the state; the
+    /// output stays the same bytes as without it.
+    pub fn sense_ahead(&mut self) -> Result<(), SimError> {
+        if self.sensed_ahead {
+            return Ok(());
+        }
+        self.run_part(StepPart::Sense)?;
+        self.sensed_ahead = true;
+        Ok(())
+    }
+
+    /// The step schedule, from `Sense` or, when it was sensed ahead, after it.
+    fn run_rest_of_step(&mut self) -> Result<(), SimError> {
+        let part = if std::mem::take(&mut self.sensed_ahead) {
+            StepPart::AfterSense
+        } else {
+            StepPart::Whole
+        };
+        self.run_part(part)
+    }
+
+    fn run_part(&mut self, part: StepPart) -> Result<(), SimError> {
+        *self.world.resource_mut::<StepPart>() = part;
+        self.step.run(&mut self.world);
+        *self.world.resource_mut::<StepPart>() = StepPart::Whole;
+        match self.world.resource::<RunFailure>().0.clone() {
+            Some(message) => Err(SimError::Run(message)),
+            None => Ok(()),
+        }
     }
 
     /// Runs every step, then observes the final state and finishes output.
@@ -374,10 +407,7 @@ impl Simulation {
             self.write_checkpoint(self.wall_time_s)?;
         }
         self.world.resource_mut::<SimClock>().final_observation = true;
-        self.step.run(&mut self.world);
-        if let Some(message) = self.world.resource::<RunFailure>().0.clone() {
-            return Err(SimError::Run(message));
-        }
+        self.run_rest_of_step()?;
         self.finish.run(&mut self.world);
         if let Some(message) = self.world.resource::<RunFailure>().0.clone() {
             return Err(SimError::Run(message));
@@ -536,6 +566,7 @@ fn spawn_world(world: &mut World, scenario: &Scenario, robots: &[RobotSpawn]) {
     world.insert_resource(scenario.robot_model());
     world.insert_resource(scenario.clone());
     world.init_resource::<RunFailure>();
+    world.init_resource::<StepPart>();
     world.init_resource::<RunStop>();
     world.init_resource::<SummaryExtras>();
     // What every robot and payload carries; `Robot` and `Payload` themselves are fixed

@@ -10,6 +10,30 @@ use swarmsim_api::{ActuateSystems, SenseSystems, StepSystems, not_final_observat
 #[derive(ScheduleLabel, Debug, Clone, PartialEq, Eq, Hash)]
 pub struct StepSchedule;
 
+/// Which part of a step the step schedule runs. A caller between two steps (a Python
+/// controller, a learning environment) senses the next step ahead of it, so that its
+/// observation is the percept that step's controllers read, noise and delay included;
+/// the step then runs without its `Sense` stage. Every system runs once per step, in the
+/// same order, with the same clock, so the output is the same bytes as a whole step's.
+#[derive(Resource, Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub(super) enum StepPart {
+    /// Every stage.
+    #[default]
+    Whole,
+    /// `Sense` alone.
+    Sense,
+    /// Every stage after `Sense`.
+    AfterSense,
+}
+
+fn runs_sense(part: Res<StepPart>) -> bool {
+    *part != StepPart::AfterSense
+}
+
+fn runs_after_sense(part: Res<StepPart>) -> bool {
+    *part != StepPart::Sense
+}
+
 /// The schedule run once after the last step.
 #[derive(ScheduleLabel, Debug, Clone, PartialEq, Eq, Hash)]
 pub struct FinishSchedule;
@@ -31,6 +55,10 @@ pub(super) fn step_schedules() -> (Schedule, Schedule) {
         step.configure_sets(set.in_set(StepSystems::Actuate));
     }
     chain(&mut step, &ActuateSystems::IN_ORDER);
+    step.configure_sets(StepSystems::Sense.run_if(runs_sense));
+    for set in &StepSystems::IN_ORDER[1..] {
+        step.configure_sets(set.run_if(runs_after_sense));
+    }
     // Events also run in the final observation: it sees the contacts the last step made.
     step.configure_sets(
         (StepSystems::Physics, StepSystems::Writeback).run_if(not_final_observation),

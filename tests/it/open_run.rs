@@ -109,3 +109,60 @@ fn a_run_given_up_is_kept_incomplete_without_a_summary() {
     let rows = String::from_utf8(read(incomplete.join("trajectory.csv"))).expect("text");
     assert!(rows.starts_with("t,robot,"), "{rows}");
 }
+
+/// The swap with every stateful kind of percept noise: a velocity bias that walks after
+/// each measurement, a delay line, and per-step range and velocity errors.
+fn noisy(dir: &Path) -> Scenario {
+    let text = GOAL_SWAP.replacen(
+        "[controller]",
+        "[robot.noise]\nvelocity_sigma = 0.01\nvelocity_bias_walk = 0.02\nrange_sigma = 0.005\nlatency_steps = 3\n\n[controller]",
+        1,
+    );
+    let file = dir.join("noisy.toml");
+    std::fs::write(&file, text).expect("write");
+    load_scenario(&file, ScenarioOverrides::default()).expect("a valid scenario")
+}
+
+#[test]
+fn sensing_ahead_between_steps_leaves_the_records_unchanged() {
+    // A caller that observes between steps senses the next step ahead of it; the step
+    // then skips its Sense stage, so the bias walk and the delay line advance once per
+    // step as in a whole run, and the percept observed is the one the controller reads.
+    let dir = tempfile::tempdir().expect("temporary folder");
+    let scenario = noisy(dir.path());
+    let whole = dir.path().join("whole");
+    run_scenario(&scenario, &default_plugins(), options(), target(&whole)).expect("ends");
+    let driven = dir.path().join("driven");
+    let (run, mut sim) = open(&scenario, &driven);
+    while !sim.ended() {
+        sim.sense_ahead().expect("sensed");
+        let observed = percepts(&mut sim);
+        sim.sense_ahead()
+            .expect("a second call senses nothing more");
+        assert_eq!(percepts(&mut sim), observed);
+        sim.advance(|| 0.0).expect("a step");
+    }
+    sim.sense_ahead().expect("the final state sensed");
+    let stepped = sim.finish_run(RunStatus::Completed);
+    run.end(&mut sim, stepped, None).expect("it ends");
+    for file in ["trajectory.csv", "events.csv"] {
+        assert_eq!(read(driven.join(file)), read(whole.join(file)), "{file}");
+    }
+    assert_eq!(
+        summary_without_timing(&driven),
+        summary_without_timing(&whole)
+    );
+}
+
+/// Every robot's measured velocity and contact gaps, in entity order.
+fn percepts(sim: &mut Simulation) -> Vec<(f64, f64, Vec<f64>)> {
+    let world = sim.world_mut();
+    world
+        .query::<&swarmsim_api::Percept>()
+        .iter(world)
+        .map(|p| {
+            let gaps = p.contacts.iter().map(|c| c.gap).collect();
+            (p.velocity.x, p.velocity.y, gaps)
+        })
+        .collect()
+}
