@@ -33,8 +33,8 @@ impl EngineAlone {
     /// One body per robot, at its initial position and velocity, built as the simulator
     /// builds it for `params`.
     pub fn new(params: &PhysicsParams, robots: &[RobotBody]) -> Self {
-        let mut bodies = RigidBodySet::new();
-        let mut colliders = ColliderSet::new();
+        let mut bodies = RigidBodySet::with_capacity(robots.len());
+        let mut colliders = ColliderSet::with_capacity(robots.len());
         let filter = robot_filter(params.robot_contacts);
         let handles = robots
             .iter()

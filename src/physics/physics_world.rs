@@ -110,8 +110,10 @@ impl PhysicsWorld {
             m
         };
         let mut world = Self {
-            bodies: RigidBodySet::new(),
-            colliders: ColliderSet::new(),
+            // Sized once: the arenas grow by doubling and fill every slot they reserve, so
+            // a million robots would otherwise hold up to twice the memory they need.
+            bodies: RigidBodySet::with_capacity(robots.len()),
+            colliders: ColliderSet::with_capacity(obstacles.len() + robots.len()),
             islands: IslandManager::new(),
             broad_phase: BroadPhaseBvh::new(),
             narrow_phase: NarrowPhase::new(),
