@@ -118,7 +118,10 @@ impl EngineMembership {
             return false;
         }
         let robot_bound = Self::robot_reach(self.prediction);
-        if beyond(self.coverage.robots, robot_bound) {
+        // Gaps up to the coverage count in `nearest_robot`, so a coverage that reaches the
+        // bound (robots that do not avoid each other are measured exactly to the contact
+        // reach) answers without a second grid query.
+        if self.coverage.robots >= robot_bound {
             return !beyond(state.nearest_robot, robot_bound);
         }
         let mut near = false;

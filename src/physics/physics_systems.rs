@@ -72,7 +72,7 @@ pub fn step_physics(
     grid: Res<NeighborGrid>,
     mut events: ResMut<StepEvents>,
 ) {
-    events.0 = physics.step(&grid);
+    physics.step(&grid, &mut events.0);
 }
 
 /// Copies positions and velocities back into the ECS; a non-finite state, or a position

@@ -187,9 +187,11 @@ impl PhysicsWorld {
         EngineMembership::robot_reach(Self::contact_prediction())
     }
 
-    /// Advances one step and returns the collision events it raised. `grid` holds the
-    /// robots at the start of the step (for robots that are not sensed).
-    pub fn step(&mut self, grid: &NeighborGrid) -> Vec<CollisionEvent> {
+    /// Advances one step and puts the collision events it raised in `events` (replacing
+    /// what it held; its buffer is reused, so a step allocates nothing for them). `grid`
+    /// holds the robots at the start of the step (for robots that are not sensed).
+    pub fn step(&mut self, grid: &NeighborGrid, events: &mut Vec<CollisionEvent>) {
+        events.clear();
         self.released.clear();
         if !self.every_robot_in_engine {
             self.update_membership(grid);
@@ -206,7 +208,7 @@ impl PhysicsWorld {
         }
         if self.engine_robots.is_empty() && self.payload_bodies.is_empty() {
             // Nothing can move in the engine: fixed obstacles alone raise no events.
-            return Vec::new();
+            return;
         }
         self.pipeline.step(
             DVec2::ZERO,
@@ -229,7 +231,8 @@ impl PhysicsWorld {
             state.position = body.translation();
             state.velocity = body.linvel();
         }
-        std::mem::take(&mut *self.events.0.lock().expect("event lock"))
+        // The collector keeps the last step's (cleared) buffer for the next step.
+        std::mem::swap(&mut *self.events.0.lock().expect("event lock"), events);
     }
 
     /// Brings the contact manifolds up to the current poses without moving anything, and

@@ -80,7 +80,7 @@ impl GapMonitor {
             };
             // Ongoing touches end only beyond the release distance.
             self.overlapping.retain(|&s| gap_of(s) <= release);
-            let new_touches: Vec<ContactSource> = percept
+            let new_touches = percept
                 .contacts
                 .iter()
                 .filter(|c| c.gap <= touch)
@@ -90,8 +90,8 @@ impl GapMonitor {
                         .iter()
                         .filter(|&&(_, gap)| gap <= touch)
                         .map(|&(other, _)| ContactSource::Robot(other)),
-                )
-                .collect();
+                );
+            // Walked, not collected: a crowd has thousands of touching robots every step.
             for source in new_touches {
                 if !self.overlapping.contains(&source) {
                     match source {

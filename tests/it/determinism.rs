@@ -82,9 +82,22 @@ fn robots_outside_the_engine_move_exactly_as_engine_bodies_would() {
     // `engine_bodies = "all-robots"` keeps every robot a rapier body at every step; the
     // default steps in the engine only the robots a contact could reach. The files must
     // be byte-identical.
+    check_against_all_robots("swarm/swarm_600_mixed_field.toml", "80");
+}
+
+#[test]
+fn crowd_robots_outside_the_engine_move_exactly_as_engine_bodies_would() {
+    // Robots that do not avoid each other: the membership rule reads the nearest robot
+    // the gap monitor measured to the contact reach, and a few robots leave the engine
+    // as the crowd spreads.
+    check_against_all_robots("swarm/crowd_400.toml", "20");
+}
+
+/// Runs `scenario` (under `scenarios/`) as it is and with `engine_bodies = "all-robots"`
+/// for `duration` s on two threads, and asserts byte-identical output.
+fn check_against_all_robots(scenario: &str, duration: &str) {
     let dir = tempfile::tempdir().unwrap();
-    let source =
-        std::fs::read_to_string(common::scenario_path("swarm/swarm_600_mixed_field.toml")).unwrap();
+    let source = std::fs::read_to_string(common::scenario_path(scenario)).unwrap();
     let all = source.replacen(
         "[simulation]\n",
         "[simulation]\nengine_bodies = \"all-robots\"\n",
@@ -95,13 +108,9 @@ fn robots_outside_the_engine_move_exactly_as_engine_bodies_would() {
     std::fs::write(&all_path, all).unwrap();
     let default_out = dir.path().join("near-contacts");
     let all_out = dir.path().join("all-robots");
-    run_to(
-        "scenarios/swarm/swarm_600_mixed_field.toml",
-        &default_out,
-        "2",
-        "80",
-    );
-    run_to(all_path.to_str().unwrap(), &all_out, "2", "80");
+    let path = format!("scenarios/{scenario}");
+    run_to(&path, &default_out, "2", duration);
+    run_to(all_path.to_str().unwrap(), &all_out, "2", duration);
     assert_same_files(&default_out, &all_out);
 }
 
