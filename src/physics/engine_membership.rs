@@ -22,11 +22,20 @@ pub struct RobotState {
     pub in_engine: bool,
     /// Robots that may turn (welded to a payload) always stay in the engine.
     pub rotation_locked: bool,
-    /// The robot's own radius (m).
+    /// The robot's body: its index among the distinct [`BodyParams`] of the world. Kept
+    /// out of this state, which every pass over the robots streams through.
+    pub body: u32,
+}
+
+/// A robot body as the physics stage needs it: one per distinct radius and mass, shared
+/// by every robot of that body.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BodyParams {
+    /// Radius (m).
     pub radius: f64,
-    /// The robot's own mass (kg).
+    /// Mass (kg).
     pub mass: f64,
-    /// The engine's inverse mass of the robot's body, per axis (1/kg).
+    /// The engine's inverse mass of the body, per axis (1/kg).
     pub inverse_mass: DVec2,
 }
 
@@ -85,9 +94,9 @@ impl EngineMembership {
     /// a body without contacts. Each of the `substeps` substeps of `h = dt / substeps` adds
     /// the same increment, force times inverse mass times `h`, to the velocity, then velocity
     /// times `h` to the position.
-    pub fn free_step(&self, state: &RobotState) -> (DVec2, DVec2) {
+    pub fn free_step(&self, state: &RobotState, body: &BodyParams) -> (DVec2, DVec2) {
         let h = self.dt / self.substeps as f64;
-        let increment = state.force * state.inverse_mass * h;
+        let increment = state.force * body.inverse_mass * h;
         let (mut velocity, mut position) = (state.velocity, state.position);
         for _ in 0..self.substeps {
             velocity += increment;
@@ -96,13 +105,19 @@ impl EngineMembership {
         (velocity, position)
     }
 
-    /// Whether the engine must step robot `id` this step.
-    pub fn needs_engine(&self, id: u32, state: &RobotState, grid: &NeighborGrid) -> bool {
+    /// Whether the engine must step robot `id` (of body `body`) this step.
+    pub fn needs_engine(
+        &self,
+        id: u32,
+        state: &RobotState,
+        body: &BodyParams,
+        grid: &NeighborGrid,
+    ) -> bool {
         if !state.rotation_locked {
             return true;
         }
         // The velocity changes linearly over the substeps, so the larger end bounds it.
-        let (velocity, _) = self.free_step(state);
+        let (velocity, _) = self.free_step(state, body);
         let motion = velocity.length().max(state.velocity.length()) * self.dt;
         let obstacle_bound =
             self.prediction + self.collider_deviation + motion + Self::SAFETY_MARGIN;
@@ -128,7 +143,7 @@ impl EngineMembership {
         grid.for_each_within(
             state.position,
             // Its own rim to the largest other robot's (`2r` when all are alike).
-            state.radius + self.robot_radius + robot_bound,
+            body.radius + self.robot_radius + robot_bound,
             |other| {
                 near |= other != id;
             },

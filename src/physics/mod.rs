@@ -18,7 +18,7 @@ pub use collider_owner::ColliderOwner;
 pub use collision_detector::CollisionDetector;
 pub use contact_events::ContactSample;
 pub use engine_alone::EngineAlone;
-pub use engine_membership::{EngineMembership, ProximityCoverage, RobotState};
+pub use engine_membership::{BodyParams, EngineMembership, ProximityCoverage, RobotState};
 pub use physics_plugin::{PhysicsPlugin, physics_params};
 pub use physics_systems::{
     StepEvents, apply_forces, apply_payload_forces, detect_collisions, refresh_final_contacts,

@@ -53,11 +53,12 @@ impl PhysicsWorld {
         let mut wanted = Vec::new();
         for &id in &self.engine_robots {
             let state = &self.robots[id as usize];
-            let (velocity, _) = self.membership.free_step(state);
+            let body = &self.body_params[state.body as usize];
+            let (velocity, _) = self.membership.free_step(state, body);
             let motion = velocity.length().max(state.velocity.length()) * self.membership.dt;
             // The obstacles' boxes hold their true shapes; polygons stand up to the
             // deviation outside.
-            let reach = state.radius
+            let reach = body.radius
                 + self.membership.prediction
                 + self.max_collider_deviation
                 + motion

@@ -8,7 +8,7 @@ use swarmsim_api::NeighborGrid;
 
 use super::collider_owner::robot_filter;
 use super::contact_events::EventCollector;
-use super::engine_membership::{EngineMembership, ProximityCoverage, RobotState};
+use super::engine_membership::{BodyParams, EngineMembership, ProximityCoverage, RobotState};
 use super::engine_settings::integration_parameters;
 use super::robot_bodies::robot_inverse_mass;
 use crate::geometry::ObstacleIndex;
@@ -74,6 +74,8 @@ pub struct PhysicsWorld {
     pub(super) integration: IntegrationParameters,
     pub(super) events: EventCollector,
     pub(super) robots: Vec<RobotState>,
+    /// The distinct robot bodies, indexed by [`RobotState::body`].
+    pub(super) body_params: Vec<BodyParams>,
     pub(super) robot_bodies: Vec<RigidBodyHandle>,
     /// Robots whose engine body is enabled, in id order.
     pub(super) engine_robots: Vec<u32>,
@@ -100,15 +102,35 @@ impl PhysicsWorld {
     ) -> Self {
         let integration = integration_parameters(params.dt, params.substeps);
         // One probe body per distinct body, not per robot.
-        let mut inverse_masses: Vec<((f64, f64), DVec2)> = Vec::new();
-        let mut inverse_mass = |radius: f64, mass: f64| {
-            if let Some((_, m)) = inverse_masses.iter().find(|(k, _)| *k == (radius, mass)) {
-                return *m;
+        let mut body_params: Vec<BodyParams> = Vec::new();
+        let mut body_of = |radius: f64, mass: f64| {
+            if let Some(i) = body_params
+                .iter()
+                .position(|b| (b.radius, b.mass) == (radius, mass))
+            {
+                return i as u32;
             }
-            let m = robot_inverse_mass(radius, mass);
-            inverse_masses.push(((radius, mass), m));
-            m
+            body_params.push(BodyParams {
+                radius,
+                mass,
+                inverse_mass: robot_inverse_mass(radius, mass),
+            });
+            (body_params.len() - 1) as u32
         };
+        let robot_states = robots
+            .iter()
+            .map(|r| RobotState {
+                position: r.position,
+                velocity: r.velocity,
+                force: DVec2::ZERO,
+                nearest_obstacle: f64::NEG_INFINITY,
+                nearest_robot: f64::NEG_INFINITY,
+                idle_steps: 0,
+                in_engine: false,
+                rotation_locked: r.rotation_locked,
+                body: body_of(r.radius, r.mass),
+            })
+            .collect();
         let mut world = Self {
             // Sized once: the arenas grow by doubling and fill every slot they reserve, so
             // a million robots would otherwise hold up to twice the memory they need.
@@ -124,22 +146,8 @@ impl PhysicsWorld {
             pipeline: PhysicsPipeline::new(),
             integration,
             events: EventCollector::default(),
-            robots: robots
-                .iter()
-                .map(|r| RobotState {
-                    position: r.position,
-                    velocity: r.velocity,
-                    force: DVec2::ZERO,
-                    nearest_obstacle: f64::NEG_INFINITY,
-                    nearest_robot: f64::NEG_INFINITY,
-                    idle_steps: 0,
-                    in_engine: false,
-                    rotation_locked: r.rotation_locked,
-                    radius: r.radius,
-                    mass: r.mass,
-                    inverse_mass: inverse_mass(r.radius, r.mass),
-                })
-                .collect(),
+            robots: robot_states,
+            body_params,
             robot_bodies: Vec::with_capacity(robots.len()),
             engine_robots: Vec::new(),
             released: Vec::new(),

@@ -45,7 +45,12 @@ impl PhysicsWorld {
             id,
         ));
         self.colliders.insert_with_parent(
-            robot_collider(state.radius, state.mass, self.robot_filter, id),
+            robot_collider(
+                self.body_params[state.body as usize].radius,
+                self.body_params[state.body as usize].mass,
+                self.robot_filter,
+                id,
+            ),
             body,
             &mut self.bodies,
         );
@@ -81,14 +86,16 @@ impl PhysicsWorld {
     /// robots into and out of the engine.
     pub(super) fn update_membership(&mut self, grid: &NeighborGrid) {
         let membership = self.membership;
+        let bodies = &self.body_params;
         let changes = map_chunks(&mut self.robots, |first, chunk| {
             let mut changes = MembershipChanges::default();
             for (offset, state) in chunk.iter_mut().enumerate() {
                 let id = (first + offset) as u32;
-                let needed = membership.needs_engine(id, state, grid);
+                let body = &bodies[state.body as usize];
+                let needed = membership.needs_engine(id, state, body, grid);
                 match (state.in_engine, needed) {
                     (false, false) => {
-                        (state.velocity, state.position) = membership.free_step(state);
+                        (state.velocity, state.position) = membership.free_step(state, body);
                     }
                     (false, true) => changes.enter.push(id),
                     (true, true) => state.idle_steps = 0,
@@ -110,7 +117,8 @@ impl PhysicsWorld {
         for &id in &left {
             self.disengage(id);
             let state = &mut self.robots[id as usize];
-            (state.velocity, state.position) = membership.free_step(state);
+            (state.velocity, state.position) =
+                membership.free_step(state, &self.body_params[state.body as usize]);
         }
         for &id in &entered {
             self.engage(id);
