@@ -133,6 +133,15 @@ pub fn resolve_navigation(
         }
         first_goal_key.get_or_insert_with(|| format!("spawn[{g}].goal"));
     }
+    // A plan with no goal or no own velocity keeps no per-robot list of `None`s: at a
+    // million robots the two lists took 56 MB, twice over (the scenario and its copy in
+    // the world).
+    if !plan.tasks.iter().any(Option::is_some) {
+        plan.tasks = Vec::new();
+    }
+    if !plan.v_des.iter().any(Option::is_some) {
+        plan.v_des = Vec::new();
+    }
     plan.params = match (&file.goals, first_goal_key) {
         (Some(section), _) => Some(goal_params(section, world.radius)?),
         (None, Some(key)) => {

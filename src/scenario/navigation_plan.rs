@@ -58,9 +58,10 @@ impl RobotTask {
 /// robots a plugin adds have neither).
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct NavigationPlan {
-    /// Each robot's goals, if it has any.
+    /// Each robot's goals, if it has any; empty when no robot has a goal.
     pub tasks: Vec<Option<RobotTask>>,
-    /// Each robot's constant desired velocity, if it replaces `[controller] v_des`.
+    /// Each robot's constant desired velocity, if it replaces `[controller] v_des`; empty
+    /// when no robot has its own.
     pub v_des: Vec<Option<DVec2>>,
     /// `[goals]`, present whenever a robot has a goal.
     pub params: Option<GoalParams>,
