@@ -57,7 +57,17 @@ pub fn rebuild_neighbor_grid(
         2.0 * config.max_radius + config.thresholds.release.max(config.contact_reach)
     };
     let reach = own_reach.max(grid.requested_reach());
-    // Robots are listed by id; the query's order follows the ECS tables instead.
+    // Robots are listed by id. The query's order follows the ECS tables: id order unless
+    // plugins added robots or components moved some, and only then do the states go
+    // through a buffer (a million robots' copy is 32 MB and a pass).
+    if robots
+        .iter()
+        .enumerate()
+        .all(|(i, (robot, _))| robot.id as usize == i)
+    {
+        grid.rebuild(reach, robots.iter().map(|(_, k)| (k.position, k.velocity)));
+        return;
+    }
     states.clear();
     states.resize(robots.iter().len(), (DVec2::ZERO, DVec2::ZERO));
     for (robot, k) in &robots {
