@@ -8,7 +8,7 @@ use swarmsim_api::NeighborGrid;
 
 use super::collider_owner::robot_filter;
 use super::contact_events::EventCollector;
-use super::engine_membership::{EngineMembership, ProximityCoverage, RobotState};
+use super::engine_membership::{BodyParams, EngineMembership, ProximityCoverage, RobotState};
 use super::engine_settings::integration_parameters;
 use super::robot_bodies::robot_inverse_mass;
 use crate::geometry::ObstacleIndex;
@@ -74,6 +74,8 @@ pub struct PhysicsWorld {
     pub(super) integration: IntegrationParameters,
     pub(super) events: EventCollector,
     pub(super) robots: Vec<RobotState>,
+    /// The distinct robot bodies, indexed by [`RobotState::body`].
+    pub(super) body_params: Vec<BodyParams>,
     pub(super) robot_bodies: Vec<RigidBodyHandle>,
     /// Robots whose engine body is enabled, in id order.
     pub(super) engine_robots: Vec<u32>,
@@ -100,18 +102,40 @@ impl PhysicsWorld {
     ) -> Self {
         let integration = integration_parameters(params.dt, params.substeps);
         // One probe body per distinct body, not per robot.
-        let mut inverse_masses: Vec<((f64, f64), DVec2)> = Vec::new();
-        let mut inverse_mass = |radius: f64, mass: f64| {
-            if let Some((_, m)) = inverse_masses.iter().find(|(k, _)| *k == (radius, mass)) {
-                return *m;
+        let mut body_params: Vec<BodyParams> = Vec::new();
+        let mut body_of = |radius: f64, mass: f64| {
+            if let Some(i) = body_params
+                .iter()
+                .position(|b| (b.radius, b.mass) == (radius, mass))
+            {
+                return i as u32;
             }
-            let m = robot_inverse_mass(radius, mass);
-            inverse_masses.push(((radius, mass), m));
-            m
+            body_params.push(BodyParams {
+                radius,
+                mass,
+                inverse_mass: robot_inverse_mass(radius, mass),
+            });
+            (body_params.len() - 1) as u32
         };
+        let robot_states = robots
+            .iter()
+            .map(|r| RobotState {
+                position: r.position,
+                velocity: r.velocity,
+                force: DVec2::ZERO,
+                nearest_obstacle: f64::NEG_INFINITY,
+                nearest_robot: f64::NEG_INFINITY,
+                idle_steps: 0,
+                in_engine: false,
+                rotation_locked: r.rotation_locked,
+                body: body_of(r.radius, r.mass),
+            })
+            .collect();
         let mut world = Self {
-            bodies: RigidBodySet::new(),
-            colliders: ColliderSet::new(),
+            // Sized once: the arenas grow by doubling and fill every slot they reserve, so
+            // a million robots would otherwise hold up to twice the memory they need.
+            bodies: RigidBodySet::with_capacity(robots.len()),
+            colliders: ColliderSet::with_capacity(obstacles.len() + robots.len()),
             islands: IslandManager::new(),
             broad_phase: BroadPhaseBvh::new(),
             narrow_phase: NarrowPhase::new(),
@@ -122,22 +146,8 @@ impl PhysicsWorld {
             pipeline: PhysicsPipeline::new(),
             integration,
             events: EventCollector::default(),
-            robots: robots
-                .iter()
-                .map(|r| RobotState {
-                    position: r.position,
-                    velocity: r.velocity,
-                    force: DVec2::ZERO,
-                    nearest_obstacle: f64::NEG_INFINITY,
-                    nearest_robot: f64::NEG_INFINITY,
-                    idle_steps: 0,
-                    in_engine: false,
-                    rotation_locked: r.rotation_locked,
-                    radius: r.radius,
-                    mass: r.mass,
-                    inverse_mass: inverse_mass(r.radius, r.mass),
-                })
-                .collect(),
+            robots: robot_states,
+            body_params,
             robot_bodies: Vec::with_capacity(robots.len()),
             engine_robots: Vec::new(),
             released: Vec::new(),
@@ -185,9 +195,11 @@ impl PhysicsWorld {
         EngineMembership::robot_reach(Self::contact_prediction())
     }
 
-    /// Advances one step and returns the collision events it raised. `grid` holds the
-    /// robots at the start of the step (for robots that are not sensed).
-    pub fn step(&mut self, grid: &NeighborGrid) -> Vec<CollisionEvent> {
+    /// Advances one step and puts the collision events it raised in `events` (replacing
+    /// what it held; its buffer is reused, so a step allocates nothing for them). `grid`
+    /// holds the robots at the start of the step (for robots that are not sensed).
+    pub fn step(&mut self, grid: &NeighborGrid, events: &mut Vec<CollisionEvent>) {
+        events.clear();
         self.released.clear();
         if !self.every_robot_in_engine {
             self.update_membership(grid);
@@ -204,7 +216,7 @@ impl PhysicsWorld {
         }
         if self.engine_robots.is_empty() && self.payload_bodies.is_empty() {
             // Nothing can move in the engine: fixed obstacles alone raise no events.
-            return Vec::new();
+            return;
         }
         self.pipeline.step(
             DVec2::ZERO,
@@ -227,7 +239,8 @@ impl PhysicsWorld {
             state.position = body.translation();
             state.velocity = body.linvel();
         }
-        std::mem::take(&mut *self.events.0.lock().expect("event lock"))
+        // The collector keeps the last step's (cleared) buffer for the next step.
+        std::mem::swap(&mut *self.events.0.lock().expect("event lock"), events);
     }
 
     /// Brings the contact manifolds up to the current poses without moving anything, and
