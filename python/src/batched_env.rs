@@ -82,7 +82,9 @@ impl PyBatchedEnv {
     /// ``action`` is ``"desired_velocity"`` (m/s, tracked by the paper's law with its
     /// obstacle term), ``"force"`` (N, in place of the law; the scenario gets
     /// ``[plugins.external]``) or ``"wheel_speeds"`` (left and right, m/s, for scenarios
-    /// of differential-drive robots only; default bound their ``max_wheel_speed``). ``k_robots`` neighbour slots within ``robot_range`` (m;
+    /// of differential-drive robots only; default bound their ``max_wheel_speed``).
+    /// ``k_obstacles`` obstacle slots (the closest sensed obstacles); ``k_robots``
+    /// neighbour slots within ``robot_range`` (m;
     /// default ``2 radius + sensing_range``); ``frame`` ``"world"`` or ``"robot"`` (vectors
     /// and actions in axes along a differential-drive robot's heading; a holonomic robot's
     /// are the world's); ``frame_skip`` simulation steps per
@@ -92,7 +94,7 @@ impl PyBatchedEnv {
     /// ``DEFAULT_REWARD_WEIGHTS``; ``overrides`` as for ``Simulation``; ``threads`` sizes
     /// the worker pool (once per process).
     #[new]
-    #[pyo3(signature = (scenario, num_envs, *, action="desired_velocity", k_robots=4,
+    #[pyo3(signature = (scenario, num_envs, *, action="desired_velocity", k_obstacles=1, k_robots=4,
         robot_range=None, frame="world", frame_skip=10, max_steps=None, action_bound=None,
         reward_weights=None, overrides=None, threads=None))]
     #[expect(clippy::too_many_arguments, reason = "Python keyword arguments")]
@@ -101,6 +103,7 @@ impl PyBatchedEnv {
         scenario: &Bound<'_, PyAny>,
         num_envs: i64,
         action: &str,
+        k_obstacles: i64,
         k_robots: i64,
         robot_range: Option<f64>,
         frame: &str,
@@ -115,6 +118,7 @@ impl PyBatchedEnv {
             let num_envs = at_least("num_envs", num_envs, 1)?;
             let action = ActionKind::parse(action)?;
             let frame = Frame::parse(frame)?;
+            let k_obstacles = at_least("k_obstacles", k_obstacles, 0)?;
             let k_robots = at_least("k_robots", k_robots, 0)?;
             let frame_skip = at_least("frame_skip", frame_skip, 1)? as u64;
             let weights = RewardWeights::from_dict(reward_weights)?;
@@ -176,6 +180,7 @@ impl PyBatchedEnv {
                         action,
                         action_bound,
                         layout: ObservationLayout {
+                            k_obstacles,
                             k_robots,
                             robot_range,
                             frame,
@@ -348,10 +353,16 @@ impl PyBatchedEnv {
         Ok(self.lock()?.config.agents)
     }
 
-    /// Numbers per agent observation: ``7 + 5 k_robots``.
+    /// Numbers per agent observation: ``4 + 3 k_obstacles + 5 k_robots``.
     #[getter]
     fn observation_dim(&self) -> PyResult<usize> {
         Ok(self.lock()?.config.layout.dim())
+    }
+
+    /// Obstacle slots per observation.
+    #[getter]
+    fn k_obstacles(&self) -> PyResult<usize> {
+        Ok(self.lock()?.config.layout.k_obstacles)
     }
 
     /// Neighbour slots per observation.

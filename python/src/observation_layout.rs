@@ -1,11 +1,13 @@
 //! Each agent's observation in a learning environment: a fixed-size float64 vector in
 //! the world frame or the robot's.
 //!
-//! In order: own velocity (2); the vector to the goal (2; zero without one); the
-//! collision vector to the closest sensed obstacle and a mask (3; zeros and mask 0 when
-//! nothing is sensed); for the `k_robots` nearest other robots within `robot_range`, their
-//! position and velocity relative to the agent and a mask (5 each; zeros and mask 0 where
-//! fewer are in range). Neighbours are ordered by distance, ties by robot id.
+//! In order: own velocity (2); the vector to the goal (2; zero without one); for the
+//! `k_obstacles` closest sensed obstacles, the collision vector and a mask (3 each; zeros
+//! and mask 0 where fewer are sensed), ordered by gap, ties by obstacle index; for the
+//! `k_robots` nearest other robots within `robot_range`, their position and velocity
+//! relative to the agent and a mask (5 each; zeros and mask 0 where fewer are in range),
+//! ordered by distance, ties by robot id. With one obstacle slot (the default) this is
+//! `NavigationEnv`'s observation.
 //!
 //! In the robot frame every one of those vectors is rotated into axes whose x axis is
 //! the robot's heading: a differential-drive robot's `DriveState` heading. A holonomic
@@ -14,12 +16,16 @@
 
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
-use swarmsim_api::{DVec2, Percept};
+use std::ops::Range;
+
+use swarmsim_api::{ContactSource, DVec2, Percept, SensedContact};
 
 use crate::env_world::EnvWorld;
 
-/// Numbers before the neighbour slots: velocity, goal vector, obstacle vector and mask.
-pub const OWN_NUMBERS: usize = 7;
+/// Numbers before the obstacle slots: velocity and goal vector.
+pub const OWN_NUMBERS: usize = 4;
+/// Numbers per obstacle slot: collision vector, mask.
+pub const OBSTACLE_NUMBERS: usize = 3;
 /// Numbers per neighbour slot: relative position, relative velocity, mask.
 pub const NEIGHBOUR_NUMBERS: usize = 5;
 
@@ -58,6 +64,8 @@ impl Frame {
 /// The observation's shape: how many neighbour slots and how far neighbours are seen.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ObservationLayout {
+    /// Obstacle slots.
+    pub k_obstacles: usize,
     /// Neighbour slots.
     pub k_robots: usize,
     /// Neighbours farther than this (m, centre to centre) are not observed.
@@ -69,7 +77,12 @@ pub struct ObservationLayout {
 impl ObservationLayout {
     /// Numbers per agent.
     pub fn dim(&self) -> usize {
-        OWN_NUMBERS + NEIGHBOUR_NUMBERS * self.k_robots
+        self.first_neighbour() + NEIGHBOUR_NUMBERS * self.k_robots
+    }
+
+    /// Where the neighbour slots start.
+    fn first_neighbour(&self) -> usize {
+        OWN_NUMBERS + OBSTACLE_NUMBERS * self.k_obstacles
     }
 
     /// Writes every agent's observation, agent after agent, into `out` (`n * dim()`
@@ -85,6 +98,8 @@ impl ObservationLayout {
             Frame::Robot => Some(world.headings()),
         };
         let mut near: Vec<(f64, usize)> = Vec::with_capacity(self.k_robots + 1);
+        let mut closest: Vec<&SensedContact> = Vec::new();
+        let first_neighbour = self.first_neighbour();
         let cells = (self.k_robots > 0).then(|| Cells::new(&x, self.robot_range));
         for (i, row) in out.chunks_exact_mut(dim).enumerate() {
             row.fill(0.0);
@@ -99,10 +114,20 @@ impl ObservationLayout {
                 .world()
                 .get::<Percept>(world.entities()[i])
                 .expect("robots have a Percept");
-            if let Some(contact) = percept.closest_obstacle() {
-                row[4] = finite_or_zero(contact.collision_vector.x);
-                row[5] = finite_or_zero(contact.collision_vector.y);
-                row[6] = 1.0;
+            closest.clear();
+            closest.extend(
+                percept
+                    .contacts
+                    .iter()
+                    .filter(|c| matches!(c.source, ContactSource::Obstacle(_))),
+            );
+            closest.sort_unstable_by(|a, b| a.gap.total_cmp(&b.gap).then(a.source.cmp(&b.source)));
+            closest.truncate(self.k_obstacles);
+            for (slot, contact) in closest.iter().enumerate() {
+                let at = OWN_NUMBERS + OBSTACLE_NUMBERS * slot;
+                row[at] = finite_or_zero(contact.collision_vector.x);
+                row[at + 1] = finite_or_zero(contact.collision_vector.y);
+                row[at + 2] = 1.0;
             }
             near.clear();
             match &cells {
@@ -113,13 +138,14 @@ impl ObservationLayout {
                 Some(None) => (0..x.len()).for_each(|j| self.consider(&x, i, j, &mut near)),
             }
             for (slot, &(_, j)) in near.iter().enumerate() {
-                let at = OWN_NUMBERS + NEIGHBOUR_NUMBERS * slot;
+                let at = first_neighbour + NEIGHBOUR_NUMBERS * slot;
                 let rel = x[j] - x[i];
                 let dv = v[j] - v[i];
                 row[at..at + NEIGHBOUR_NUMBERS].copy_from_slice(&[rel.x, rel.y, dv.x, dv.y, 1.0]);
             }
             if let Some(Some(heading)) = headings.as_ref().map(|h| h[i]) {
-                into_frame(row, heading, near.len());
+                let obstacles = OWN_NUMBERS..first_neighbour;
+                into_frame(row, heading, obstacles, near.len());
             }
         }
     }
@@ -224,20 +250,24 @@ impl Cells {
     }
 }
 
-/// Rotates the vectors of one observation row (own, then `filled` neighbour slots) by
-/// `-heading`, into the axes of a robot heading that way.
-fn into_frame(row: &mut [f64], heading: f64, filled: usize) {
+/// Rotates the vectors of one observation row (own velocity and goal, the obstacle slots
+/// in `obstacles`, then `filled` neighbour slots after them) by `-heading`, into the axes
+/// of a robot heading that way.
+fn into_frame(row: &mut [f64], heading: f64, obstacles: Range<usize>, filled: usize) {
     let (sin, cos) = heading.sin_cos();
     let mut rotate = |at: usize| {
         let (x, y) = (row[at], row[at + 1]);
         row[at] = cos * x + sin * y;
         row[at + 1] = cos * y - sin * x;
     };
-    for at in [0, 2, 4] {
+    rotate(0);
+    rotate(2);
+    let first_neighbour = obstacles.end;
+    for at in obstacles.step_by(OBSTACLE_NUMBERS) {
         rotate(at);
     }
     for slot in 0..filled {
-        let at = OWN_NUMBERS + NEIGHBOUR_NUMBERS * slot;
+        let at = first_neighbour + NEIGHBOUR_NUMBERS * slot;
         rotate(at);
         rotate(at + 2);
     }

@@ -275,6 +275,7 @@ class BatchedEnv:
         num_envs: int,
         *,
         action: str = "desired_velocity",
+        k_obstacles: int = 1,
         k_robots: int = 4,
         robot_range: Optional[float] = None,
         frame: str = "world",
@@ -315,7 +316,9 @@ class BatchedEnv:
     def n_agents(self) -> int: ...
     @property
     def observation_dim(self) -> int:
-        """``7 + 5 k_robots``."""
+        """``4 + 3 k_obstacles + 5 k_robots``."""
+    @property
+    def k_obstacles(self) -> int: ...
     @property
     def k_robots(self) -> int: ...
     @property

@@ -383,3 +383,57 @@ def test_wheel_speeds_drive_differential_drive_robots():
     assert obs[0, 0, 0] == pytest.approx(0.3, abs=1e-9)
     with pytest.raises(ValueError, match="needs every robot to be a differential drive; robot 2 is a double-integrator"):
         BatchedEnv(DRIVES, 1, action="wheel_speeds")
+
+
+# One robot at rest between three circles at known gaps: 0.2 m (east), 0.3 m (north) and
+# 0.35 m (west), all within its 0.5 m range.
+BETWEEN = """
+name = "between"
+[simulation]
+dt = 0.01
+duration = 1.0
+[robot]
+sensing_range = 0.5
+[controller]
+k = 1.0
+k_r = 0.05
+p = 0.4
+v_des = [0.0, 0.0]
+[[robots]]
+position = [0.0, 0.0]
+[[obstacles]]
+shape = "circle"
+center = [0.5, 0.0]
+radius = 0.2
+[[obstacles]]
+shape = "circle"
+center = [0.0, 0.6]
+radius = 0.2
+[[obstacles]]
+shape = "circle"
+center = [-0.65, 0.0]
+radius = 0.2
+"""
+
+
+def test_obstacle_slots_hold_the_closest_obstacles_in_order_of_gap():
+    one = BatchedEnv(BETWEEN, 1, k_robots=0)
+    three = BatchedEnv(BETWEEN, 1, k_obstacles=3, k_robots=0)
+    five = BatchedEnv(BETWEEN, 1, k_obstacles=5, k_robots=0)
+    assert (one.observation_dim, three.observation_dim, five.observation_dim) == (7, 13, 19)
+    assert three.k_obstacles == 3
+    a, _ = one.reset()
+    b, _ = three.reset()
+    c, _ = five.reset()
+    # d = q - q_P points from each obstacle's closest point to the robot's centre: the
+    # gap plus the 0.1 m radius long.
+    expected = [[-0.3, 0.0, 1.0], [0.0, -0.4, 1.0], [0.45, 0.0, 1.0]]
+    assert np.allclose(b[0, 0, 4:13].reshape(3, 3), expected, atol=1e-12)
+    assert np.array_equal(a[0, 0, 4:7], b[0, 0, 4:7]), "one slot is the closest obstacle"
+    assert np.array_equal(c[0, 0, 4:13], b[0, 0, 4:13])
+    assert np.array_equal(c[0, 0, 13:19], np.zeros(6)), "padding: zeros, mask 0"
+    vector = NavigationVectorEnv(BETWEEN, 1, k_obstacles=5, k_robots=0)
+    obs, _ = vector.reset()
+    assert np.array_equal(obs, c) and vector.observation_space.contains(obs)
+    with pytest.raises(ValueError, match="k_obstacles"):
+        BatchedEnv(BETWEEN, 1, k_obstacles=-1)
