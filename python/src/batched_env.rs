@@ -10,6 +10,7 @@ use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyTuple};
 use swarmsim_api::KinematicsModel;
+use swarmsim_core::sensing::RaySensor;
 
 use crate::action_kind::{ActionKind, EXTERNAL_TABLE};
 use crate::env_episode::{EnvConfig, Episode, StepOutput};
@@ -84,8 +85,9 @@ impl PyBatchedEnv {
     /// ``[plugins.external]``) or ``"wheel_speeds"`` (left and right, m/s, for scenarios
     /// of differential-drive robots only; default bound their ``max_wheel_speed``).
     /// ``k_obstacles`` obstacle slots (the closest sensed obstacles); ``k_robots``
-    /// neighbour slots within ``robot_range`` (m;
-    /// default ``2 radius + sensing_range``); ``frame`` ``"world"`` or ``"robot"`` (vectors
+    /// neighbour slots within ``robot_range`` (m; default ``2 radius + sensing_range``);
+    /// ``rays``: the ray sensor's beam ranges end each observation (``[robot] sensor =
+    /// "rays"`` only); ``frame`` ``"world"`` or ``"robot"`` (vectors
     /// and actions in axes along a differential-drive robot's heading; a holonomic robot's
     /// are the world's); ``frame_skip`` simulation steps per
     /// environment step; truncation after ``max_steps`` (default: the scenario's
@@ -94,7 +96,7 @@ impl PyBatchedEnv {
     /// ``DEFAULT_REWARD_WEIGHTS``; ``overrides`` as for ``Simulation``; ``threads`` sizes
     /// the worker pool (once per process).
     #[new]
-    #[pyo3(signature = (scenario, num_envs, *, action="desired_velocity", k_obstacles=1, k_robots=4,
+    #[pyo3(signature = (scenario, num_envs, *, action="desired_velocity", k_obstacles=1, k_robots=4, rays=false,
         robot_range=None, frame="world", frame_skip=10, max_steps=None, action_bound=None,
         reward_weights=None, overrides=None, threads=None))]
     #[expect(clippy::too_many_arguments, reason = "Python keyword arguments")]
@@ -105,6 +107,7 @@ impl PyBatchedEnv {
         action: &str,
         k_obstacles: i64,
         k_robots: i64,
+        rays: bool,
         robot_range: Option<f64>,
         frame: &str,
         frame_skip: i64,
@@ -173,6 +176,15 @@ impl PyBatchedEnv {
             };
             let robot_range =
                 robot_range.unwrap_or(2.0 * scenario.robot_radius + scenario.sensing_range);
+            let rays = match (rays, probe.world().get_resource::<RaySensor>()) {
+                (false, _) => 0,
+                (true, Some(sensor)) => sensor.beams() as usize,
+                (true, None) => {
+                    return Err(PyValueError::new_err(
+                        "rays=True needs the ray sensor: the scenario's [robot] sensor is \"exact\"; set sensor = \"rays\" and rays = N",
+                    ));
+                }
+            };
             Ok(Self {
                 state: Mutex::new(BatchState {
                     config: EnvConfig {
@@ -182,6 +194,7 @@ impl PyBatchedEnv {
                         layout: ObservationLayout {
                             k_obstacles,
                             k_robots,
+                            rays,
                             robot_range,
                             frame,
                         },
@@ -353,10 +366,17 @@ impl PyBatchedEnv {
         Ok(self.lock()?.config.agents)
     }
 
-    /// Numbers per agent observation: ``4 + 3 k_obstacles + 5 k_robots``.
+    /// Numbers per agent observation: ``4 + 3 k_obstacles + 5 k_robots`` plus one per
+    /// beam with ``rays``.
     #[getter]
     fn observation_dim(&self) -> PyResult<usize> {
         Ok(self.lock()?.config.layout.dim())
+    }
+
+    /// Beam ranges per observation (0 without ``rays``).
+    #[getter]
+    fn rays(&self) -> PyResult<usize> {
+        Ok(self.lock()?.config.layout.rays)
     }
 
     /// Obstacle slots per observation.

@@ -6,8 +6,10 @@
 //! and mask 0 where fewer are sensed), ordered by gap, ties by obstacle index; for the
 //! `k_robots` nearest other robots within `robot_range`, their position and velocity
 //! relative to the agent and a mask (5 each; zeros and mask 0 where fewer are in range),
-//! ordered by distance, ties by robot id. With one obstacle slot (the default) this is
-//! `NavigationEnv`'s observation.
+//! ordered by distance, ties by robot id; then, with `rays`, the range each beam of the
+//! ray sensor measures (one per beam, in the world's axes, the reach where it meets
+//! nothing). With one obstacle slot and no rays (the defaults) this is `NavigationEnv`'s
+//! observation.
 //!
 //! In the robot frame every one of those vectors is rotated into axes whose x axis is
 //! the robot's heading: a differential-drive robot's `DriveState` heading. A holonomic
@@ -18,7 +20,9 @@ use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use std::ops::Range;
 
-use swarmsim_api::{ContactSource, DVec2, Percept, SensedContact};
+use swarmsim_api::{ContactSource, DVec2, Percept, Robot, RobotDisk, SensedContact, SimClock};
+use swarmsim_core::model::RobotNoise;
+use swarmsim_core::sensing::{ObstacleGrid, RaySensor, SensorParams};
 
 use crate::env_world::EnvWorld;
 
@@ -68,6 +72,8 @@ pub struct ObservationLayout {
     pub k_obstacles: usize,
     /// Neighbour slots.
     pub k_robots: usize,
+    /// Beams of the ray sensor whose ranges end the observation (0: none).
+    pub rays: usize,
     /// Neighbours farther than this (m, centre to centre) are not observed.
     pub robot_range: f64,
     /// The axes vectors are written in.
@@ -77,6 +83,11 @@ pub struct ObservationLayout {
 impl ObservationLayout {
     /// Numbers per agent.
     pub fn dim(&self) -> usize {
+        self.first_ray() + self.rays
+    }
+
+    /// Where the beam ranges start.
+    fn first_ray(&self) -> usize {
         self.first_neighbour() + NEIGHBOUR_NUMBERS * self.k_robots
     }
 
@@ -100,6 +111,7 @@ impl ObservationLayout {
         let mut near: Vec<(f64, usize)> = Vec::with_capacity(self.k_robots + 1);
         let mut closest: Vec<&SensedContact> = Vec::new();
         let first_neighbour = self.first_neighbour();
+        let rays = (self.rays > 0).then(|| BeamRanges::of(world));
         let cells = (self.k_robots > 0).then(|| Cells::new(&x, self.robot_range));
         for (i, row) in out.chunks_exact_mut(dim).enumerate() {
             row.fill(0.0);
@@ -143,6 +155,9 @@ impl ObservationLayout {
                 let dv = v[j] - v[i];
                 row[at..at + NEIGHBOUR_NUMBERS].copy_from_slice(&[rel.x, rel.y, dv.x, dv.y, 1.0]);
             }
+            if let Some(rays) = &rays {
+                rays.write(world, i, x[i], &mut row[self.first_ray()..]);
+            }
             if let Some(Some(heading)) = headings.as_ref().map(|h| h[i]) {
                 let obstacles = OWN_NUMBERS..first_neighbour;
                 into_frame(row, heading, obstacles, near.len());
@@ -169,6 +184,40 @@ impl ObservationLayout {
         let at = near.partition_point(|&other| closer(other, (d, j)));
         near.insert(at, (d, j));
         near.truncate(self.k_robots);
+    }
+}
+
+/// What the beam ranges of an observation are measured with.
+struct BeamRanges<'w> {
+    sensor: &'w RaySensor,
+    obstacles: &'w ObstacleGrid,
+    step: u64,
+}
+
+impl<'w> BeamRanges<'w> {
+    fn of(world: &'w EnvWorld) -> Self {
+        let w = world.world();
+        Self {
+            sensor: w.resource::<RaySensor>(),
+            obstacles: w.resource::<ObstacleGrid>(),
+            // The percepts were sensed ahead for the next step; the beams are its beams.
+            step: w.resource::<SimClock>().step,
+        }
+    }
+
+    /// Robot `i`'s beam ranges at `q` into `out` (one per beam).
+    fn write(&self, world: &EnvWorld, i: usize, q: DVec2, out: &mut [f64]) {
+        let w = world.world();
+        let entity = world.entities()[i];
+        let disk = w.get::<RobotDisk>(entity).expect("robots have a RobotDisk");
+        let id = w.get::<Robot>(entity).expect("robots have a Robot").id;
+        let params = SensorParams {
+            radius: disk.radius,
+            sensing_range: disk.sensing_range,
+        };
+        let noise = w.get::<RobotNoise>(entity);
+        self.sensor
+            .beam_ranges(id, q, self.step, params, self.obstacles, noise, out);
     }
 }
 

@@ -277,6 +277,7 @@ class BatchedEnv:
         action: str = "desired_velocity",
         k_obstacles: int = 1,
         k_robots: int = 4,
+        rays: bool = False,
         robot_range: Optional[float] = None,
         frame: str = "world",
         frame_skip: int = 10,
@@ -316,7 +317,10 @@ class BatchedEnv:
     def n_agents(self) -> int: ...
     @property
     def observation_dim(self) -> int:
-        """``4 + 3 k_obstacles + 5 k_robots``."""
+        """``4 + 3 k_obstacles + 5 k_robots``, plus one per beam with ``rays``."""
+    @property
+    def rays(self) -> int:
+        """Beam ranges per observation (0 without ``rays``)."""
     @property
     def k_obstacles(self) -> int: ...
     @property

@@ -437,3 +437,28 @@ def test_obstacle_slots_hold_the_closest_obstacles_in_order_of_gap():
     assert np.array_equal(obs, c) and vector.observation_space.contains(obs)
     with pytest.raises(ValueError, match="k_obstacles"):
         BatchedEnv(BETWEEN, 1, k_obstacles=-1)
+
+
+def test_beam_ranges_end_the_observation_when_asked():
+    rays = BETWEEN.replace("sensing_range = 0.5", 'sensing_range = 0.5\nsensor = "rays"\nrays = 8')
+    env = BatchedEnv(rays, 1, k_robots=0, rays=True)
+    assert env.rays == 8 and env.observation_dim == 7 + 8
+    obs, _ = env.reset()
+    beams = obs[0, 0, 7:]
+    # Beam j at 45 j degrees from +x: the three circles are hit head on (centre to
+    # boundary 0.3, 0.4, 0.45 m); the diagonals and the south beam meet nothing within
+    # the reach r + delta_c = 0.6 m. Each circle subtends under 24 degrees either side.
+    reach = 0.6
+    assert np.allclose(beams, [0.3, reach, 0.4, reach, 0.45, reach, reach, reach], atol=1e-12)
+    # The obstacle slot still holds the closest contact, as the beams measure it.
+    assert np.allclose(obs[0, 0, 4:7], [-0.3, 0.0, 1.0], atol=1e-12)
+    # With range noise the ranges move, reproducibly.
+    noisy = rays.replace("[controller]", "[robot.noise]\nrange_sigma = 0.01\n\n[controller]")
+    a, _ = BatchedEnv(noisy, 1, k_robots=0, rays=True).reset()
+    b, _ = BatchedEnv(noisy, 1, k_robots=0, rays=True).reset()
+    assert np.array_equal(a, b)
+    hit = [0, 2, 4]
+    assert not np.allclose(a[0, 0, 7:][hit], beams[hit], atol=1e-6)
+    assert np.allclose(a[0, 0, 7:][hit], beams[hit], atol=0.06)
+    with pytest.raises(ValueError, match='sensor = "rays"'):
+        BatchedEnv(BETWEEN, 1, rays=True)

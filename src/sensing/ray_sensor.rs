@@ -66,6 +66,59 @@ impl RaySensor {
         }
     }
 
+    /// The range every beam of robot `id` at `q` measures at `step`, as a range finder
+    /// reports it: the distance from the centre to the first obstacle boundary the beam
+    /// meets, with the sensor's range noise (the draws [`Self::sense`] makes for the same
+    /// beams), or the reach `r + delta_c` for a beam that meets none within it. `out` has
+    /// one entry per beam, beam `j` at angle `phase + 2 pi j / N` in the world's axes.
+    /// Obstacles that hold the centre are skipped, as in [`Self::sense`].
+    #[expect(
+        clippy::too_many_arguments,
+        reason = "one robot's measurement: who, where, when, with what"
+    )]
+    pub fn beam_ranges(
+        &self,
+        id: u32,
+        q: DVec2,
+        step: u64,
+        params: SensorParams,
+        obstacles: &ObstacleGrid,
+        noise: Option<&RobotNoise>,
+        out: &mut [f64],
+    ) {
+        let reach = params.radius + params.sensing_range;
+        let turn = DVec2::from_angle(self.phase(id));
+        out.fill(f64::INFINITY);
+        obstacles.for_each_near(q, reach, |_, obstacle| {
+            if obstacle.contains(q) {
+                return;
+            }
+            for (best, &beam) in out.iter_mut().zip(&self.directions) {
+                if let Some(t) = obstacle.ray_distance(q, turn.rotate(beam), best.min(reach))
+                    && t < *best
+                {
+                    *best = t;
+                }
+            }
+        });
+        for (j, range) in out.iter_mut().enumerate() {
+            if !range.is_finite() {
+                *range = reach;
+                continue;
+            }
+            if let Some(noise) = noise.filter(|n| !n.params.exact_range_and_bearing()) {
+                let error = RangeError {
+                    params: &noise.params,
+                    bias: 0.0,
+                    range: &self.beam_range,
+                    bearing: &self.beam_bearing,
+                };
+                let direction = turn.rotate(self.directions[j]);
+                *range = error.measure(id, step, j as u64, *range, direction).0;
+            }
+        }
+    }
+
     /// Replaces the obstacle contacts of `contacts` (as the exact sensor measured them,
     /// with [`sense_contacts`](super::sense_contacts)) by what the beams of robot `id` at
     /// `q` see at `step`.
