@@ -167,7 +167,9 @@ impl Episode {
     fn observe(&mut self, config: &EnvConfig) -> Result<Vec<f64>, String> {
         self.world.sense().map_err(|e| e.to_string())?;
         let mut out = vec![0.0; config.agents * config.layout.dim()];
-        config.layout.write(&self.world, &mut out);
+        config
+            .layout
+            .write(self.world.world(), self.world.entities(), &mut out);
         Ok(out)
     }
 }

@@ -4,17 +4,17 @@
 use bevy_ecs::message::{MessageCursor, Messages};
 use bevy_ecs::prelude::{Entity, World};
 use swarmsim_api::{
-    CollisionKind, CollisionStarted, DVec2, DesiredVelocity, DriveState, Kinematics,
-    KinematicsModel, WheelCommand,
+    CollisionKind, CollisionStarted, DVec2, DesiredVelocity, Kinematics, KinematicsModel,
+    WheelCommand,
 };
-use swarmsim_core::goals::{goal_of, has_arrived};
+use swarmsim_core::goals::has_arrived;
 use swarmsim_core::scenario::Scenario;
 use swarmsim_core::sim::{SimError, Simulation, SimulationOptions};
 
 use crate::action_kind::ActionKind;
 use crate::external_control::ExternalForces;
 use crate::python_planner::PlannedVelocities;
-use crate::python_world::{python_plugins, robots_by_id};
+use crate::python_world::{goals_of, headings_of, kinematics_of, python_plugins, robots_by_id};
 
 /// A simulation with its robots in id order and the collisions of the last `advance`.
 pub struct EnvWorld {
@@ -61,26 +61,17 @@ impl EnvWorld {
 
     /// Each robot's (position, velocity), by id.
     pub fn kinematics(&self) -> Vec<Kinematics> {
-        let world = self.world();
-        self.entities
-            .iter()
-            .map(|&e| *world.get::<Kinematics>(e).expect("robots have Kinematics"))
-            .collect()
+        kinematics_of(self.world(), &self.entities)
     }
 
     /// Each robot's goal, by id.
     pub fn goals(&self) -> Vec<Option<DVec2>> {
-        let world = self.world();
-        self.entities.iter().map(|&e| goal_of(world, e)).collect()
+        goals_of(self.world(), &self.entities)
     }
 
     /// Each differential-drive robot's heading (rad), by id; `None` for holonomic robots.
     pub fn headings(&self) -> Vec<Option<f64>> {
-        let world = self.world();
-        self.entities
-            .iter()
-            .map(|&e| world.get::<DriveState>(e).map(|d| d.heading))
-            .collect()
+        headings_of(self.world(), &self.entities)
     }
 
     /// Each robot's model, by id (a robot without the component is a double integrator).

@@ -24,7 +24,9 @@ use swarmsim_api::{ContactSource, DVec2, Percept, Robot, RobotDisk, SensedContac
 use swarmsim_core::model::RobotNoise;
 use swarmsim_core::sensing::{ObstacleGrid, RaySensor, SensorParams};
 
-use crate::env_world::EnvWorld;
+use bevy_ecs::prelude::{Entity, World};
+
+use crate::python_world::{goals_of, headings_of, kinematics_of};
 
 /// Numbers before the obstacle slots: velocity and goal vector.
 pub const OWN_NUMBERS: usize = 4;
@@ -97,16 +99,16 @@ impl ObservationLayout {
     }
 
     /// Writes every agent's observation, agent after agent, into `out` (`n * dim()`
-    /// numbers). The percepts must describe the current state ([`EnvWorld::sense`]).
-    pub fn write(&self, world: &EnvWorld, out: &mut [f64]) {
+    /// numbers). The percepts must describe the current state (sensed ahead).
+    pub fn write(&self, world: &World, entities: &[Entity], out: &mut [f64]) {
         let dim = self.dim();
-        let kinematics = world.kinematics();
-        let goals = world.goals();
+        let kinematics = kinematics_of(world, entities);
+        let goals = goals_of(world, entities);
         let x: Vec<DVec2> = kinematics.iter().map(|k| k.position).collect();
         let v: Vec<DVec2> = kinematics.iter().map(|k| k.velocity).collect();
         let headings = match self.frame {
             Frame::World => None,
-            Frame::Robot => Some(world.headings()),
+            Frame::Robot => Some(headings_of(world, entities)),
         };
         let mut near: Vec<(f64, usize)> = Vec::with_capacity(self.k_robots + 1);
         let mut closest: Vec<&SensedContact> = Vec::new();
@@ -123,8 +125,7 @@ impl ObservationLayout {
                 row[3] = finite_or_zero(to_goal.y);
             }
             let percept = world
-                .world()
-                .get::<Percept>(world.entities()[i])
+                .get::<Percept>(entities[i])
                 .expect("robots have a Percept");
             closest.clear();
             closest.extend(
@@ -156,7 +157,7 @@ impl ObservationLayout {
                 row[at..at + NEIGHBOUR_NUMBERS].copy_from_slice(&[rel.x, rel.y, dv.x, dv.y, 1.0]);
             }
             if let Some(rays) = &rays {
-                rays.write(world, i, x[i], &mut row[self.first_ray()..]);
+                rays.write(world, entities[i], x[i], &mut row[self.first_ray()..]);
             }
             if let Some(Some(heading)) = headings.as_ref().map(|h| h[i]) {
                 let obstacles = OWN_NUMBERS..first_neighbour;
@@ -195,20 +196,17 @@ struct BeamRanges<'w> {
 }
 
 impl<'w> BeamRanges<'w> {
-    fn of(world: &'w EnvWorld) -> Self {
-        let w = world.world();
+    fn of(world: &'w World) -> Self {
         Self {
-            sensor: w.resource::<RaySensor>(),
-            obstacles: w.resource::<ObstacleGrid>(),
+            sensor: world.resource::<RaySensor>(),
+            obstacles: world.resource::<ObstacleGrid>(),
             // The percepts were sensed ahead for the next step; the beams are its beams.
-            step: w.resource::<SimClock>().step,
+            step: world.resource::<SimClock>().step,
         }
     }
 
-    /// Robot `i`'s beam ranges at `q` into `out` (one per beam).
-    fn write(&self, world: &EnvWorld, i: usize, q: DVec2, out: &mut [f64]) {
-        let w = world.world();
-        let entity = world.entities()[i];
+    /// The beam ranges of robot `entity` at `q` into `out` (one per beam).
+    fn write(&self, w: &World, entity: Entity, q: DVec2, out: &mut [f64]) {
         let disk = w.get::<RobotDisk>(entity).expect("robots have a RobotDisk");
         let id = w.get::<Robot>(entity).expect("robots have a Robot").id;
         let params = SensorParams {

@@ -21,11 +21,13 @@ use swarmsim_core::scenario::Scenario;
 use swarmsim_core::scenario::numeric_limits::{
     MAX_COORDINATE, MAX_FORCE, MAX_SPEED, readable_number,
 };
+use swarmsim_core::sensing::RaySensor;
 use swarmsim_core::sim::{Simulation, SimulationOptions};
 
 use crate::errors::{sim_error, stopped_error, without_panic};
 use crate::external_control::{EXTERNAL, ExternalForces};
 use crate::json_value::to_python;
+use crate::observation_layout::{Frame, ObservationLayout};
 use crate::obstacle_geometry::{ContactPolygons, obstacles_list};
 use crate::python_planner::PlannedVelocities;
 use crate::python_world::{python_plugins, robots_by_id};
@@ -484,6 +486,52 @@ impl PySimulation {
         this.ensure_sensed(py)?;
         let controller = this.world().resource::<PaperControl>().controller;
         Ok(this.vectors(py, |w, e| controller.repulsion(percept(w, e))))
+    }
+
+    /// Every robot's observation in the current state, as the learning environments
+    /// build it (one definition, `observation_layout.rs`), shape (N, dim): own velocity,
+    /// goal vector, ``k_obstacles`` obstacle slots, ``k_robots`` neighbour slots within
+    /// ``robot_range`` (default ``2 radius + sensing_range``) and, with ``rays``, the ray
+    /// sensor's beam ranges; world frame.
+    #[pyo3(signature = (k_obstacles=1, k_robots=4, robot_range=None, rays=false))]
+    fn observations<'py>(
+        &self,
+        py: Python<'py>,
+        k_obstacles: usize,
+        k_robots: usize,
+        robot_range: Option<f64>,
+        rays: bool,
+    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let mut this = self.lock()?;
+        this.ensure_sensed(py)?;
+        let v = this.values;
+        let robot_range = robot_range.unwrap_or(2.0 * v.radius + v.sensing_range);
+        if !(robot_range.is_finite() && robot_range >= 0.0) {
+            return Err(PyValueError::new_err(format!(
+                "robot_range must be a finite number >= 0 (m); got {robot_range}"
+            )));
+        }
+        let rays = match (rays, this.world().get_resource::<RaySensor>()) {
+            (false, _) => 0,
+            (true, Some(sensor)) => sensor.beams() as usize,
+            (true, None) => {
+                return Err(PyValueError::new_err(
+                    "rays=True needs the ray sensor: the scenario's [robot] sensor is \"exact\"; set sensor = \"rays\" and rays = N",
+                ));
+            }
+        };
+        let layout = ObservationLayout {
+            k_obstacles,
+            k_robots,
+            rays,
+            robot_range,
+            frame: Frame::World,
+        };
+        let (n, dim) = (this.entities.len(), layout.dim());
+        let mut out = vec![0.0; n * dim];
+        layout.write(this.world(), &this.entities, &mut out);
+        let array = Array2::from_shape_vec((n, dim), out).expect("dim numbers per robot");
+        Ok(PyArray2::from_owned_array(py, array))
     }
 
     /// Everything each robot senses in the current state, one row per sensed contact

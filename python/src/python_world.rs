@@ -1,8 +1,9 @@
-//! What every world stepped from Python is built with: the plugins and the robots in id
-//! order.
+//! What every world stepped from Python is built with (the plugins, the robots in id
+//! order) and reads of its robots in that order.
 
 use bevy_ecs::prelude::{Entity, World};
-use swarmsim_api::{Plugin, Robot};
+use swarmsim_api::{DVec2, DriveState, Kinematics, Plugin, Robot};
+use swarmsim_core::goals::goal_of;
 
 use crate::external_control::ExternalControlPlugin;
 use crate::python_planner::PythonPlannerPlugin;
@@ -25,4 +26,26 @@ pub fn robots_by_id(world: &mut World) -> Vec<Entity> {
         .collect();
     rows.sort_unstable_by_key(|&(id, _)| id);
     rows.into_iter().map(|(_, e)| e).collect()
+}
+
+/// Each robot's (position, velocity), in the order of `entities`.
+pub fn kinematics_of(world: &World, entities: &[Entity]) -> Vec<Kinematics> {
+    entities
+        .iter()
+        .map(|&e| *world.get::<Kinematics>(e).expect("robots have Kinematics"))
+        .collect()
+}
+
+/// Each robot's goal, in the order of `entities`.
+pub fn goals_of(world: &World, entities: &[Entity]) -> Vec<Option<DVec2>> {
+    entities.iter().map(|&e| goal_of(world, e)).collect()
+}
+
+/// Each differential-drive robot's heading (rad), in the order of `entities`; `None` for
+/// holonomic robots.
+pub fn headings_of(world: &World, entities: &[Entity]) -> Vec<Option<f64>> {
+    entities
+        .iter()
+        .map(|&e| world.get::<DriveState>(e).map(|d| d.heading))
+        .collect()
 }

@@ -208,6 +208,15 @@ class Simulation:
         """The paper's repulsive term ``-m k_R phi'(delta*) e_d*`` (N) for the closest
         sensed contact of each robot in the current state, (N, 2); zero rows where
         nothing is sensed."""
+    def observations(
+        self,
+        k_obstacles: int = 1,
+        k_robots: int = 4,
+        robot_range: Optional[float] = None,
+        rays: bool = False,
+    ) -> npt.NDArray[np.float64]:
+        """Every robot's observation in the current state, as the learning environments
+        build it, (N, 4 + 3 k_obstacles + 5 k_robots [+ beams]); world frame."""
     def paper_obstacle_acceleration(self) -> npt.NDArray[np.float64]:
         """The paper's repulsive term as an acceleration ``-k_R phi'(delta*) e_d*``
         (m/s^2), (N, 2): ``mass * (-k * (v - v_des) + a)`` rounds as the built-in law,

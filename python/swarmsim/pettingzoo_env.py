@@ -3,16 +3,18 @@
 Needs the ``learning`` extra (``pip install "./python[learning]"``: pettingzoo and
 gymnasium); the base package stays numpy-only.
 
-Each agent's observation (float64, world frame) is
+Each agent's observation (float64, world frame) is, as ``Simulation.observations`` and
+``BatchedEnv`` build it (one definition, in Rust):
 
 - its own velocity (2),
 - the vector to its goal (2; zero for a robot without one),
-- the collision vector to its closest sensed obstacle and a mask (3; zeros and mask 0
-  when nothing is sensed),
+- for the ``k_obstacles`` (default 1) closest sensed obstacles, the collision vector and
+  a mask (3 each; zeros and mask 0 where fewer are sensed),
 - for the ``k_robots`` nearest other robots within ``robot_range``, their position and
   velocity relative to it and a mask (5 each; zeros and mask 0 where fewer are in range),
+- with ``rays``, the ray sensor's beam ranges (one per beam),
 
-so ``4 + 3 + 5 k_robots`` numbers. An action is, per ``action``:
+so ``4 + 3 k_obstacles + 5 k_robots`` (+ beams) numbers. An action is, per ``action``:
 
 - ``"desired_velocity"`` (default): the velocity (m/s) the paper's law regulates to,
   keeping its obstacle term, so a policy learns on top of the safety filter;
@@ -62,8 +64,10 @@ class NavigationEnv(ParallelEnv):
         scenario: str | pathlib.Path,
         *,
         action: str = "desired_velocity",
+        k_obstacles: int = 1,
         k_robots: int = 4,
         robot_range: Optional[float] = None,
+        rays: bool = False,
         frame_skip: int = 10,
         max_steps: Optional[int] = None,
         action_bound: Optional[float] = None,
@@ -73,8 +77,8 @@ class NavigationEnv(ParallelEnv):
     ):
         if action not in ACTIONS:
             raise ValueError(f"action must be one of {ACTIONS}; got {action!r}")
-        if k_robots < 0 or frame_skip < 1:
-            raise ValueError("k_robots must be >= 0 and frame_skip >= 1")
+        if k_obstacles < 0 or k_robots < 0 or frame_skip < 1:
+            raise ValueError("k_obstacles and k_robots must be >= 0 and frame_skip >= 1")
         unknown = set(reward_weights or {}) - set(DEFAULT_REWARD_WEIGHTS)
         if unknown:
             raise ValueError(
@@ -87,6 +91,8 @@ class NavigationEnv(ParallelEnv):
         self._text = text
         self._action = action
         self._k = k_robots
+        self._k_obstacles = k_obstacles
+        self._rays = rays
         self._frame_skip = frame_skip
         self._overrides = dict(overrides or {})
         self._threads = threads
@@ -100,6 +106,7 @@ class NavigationEnv(ParallelEnv):
             if robot_range is not None
             else 2 * params["radius"] + params["sensing_range"]
         )
+        self._dim = self._observe(probe).shape[1]
         goals = probe.goals
         speed = float(np.linalg.norm(params["v_des"]))
         if np.isfinite(goals).any():
@@ -124,8 +131,7 @@ class NavigationEnv(ParallelEnv):
 
     @functools.lru_cache(maxsize=None)
     def observation_space(self, agent: str) -> spaces.Box:
-        dim = 7 + 5 * self._k
-        return spaces.Box(-np.inf, np.inf, shape=(dim,), dtype=np.float64)
+        return spaces.Box(-np.inf, np.inf, shape=(self._dim,), dtype=np.float64)
 
     @functools.lru_cache(maxsize=None)
     def action_space(self, agent: str) -> spaces.Box:
@@ -211,24 +217,11 @@ class NavigationEnv(ParallelEnv):
         offset = self._sim.goals - self._sim.positions
         return np.where(np.isfinite(offset).all(axis=1), np.linalg.norm(np.nan_to_num(offset), axis=1), 0.0)
 
+    def _observe(self, sim: Simulation) -> np.ndarray:
+        return sim.observations(
+            k_obstacles=self._k_obstacles, k_robots=self._k, robot_range=self._range, rays=self._rays
+        )
+
     def _observations(self) -> dict[str, np.ndarray]:
-        sim = self._sim
-        x, v = sim.positions, sim.velocities
-        to_goal = np.nan_to_num(sim.goals - x)
-        percepts = sim.percepts
-        sensed = percepts["obstacle"] >= 0
-        obstacle = np.where(sensed[:, None], np.nan_to_num(percepts["collision_vector"]), 0.0)
-        rows = []
-        for i in range(self._n):
-            parts = [v[i], to_goal[i], obstacle[i], [float(sensed[i])]]
-            if self._k:
-                rel = x - x[i]
-                dist = np.linalg.norm(rel, axis=1)
-                dist[i] = np.inf
-                near = [j for j in np.argsort(dist, kind="stable")[: self._k] if dist[j] <= self._range]
-                block = np.zeros((self._k, 5))
-                for slot, j in enumerate(near):
-                    block[slot] = [*rel[j], *(v[j] - v[i]), 1.0]
-                parts.append(block.ravel())
-            rows.append(np.concatenate(parts))
+        rows = self._observe(self._sim)
         return {a: rows[i] for i, a in enumerate(self.possible_agents)}

@@ -462,3 +462,14 @@ def test_beam_ranges_end_the_observation_when_asked():
     assert np.allclose(a[0, 0, 7:][hit], beams[hit], atol=0.06)
     with pytest.raises(ValueError, match='sensor = "rays"'):
         BatchedEnv(BETWEEN, 1, rays=True)
+
+
+def test_the_pettingzoo_env_takes_the_same_observation_options():
+    rays = BETWEEN.replace("sensing_range = 0.5", 'sensing_range = 0.5\nsensor = "rays"\nrays = 8')
+    options = dict(k_obstacles=3, k_robots=0, rays=True)
+    batch, _ = BatchedEnv(rays, 1, **options).reset(seed=0)
+    env = NavigationEnv(rays, **options)
+    obs, _ = env.reset(seed=0)
+    assert env.observation_space("robot_0").shape == (4 + 9 + 8,)
+    assert np.array_equal(obs["robot_0"], batch[0, 0])
+    assert np.array_equal(env.simulation.observations(**options)[0], batch[0, 0])
