@@ -10,12 +10,12 @@ use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyTuple};
 use swarmsim_api::KinematicsModel;
-use swarmsim_core::sensing::RaySensor;
 
 use crate::action_kind::{ActionKind, EXTERNAL_TABLE};
 use crate::env_episode::{EnvConfig, Episode, StepOutput};
 use crate::env_world::EnvWorld;
 use crate::errors::{scenario_error, sim_error, without_panic};
+use crate::observation_layout::beams_observed;
 use crate::observation_layout::{Frame, ObservationLayout};
 use crate::parallel_envs::map_envs;
 use crate::reward_terms::{DEFAULT_WEIGHTS, RewardWeights};
@@ -176,15 +176,7 @@ impl PyBatchedEnv {
             };
             let robot_range =
                 robot_range.unwrap_or(2.0 * scenario.robot_radius + scenario.sensing_range);
-            let rays = match (rays, probe.world().get_resource::<RaySensor>()) {
-                (false, _) => 0,
-                (true, Some(sensor)) => sensor.beams() as usize,
-                (true, None) => {
-                    return Err(PyValueError::new_err(
-                        "rays=True needs the ray sensor: the scenario's [robot] sensor is \"exact\"; set sensor = \"rays\" and rays = N",
-                    ));
-                }
-            };
+            let rays = beams_observed(probe.world(), rays)?;
             Ok(Self {
                 state: Mutex::new(BatchState {
                     config: EnvConfig {

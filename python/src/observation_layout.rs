@@ -188,6 +188,18 @@ impl ObservationLayout {
     }
 }
 
+/// The beam ranges per observation: the ray sensor's beam count with `rays`, else 0; an
+/// error when `rays` asks for them in a world without the ray sensor.
+pub fn beams_observed(world: &World, rays: bool) -> PyResult<usize> {
+    match (rays, world.get_resource::<RaySensor>()) {
+        (false, _) => Ok(0),
+        (true, Some(sensor)) => Ok(sensor.beams() as usize),
+        (true, None) => Err(PyValueError::new_err(
+            "rays=True needs the ray sensor: the scenario's [robot] sensor is \"exact\"; set sensor = \"rays\" and rays = N",
+        )),
+    }
+}
+
 /// What the beam ranges of an observation are measured with.
 struct BeamRanges<'w> {
     sensor: &'w RaySensor,

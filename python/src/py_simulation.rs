@@ -21,13 +21,12 @@ use swarmsim_core::scenario::Scenario;
 use swarmsim_core::scenario::numeric_limits::{
     MAX_COORDINATE, MAX_FORCE, MAX_SPEED, readable_number,
 };
-use swarmsim_core::sensing::RaySensor;
 use swarmsim_core::sim::{Simulation, SimulationOptions};
 
 use crate::errors::{sim_error, stopped_error, without_panic};
 use crate::external_control::{EXTERNAL, ExternalForces};
 use crate::json_value::to_python;
-use crate::observation_layout::{Frame, ObservationLayout};
+use crate::observation_layout::{Frame, ObservationLayout, beams_observed};
 use crate::obstacle_geometry::{ContactPolygons, obstacles_list};
 use crate::python_planner::PlannedVelocities;
 use crate::python_world::{python_plugins, robots_by_id};
@@ -511,15 +510,7 @@ impl PySimulation {
                 "robot_range must be a finite number >= 0 (m); got {robot_range}"
             )));
         }
-        let rays = match (rays, this.world().get_resource::<RaySensor>()) {
-            (false, _) => 0,
-            (true, Some(sensor)) => sensor.beams() as usize,
-            (true, None) => {
-                return Err(PyValueError::new_err(
-                    "rays=True needs the ray sensor: the scenario's [robot] sensor is \"exact\"; set sensor = \"rays\" and rays = N",
-                ));
-            }
-        };
+        let rays = beams_observed(this.world(), rays)?;
         let layout = ObservationLayout {
             k_obstacles,
             k_robots,
