@@ -12,11 +12,10 @@ use pyo3::types::{PyDict, PyTuple};
 use swarmsim_api::KinematicsModel;
 
 use crate::action_kind::{ActionKind, EXTERNAL_TABLE};
-use crate::env_episode::{EnvConfig, Episode, StepOutput};
+use crate::env_episode::{EnvConfig, Episode, EpisodeError, StepOutput};
 use crate::env_world::EnvWorld;
 use crate::errors::{scenario_error, sim_error, without_panic};
-use crate::observation_layout::beams_observed;
-use crate::observation_layout::{Frame, ObservationLayout};
+use crate::observation_layout::{Frame, ObservationLayout, beams_observed};
 use crate::parallel_envs::map_envs;
 use crate::reward_terms::{DEFAULT_WEIGHTS, RewardWeights};
 use crate::scenario_input::ScenarioText;
@@ -224,7 +223,7 @@ impl PyBatchedEnv {
         let mut envs = Vec::with_capacity(state.num_envs);
         let mut observations = Vec::with_capacity(state.num_envs);
         for result in results {
-            let (episode, obs) = result.map_err(PyRuntimeError::new_err)?;
+            let (episode, obs) = result.map_err(EpisodeError::into_py)?;
             envs.push(EnvSlot {
                 episode,
                 needs_reset: false,
@@ -296,7 +295,7 @@ impl PyBatchedEnv {
         let mut active = Vec::with_capacity(e);
         let mut reset = Vec::with_capacity(e);
         for result in results {
-            let out = result.map_err(PyRuntimeError::new_err)?;
+            let out = result.map_err(EpisodeError::into_py)?;
             observations.push(out.output.observations);
             rewards.extend(out.output.rewards);
             truncations.push(vec![out.output.truncated; n]);
@@ -467,7 +466,7 @@ fn step_slot(
     num_envs: u64,
     slot: &mut EnvSlot,
     actions: &[f64],
-) -> Result<SlotOutput, String> {
+) -> Result<SlotOutput, EpisodeError> {
     if slot.needs_reset {
         // Each world's seeds stay apart from the others': s + i, s + i + num_envs, ...
         let seed = (slot.episode.seed.wrapping_add(num_envs)) & (i64::MAX as u64);

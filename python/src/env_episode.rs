@@ -1,10 +1,14 @@
 //! One episode of a learning environment: a world from a seed, stepped with actions,
 //! giving observations, rewards, terminations and truncation.
 
+use pyo3::PyErr;
+use pyo3::exceptions::PyRuntimeError;
 use swarmsim_api::DVec2;
+use swarmsim_core::scenario::ScenarioError as CoreScenarioError;
 
 use crate::action_kind::{ActionKind, clipped};
 use crate::env_world::EnvWorld;
+use crate::errors::scenario_error;
 use crate::observation_layout::{Frame, ObservationLayout, from_frame};
 use crate::reward_terms::{RewardInputs, RewardWeights, goal_distance};
 use crate::scenario_input::ScenarioText;
@@ -57,25 +61,52 @@ pub struct Episode {
     pub active: Vec<bool>,
 }
 
+/// Why an episode could not start or step: its scenario (a seed for which the scenario
+/// does not validate) or the run.
+#[derive(Debug)]
+pub enum EpisodeError {
+    /// The scenario with the episode's seed is refused.
+    Scenario(CoreScenarioError),
+    /// The world could not be built or stepped.
+    Run(String),
+}
+
+impl From<String> for EpisodeError {
+    fn from(message: String) -> Self {
+        Self::Run(message)
+    }
+}
+
+impl EpisodeError {
+    /// The Python exception: `swarmsim.ScenarioError` for the scenario, `RuntimeError`
+    /// for the run.
+    pub fn into_py(self) -> PyErr {
+        match self {
+            Self::Scenario(e) => scenario_error(&e),
+            Self::Run(message) => PyRuntimeError::new_err(message),
+        }
+    }
+}
+
 impl Episode {
     /// Builds the world of `config`'s scenario with `simulation.seed = seed` and returns
     /// the episode with its first observations.
-    pub fn start(config: &EnvConfig, seed: u64) -> Result<(Self, Vec<f64>), String> {
+    pub fn start(config: &EnvConfig, seed: u64) -> Result<(Self, Vec<f64>), EpisodeError> {
         let seed_value =
             i64::try_from(seed).map_err(|_| format!("seed {seed} is above 2^63 - 1"))?;
         let scenario = config
             .text
             .with_override("simulation.seed", toml::Value::Integer(seed_value))
             .parse()
-            .map_err(|e| e.to_string())?;
+            .map_err(EpisodeError::Scenario)?;
         let world = EnvWorld::build(&scenario).map_err(|e| e.to_string())?;
         if world.entities().len() != config.agents {
-            return Err(format!(
+            return Err(EpisodeError::Run(format!(
                 "seed {seed} gives {} robots, but the environment has {} agents; \
                  a scenario whose robot count depends on its seed cannot be batched",
                 world.entities().len(),
                 config.agents
-            ));
+            )));
         }
         let arrived = world.arrived();
         let mut episode = Self {
@@ -102,7 +133,11 @@ impl Episode {
 
     /// One environment step: `actions` holds two numbers per agent, finite for every
     /// active agent (inactive agents get a zero action).
-    pub fn step(&mut self, config: &EnvConfig, actions: &[f64]) -> Result<StepOutput, String> {
+    pub fn step(
+        &mut self,
+        config: &EnvConfig,
+        actions: &[f64],
+    ) -> Result<StepOutput, EpisodeError> {
         let command: Vec<DVec2> = actions
             .chunks_exact(2)
             .zip(&self.active)
@@ -115,7 +150,9 @@ impl Episode {
             })
             .collect();
         if command.iter().any(|c| c.is_nan()) {
-            return Err("actions of active agents must be finite".to_string());
+            return Err(EpisodeError::Run(
+                "actions of active agents must be finite".to_string(),
+            ));
         }
         // Clipped in the observation's axes, applied in the world's.
         let applied = match config.layout.frame {

@@ -9,11 +9,12 @@ use bevy_tasks::ComputeTaskPool;
 /// thread and there is more than one item,
 /// else on the calling thread. Each call only touches its own item, so the results do
 /// not depend on the thread count. A panic becomes an `Err` with its message.
-pub fn map_envs<T, R, F>(items: &mut [T], f: F) -> Vec<Result<R, String>>
+pub fn map_envs<T, R, E, F>(items: &mut [T], f: F) -> Vec<Result<R, E>>
 where
     T: Send,
     R: Send + 'static,
-    F: Fn(usize, &mut T) -> Result<R, String> + Sync,
+    E: From<String> + Send + 'static,
+    F: Fn(usize, &mut T) -> Result<R, E> + Sync,
 {
     let guarded = |i: usize, item: &mut T| {
         catch_unwind(AssertUnwindSafe(|| f(i, item))).unwrap_or_else(|payload| {
@@ -22,7 +23,7 @@ where
                 .cloned()
                 .or_else(|| payload.downcast_ref::<&str>().map(|s| s.to_string()))
                 .unwrap_or_else(|| "unknown cause".to_string());
-            Err(format!("internal error in swarmsim: {what}"))
+            Err(E::from(format!("internal error in swarmsim: {what}")))
         })
     };
     match ComputeTaskPool::try_get() {

@@ -473,3 +473,32 @@ def test_the_pettingzoo_env_takes_the_same_observation_options():
     assert env.observation_space("robot_0").shape == (4 + 9 + 8,)
     assert np.array_equal(obs["robot_0"], batch[0, 0])
     assert np.array_equal(env.simulation.observations(**options)[0], batch[0, 0])
+
+
+# Ten robots 0.3 m apart at random in a 1 m square: placement succeeds for seeds 0 and 1,
+# not for seed 2.
+TIGHT = """
+name = "tight"
+[simulation]
+dt = 0.01
+duration = 1.0
+seed = 0
+[controller]
+k = 1.0
+k_r = 0.05
+p = 0.4
+v_des = [0.0, 0.0]
+[[spawn]]
+kind = "random"
+count = 10
+min = [0.0, 0.0]
+max = [1.0, 1.0]
+min_spacing = 0.3
+"""
+
+
+def test_a_seed_the_scenario_refuses_is_a_scenario_error():
+    env = BatchedEnv(TIGHT, 2)
+    env.reset(seed=0)
+    with pytest.raises(swarmsim.ScenarioError, match=r"`spawn\[0\].count` = 10: cannot place"):
+        env.reset(seed=1)  # worlds get seeds 1 and 2
