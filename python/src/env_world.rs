@@ -5,7 +5,6 @@ use bevy_ecs::message::{MessageCursor, Messages};
 use bevy_ecs::prelude::{Entity, World};
 use swarmsim_api::{
     CollisionKind, CollisionStarted, DVec2, DesiredVelocity, Kinematics, KinematicsModel,
-    WheelCommand,
 };
 use swarmsim_core::goals::has_arrived;
 use swarmsim_core::scenario::Scenario;
@@ -14,7 +13,9 @@ use swarmsim_core::sim::{SimError, Simulation, SimulationOptions};
 use crate::action_kind::ActionKind;
 use crate::external_control::ExternalForces;
 use crate::python_planner::PlannedVelocities;
-use crate::python_world::{goals_of, headings_of, kinematics_of, python_plugins, robots_by_id};
+use crate::python_world::{
+    goals_of, headings_of, hold_wheel_speeds, kinematics_of, python_plugins, robots_by_id,
+};
 
 /// A simulation with its robots in id order and the collisions of the last `advance`.
 pub struct EnvWorld {
@@ -116,14 +117,7 @@ impl EnvWorld {
                 world.resource_mut::<PlannedVelocities>().0 = Some(command)
             }
             ActionKind::Force => world.resource_mut::<ExternalForces>().0 = command,
-            ActionKind::WheelSpeeds => {
-                for (&entity, c) in self.entities.iter().zip(command) {
-                    world.entity_mut(entity).insert(WheelCommand {
-                        left: c.x,
-                        right: c.y,
-                    });
-                }
-            }
+            ActionKind::WheelSpeeds => hold_wheel_speeds(world, &self.entities, command),
         }
     }
 

@@ -12,7 +12,8 @@ use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 use swarmsim_api::{
-    CollisionStarted, DVec2, DesiredVelocity, Kinematics, Percept, RobotModel, SimClock, step_time,
+    CollisionStarted, DVec2, DesiredVelocity, Kinematics, KinematicsModel, Percept, RobotModel,
+    SimClock, step_time,
 };
 use swarmsim_core::control::PaperControl;
 use swarmsim_core::goals::{assign_goals, goal_of, has_arrived};
@@ -26,10 +27,10 @@ use swarmsim_core::sim::{Simulation, SimulationOptions};
 use crate::errors::{sim_error, stopped_error, without_panic};
 use crate::external_control::{EXTERNAL, ExternalForces};
 use crate::json_value::to_python;
-use crate::observation_layout::{Frame, ObservationLayout, beams_observed};
+use crate::observation_layout::{Frame, ObservationLayout, beams_observed, from_frame};
 use crate::obstacle_geometry::{ContactPolygons, obstacles_list};
 use crate::python_planner::PlannedVelocities;
-use crate::python_world::{python_plugins, robots_by_id};
+use crate::python_world::{headings_of, hold_wheel_speeds, python_plugins, robots_by_id};
 use crate::run_recording::{RunRecording, SIGINT};
 use crate::scenario_input::load;
 use crate::thread_count::pool_with;
@@ -491,8 +492,9 @@ impl PySimulation {
     /// build it (one definition, `observation_layout.rs`), shape (N, dim): own velocity,
     /// goal vector, ``k_obstacles`` obstacle slots, ``k_robots`` neighbour slots within
     /// ``robot_range`` (default ``2 radius + sensing_range``) and, with ``rays``, the ray
-    /// sensor's beam ranges; world frame.
-    #[pyo3(signature = (k_obstacles=1, k_robots=4, robot_range=None, rays=false))]
+    /// sensor's beam ranges; in the world's axes, or with ``frame="robot"`` in each
+    /// differential-drive robot's (a holonomic robot's are the world's).
+    #[pyo3(signature = (k_obstacles=1, k_robots=4, robot_range=None, rays=false, frame="world"))]
     fn observations<'py>(
         &self,
         py: Python<'py>,
@@ -500,7 +502,9 @@ impl PySimulation {
         k_robots: usize,
         robot_range: Option<f64>,
         rays: bool,
+        frame: &str,
     ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let frame = Frame::parse(frame)?;
         let mut this = self.lock()?;
         this.ensure_sensed(py)?;
         let v = this.values;
@@ -516,13 +520,80 @@ impl PySimulation {
             k_robots,
             rays,
             robot_range,
-            frame: Frame::World,
+            frame,
         };
         let (n, dim) = (this.entities.len(), layout.dim());
         let mut out = vec![0.0; n * dim];
         layout.write(this.world(), &this.entities, &mut out);
         let array = Array2::from_shape_vec((n, dim), out).expect("dim numbers per robot");
         Ok(PyArray2::from_owned_array(py, array))
+    }
+
+    /// ``vectors`` (N, 2), each given in its robot's axes (``frame="robot"`` of the
+    /// observations), in the world's: turned by a differential-drive robot's heading,
+    /// unchanged for a holonomic robot.
+    fn in_world_axes<'py>(
+        &self,
+        py: Python<'py>,
+        vectors: &Bound<'_, PyAny>,
+    ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let this = self.lock()?;
+        let n = this.entities.len();
+        let given = finite_vectors(vectors, n, "vectors", (f64::MAX, ""))?;
+        let headings = headings_of(this.world(), &this.entities);
+        let turned: Vec<f64> = given
+            .iter()
+            .zip(headings)
+            .flat_map(|(&v, h)| {
+                let w = h.map_or(v, |h| from_frame(v, h));
+                [w.x, w.y]
+            })
+            .collect();
+        let array = Array2::from_shape_vec((n, 2), turned).expect("two numbers per robot");
+        Ok(PyArray2::from_owned_array(py, array))
+    }
+
+    /// Each robot's largest wheel speed (m/s), shape (N,); NaN for a robot that is not
+    /// a differential drive.
+    #[getter]
+    fn max_wheel_speeds<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let this = self.lock()?;
+        let speeds: Vec<f64> = this
+            .entities
+            .iter()
+            .map(|&e| match this.world().get::<KinematicsModel>(e) {
+                Some(KinematicsModel::DifferentialDrive(d)) => {
+                    d.max_wheel_speed.unwrap_or(f64::NAN)
+                }
+                _ => f64::NAN,
+            })
+            .collect();
+        Ok(PyArray1::from_vec(py, speeds))
+    }
+
+    /// Sets every robot's left and right wheel speeds (m/s) from the next step on, a
+    /// finite float64 array of shape (N, 2) in place of the hand-point command; the wheel
+    /// limits still apply. Every robot must be a differential drive.
+    fn set_wheel_speeds(&self, speeds: &Bound<'_, PyAny>) -> PyResult<()> {
+        let mut guard = self.lock()?;
+        let this = &mut *guard;
+        let n = this.entities.len();
+        let values = finite_vectors(speeds, n, "wheel speeds", (MAX_SPEED, "m/s"))?;
+        for (id, &e) in this.entities.iter().enumerate() {
+            let model = this
+                .world()
+                .get::<KinematicsModel>(e)
+                .copied()
+                .unwrap_or_default();
+            if !model.has_heading() {
+                return Err(PyValueError::new_err(format!(
+                    "set_wheel_speeds needs every robot to be a differential drive; robot {id} is a {}",
+                    model.name()
+                )));
+            }
+        }
+        hold_wheel_speeds(this.sim.world_mut(), &this.entities, values);
+        Ok(())
     }
 
     /// Everything each robot senses in the current state, one row per sensed contact

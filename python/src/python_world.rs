@@ -2,7 +2,7 @@
 //! order) and reads of its robots in that order.
 
 use bevy_ecs::prelude::{Entity, World};
-use swarmsim_api::{DVec2, DriveState, Kinematics, Plugin, Robot};
+use swarmsim_api::{DVec2, DriveState, Kinematics, Plugin, Robot, WheelCommand};
 use swarmsim_core::goals::goal_of;
 
 use crate::external_control::ExternalControlPlugin;
@@ -48,4 +48,15 @@ pub fn headings_of(world: &World, entities: &[Entity]) -> Vec<Option<f64>> {
         .iter()
         .map(|&e| world.get::<DriveState>(e).map(|d| d.heading))
         .collect()
+}
+
+/// Holds `speeds` (left, right; one pair per robot, in the order of `entities`) as the
+/// wheel command of each robot from the next step on.
+pub fn hold_wheel_speeds(world: &mut World, entities: &[Entity], speeds: Vec<DVec2>) {
+    for (&entity, c) in entities.iter().zip(speeds) {
+        world.entity_mut(entity).insert(WheelCommand {
+            left: c.x,
+            right: c.y,
+        });
+    }
 }

@@ -214,9 +214,20 @@ class Simulation:
         k_robots: int = 4,
         robot_range: Optional[float] = None,
         rays: bool = False,
+        frame: str = "world",
     ) -> npt.NDArray[np.float64]:
         """Every robot's observation in the current state, as the learning environments
-        build it, (N, 4 + 3 k_obstacles + 5 k_robots [+ beams]); world frame."""
+        build it, (N, 4 + 3 k_obstacles + 5 k_robots [+ beams]); in the world's axes, or
+        with ``frame="robot"`` in each differential-drive robot's."""
+    def in_world_axes(self, vectors: npt.ArrayLike) -> npt.NDArray[np.float64]:
+        """(N, 2) vectors given in each robot's axes, in the world's (turned by a
+        differential-drive robot's heading; unchanged for a holonomic robot)."""
+    @property
+    def max_wheel_speeds(self) -> npt.NDArray[np.float64]:
+        """Each robot's largest wheel speed (m/s), (N,); NaN for a holonomic robot."""
+    def set_wheel_speeds(self, speeds: npt.ArrayLike) -> None:
+        """Left and right wheel speeds (m/s), (N, 2), from the next step on; every robot
+        must be a differential drive."""
     def paper_obstacle_acceleration(self) -> npt.NDArray[np.float64]:
         """The paper's repulsive term as an acceleration ``-k_R phi'(delta*) e_d*``
         (m/s^2), (N, 2): ``mass * (-k * (v - v_des) + a)`` rounds as the built-in law,

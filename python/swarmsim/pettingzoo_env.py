@@ -3,7 +3,9 @@
 Needs the ``learning`` extra (``pip install "./python[learning]"``: pettingzoo and
 gymnasium); the base package stays numpy-only.
 
-Each agent's observation (float64, world frame) is, as ``Simulation.observations`` and
+Each agent's observation (float64; in the world's axes, or with ``frame="robot"`` in a
+differential-drive robot's, for observations and vector actions) is, as
+``Simulation.observations`` and
 ``BatchedEnv`` build it (one definition, in Rust):
 
 - its own velocity (2),
@@ -19,7 +21,9 @@ so ``4 + 3 k_obstacles + 5 k_robots`` (+ beams) numbers. An action is, per ``act
 - ``"desired_velocity"`` (default): the velocity (m/s) the paper's law regulates to,
   keeping its obstacle term, so a policy learns on top of the safety filter;
 - ``"force"``: the force (N) itself, in place of the paper's law (the scenario gets a
-  ``[plugins.external]`` table); actuator limits still apply.
+  ``[plugins.external]`` table); actuator limits still apply;
+- ``"wheel_speeds"``: left and right wheel speeds (m/s) of differential-drive robots
+  (bound: their ``max_wheel_speed``).
 
 Rewards are sums of documented terms with weights (``reward_weights``, defaults in
 :data:`DEFAULT_REWARD_WEIGHTS`): progress toward the goal (m), arrival (once), robot-robot
@@ -45,7 +49,8 @@ from ._swarmsim import BatchedEnv, Simulation
 #: with the terms, which :class:`swarmsim.BatchedEnv` computes the same way.
 DEFAULT_REWARD_WEIGHTS = dict(BatchedEnv.DEFAULT_REWARD_WEIGHTS)
 
-ACTIONS = ("desired_velocity", "force")
+ACTIONS = ("desired_velocity", "force", "wheel_speeds")
+FRAMES = ("world", "robot")
 
 
 class NavigationEnv(ParallelEnv):
@@ -68,6 +73,7 @@ class NavigationEnv(ParallelEnv):
         k_robots: int = 4,
         robot_range: Optional[float] = None,
         rays: bool = False,
+        frame: str = "world",
         frame_skip: int = 10,
         max_steps: Optional[int] = None,
         action_bound: Optional[float] = None,
@@ -77,6 +83,8 @@ class NavigationEnv(ParallelEnv):
     ):
         if action not in ACTIONS:
             raise ValueError(f"action must be one of {ACTIONS}; got {action!r}")
+        if frame not in FRAMES:
+            raise ValueError(f"frame must be one of {list(FRAMES)}; got {frame!r}")
         if k_obstacles < 0 or k_robots < 0 or frame_skip < 1:
             raise ValueError("k_obstacles and k_robots must be >= 0 and frame_skip >= 1")
         unknown = set(reward_weights or {}) - set(DEFAULT_REWARD_WEIGHTS)
@@ -93,6 +101,7 @@ class NavigationEnv(ParallelEnv):
         self._k = k_robots
         self._k_obstacles = k_obstacles
         self._rays = rays
+        self._frame = frame
         self._frame_skip = frame_skip
         self._overrides = dict(overrides or {})
         self._threads = threads
@@ -114,6 +123,16 @@ class NavigationEnv(ParallelEnv):
             # desired speed it asks for once the robots move is v0.
             probe.step(1)
             speed = max(speed, float(np.linalg.norm(probe.desired_velocities, axis=1).max()))
+        if action == "wheel_speeds":
+            wheels = probe.max_wheel_speeds
+            holonomic = np.flatnonzero(np.isnan(wheels))
+            if holonomic.size:
+                raise ValueError(
+                    'action="wheel_speeds" needs every robot to be a differential drive; '
+                    f"robot {holonomic[0]} is not"
+                )
+            if action_bound is None:
+                action_bound = float(wheels.max())
         if action_bound is None:
             action_bound = 2 * max(speed, 0.1) if action == "desired_velocity" else 1.0
         self.action_bound = float(action_bound)
@@ -158,10 +177,15 @@ class NavigationEnv(ParallelEnv):
         for agent, a in actions.items():
             i = self.possible_agents.index(agent)
             command[i] = np.clip(np.asarray(a, dtype=np.float64), -self.action_bound, self.action_bound)
-        if self._action == "force":
-            sim.set_forces(command)
+        # Clipped in the observation's axes, applied in the world's (as BatchedEnv does).
+        if self._action == "wheel_speeds":
+            sim.set_wheel_speeds(command)
         else:
-            sim.set_desired_velocities(command)
+            applied = sim.in_world_axes(command) if self._frame == "robot" else command
+            if self._action == "force":
+                sim.set_forces(applied)
+            else:
+                sim.set_desired_velocities(applied)
         sim.step(self._frame_skip)
         self._steps += 1
         robot_hits = np.zeros(self._n)
@@ -219,7 +243,11 @@ class NavigationEnv(ParallelEnv):
 
     def _observe(self, sim: Simulation) -> np.ndarray:
         return sim.observations(
-            k_obstacles=self._k_obstacles, k_robots=self._k, robot_range=self._range, rays=self._rays
+            k_obstacles=self._k_obstacles,
+            k_robots=self._k,
+            robot_range=self._range,
+            rays=self._rays,
+            frame=self._frame,
         )
 
     def _observations(self) -> dict[str, np.ndarray]:

@@ -502,3 +502,25 @@ def test_a_seed_the_scenario_refuses_is_a_scenario_error():
     env.reset(seed=0)
     with pytest.raises(swarmsim.ScenarioError, match=r"`spawn\[0\].count` = 10: cannot place"):
         env.reset(seed=1)  # worlds get seeds 1 and 2
+
+
+def test_the_pettingzoo_env_takes_the_robot_frame_and_wheel_speeds_too():
+    # The same numbers as BatchedEnv, bit for bit: observations turned into each
+    # foot-bot's axes and vector actions turned back, then wheel-speed actions.
+    compared, _ = compare_with_navigation_envs(
+        DRIVES, [0, 1], 30, frame="robot", k_robots=2, frame_skip=5
+    )
+    assert compared > 100
+    foot_bots = DRIVES[: DRIVES.rindex("[[robots]]")].replace("[0.3, 0.25]", "[-1.0, -1.0]")
+
+    def wheels(rng, obs, bound):
+        return rng.uniform(-bound, bound, obs.shape[:2] + (2,))
+
+    compared, _ = compare_with_navigation_envs(
+        foot_bots, [3], 30, policy=wheels, action="wheel_speeds", frame="robot", frame_skip=5
+    )
+    assert compared > 50
+    with pytest.raises(ValueError, match="needs every robot to be a differential drive; robot 2"):
+        NavigationEnv(DRIVES, action="wheel_speeds")
+    with pytest.raises(ValueError, match="frame must be one of"):
+        NavigationEnv(DRIVES, frame="body")
