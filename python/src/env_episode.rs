@@ -9,7 +9,7 @@ use swarmsim_core::scenario::ScenarioError as CoreScenarioError;
 use crate::action_kind::{ActionKind, clipped};
 use crate::env_world::EnvWorld;
 use crate::errors::scenario_error;
-use crate::observation_layout::{Frame, ObservationLayout, from_frame};
+use crate::observation_layout::{Frame, ObservationLayout, in_world_axes};
 use crate::reward_terms::{RewardInputs, RewardWeights, goal_distance};
 use crate::scenario_input::ScenarioText;
 
@@ -156,11 +156,9 @@ impl Episode {
         }
         // Clipped in the observation's axes, applied in the world's.
         let applied = match config.layout.frame {
-            Frame::Robot if config.action.is_vector() => command
-                .iter()
-                .zip(self.world.headings())
-                .map(|(&c, heading)| heading.map_or(c, |h| from_frame(c, h)))
-                .collect(),
+            Frame::Robot if config.action.is_vector() => {
+                in_world_axes(&command, &self.world.headings())
+            }
             _ => command.clone(),
         };
         self.world.set_action(config.action, applied);

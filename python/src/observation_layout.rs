@@ -332,6 +332,16 @@ fn into_frame(row: &mut [f64], heading: f64, obstacles: Range<usize>, filled: us
     }
 }
 
+/// Each robot's vector, given in its own axes (the robot frame), in the world's: turned
+/// by the robot's heading where it has one (`headings`, in the same order).
+pub fn in_world_axes(vectors: &[DVec2], headings: &[Option<f64>]) -> Vec<DVec2> {
+    vectors
+        .iter()
+        .zip(headings)
+        .map(|(&v, heading)| heading.map_or(v, |h| from_frame(v, h)))
+        .collect()
+}
+
 /// A vector given in the axes of a robot heading `heading`, in the world's.
 pub fn from_frame(v: DVec2, heading: f64) -> DVec2 {
     let (sin, cos) = heading.sin_cos();

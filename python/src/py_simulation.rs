@@ -27,7 +27,7 @@ use swarmsim_core::sim::{Simulation, SimulationOptions};
 use crate::errors::{sim_error, stopped_error, without_panic};
 use crate::external_control::{EXTERNAL, ExternalForces};
 use crate::json_value::to_python;
-use crate::observation_layout::{Frame, ObservationLayout, beams_observed, from_frame};
+use crate::observation_layout::{Frame, ObservationLayout, beams_observed, in_world_axes};
 use crate::obstacle_geometry::{ContactPolygons, obstacles_list};
 use crate::python_planner::PlannedVelocities;
 use crate::python_world::{headings_of, hold_wheel_speeds, python_plugins, robots_by_id};
@@ -541,13 +541,9 @@ impl PySimulation {
         let n = this.entities.len();
         let given = finite_vectors(vectors, n, "vectors", (f64::MAX, ""))?;
         let headings = headings_of(this.world(), &this.entities);
-        let turned: Vec<f64> = given
-            .iter()
-            .zip(headings)
-            .flat_map(|(&v, h)| {
-                let w = h.map_or(v, |h| from_frame(v, h));
-                [w.x, w.y]
-            })
+        let turned: Vec<f64> = in_world_axes(&given, &headings)
+            .into_iter()
+            .flat_map(|w| [w.x, w.y])
             .collect();
         let array = Array2::from_shape_vec((n, 2), turned).expect("two numbers per robot");
         Ok(PyArray2::from_owned_array(py, array))

@@ -901,7 +901,9 @@ fn default_sensing_range() -> f64 {
 }
 
 /// The per-group keys of one `[[robots]]` or `[[spawn]]` entry, read the same way for
-/// both.
+/// both. The two entries list the keys themselves rather than `#[serde(flatten)]` one
+/// shared struct: serde does not support `flatten` with `deny_unknown_fields`, and a
+/// flattened field loses the span that file:line:column errors point at.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct GroupKeys<'a> {
     /// The key of the radius: `radius` on `[[robots]]`, `robot_radius` on `[[spawn]]`.
