@@ -263,7 +263,7 @@ fn group_goals(
         GoalRuleKind::Mirror => &["axis", "at"],
         GoalRuleKind::Offset => &["offset"],
         GoalRuleKind::Region => match group.kind {
-            SpawnKind::Disk => &["center", "radius"],
+            SpawnKind::Disk | SpawnKind::Ring => &["center", "radius"],
             SpawnKind::Grid | SpawnKind::Random => &["min", "max"],
         },
         GoalRuleKind::List => &["points"],
@@ -346,7 +346,7 @@ fn group_goals(
             starts.iter().map(|&s| s + d).collect()
         }
         GoalRuleKind::Region => match group.kind {
-            SpawnKind::Disk => {
+            SpawnKind::Disk | SpawnKind::Ring => {
                 let c = finite_pair("center", rule.center)?;
                 let r = rule.radius.ok_or_else(|| missing("radius"))?;
                 if !(r.is_finite() && (0.0..=MAX_LENGTH).contains(&r)) {
@@ -428,7 +428,7 @@ fn group_goals(
 /// The centre of a group's disk or rectangle.
 fn group_centre(group: &SpawnEntry) -> DVec2 {
     match group.kind {
-        SpawnKind::Disk => DVec2::from(group.center.unwrap_or_default()),
+        SpawnKind::Disk | SpawnKind::Ring => DVec2::from(group.center.unwrap_or_default()),
         SpawnKind::Grid | SpawnKind::Random => {
             0.5 * (DVec2::from(group.min.unwrap_or_default())
                 + DVec2::from(group.max.unwrap_or_default()))

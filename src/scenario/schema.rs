@@ -447,7 +447,7 @@ pub struct RobotEntry {
 #[derive(Clone, Debug, Deserialize, Serialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct SpawnEntry {
-    /// `grid`, `random` or `disk`.
+    /// `grid`, `random`, `disk` or `ring`.
     pub kind: SpawnKind,
     /// Number of robots.
     pub count: usize,
@@ -459,10 +459,10 @@ pub struct SpawnEntry {
     /// Region corner with the largest coordinates (`grid`, `random`).
     #[serde(default, deserialize_with = "optional_pair")]
     pub max: Option<[f64; 2]>,
-    /// Disk centre (`disk`).
+    /// Disk or circle centre (`disk`, `ring`).
     #[serde(default, deserialize_with = "optional_pair")]
     pub center: Option<[f64; 2]>,
-    /// Disk radius (`disk`).
+    /// Disk or circle radius (`disk`, `ring`).
     #[serde(default)]
     pub radius: Option<f64>,
     /// Initial velocity of every robot in the group (m/s), default zero.
@@ -547,6 +547,8 @@ pub enum SpawnKind {
     Random,
     /// Uniform random in a disk, rejecting points closer than `min_spacing`.
     Disk,
+    /// Evenly on a circle, the first robot on its +x side, counter-clockwise.
+    Ring,
 }
 
 /// One `[[obstacles]]` entry.

@@ -1,4 +1,4 @@
-//! Generated robot groups: grids, uniform random rectangles and disks.
+//! Generated robot groups: grids, uniform random rectangles and disks, and rings.
 
 use std::collections::HashMap;
 
@@ -107,7 +107,7 @@ pub fn spawn_group(
             let size = max - min;
             (size.x * size.y, 2.0 * (size.x + size.y))
         }
-        SpawnKind::Disk => {
+        SpawnKind::Disk | SpawnKind::Ring => {
             let r = group.radius.unwrap_or(0.0);
             (std::f64::consts::PI * r * r, std::f64::consts::TAU * r)
         }
@@ -129,6 +129,29 @@ pub fn spawn_group(
             let (min, max) = rectangle(group)?;
             grid_positions(group, min, max, rng, |p| free(p, &placed))?
         }
+        SpawnKind::Ring => {
+            let (center, r) = disk(group)?;
+            let mut out = Vec::with_capacity(group.count);
+            for i in 0..group.count {
+                let angle = std::f64::consts::TAU * i as f64 / group.count as f64;
+                let p = center + DVec2::from_angle(angle) * r;
+                if !free(p, &placed) {
+                    return Err((
+                        "count",
+                        format!(
+                            "cannot place {} robots {spacing} m apart on a circle of radius {r} m: robot {i} at ({}, {}) is too close to an obstacle or another robot (neighbours on the circle are {} m apart)",
+                            group.count,
+                            p.x,
+                            p.y,
+                            2.0 * r * (std::f64::consts::PI / group.count as f64).sin()
+                        ),
+                    ));
+                }
+                placed.insert(p, radius);
+                out.push(p);
+            }
+            out
+        }
         SpawnKind::Random | SpawnKind::Disk => {
             let sample: Sampler = if group.kind == SpawnKind::Random {
                 let (min, max) = rectangle(group)?;
@@ -139,20 +162,7 @@ pub fn spawn_group(
                     ))
                 })
             } else {
-                let center = DVec2::from(
-                    group
-                        .center
-                        .ok_or(("center", "a disk spawn needs `center`".to_string()))?,
-                );
-                let r = group
-                    .radius
-                    .ok_or(("radius", "a disk spawn needs `radius`".to_string()))?;
-                if !(r.is_finite() && r > 0.0 && center.is_finite()) {
-                    return Err((
-                        "radius",
-                        format!("disk radius {r} and centre must be finite, radius > 0"),
-                    ));
-                }
+                let (center, r) = disk(group)?;
                 Box::new(move |rng: &mut ChaCha8Rng| {
                     let rho = r * rng.random::<f64>().sqrt();
                     let p = center
@@ -209,6 +219,25 @@ pub fn spawn_group(
             }
         })
         .collect())
+}
+
+/// The centre and radius of a disk or ring spawn.
+fn disk(group: &SpawnEntry) -> Result<(DVec2, f64), SpawnError> {
+    let center = DVec2::from(
+        group
+            .center
+            .ok_or(("center", "this spawn kind needs `center`".to_string()))?,
+    );
+    let r = group
+        .radius
+        .ok_or(("radius", "this spawn kind needs `radius`".to_string()))?;
+    if !(r.is_finite() && r > 0.0 && center.is_finite()) {
+        return Err((
+            "radius",
+            format!("radius {r} and centre must be finite, radius > 0"),
+        ));
+    }
+    Ok((center, r))
 }
 
 fn rectangle(group: &SpawnEntry) -> Result<(DVec2, DVec2), SpawnError> {

@@ -303,3 +303,69 @@ fn a_group_missing_its_region_is_an_error() {
     let error = parse_with(&text, ScenarioOverrides::default()).expect_err("a disk has no min");
     assert_eq!(error.key, "spawn[0].min", "{error}");
 }
+
+#[test]
+fn a_ring_places_the_listed_circle_swap() {
+    // The ring spawn of circle_swap_ring.toml is benchmarks/circle_swap_250.toml, whose
+    // positions and goals are printed to six decimals.
+    let load = |path: &str| {
+        let path = crate::common::repo_root().join(path);
+        swarmsim::scenario::load_scenario(&path, ScenarioOverrides::default())
+            .unwrap_or_else(|e| panic!("{e}"))
+    };
+    let ring = load("scenarios/campaigns/circle_swap_ring.toml");
+    let listed = load("scenarios/benchmarks/circle_swap_250.toml");
+    assert_eq!(ring.robots.len(), 250);
+    let goal = |s: &Scenario, i: usize| {
+        s.navigation.tasks[i]
+            .as_ref()
+            .expect("every robot has a goal")
+            .goal()
+    };
+    for i in 0..250 {
+        let (a, b) = (ring.robots[i].position, listed.robots[i].position);
+        assert!((a - b).length() < 1e-6, "robot {i}: ring {a}, listed {b}");
+        assert!(
+            (goal(&ring, i) + a).length() < 1e-12,
+            "robot {i}: antipodal"
+        );
+        assert!(
+            (goal(&ring, i) - goal(&listed, i)).length() < 1e-6,
+            "robot {i}"
+        );
+    }
+}
+
+#[test]
+fn a_ring_places_count_robots_evenly_and_refuses_one_that_meets_an_obstacle() {
+    // 30 robots on a circle of radius 1.5 m about the circle obstacle of radius 0.9 m:
+    // neighbours 2 * 1.5 * sin(pi / 30) = 0.314 m apart, every rim 0.5 m clear of it.
+    let ring = "\n[[spawn]]\nkind = \"ring\"\ncount = 30\ncenter = [0.0, 0.0]\nradius = 1.5\nmin_spacing = 0.3\n";
+    let scenario = parse(&format!("{HEAD}{ring}"));
+    let points = positions(&scenario);
+    assert_eq!(points.len(), 30);
+    for (n, p) in points.iter().enumerate() {
+        let angle = std::f64::consts::TAU * n as f64 / 30.0;
+        assert!(
+            (*p - 1.5 * DVec2::from_angle(angle)).length() < 1e-12,
+            "{n}: {p}"
+        );
+    }
+    assert_spaced(&points, 0.3);
+    assert_clear_of_obstacles(&scenario);
+    // The same ring of radius 0.95 m passes through the obstacle's rim.
+    let text = format!("{HEAD}{}", ring.replace("radius = 1.5", "radius = 0.95"));
+    let error = parse_with(&text, ScenarioOverrides::default()).expect_err("meets the circle");
+    assert_eq!(error.key, "spawn[0].count", "{error}");
+    assert!(
+        error.message.contains("on a circle of radius 0.95 m"),
+        "{error}"
+    );
+    // A ring has no rectangle.
+    let text = format!(
+        "{HEAD}{}",
+        ring.replace("min_spacing = 0.3", "min_spacing = 0.3\nmin = [0.0, 0.0]")
+    );
+    let error = parse_with(&text, ScenarioOverrides::default()).expect_err("a ring has no min");
+    assert_eq!(error.key, "spawn[0].min", "{error}");
+}

@@ -40,7 +40,7 @@ impl Checker<'_> {
         let (needs, unused): (&[&str], &[&str]) = match group.kind {
             SpawnKind::Grid => (&["min", "max"], &["center", "radius"]),
             SpawnKind::Random => (&["min", "max"], &["center", "radius", "jitter"]),
-            SpawnKind::Disk => (&["center", "radius"], &["min", "max", "jitter"]),
+            SpawnKind::Disk | SpawnKind::Ring => (&["center", "radius"], &["min", "max", "jitter"]),
         };
         let present = |field: &str| match field {
             "min" => group.min.is_some(),
@@ -54,6 +54,7 @@ impl Checker<'_> {
             SpawnKind::Grid => "grid",
             SpawnKind::Random => "random",
             SpawnKind::Disk => "disk",
+            SpawnKind::Ring => "ring",
         };
         if let Some(field) = needs.iter().find(|f| !present(f)) {
             return Err(ScenarioError::new(
