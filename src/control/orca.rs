@@ -32,6 +32,20 @@ use crate::scenario::OrcaParams;
 ///   pass beside the obstacle within the horizon, and it is re-made every step as the
 ///   closest point moves). Obstacle half-planes come first and stay hard when the
 ///   program is infeasible.
+/// - **Circles** (with `circle_cones`, the default): a circle of radius `R` is a
+///   static robot of that radius, as RVO2 builds an agent's velocity obstacle. Its centre
+///   is `distance = delta + r + R` from the robot's along `-n`, and the half-plane is the
+///   one of the velocity obstacle of the disk of radius `r + R`, truncated at
+///   `time_horizon_obst`: `u` is the least change of the robot's velocity `v` (the
+///   relative one, the circle being still) that leaves the cone bounded by the two
+///   tangents from the robot to that disk and cut off by the disk of radius
+///   `(r + R) / time_horizon_obst` about `centre / time_horizon_obst`, and the robot takes
+///   all of it, `point = v + u`. Velocities along a tangent pass the circle at a gap of
+///   zero after the horizon's cut-off, where the supporting half-plane would have
+///   forbidden everything that closes the gap faster than `delta / time_horizon_obst`. A
+///   robot already touching the circle (`delta <= 0`) keeps the supporting half-plane,
+///   which asks it out. Ellipses, superellipses and flat-sided shapes keep the supporting
+///   half-plane.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Orca {
     /// The parameters.
@@ -46,21 +60,45 @@ type Neighbor = (f64, u32, DVec2, f64);
 
 impl Orca {
     /// The half-planes of a percept, obstacles first; returns how many are obstacles'.
-    /// `neighbor` gives a sensed robot's velocity and radius by id.
+    /// `neighbor` gives a sensed robot's velocity and radius by id, `circle` a sensed
+    /// obstacle's radius by id when it is a circle (`None` for any other shape).
     pub fn half_planes(
         &self,
         percept: &Percept,
         neighbor: impl Fn(u32) -> (DVec2, f64),
+        circle: impl Fn(u32) -> Option<f64>,
         dt: f64,
         lines: &mut Vec<HalfPlane>,
     ) -> usize {
         lines.clear();
         let r = self.radius;
         let p = &self.params;
+        let v = percept.velocity;
         for c in &percept.contacts {
-            if let ContactSource::Obstacle(_) = c.source {
+            if let ContactSource::Obstacle(id) = c.source {
                 let n = c.direction();
                 if n == DVec2::ZERO {
+                    continue;
+                }
+                if p.circle_cones
+                    && c.gap > 0.0
+                    && let Some(radius) = circle(id)
+                {
+                    let combined = r + radius;
+                    let distance = c.gap + combined;
+                    let relative = -n * distance;
+                    let (direction, u) = velocity_obstacle_change(
+                        relative,
+                        v,
+                        distance * distance,
+                        combined,
+                        1.0 / p.time_horizon_obst,
+                        dt,
+                    );
+                    lines.push(HalfPlane {
+                        point: v + u,
+                        direction,
+                    });
                     continue;
                 }
                 lines.push(HalfPlane {
@@ -88,7 +126,6 @@ impl Orca {
             .collect();
         neighbors.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
         neighbors.truncate(p.max_neighbors);
-        let v = percept.velocity;
         for &(distance_sq, id, relative, combined) in &neighbors {
             let relative_velocity = v - neighbor(id).0;
             lines.push(self.reciprocal(relative, relative_velocity, distance_sq, combined, v, dt));
@@ -107,54 +144,14 @@ impl Orca {
         v: DVec2,
         dt: f64,
     ) -> HalfPlane {
-        let combined_sq = combined * combined;
-        let inv_horizon = 1.0 / self.params.time_horizon;
-        let (direction, u) = if distance_sq > combined_sq {
-            // No collision: w is the relative velocity seen from the cut-off circle's
-            // centre.
-            let w = relative_velocity - inv_horizon * relative;
-            let w_length_sq = w.length_squared();
-            let dot = w.dot(relative);
-            if dot < 0.0 && dot * dot > combined_sq * w_length_sq {
-                // Project on the cut-off circle.
-                let w_length = w_length_sq.sqrt();
-                let unit_w = w / w_length;
-                (
-                    DVec2::new(unit_w.y, -unit_w.x),
-                    (combined * inv_horizon - w_length) * unit_w,
-                )
-            } else {
-                // Project on the legs.
-                let leg = (distance_sq - combined_sq).sqrt();
-                let direction = if relative.perp_dot(w) > 0.0 {
-                    DVec2::new(
-                        relative.x * leg - relative.y * combined,
-                        relative.x * combined + relative.y * leg,
-                    ) / distance_sq
-                } else {
-                    -DVec2::new(
-                        relative.x * leg + relative.y * combined,
-                        -relative.x * combined + relative.y * leg,
-                    ) / distance_sq
-                };
-                let along = relative_velocity.dot(direction);
-                (direction, along * direction - relative_velocity)
-            }
-        } else {
-            // Overlapping: leave the cut-off circle of one time step.
-            let inv_dt = 1.0 / dt;
-            let w = relative_velocity - inv_dt * relative;
-            let w_length = w.length();
-            let unit_w = if w_length > 0.0 {
-                w / w_length
-            } else {
-                DVec2::X
-            };
-            (
-                DVec2::new(unit_w.y, -unit_w.x),
-                (combined * inv_dt - w_length) * unit_w,
-            )
-        };
+        let (direction, u) = velocity_obstacle_change(
+            relative,
+            relative_velocity,
+            distance_sq,
+            combined,
+            1.0 / self.params.time_horizon,
+            dt,
+        );
         HalfPlane {
             point: v + 0.5 * u,
             direction,
@@ -168,12 +165,74 @@ impl Orca {
         &self,
         percept: &Percept,
         neighbor: impl Fn(u32) -> (DVec2, f64),
+        circle: impl Fn(u32) -> Option<f64>,
         preferred: DVec2,
         dt: f64,
     ) -> Solution {
         let mut lines = Vec::with_capacity(percept.contacts.len());
-        let obstacles = self.half_planes(percept, neighbor, dt, &mut lines);
+        let obstacles = self.half_planes(percept, neighbor, circle, dt, &mut lines);
         solve(&lines, obstacles, self.params.max_speed, preferred)
+    }
+}
+
+/// The least change `u` of the relative velocity that leaves the velocity obstacle of a
+/// disk of radius `combined` at `relative`, truncated at the horizon `1 / inv_horizon`
+/// (or, when the disks overlap, at the step `dt`), and the direction of the boundary
+/// line it reaches: RVO2's construction, shared by robot neighbours and circles.
+fn velocity_obstacle_change(
+    relative: DVec2,
+    relative_velocity: DVec2,
+    distance_sq: f64,
+    combined: f64,
+    inv_horizon: f64,
+    dt: f64,
+) -> (DVec2, DVec2) {
+    let combined_sq = combined * combined;
+    if distance_sq > combined_sq {
+        // No collision: w is the relative velocity seen from the cut-off circle's
+        // centre.
+        let w = relative_velocity - inv_horizon * relative;
+        let w_length_sq = w.length_squared();
+        let dot = w.dot(relative);
+        if dot < 0.0 && dot * dot > combined_sq * w_length_sq {
+            // Project on the cut-off circle.
+            let w_length = w_length_sq.sqrt();
+            let unit_w = w / w_length;
+            (
+                DVec2::new(unit_w.y, -unit_w.x),
+                (combined * inv_horizon - w_length) * unit_w,
+            )
+        } else {
+            // Project on the legs.
+            let leg = (distance_sq - combined_sq).sqrt();
+            let direction = if relative.perp_dot(w) > 0.0 {
+                DVec2::new(
+                    relative.x * leg - relative.y * combined,
+                    relative.x * combined + relative.y * leg,
+                ) / distance_sq
+            } else {
+                -DVec2::new(
+                    relative.x * leg + relative.y * combined,
+                    -relative.x * combined + relative.y * leg,
+                ) / distance_sq
+            };
+            let along = relative_velocity.dot(direction);
+            (direction, along * direction - relative_velocity)
+        }
+    } else {
+        // Overlapping: leave the cut-off circle of one time step.
+        let inv_dt = 1.0 / dt;
+        let w = relative_velocity - inv_dt * relative;
+        let w_length = w.length();
+        let unit_w = if w_length > 0.0 {
+            w / w_length
+        } else {
+            DVec2::X
+        };
+        (
+            DVec2::new(unit_w.y, -unit_w.x),
+            (combined * inv_dt - w_length) * unit_w,
+        )
     }
 }
 
@@ -205,7 +264,13 @@ mod tests {
             velocity: DVec2::ZERO,
             contacts: vec![],
         };
-        let s = orca().new_velocity(&percept, |_| (DVec2::ZERO, 0.1), DVec2::new(0.1, 0.0), 0.01);
+        let s = orca().new_velocity(
+            &percept,
+            |_| (DVec2::ZERO, 0.1),
+            |_| None,
+            DVec2::new(0.1, 0.0),
+            0.01,
+        );
         assert!(s.feasible && s.point == DVec2::new(0.1, 0.0));
     }
 
@@ -224,6 +289,7 @@ mod tests {
         orca().half_planes(
             &percept,
             |_| (DVec2::new(-0.05, 0.0), 0.1),
+            |_| None,
             0.01,
             &mut lines,
         );
@@ -244,7 +310,13 @@ mod tests {
             contacts: vec![robot_at(DVec2::new(1.0, 0.0), 1)],
         };
         let mut lines = Vec::new();
-        orca().half_planes(&percept, |_| (DVec2::new(-0.1, 0.0), 0.1), 0.01, &mut lines);
+        orca().half_planes(
+            &percept,
+            |_| (DVec2::new(-0.1, 0.0), 0.1),
+            |_| None,
+            0.01,
+            &mut lines,
+        );
         let h = lines[0];
         assert!(h.violation(percept.velocity) > 0.0, "{h:?}");
         // The relative velocity 0.2 m/s lies on the cone's axis, whose half-angle is
@@ -265,11 +337,80 @@ mod tests {
         let s = orca().new_velocity(
             &percept,
             |_| (DVec2::ZERO, 0.1),
+            |_| None,
             DVec2::new(0.1, 0.05),
             0.01,
         );
         assert!(s.feasible);
         assert!((s.point - DVec2::new(0.04, 0.05)).length() < 1e-15, "{s:?}");
+    }
+
+    /// ORCA's velocity among `percept`'s contacts, alone (no robot neighbour), the sensed
+    /// obstacle a circle of radius `circle` or another shape (`None`).
+    fn beside_circle(
+        o: &Orca,
+        percept: &Percept,
+        circle: Option<f64>,
+        preferred: DVec2,
+    ) -> Solution {
+        o.new_velocity(percept, |_| (DVec2::ZERO, 0.1), |_| circle, preferred, 0.01)
+    }
+
+    #[test]
+    fn a_circle_turns_the_robot_onto_the_tangent_of_its_cone() {
+        // A circle of radius 0.3 m centred 1 m ahead (gap 0.6 m for r = 0.1 m), the robot
+        // at (0.1, 0) m/s preferring the same. As a static robot the circle's velocity
+        // obstacle is the cone of the disk of radius 0.4 about (1, 0), half-angle
+        // asin(0.4), cut off at (1, 0) / 10 s: the velocity lies on its axis, at the
+        // cut-off circle's centre, so RVO2 projects on a leg (the right one on a tie) and
+        // the robot takes the point of that leg closest to (0.1, 0): speed 0.1 cos(a)
+        // along the tangent at -a, sin(a) = 0.4. The supporting half-plane of the closest
+        // point instead caps the approach at gap / horizon: (0.06, 0).
+        let percept = Percept {
+            velocity: DVec2::new(0.1, 0.0),
+            contacts: vec![contact(0.6, -DVec2::X, ContactSource::Obstacle(0))],
+        };
+        let preferred = DVec2::new(0.1, 0.0);
+        let s = beside_circle(&orca(), &percept, Some(0.3), preferred);
+        let a = 0.4f64.asin();
+        let tangent = 0.1 * a.cos() * DVec2::new(a.cos(), -a.sin());
+        assert!(
+            s.feasible && (s.point - tangent).length() < 1e-15,
+            "{s:?} {tangent}"
+        );
+        let half_plane = Orca {
+            params: OrcaParams {
+                circle_cones: false,
+                ..OrcaParams::default()
+            },
+            radius: 0.1,
+        };
+        let s = beside_circle(&half_plane, &percept, Some(0.3), preferred);
+        assert!(
+            s.feasible && (s.point - DVec2::new(0.06, 0.0)).length() < 1e-15,
+            "{s:?}"
+        );
+        // Other shapes (no radius) keep the half-plane under the default too.
+        let s = beside_circle(&orca(), &percept, None, preferred);
+        assert!((s.point - DVec2::new(0.06, 0.0)).length() < 1e-15, "{s:?}");
+    }
+
+    #[test]
+    fn a_circle_off_the_path_leaves_the_preferred_velocity_allowed() {
+        // The same circle 1 m away but 30 degrees off the heading: the velocity lies
+        // outside the cone of half-angle asin(0.4) = 23.6 degrees, so it stands. The
+        // supporting half-plane of the closest point, v . (cos 30, sin 30) <= gap /
+        // horizon = 0.06 m/s, forbids it (0.15 cos 30 = 0.13 m/s) and slows the robot.
+        let toward = DVec2::from_angle(30f64.to_radians());
+        let percept = Percept {
+            velocity: DVec2::new(0.15, 0.0),
+            contacts: vec![contact(0.6, -toward, ContactSource::Obstacle(0))],
+        };
+        let preferred = DVec2::new(0.15, 0.0);
+        let s = beside_circle(&orca(), &percept, Some(0.3), preferred);
+        assert!(s.feasible && s.point == preferred, "{s:?}");
+        let s = beside_circle(&orca(), &percept, None, preferred);
+        assert!(s.point.x < 0.15 - 1e-3, "{s:?}");
     }
 
     #[test]
@@ -292,7 +433,7 @@ mod tests {
             ],
         };
         let mut lines = Vec::new();
-        let obstacles = o.half_planes(&percept, |_| (DVec2::ZERO, 0.1), 0.01, &mut lines);
+        let obstacles = o.half_planes(&percept, |_| (DVec2::ZERO, 0.1), |_| None, 0.01, &mut lines);
         assert_eq!((obstacles, lines.len()), (0, 2));
     }
 }

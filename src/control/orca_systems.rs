@@ -7,7 +7,8 @@ use swarmsim_api::{DesiredVelocity, ForceAccumulator, NeighborGrid, Percept, Rob
 use super::neighbour_state::neighbour_state;
 use super::orca::Orca;
 use super::program_counts::{ProgramCounts, StepTally};
-use crate::sensing::MixedRadii;
+use crate::geometry::Shape;
+use crate::sensing::{MixedRadii, ObstacleGrid, RaySensor};
 
 /// ORCA as every robot uses it, with the time constant of the tracking force.
 #[derive(Resource, Clone, Copy, Debug, PartialEq)]
@@ -24,11 +25,20 @@ pub struct OrcaControl {
 /// one step, as RVO2 sets the velocity, unless the actuator limits or a contact
 /// intervene. Neighbour velocities come from the [`NeighborGrid`], by id; each robot
 /// uses its own radius and mass ([`RobotDisk`]) and, with robots of several radii
-/// ([`MixedRadii`]), each neighbour's radius.
+/// ([`MixedRadii`]), each neighbour's radius. A sensed circle's radius comes from the
+/// [`ObstacleGrid`] by id; under the [`RaySensor`] an obstacle contact is a beam's hit,
+/// not the closest point, so its direction does not lead to the centre and every
+/// obstacle keeps the supporting half-plane.
+#[expect(
+    clippy::too_many_arguments,
+    reason = "a system's parameters are the resources it reads"
+)]
 pub fn accumulate_orca(
     control: Res<OrcaControl>,
     clock: Res<SimClock>,
     grid: Res<NeighborGrid>,
+    obstacles: Res<ObstacleGrid>,
+    rays: Option<Res<RaySensor>>,
     mixed: Option<Res<MixedRadii>>,
     mut counts: ResMut<ProgramCounts>,
     mut robots: Query<(
@@ -42,13 +52,19 @@ pub fn accumulate_orca(
     let dt = clock.dt;
     let tau = control.tracking_time.unwrap_or(dt);
     let neighbor = neighbour_state(&grid, mixed.as_deref(), shared.radius);
+    let shapes = obstacles.obstacles();
+    let exact = rays.is_none();
+    let circle = |id: u32| match shapes.get(id as usize).map(|o| &o.shape) {
+        Some(Shape::Circle(c)) if exact => Some(c.radius),
+        _ => None,
+    };
     let tally = StepTally::default();
     for_each_robot!(robots, |(disk, percept, v_des, mut force)| {
         let orca = Orca {
             radius: disk.radius,
             ..shared
         };
-        let s = orca.new_velocity(percept, neighbor, v_des.0, dt);
+        let s = orca.new_velocity(percept, neighbor, circle, v_des.0, dt);
         force.add_acceleration(disk.mass, (s.point - percept.velocity) / tau);
         tally.note(s.feasible);
     });

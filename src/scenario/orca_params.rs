@@ -18,6 +18,10 @@ pub struct OrcaParams {
     /// `F = m (v_new - v) / tau`; `None` for the time step, which reaches `v_new` in one
     /// step as RVO2 does.
     pub tracking_time: Option<f64>,
+    /// Circles as static robots, by the truncated velocity obstacle of their disk
+    /// (`circle_obstacles = "cone"`), or by the supporting half-plane at the closest
+    /// point as every other shape (`"half_plane"`).
+    pub circle_cones: bool,
 }
 
 impl Default for OrcaParams {
@@ -31,6 +35,7 @@ impl Default for OrcaParams {
             time_horizon_obst: 10.0,
             max_speed: 2.0,
             tracking_time: None,
+            circle_cones: true,
         }
     }
 }

@@ -336,6 +336,9 @@ pub struct OrcaSection {
     /// absent.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub tracking_time: Option<f64>,
+    /// How circles constrain the velocity: `cone` (default) or `half_plane`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub circle_obstacles: Option<String>,
 }
 
 /// `[controller.social_force]`; every key optional, defaults in

@@ -66,9 +66,11 @@ fn a_robot_driving_at_a_wall_slows_as_gap_over_the_obstacle_horizon() {
 #[test]
 fn a_robot_passes_a_circle_on_the_side_it_starts_on() {
     // A circle of radius 0.3 m at the origin, the robot 0.05 m above the axis heading
-    // +x: the tangent half-plane of the closest point turns it upward around the circle;
-    // it never touches, and beyond it resumes v_des.
-    let circle = "[[obstacles]]\nshape = \"circle\"\ncenter = [0.0, 0.0]\nradius = 0.3\n";
+    // +x: under `circle_obstacles = "half_plane"` the tangent half-plane of the closest
+    // point turns it upward around the circle; it never touches, and beyond it resumes
+    // v_des.
+    let circle = "[controller.orca]\ncircle_obstacles = \"half_plane\"\n\
+                  [[obstacles]]\nshape = \"circle\"\ncenter = [0.0, 0.0]\nradius = 0.3\n";
     let robots = "[[robots]]\nposition = [-2.0, 0.05]\n";
     let (states, summary) = common::run_law("orca", robots, circle, 60.0);
     let [(p, v)] = states[..] else {
@@ -79,6 +81,41 @@ fn a_robot_passes_a_circle_on_the_side_it_starts_on() {
     assert_eq!(summary.collisions.robot_obstacle, 0);
     let min_gap = summary.min_gap.expect("the circle was sensed");
     assert!(min_gap > 0.01, "min gap {min_gap}");
+}
+
+#[test]
+fn a_robot_passes_a_circle_along_the_tangent_of_its_cone() {
+    // The same pass under the default `circle_obstacles = "cone"`: the circle is a static
+    // robot of radius 0.3 m, so once sensed (centre 0.9 m away) the robot takes the
+    // tangent from its position to the disk of radius r + R = 0.4 m, as RVO2 passes an
+    // agent, and stays on it: each step's tangent from a point of that line is the same
+    // line. It grazes the disk (gap near zero, where the half-plane kept more than
+    // 0.01 m) above the axis, and, going straight along the tangent instead of being
+    // held back to gap / horizon, is past the circle at 25 s where the half-plane's
+    // robot is still climbing its side.
+    let circle = "[[obstacles]]\nshape = \"circle\"\ncenter = [0.0, 0.0]\nradius = 0.3\n";
+    let half_plane = "[controller.orca]\ncircle_obstacles = \"half_plane\"\n";
+    let robots = "[[robots]]\nposition = [-2.0, 0.05]\n";
+    let (cone, cone_summary) = common::run_law("orca", robots, circle, 25.0);
+    let (plane, plane_summary) =
+        common::run_law("orca", robots, &format!("{half_plane}{circle}"), 25.0);
+    let ([(p_cone, _)], [(p_plane, _)]) = (&cone[..], &plane[..]) else {
+        panic!("one robot expected")
+    };
+    let cone_gap = cone_summary.min_gap.expect("the circle was sensed");
+    let plane_gap = plane_summary.min_gap.expect("the circle was sensed");
+    assert!(cone_gap.abs() < 2e-3, "grazes: {cone_gap}");
+    assert!(plane_gap > 0.01, "{plane_gap}");
+    // It leaves the disk along the tangent parallel to v_des = (0.1, 0): at the height
+    // r + R = 0.4 m above the centre (1.2e-6 m above it in this run).
+    assert!(
+        (p_cone.y - 0.4).abs() < 1e-5,
+        "passed above at 0.4 m: {p_cone}"
+    );
+    assert!(
+        p_cone.x > p_plane.x + 0.5,
+        "cone {p_cone} half-plane {p_plane}"
+    );
 }
 
 #[test]

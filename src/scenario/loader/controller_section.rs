@@ -131,6 +131,17 @@ impl Checker<'_> {
                 .tracking_time
                 .map(|t| self.tracking_time(&key("tracking_time"), t, dt))
                 .transpose()?,
+            circle_cones: match s.circle_obstacles.as_deref() {
+                None | Some("cone") => true,
+                Some("half_plane") => false,
+                Some(other) => {
+                    return Err(self.error(
+                        &key("circle_obstacles"),
+                        format!("{other:?}"),
+                        "must be \"cone\" (the truncated velocity obstacle of the circle) or \"half_plane\" (the supporting half-plane at the closest point)",
+                    ));
+                }
+            },
         })
     }
 
