@@ -149,7 +149,10 @@ pub fn read_sweep_series(path: &Path, query: &SweepQuery<'_>) -> Result<SweepSer
         .filter_map(|a| header.iter().position(|h| h == a))
         .filter(|i| !plotted.contains(i))
         .collect();
-    let mut pooled_values: Vec<BTreeSet<String>> = vec![BTreeSet::new(); candidates.len()];
+    // Each candidate's values at each plotted point: an axis zipped with a plotted one
+    // takes one value per point, so it is pooled only where a point holds several.
+    type PointValues = BTreeMap<(u64, String), BTreeSet<String>>;
+    let mut pooled_values: Vec<PointValues> = vec![BTreeMap::new(); candidates.len()];
     let mut groups: BTreeMap<(u64, String), Vec<f64>> = BTreeMap::new();
     let mut tally = Tally::default();
     let mut filter_values: Vec<BTreeSet<String>> = vec![BTreeSet::new(); filters.len()];
@@ -191,7 +194,9 @@ pub fn read_sweep_series(path: &Path, query: &SweepQuery<'_>) -> Result<SweepSer
             None => String::new(),
         };
         for (seen, &i) in pooled_values.iter_mut().zip(&candidates) {
-            seen.insert(record[i].to_string());
+            seen.entry((xv.to_bits(), group.clone()))
+                .or_default()
+                .insert(record[i].to_string());
         }
         groups
             .entry((xv.to_bits(), group))
@@ -232,9 +237,14 @@ pub fn read_sweep_series(path: &Path, query: &SweepQuery<'_>) -> Result<SweepSer
     let pooled = candidates
         .iter()
         .zip(pooled_values)
-        .filter(|(_, values)| values.len() > 1)
-        .map(|(&i, values)| {
-            let mut values: Vec<String> = values.into_iter().collect();
+        .filter(|(_, points)| points.values().any(|values| values.len() > 1))
+        .map(|(&i, points)| {
+            let mut values: Vec<String> = points
+                .into_values()
+                .flatten()
+                .collect::<BTreeSet<_>>()
+                .into_iter()
+                .collect();
             sort_cells(&mut values);
             PooledAxis {
                 key: header[i].clone(),
@@ -388,6 +398,27 @@ mod tests {
         let filters = [("robots.count".to_string(), "10".to_string())];
         let filtered = read(query(&filters, &axes)).expect("read");
         assert!(filtered.pooled.is_empty());
+    }
+
+    #[test]
+    fn an_axis_zipped_with_the_plotted_one_is_not_pooled() {
+        // `robots.total` advances with `robots.count` (a zip group): one value per x.
+        let table = "run,status,seed,robots.count,robots.total,min_gap,error\n\
+            r0,completed,1,10,20,0.5,\n\
+            r1,completed,2,10,20,0.6,\n\
+            r2,completed,3,20,40,0.3,\n\
+            r3,completed,4,20,40,0.4,\n";
+        let dir = tempfile::tempdir().expect("dir");
+        let path = dir.path().join("results.csv");
+        std::fs::write(&path, table).expect("write");
+        let axes = ["robots.count".to_string(), "robots.total".to_string()];
+        let q = SweepQuery {
+            x: "robots.count",
+            ..query(&[], &axes)
+        };
+        let series = read_sweep_series(&path, &q).expect("read");
+        assert!(series.pooled.is_empty(), "{:?}", series.pooled);
+        assert_eq!(series.cells[&(1, 0)].n, 2);
     }
 
     #[test]
