@@ -475,6 +475,12 @@ fn bad_baseline_parameters_are_rejected() {
         ("orca", "tracking_time", "0.005", at_least_dt),
         ("orca", "tracking_time", "1e-300", at_least_dt),
         ("orca", "max_neighbors", "0", "must be"),
+        (
+            "orca",
+            "circle_obstacles",
+            "\"tangent\"",
+            "must be \"cone\"",
+        ),
         ("cbf", "max_acceleration", "0.0", "must be"),
         ("cbf", "safety_distance", "-0.1", "must be"),
         ("cbf", "safety_distance", "1e300", too_long),
