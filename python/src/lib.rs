@@ -12,6 +12,7 @@ mod json_value;
 mod observation_layout;
 mod obstacle_geometry;
 mod parallel_envs;
+mod py_campaign;
 mod py_simulation;
 mod python_planner;
 mod python_world;
@@ -41,6 +42,8 @@ fn _swarmsim(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("ScenarioError", m.py().get_type::<errors::ScenarioError>())?;
     m.add_class::<py_simulation::PySimulation>()?;
     m.add_class::<batched_env::PyBatchedEnv>()?;
+    m.add_class::<py_campaign::PyCampaign>()?;
+    m.add_class::<py_campaign::PyCampaignRun>()?;
     m.add_function(wrap_pyfunction!(run_function::run, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add("TRAJECTORY_DTYPES", dtypes::<TrajectoryRow>(m.py())?)?;

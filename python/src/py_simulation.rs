@@ -15,6 +15,7 @@ use swarmsim_api::{
     CollisionStarted, DVec2, DesiredVelocity, Kinematics, KinematicsModel, Percept, RobotModel,
     SimClock, step_time,
 };
+use swarmsim_core::campaign::CampaignRun;
 use swarmsim_core::control::PaperControl;
 use swarmsim_core::goals::{assign_goals, goal_of, has_arrived};
 use swarmsim_core::record::EventLog;
@@ -91,6 +92,23 @@ impl Drop for SimState {
 }
 
 impl PySimulation {
+    /// A simulation of campaign run `run` (whose `scenario` the campaign validated),
+    /// with `threads` worker threads, writing the run's directory under the campaign's
+    /// `runs/` as it steps.
+    pub fn campaign_run(
+        py: Python<'_>,
+        scenario: &Scenario,
+        run: &CampaignRun,
+        threads: Option<usize>,
+    ) -> PyResult<Self> {
+        let threads = pool_with(threads)?;
+        let state =
+            py.detach(|| without_panic(|| SimState::build_campaign_run(scenario, run, threads)))?;
+        Ok(Self {
+            state: Mutex::new(state),
+        })
+    }
+
     /// The state, or an error when another thread's call holds it.
     fn lock(&self) -> PyResult<MutexGuard<'_, SimState>> {
         match self.state.try_lock() {
@@ -159,6 +177,18 @@ impl SimState {
     ) -> PyResult<Self> {
         let (recording, sim) =
             RunRecording::open(scenario, &python_plugins(), out, force, Some(threads))?;
+        Ok(Self::around(sim, scenario, Some(recording)))
+    }
+
+    /// A simulation of campaign run `run`, writing its directory as `swarmsim sweep`
+    /// would.
+    fn build_campaign_run(
+        scenario: &Scenario,
+        run: &CampaignRun,
+        threads: usize,
+    ) -> PyResult<Self> {
+        let (recording, sim) =
+            RunRecording::open_campaign_run(scenario, &python_plugins(), run, Some(threads))?;
         Ok(Self::around(sim, scenario, Some(recording)))
     }
 

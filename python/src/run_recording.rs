@@ -7,6 +7,7 @@ use std::path::PathBuf;
 use pyo3::exceptions::PyRuntimeError;
 use pyo3::prelude::*;
 use swarmsim_api::Plugin;
+use swarmsim_core::campaign::CampaignRun;
 use swarmsim_core::record::{RunStatus, RunSummary};
 use swarmsim_core::run::{OpenDirectory, OpenRun, OutputTarget, RunOptions};
 use swarmsim_core::scenario::{Scenario, check_scenario_expectations};
@@ -30,6 +31,9 @@ enum Stage {
 pub struct RunRecording {
     stage: Stage,
     target: PathBuf,
+    /// A campaign's run: it is complete only at the scenario's end, so one finished
+    /// before is recorded as failed (and redone), never kept as interrupted.
+    campaign_run: bool,
 }
 
 impl RunRecording {
@@ -45,16 +49,7 @@ impl RunRecording {
         force: bool,
         threads: Option<usize>,
     ) -> PyResult<(Self, Simulation)> {
-        // As `swarmsim run` does: an [expect] key no summary has fails before the
-        // directory exists.
-        check_scenario_expectations(scenario, plugins).map_err(|e| scenario_error(&e))?;
         let scenario_file = scenario.path.is_file().then(|| scenario.path.clone());
-        let options = RunOptions {
-            threads,
-            announce: true,
-            records: true,
-            ..RunOptions::default()
-        };
         let target = OutputTarget::Directory {
             open: OpenDirectory::Create {
                 target: out.clone(),
@@ -63,11 +58,53 @@ impl RunRecording {
             },
             finish: None,
         };
+        Self::start(scenario, plugins, target, out, threads, None)
+    }
+
+    /// Opens campaign run `run` (its directory under the campaign's `runs/`, replaced)
+    /// and builds its simulation, as `swarmsim sweep` does; its end also writes the
+    /// run's `run.json`, which `sweep merge` reads.
+    pub fn open_campaign_run(
+        scenario: &Scenario,
+        plugins: &[Box<dyn Plugin>],
+        run: &CampaignRun,
+        threads: Option<usize>,
+    ) -> PyResult<(Self, Simulation)> {
+        Self::start(
+            scenario,
+            plugins,
+            run.target(),
+            run.dir.clone(),
+            threads,
+            Some(run.records()),
+        )
+    }
+
+    /// Starts the run into `target` (which ends up as `out`); `campaign_records` is
+    /// `Some` for a campaign's run, saying whether the campaign keeps its records.
+    fn start(
+        scenario: &Scenario,
+        plugins: &[Box<dyn Plugin>],
+        target: OutputTarget<'static>,
+        out: PathBuf,
+        threads: Option<usize>,
+        campaign_records: Option<bool>,
+    ) -> PyResult<(Self, Simulation)> {
+        // As `swarmsim run` does: an [expect] key no summary has fails before the
+        // directory exists.
+        check_scenario_expectations(scenario, plugins).map_err(|e| scenario_error(&e))?;
+        let options = RunOptions {
+            threads,
+            announce: true,
+            records: campaign_records.unwrap_or(true),
+            ..RunOptions::default()
+        };
         let (run, sim) = OpenRun::start(scenario, plugins, &options, target).map_err(run_error)?;
         Ok((
             Self {
                 stage: Stage::Open(run),
                 target: out,
+                campaign_run: campaign_records.is_some(),
             },
             sim,
         ))
@@ -110,6 +147,15 @@ impl RunRecording {
         let Stage::Open(_) = self.stage else {
             return Err(self.closed_error("finish()"));
         };
+        if self.campaign_run && !sim.ended() {
+            let reason = format!(
+                "finish() came at step {} of {}: a campaign run is complete only at the scenario's end (or where a stage stops it), so it is recorded as failed and the next pass redoes it",
+                sim.world().resource::<swarmsim_api::SimClock>().step,
+                sim.steps()
+            );
+            let kept = self.abandon(sim, &reason).unwrap_or_default();
+            return Err(PyRuntimeError::new_err(format!("{reason}; {kept}")));
+        }
         let Stage::Open(run) = std::mem::replace(&mut self.stage, Stage::Closed(None)) else {
             unreachable!("checked above");
         };

@@ -10,6 +10,9 @@ robots from Python controllers.
 - A scenario with a ``[plugins.external]`` table takes its forces from
   ``Simulation.set_forces`` instead of the paper's controller;
   ``Simulation.paper_obstacle_force()`` gives the paper's obstacle term to keep.
+- ``swarmsim.Campaign(campaign, out)`` steps a campaign file's runs from Python
+  (``pending()``, ``simulation(run)``) into the directory ``swarmsim sweep`` writes, so
+  ``sweep merge`` and ``sweep plot`` read runs whose controller is in Python.
 - ``swarmsim.pettingzoo_env.NavigationEnv``: a PettingZoo ``ParallelEnv`` over any
   scenario, one agent per robot (the ``learning`` extra).
 - ``swarmsim.BatchedEnv(scenario, num_envs, ...)``: ``num_envs`` worlds stepped together
@@ -19,11 +22,13 @@ robots from Python controllers.
   for reading a CSV record with the types its Parquet twin has.
 """
 
-from ._swarmsim import BatchedEnv, ScenarioError, Simulation, __version__, run
+from ._swarmsim import BatchedEnv, Campaign, CampaignRun, ScenarioError, Simulation, __version__, run
 from .record_dtypes import EVENT_DTYPES, TRAJECTORY_DTYPES
 
 __all__ = [
     "BatchedEnv",
+    "Campaign",
+    "CampaignRun",
     "EVENT_DTYPES",
     "ScenarioError",
     "Simulation",

@@ -361,3 +361,57 @@ class BatchedEnv:
     def threads(self) -> int: ...
     @property
     def reward_weights(self) -> dict[str, float]: ...
+
+PathLike = Union[str, "os.PathLike[str]"]
+
+class CampaignRun:
+    """One run of a `Campaign`: its id (its directory's name under ``runs/``), design
+    entry, seed, axis values and resolved scenario."""
+
+    @property
+    def id(self) -> str: ...
+    @property
+    def index(self) -> int: ...
+    @property
+    def replicate(self) -> int: ...
+    @property
+    def seed(self) -> int: ...
+    @property
+    def values(self) -> dict[str, Any]:
+        """The axis values of the run's design point, by axis key."""
+    @property
+    def scenario(self) -> str:
+        """The resolved scenario text (axis values and seed applied)."""
+    @property
+    def directory(self) -> pathlib.Path: ...
+    @property
+    def complete(self) -> bool:
+        """Whether run.json says completed with this scenario, now."""
+
+class Campaign:
+    """A campaign file's runs stepped from Python into the layout ``swarmsim sweep``
+    writes (``campaign.json``, ``runs/<id>/`` with ``run.json``), so that ``sweep merge``,
+    ``sweep plot`` and ``sweep`` itself read them. The directory is locked against
+    sweeps until `close` or the end of a ``with`` block.
+
+    Raises ScenarioError for a bad campaign or design point (before any run), OSError
+    for a directory in use by a sweep or holding another campaign (unless `force`)."""
+
+    def __init__(self, campaign: PathLike, out: PathLike, force: bool = False) -> None: ...
+    @property
+    def directory(self) -> pathlib.Path: ...
+    @property
+    def runs(self) -> list[CampaignRun]:
+        """Every run of the design, in index order."""
+    def pending(self) -> list[CampaignRun]:
+        """The runs not complete now; a failed run is pending again."""
+    def simulation(self, run: Union[CampaignRun, str], threads: Optional[int] = None) -> Simulation:
+        """A Simulation writing the run's directory. ``finish()`` at the scenario's end
+        completes the run; ending it earlier, an exception in a ``with`` block or
+        releasing it unfinished records the run as failed in run.json."""
+    def merge(self) -> dict[str, Any]:
+        """Writes results.csv as ``swarmsim sweep merge``; returns path, rows, failed,
+        missing, stale, duplicates and whole."""
+    def close(self) -> None: ...
+    def __enter__(self) -> "Campaign": ...
+    def __exit__(self, *exc: object) -> bool: ...

@@ -6,17 +6,13 @@ use std::time::Instant;
 use swarmsim_api::Plugin;
 
 use super::campaign_error::CampaignError;
-use super::campaign_lock::lock_campaign;
-use super::campaign_manifest::{CampaignManifest, MANIFEST_FILE};
 use super::campaign_plan::{CampaignPlan, RunSpec};
-use super::run_outcome::{COMPLETED, FAILED, OUTCOME_FILE, RunOutcome, spec_hash};
+use super::campaign_run::CampaignRun;
+use super::open_campaign::open_campaign;
 use super::shard::Shard;
 use super::sweep_progress::SweepProgress;
 use crate::parallel::WorkerPool;
-use crate::record::{RunDirectory, RunSummary};
-use crate::run::{
-    FinishFiles, InterruptSignal, OpenDirectory, OutputTarget, RunError, RunOptions, run_scenario,
-};
+use crate::run::{InterruptSignal, RunError, RunOptions, run_scenario};
 use crate::sim::init_thread_pool;
 
 /// How to run a sweep.
@@ -70,30 +66,11 @@ pub fn run_sweep(
     options: &SweepOptions,
 ) -> Result<SweepReport, CampaignError> {
     let start = Instant::now();
-    let runs = runs_dir(&options.out);
-    std::fs::create_dir_all(&runs)
-        .map_err(|e| CampaignError::Io(format!("cannot create {}: {e}", runs.display())))?;
-    let _lock = lock_campaign(&options.out, options.shard)?;
-    let mut manifest = CampaignManifest::of(plan);
-    if !options.force {
-        refuse_another_campaign(&options.out, &manifest)?;
-    }
-    manifest.shards = options.shard.map(|s| s.count);
-    manifest.write(&options.out)?;
+    let open = open_campaign(plan, &options.out, options.shard, options.force)?;
     // Each simulation runs on its worker's thread; the campaign's parallelism is the pool.
     init_thread_pool(Some(1));
-    let selected: Vec<RunSpec> = plan
-        .runs
-        .iter()
-        .filter(|r| options.shard.is_none_or(|s| s.contains(r.index)))
-        .copied()
-        .collect();
-    remove_stale_staging(plan, &runs, &selected);
-    let pending: Vec<RunSpec> = selected
-        .iter()
-        .filter(|r| options.force || !is_complete(plan, r, &runs))
-        .copied()
-        .collect();
+    let (selected, pending) = (&open.selected, open.pending.clone());
+    let runs = &open.runs;
     let mut report = SweepReport {
         selected: selected.len(),
         skipped: selected.len() - pending.len(),
@@ -109,7 +86,7 @@ pub fn run_sweep(
             if stopped().is_some() {
                 return (id, None);
             }
-            let outcome = execute_run(plan, &run, &runs, plugins);
+            let outcome = execute_run(plan, &run, runs, plugins);
             (id, Some(outcome))
         },
         |result| match result {
@@ -143,61 +120,6 @@ pub fn run_sweep(
     Ok(report)
 }
 
-/// Refuses a campaign directory that holds another campaign's manifest (or one that
-/// cannot be read): the sweep would replace its table and redo its runs.
-fn refuse_another_campaign(out: &Path, manifest: &CampaignManifest) -> Result<(), CampaignError> {
-    if !out.join(MANIFEST_FILE).exists() {
-        return Ok(());
-    }
-    let earlier = CampaignManifest::read(out)
-        .map_err(|e| CampaignError::Io(format!("{e}; --force replaces it")))?;
-    if earlier.campaign == manifest.campaign {
-        return Ok(());
-    }
-    Err(CampaignError::Io(format!(
-        "{} holds the campaign {}, not {}: sweeping into it would replace that campaign's table and runs; choose another --out, or pass --force to replace them",
-        out.display(),
-        earlier.campaign,
-        manifest.campaign
-    )))
-}
-
-/// Whether a run finished before with the same resolved scenario.
-fn is_complete(plan: &CampaignPlan, run: &RunSpec, runs: &Path) -> bool {
-    let dir = runs.join(plan.run_id(run.index));
-    let Ok(text) = std::fs::read_to_string(dir.join(OUTCOME_FILE)) else {
-        return false;
-    };
-    let Ok(outcome) = serde_json::from_str::<RunOutcome>(&text) else {
-        return false;
-    };
-    outcome.status == COMPLETED
-        && outcome.spec_hash == spec_hash(&plan.scenario_text(run))
-        && super::run_outcome::read_run_summary(&dir).is_some()
-}
-
-/// Staging directories (`.<run>.partial-<pid>`, `.<run>.replaced-<pid>`) left by a
-/// killed sweep, for this shard's runs only: another shard may be writing its own at this
-/// moment. Done once for the sweep, so its runs need not list `runs/` each.
-fn remove_stale_staging(plan: &CampaignPlan, runs: &Path, selected: &[RunSpec]) {
-    let Ok(entries) = std::fs::read_dir(runs) else {
-        return;
-    };
-    let ids: std::collections::HashSet<String> =
-        selected.iter().map(|r| plan.run_id(r.index)).collect();
-    for entry in entries.flatten() {
-        let name = entry.file_name().to_string_lossy().into_owned();
-        let staged = [".partial-", ".replaced-"]
-            .into_iter()
-            .find_map(|mark| name.strip_prefix('.')?.split_once(mark));
-        if let Some((id, _)) = staged
-            && ids.contains(id)
-        {
-            let _ = std::fs::remove_dir_all(entry.path());
-        }
-    }
-}
-
 /// Runs one run into `runs/<id>`; returns its simulation time or its error. The
 /// directory appears only complete: summary and outcome, or the failure's outcome.
 fn execute_run(
@@ -206,55 +128,24 @@ fn execute_run(
     runs: &Path,
     plugins: &[Box<dyn Plugin>],
 ) -> Result<f64, String> {
-    let id = plan.run_id(run.index);
-    let text = plan.scenario_text(run);
-    let output = plan.campaign.file.output;
-    let outcome = |error: Option<String>| RunOutcome {
-        run: id.clone(),
-        index: run.index,
-        seed: run.seed,
-        spec_hash: spec_hash(&text),
-        status: (if error.is_none() { COMPLETED } else { FAILED }).into(),
-        error,
-    };
-    let finish = |dir: &Path, result: Result<&RunSummary, &str>| {
-        let write = |name: &str, bytes: &[u8]| {
-            std::fs::write(dir.join(name), bytes).map_err(|e| format!("cannot write {name}: {e}"))
-        };
-        if result.is_ok() && output.scenario {
-            write("scenario.toml", text.as_bytes())?;
-        }
-        let json = serde_json::to_string_pretty(&outcome(result.err().map(str::to_string)))
-            .map_err(|e| e.to_string())?;
-        write(OUTCOME_FILE, (json + "\n").as_bytes())
-    };
-    let dir = runs.join(&id);
-    let scenario = match plan.scenario(run) {
+    let run = CampaignRun::of(plan, run, runs);
+    let scenario = match run.scenario(plan) {
         Ok(scenario) => scenario,
         // The plan checked every point, so this is rare; the run still says how it ended.
         Err(e) => {
             let message = e.to_string();
-            let directory = RunDirectory::create(&dir, true).map_err(|e| e.to_string())?;
-            finish(directory.path(), Err(&message))?;
-            directory
-                .commit()
-                .map_err(|e| format!("cannot move run {id} into place: {e}"))?;
+            run.record_failure(&message)?;
             return Err(message);
         }
-    };
-    let open = OpenDirectory::CampaignRun { target: dir };
-    let target = OutputTarget::Directory {
-        open,
-        finish: Some(&finish as &FinishFiles<'_>),
     };
     let options = RunOptions {
         // Each simulation runs on its worker's thread; the campaign's parallelism is
         // the pool.
         threads: Some(1),
-        records: output.trajectory || output.events,
+        records: run.records(),
         ..RunOptions::default()
     };
-    match run_scenario(&scenario, plugins, options, target) {
+    match run_scenario(&scenario, plugins, options, run.target()) {
         Ok(finished) => Ok(finished.summary.wall_time_s),
         Err(RunError::Stopped { source, .. }) => Err(source.to_string()),
         Err(e) => Err(e.to_string()),

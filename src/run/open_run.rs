@@ -28,7 +28,7 @@ use crate::theory::run_warnings;
 /// nothing unfinished poses as a result.
 pub struct OpenRun<'a> {
     directory: Option<RunDirectory>,
-    finish: Option<&'a FinishFiles<'a>>,
+    finish: Option<Box<FinishFiles<'a>>>,
     warnings: Vec<CheckWarning>,
     expectations: Vec<Expectation>,
     announce: bool,
@@ -92,7 +92,7 @@ impl<'a> OpenRun<'a> {
             )),
             Err(e) => {
                 if let (Some(directory), Some(finish)) = (directory, finish) {
-                    commit_failure(directory, finish, &e)?;
+                    commit_failure(directory, &*finish, &e.to_string())?;
                 }
                 Err(RunError::Sim(e))
             }
@@ -123,9 +123,9 @@ impl<'a> OpenRun<'a> {
             (Err(source), None) => return Err(RunError::Sim(source)),
             (Err(source), Some(directory)) => {
                 let closed = closed_text(sim.finish_records());
-                let kept = match self.finish {
+                let kept = match self.finish.as_deref() {
                     Some(finish) => {
-                        let out = commit_failure(directory, finish, &source)?;
+                        let out = commit_failure(directory, finish, &source.to_string())?;
                         format!("the run's files are in {}{closed}", out.display())
                     }
                     None => keep_incomplete(directory, &source.to_string(), &closed),
@@ -152,7 +152,7 @@ impl<'a> OpenRun<'a> {
             });
         };
         let is_interrupted = summary.status == RunStatus::Interrupted;
-        let out = commit_run(directory, &summary, is_interrupted, self.finish)?;
+        let out = commit_run(directory, &summary, is_interrupted, self.finish.as_deref())?;
         if self.announce
             && let Some(s) = interrupted
         {
@@ -183,11 +183,19 @@ impl<'a> OpenRun<'a> {
     /// Gives up a run before its end (`reason` says why): its records are closed (a
     /// Parquet file gets its footer) and kept as `<target>.incomplete` with
     /// `incomplete.txt` holding `reason`, without `summary.json`, as for a run that
-    /// failed. Returns the sentence saying where they are; `None` for a run into memory.
+    /// failed; with a `finish` target, `finish` records the failure and the directory
+    /// moves into place, as a failed campaign run does. Returns the sentence saying where
+    /// they are; `None` for a run into memory.
     pub fn abandon(self, sim: &mut Simulation, reason: &str) -> Option<String> {
         let directory = self.directory?;
         let closed = closed_text(sim.finish_records());
-        Some(keep_incomplete(directory, reason, &closed))
+        Some(match self.finish.as_deref() {
+            Some(finish) => match commit_failure(directory, finish, reason) {
+                Ok(out) => format!("the run's files are in {}{closed}", out.display()),
+                Err(e) => format!("(the run's failure could not be recorded: {e})"),
+            },
+            None => keep_incomplete(directory, reason, &closed),
+        })
     }
 }
 
@@ -253,9 +261,9 @@ fn commit_run(
 fn commit_failure(
     directory: RunDirectory,
     finish: &FinishFiles<'_>,
-    failure: &SimError,
+    failure: &str,
 ) -> Result<PathBuf, RunError> {
-    finish(directory.path(), Err(&failure.to_string())).map_err(RunError::Directory)?;
+    finish(directory.path(), Err(failure)).map_err(RunError::Directory)?;
     directory
         .commit()
         .map_err(|e| RunError::Directory(e.to_string()))

@@ -7,7 +7,7 @@ use crate::record::{Resumable, RunSummary};
 /// Adds a run's own files to its staging directory just before the move into place: the
 /// summary when the run ended, its error when it failed.
 pub type FinishFiles<'a> =
-    dyn Fn(&Path, Result<&RunSummary, &str>) -> Result<(), String> + Sync + 'a;
+    dyn Fn(&Path, Result<&RunSummary, &str>) -> Result<(), String> + Send + Sync + 'a;
 
 /// The run directory to write.
 #[derive(Debug)]
@@ -52,6 +52,6 @@ pub enum OutputTarget<'a> {
         /// Without it, a run that fails is kept as `<target>.incomplete` without a
         /// summary; with it, `finish` records the failure and the directory is moved into
         /// place like any other (a campaign's run directories say how each run ended).
-        finish: Option<&'a FinishFiles<'a>>,
+        finish: Option<Box<FinishFiles<'a>>>,
     },
 }
