@@ -5,8 +5,8 @@
 /// Largest allowed coordinate magnitude (m), for positions, centres and regions.
 pub const MAX_COORDINATE: f64 = 1e9;
 
-/// Largest allowed length (m): radii, semi-axes, sensing range, spacings, gaps.
-pub const MAX_LENGTH: f64 = 1e6;
+/// The bounds on lengths and masses, shared with the plugins' configurations.
+pub use swarmsim_api::physical_bounds::{MAX_LENGTH, MAX_MASS, MIN_LENGTH, MIN_MASS};
 
 /// Shortest allowed segment obstacle and polygon edge (m): below it a shape's squared
 /// lengths and cross products lose their precision, or underflow to zero (a 1e-300 m
@@ -109,20 +109,13 @@ pub fn packing_bound(area: f64, perimeter: f64, spacing: f64) -> f64 {
     grown / (spacing * spacing * 3f64.sqrt() / 2.0)
 }
 
-/// `x` as a message shows it: plain for everyday magnitudes (`0.5`, `180`), in scientific
-/// notation when huge or tiny (`1e300`, `2.5e-12`), never as hundreds of digits.
-pub fn readable_number(x: f64) -> String {
-    let magnitude = x.abs();
-    if x == 0.0 || !x.is_finite() || (1e-4..1e5).contains(&magnitude) {
-        format!("{x}")
-    } else {
-        format!("{x:e}")
-    }
-}
+/// `x` as a message shows it (shared with the plugins' messages).
+pub use swarmsim_api::readable_number;
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use swarmsim_api::physical_bounds::{length_rule, mass_rule};
 
     #[test]
     fn rounding_step_is_the_ulp() {
@@ -168,5 +161,51 @@ mod tests {
         assert_eq!(readable_number(1e6), "1e6");
         assert_eq!(readable_number(12345.5), "12345.5");
         assert_eq!(readable_number(0.0), "0");
+    }
+
+    #[test]
+    fn lengths_between_the_bounds_pass_and_others_say_why() {
+        for ok in [MIN_LENGTH, 0.1, MAX_LENGTH] {
+            assert_eq!(length_rule(ok), None, "{ok}");
+        }
+        for bad in [0.0, -1.0, f64::NAN, f64::INFINITY] {
+            assert!(
+                length_rule(bad)
+                    .expect("refused")
+                    .contains("greater than zero")
+            );
+        }
+        for tiny in [1e-300, 9.9e-7, f64::MIN_POSITIVE] {
+            assert!(
+                length_rule(tiny)
+                    .expect("refused")
+                    .contains("at least 1e-6 m")
+            );
+        }
+        assert!(
+            length_rule(1.1e6)
+                .expect("refused")
+                .contains("limited to 1e6 m")
+        );
+    }
+
+    #[test]
+    fn masses_between_the_bounds_pass_and_others_say_why() {
+        for ok in [MIN_MASS, 1.0, MAX_MASS] {
+            assert_eq!(mass_rule(ok), None, "{ok}");
+        }
+        assert!(
+            mass_rule(0.0)
+                .expect("refused")
+                .contains("greater than zero")
+        );
+        for bad in [1e-300, 9e-10, 1.1e9, 1e300] {
+            assert!(
+                mass_rule(bad)
+                    .expect("refused")
+                    .contains("between 1e-9 kg and 1e9 kg"),
+                "{bad}"
+            );
+        }
     }
 }

@@ -75,7 +75,7 @@ fn edit_in(text: &str, line: &str, replacement: &str) -> String {
 }
 
 /// `line:column` (from 1) of `needle` inside the only line equal to `line`.
-fn position(text: &str, line: &str, needle: &str) -> String {
+pub(crate) fn position(text: &str, line: &str, needle: &str) -> String {
     let (number, content) = text
         .lines()
         .enumerate()

@@ -73,6 +73,7 @@ mod scale_bench_cli;
 mod scale_determinism;
 mod scale_obstacle_field;
 mod single_integrator;
+mod size_bounds;
 mod social_force;
 mod spawn_generators;
 mod theory_check_cli;

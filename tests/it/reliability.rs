@@ -44,7 +44,7 @@ radius = 1.0
 "#;
 
 /// `text` with the only line equal to `line` replaced by `replacement`.
-fn edit_in(text: &str, line: &str, replacement: &str) -> String {
+pub(crate) fn edit_in(text: &str, line: &str, replacement: &str) -> String {
     assert_eq!(
         text.lines().filter(|l| *l == line).count(),
         1,
@@ -495,13 +495,15 @@ fn transport_with_radius(radius: &str) -> String {
 
 #[test]
 fn a_payload_too_large_to_sample_is_rejected() {
-    for radius in ["1e5", "1e9", "1e308"] {
+    // Within the length bound the rim's sample count refuses it; beyond, the bound.
+    for (radius, says) in [
+        ("1e5", "the payload is too large"),
+        ("1e9", "lengths are limited to 1e6 m"),
+        ("1e308", "lengths are limited to 1e6 m"),
+    ] {
         let probe = Probe::new(&transport_with_radius(radius));
         let stderr = probe.run_fails_with("`plugins.transport.payload.radius`");
-        assert!(
-            stderr.contains("the payload is too large"),
-            "{radius}: {stderr}"
-        );
+        assert!(stderr.contains(says), "{radius}: {stderr}");
         assert!(!stderr.contains("panicked"), "{radius}: {stderr}");
     }
 }

@@ -1,6 +1,8 @@
 //! Value checks shared by plugin configurations, with errors naming the key and value.
 
 use crate::PluginConfigError;
+use crate::physical_bounds::{length_rule, mass_rule};
+use crate::readable_number;
 
 /// `value` if it is finite and greater than zero, else an error about `key`.
 pub fn positive(key: &str, value: f64) -> Result<f64, PluginConfigError> {
@@ -11,6 +13,29 @@ pub fn positive(key: &str, value: f64) -> Result<f64, PluginConfigError> {
             key,
             format!("{value} is not allowed: must be a finite number greater than zero"),
         ))
+    }
+}
+
+/// `value` if it is a length ([`length_rule`]: 1e-6 m to 1e6 m), else an error about
+/// `key` saying why.
+pub fn length(key: &str, value: f64) -> Result<f64, PluginConfigError> {
+    bounded(key, value, length_rule(value))
+}
+
+/// `value` if it is a mass ([`mass_rule`]: 1e-9 kg to 1e9 kg), else an error about `key`
+/// saying why.
+pub fn mass(key: &str, value: f64) -> Result<f64, PluginConfigError> {
+    bounded(key, value, mass_rule(value))
+}
+
+/// `value`, or the error `rule` (a physical bound's reason) gives about `key`.
+fn bounded(key: &str, value: f64, rule: Option<String>) -> Result<f64, PluginConfigError> {
+    match rule {
+        None => Ok(value),
+        Some(rule) => Err(PluginConfigError::new(
+            key,
+            format!("{} is not allowed: {rule}", readable_number(value)),
+        )),
     }
 }
 

@@ -30,8 +30,10 @@ mod obstacle_field;
 mod output_directory;
 mod payload;
 mod per_robot;
+pub mod physical_bounds;
 mod plugin;
 mod potential_field;
+mod readable_number;
 mod robot_entities;
 mod robot_kinematics;
 mod robot_model;
@@ -60,6 +62,7 @@ pub use plugin::{
     Plugin, PluginConfigError, PluginContext, PluginError, RobotSpawn, ScenarioInfo, SummaryExtras,
 };
 pub use potential_field::{ForceLaw, PotentialField};
+pub use readable_number::readable_number;
 pub use robot_entities::for_every_robot_entity;
 pub use robot_kinematics::{DifferentialDrive, DriveState, KinematicsModel, WheelCommand};
 pub use robot_model::{RobotDisk, RobotModel};

@@ -2,7 +2,7 @@
 
 use serde::Deserialize;
 use swarmsim_api::PluginConfigError;
-use swarmsim_api::config_checks::{Expected, check_keys, non_negative, positive, table};
+use swarmsim_api::config_checks::{Expected, check_keys, length, non_negative, positive, table};
 
 /// Olfati-Saber's ratio of interaction range to spacing, `r = 1.2 d`.
 pub const RANGE_PER_SPACING: f64 = 1.2;
@@ -164,8 +164,8 @@ impl RawConfig {
                 "missing: the desired inter-robot spacing d (m, centre to centre) is required",
             )
         })?;
-        let spacing = positive("spacing", spacing)?;
-        let range = positive("range", self.range.unwrap_or(RANGE_PER_SPACING * spacing))?;
+        let spacing = length("spacing", spacing)?;
+        let range = length("range", self.range.unwrap_or(RANGE_PER_SPACING * spacing))?;
         if range <= spacing {
             return Err(PluginConfigError::new(
                 "range",

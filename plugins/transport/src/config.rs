@@ -2,7 +2,7 @@
 
 use glam::DVec2;
 use serde::Deserialize;
-use swarmsim_api::config_checks::{non_negative, positive};
+use swarmsim_api::config_checks::{length, mass, non_negative, positive};
 use swarmsim_api::{JointKind, PayloadShape, PluginConfigError};
 
 use swarmsim_api::config_checks::{Expected, check_keys};
@@ -177,15 +177,9 @@ fn finite_pair(key: &str, [x, y]: [f64; 2]) -> Result<DVec2, PluginConfigError> 
     }
 }
 
-fn positive_pair(key: &str, [x, y]: [f64; 2]) -> Result<DVec2, PluginConfigError> {
-    if x.is_finite() && y.is_finite() && x > 0.0 && y > 0.0 {
-        Ok(DVec2::new(x, y))
-    } else {
-        Err(PluginConfigError::new(
-            key,
-            format!("[{x}, {y}] is not allowed: both numbers must be finite and greater than zero"),
-        ))
-    }
+/// Two lengths (a rectangle's sides, an ellipse's semi-axes), each by the shared rule.
+fn length_pair(key: &str, [x, y]: [f64; 2]) -> Result<DVec2, PluginConfigError> {
+    Ok(DVec2::new(length(key, x)?, length(key, y)?))
 }
 
 impl RawConfig {
@@ -289,21 +283,21 @@ impl RawPayload {
         let own = format!("payload.{own_key}");
         Ok(match name {
             "disk" => PayloadShape::Disk {
-                radius: positive(
+                radius: length(
                     &own,
                     self.radius.ok_or_else(|| missing(&own, "the radius (m)"))?,
                 )?,
             },
             "rectangle" => PayloadShape::Rectangle {
                 half_extents: 0.5
-                    * positive_pair(
+                    * length_pair(
                         &own,
                         self.size
                             .ok_or_else(|| missing(&own, "size = [w, h] (m)"))?,
                     )?,
             },
             _ => PayloadShape::Ellipse {
-                semi_axes: positive_pair(
+                semi_axes: length_pair(
                     &own,
                     self.semi_axes
                         .ok_or_else(|| missing(&own, "semi_axes = [a, b] (m)"))?,
@@ -321,7 +315,7 @@ impl RawPayload {
         )?;
         let rotation =
             finite("payload.rotation_deg", self.rotation_deg.unwrap_or(0.0))?.to_radians();
-        let mass = positive(
+        let mass = mass(
             "payload.mass",
             self.mass
                 .ok_or_else(|| missing("payload.mass", "the mass (kg)"))?,

@@ -6,7 +6,11 @@ use std::path::Path;
 use glam::DVec2;
 
 use crate::scenario::key_locator::{locate, written_value};
-use crate::scenario::numeric_limits::{MAX_COORDINATE, MAX_LENGTH, MAX_SPEED};
+use swarmsim_api::physical_bounds::{length_rule, mass_rule};
+
+use crate::scenario::numeric_limits::{MAX_COORDINATE, MAX_SPEED, readable_number};
+#[cfg(doc)]
+use crate::scenario::numeric_limits::{MAX_LENGTH, MAX_MASS, MIN_LENGTH, MIN_MASS};
 use crate::scenario::scenario_error::ScenarioError;
 
 /// Checks one scenario file's values; each section's validator is an `impl` block of
@@ -104,15 +108,21 @@ impl Checker<'_> {
         }
     }
 
-    /// A length: finite, greater than zero, at most [`MAX_LENGTH`].
+    /// A length: finite and in [[`MIN_LENGTH`], [`MAX_LENGTH`]] m, the rule
+    /// [`length_rule`] every size of the scenario and its plugins shares.
     pub(super) fn length(&self, key: &str, value: f64) -> Result<f64, ScenarioError> {
-        let value = self.positive(key, value)?;
-        self.at_most(
-            key,
-            value,
-            MAX_LENGTH,
-            &format!("is too large: lengths are limited to {MAX_LENGTH:e} m"),
-        )
+        match length_rule(value) {
+            None => Ok(value),
+            Some(rule) => Err(self.error(key, readable_number(value), &rule)),
+        }
+    }
+
+    /// A mass: finite and in [[`MIN_MASS`], [`MAX_MASS`]] kg, by [`mass_rule`].
+    pub(super) fn mass(&self, key: &str, value: f64) -> Result<f64, ScenarioError> {
+        match mass_rule(value) {
+            None => Ok(value),
+            Some(rule) => Err(self.error(key, readable_number(value), &rule)),
+        }
     }
 
     /// A position: two finite coordinates of magnitude at most [`MAX_COORDINATE`].
@@ -157,31 +167,25 @@ impl Checker<'_> {
         )
     }
 
-    /// Two lengths (the semi-axes of an ellipse, the sides of a box): both finite,
-    /// greater than zero and at most [`MAX_LENGTH`]; `what` names them in the message.
+    /// Two lengths (the semi-axes of an ellipse, the sides of a box), each a
+    /// [`length`](Self::length); `what` names them in the message.
     pub(super) fn length_pair(
         &self,
         key: &str,
         value: [f64; 2],
         what: &str,
     ) -> Result<DVec2, ScenarioError> {
-        if value
-            .iter()
-            .all(|v| v.is_finite() && *v > 0.0 && *v <= MAX_LENGTH)
-        {
-            Ok(DVec2::from(value))
-        } else if value.iter().all(|v| v.is_finite() && *v > 0.0) {
-            Err(self.error(
+        match value.iter().find_map(|v| length_rule(*v)) {
+            None => Ok(DVec2::from(value)),
+            Some(rule) => Err(self.error(
                 key,
-                format!("{value:?}"),
-                &format!("is too large: lengths are limited to {MAX_LENGTH:e} m"),
-            ))
-        } else {
-            Err(self.error(
-                key,
-                format!("{value:?}"),
-                &format!("both {what} must be finite and greater than zero"),
-            ))
+                format!(
+                    "[{}, {}]",
+                    readable_number(value[0]),
+                    readable_number(value[1])
+                ),
+                &format!("both {what}: each {rule}"),
+            )),
         }
     }
 }

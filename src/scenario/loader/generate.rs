@@ -8,6 +8,7 @@ use std::sync::Arc;
 use swarmsim_api::ContactThresholds;
 
 use crate::geometry::{BoxArena, CircumscribedPolygon, Obstacle, ObstacleIndex};
+use crate::scenario::numeric_limits::readable_number;
 use crate::scenario::obstacle_field::{generate_obstacle_fields, requested_count};
 use crate::scenario::scenario_error::ScenarioError;
 use crate::scenario::schema::ScenarioFile;
@@ -145,9 +146,10 @@ impl Checker<'_> {
                 &names.key(i),
                 "…",
                 &format!(
-                    "{} has a contact polygon that stays {deviation:.3e} m from the true shape even with {} vertices, more than `simulation.collider_tolerance` = {tolerance} m",
+                    "{} has a contact polygon that stays {deviation:.3e} m from the true shape even with {} vertices, more than `simulation.collider_tolerance` = {} m",
                     names.label(i),
-                    CircumscribedPolygon::MAX_VERTICES
+                    CircumscribedPolygon::MAX_VERTICES,
+                    readable_number(tolerance)
                 ),
             ));
         }

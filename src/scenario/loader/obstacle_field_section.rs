@@ -1,10 +1,11 @@
 //! One `[[obstacle_field]]` table, checked before it is generated.
 
 use crate::scenario::key_locator::locate;
-use crate::scenario::numeric_limits::MAX_LENGTH;
+use crate::scenario::numeric_limits::{MAX_LENGTH, MIN_LENGTH};
 use crate::scenario::obstacle_field::requested_count;
 use crate::scenario::scenario_error::ScenarioError;
 use crate::scenario::schema::{ObstacleFieldEntry, ShapeKind};
+use swarmsim_api::physical_bounds::length_rule;
 
 use super::checker::Checker;
 
@@ -90,8 +91,8 @@ impl Checker<'_> {
         range(
             "size",
             field.size,
-            &|v| v.is_finite() && v > 0.0 && v <= MAX_LENGTH,
-            &format!("both finite, greater than zero and at most {MAX_LENGTH:e} m"),
+            &|v| length_rule(v).is_none(),
+            &format!("both lengths, from {MIN_LENGTH:e} m to {MAX_LENGTH:e} m"),
         )?;
         range(
             "aspect",

@@ -217,9 +217,9 @@ impl Checker<'_> {
         self.length(key, value)
     }
 
-    /// A robot mass (`[robot] mass` or a group's): positive.
+    /// A robot mass (`[robot] mass` or a group's): a mass.
     pub(super) fn robot_mass(&self, key: &str, value: f64) -> Result<f64, ScenarioError> {
-        self.positive(key, value)
+        self.mass(key, value)
     }
 
     /// A sensing range (`[robot] sensing_range` or a group's): a length.

@@ -32,7 +32,7 @@ impl Checker<'_> {
             return Err(self.error("simulation.record_every", 0, "must be at least 1"));
         }
         let collider_tolerance =
-            self.positive("simulation.collider_tolerance", sim.collider_tolerance)?;
+            self.length("simulation.collider_tolerance", sim.collider_tolerance)?;
         if collider_tolerance > 1e-3 {
             return Err(self.error(
                 "simulation.collider_tolerance",
