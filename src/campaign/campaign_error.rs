@@ -19,7 +19,8 @@ pub enum CampaignError {
         one_line(message)
     )]
     Point {
-        /// The campaign file.
+        /// The campaign file, with `:line:column` of the axis value to blame when it is
+        /// written there.
         file: String,
         /// The first run of the point.
         run: String,

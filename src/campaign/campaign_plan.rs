@@ -4,7 +4,7 @@
 use std::path::PathBuf;
 use swarmsim_api::Plugin;
 
-use super::axis::value_text;
+use super::axis::{AxisValues, value_text};
 use super::campaign_error::CampaignError;
 use super::campaign_loader::Campaign;
 use super::design::expand_design;
@@ -12,6 +12,7 @@ use super::key_overlap::{keys_overlap, normal_key};
 use super::run_seed::run_seed;
 use crate::scenario::{
     KeyOverrideError, Scenario, ScenarioError, ScenarioOverrides, override_text, parse_scenario,
+    relocate_error,
 };
 use crate::sim::{Simulation, SimulationOptions};
 
@@ -73,6 +74,33 @@ impl CampaignPlan {
             self.campaign.scenario_path.display(),
             self.run_id(run.index)
         ))
+    }
+
+    /// `error`, found in a run's scenario text, placed in the base scenario file as
+    /// written: a line the campaign left as it was keeps its line there, and an error
+    /// about a key the campaign set (an axis, `[set]`, `[output]`) says which value it
+    /// was given. `point` is the run's design point.
+    pub fn in_written_files(
+        &self,
+        mut error: ScenarioError,
+        point: &DesignPoint,
+        run: &RunSpec,
+    ) -> ScenarioError {
+        error.file = self.campaign.scenario_path.clone();
+        let mut sets = self.campaign.set.clone();
+        sets.extend(
+            self.campaign
+                .axes
+                .iter()
+                .map(|a| a.key.clone())
+                .zip(point.values.iter().cloned()),
+        );
+        relocate_error(
+            error,
+            &self.campaign.scenario_source,
+            &self.scenario_text(run),
+            &sets,
+        )
     }
 
     /// Parses and validates a run's scenario.
@@ -239,9 +267,12 @@ fn validate_points(
     for (p, point) in plan.points.iter().enumerate() {
         report.at(p, "checked");
         let run = plan.runs[p * replicates];
-        let result = plan
-            .scenario(&run)
-            .map_err(|e| (e.key.clone(), e.to_string()));
+        let result = plan.scenario(&run).map_err(|e| {
+            (
+                e.key.clone(),
+                plan.in_written_files(e, point, &run).to_string(),
+            )
+        });
         let result = result.and_then(|scenario| match &plugins {
             Some(plugins) => Simulation::new(&scenario, plugins, SimulationOptions::default())
                 .map(drop)
@@ -249,9 +280,16 @@ fn validate_points(
             None => Ok(()),
         });
         if let Err((key, message)) = result {
-            let blamed = blamed_axis(axes.iter().map(|a| a.key.as_str()), &key, &message);
-            let (axis, value) = match blamed {
-                Some(a) => (axes[a].key.clone(), value_text(&point.values[a])),
+            // The base scenario is valid alone, so a lone axis is to blame whatever key
+            // the error names.
+            let blamed = blamed_axis(axes.iter().map(|a| a.key.as_str()), &key, &message)
+                .or((axes.len() == 1).then_some(0));
+            let (axis, value, location) = match blamed {
+                Some(a) => (
+                    axes[a].key.clone(),
+                    value_text(&point.values[a]),
+                    axis_value_location(&plan.campaign, a, &point.values[a]),
+                ),
                 None => (
                     axes.iter()
                         .map(|a| a.key.as_str())
@@ -263,10 +301,12 @@ fn validate_points(
                         .map(value_text)
                         .collect::<Vec<_>>()
                         .join(", "),
+                    None,
                 ),
             };
+            let at = location.map_or(String::new(), |(line, column)| format!(":{line}:{column}"));
             return Err(CampaignError::Point {
-                file: plan.campaign.path.display().to_string(),
+                file: format!("{}{at}", plan.campaign.path.display()),
                 run: plan.run_id(run.index),
                 axis,
                 value,
@@ -275,6 +315,27 @@ fn validate_points(
         }
     }
     Ok(())
+}
+
+/// Line and column in the campaign file of axis `a`'s `value`: the element of its
+/// `values` list when it has one, else the axis's `key` (a range or sampled axis's value
+/// is on no line).
+fn axis_value_location(
+    campaign: &Campaign,
+    a: usize,
+    value: &toml::Value,
+) -> Option<(usize, usize)> {
+    let listed = match &campaign.axes[a].values {
+        AxisValues::Listed(values) => values.iter().position(|v| v == value),
+        AxisValues::Sampled { .. } => None,
+    };
+    let written = |path: &str| {
+        crate::scenario::written_value(&campaign.source, path)
+            .and(crate::scenario::locate_key(&campaign.source, path))
+    };
+    listed
+        .and_then(|j| written(&format!("axis[{a}].values[{j}]")))
+        .or_else(|| written(&format!("axis[{a}].key")))
 }
 
 /// Lines on stderr while a large design is planned: one at the start, then one every

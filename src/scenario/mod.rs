@@ -41,12 +41,13 @@ pub use fixed_overrides::{
 pub use goal_schema::{
     GOALS_TABLE, GoalRuleEntry, GoalRuleKind, GoalsSection, MirrorAxis, OnArrival,
 };
-pub use key_locator::locate as locate_key;
+pub use key_locator::{locate as locate_key, written_value};
 pub use key_override::{KeyOverrideError, override_text};
 pub(crate) use loader::parse_error;
 pub use loader::{ScenarioOverrides, load_scenario, parse_scenario, read_scenario_source};
 pub use navigation_plan::{GoalParams, NavigationPlan, RobotTask};
 pub use orca_params::OrcaParams;
+pub use override_locations::relocate_error;
 pub use robot_group::{DEFAULT_GROUP, GroupGains, RobotGroup};
 pub use robot_presets::{ROBOT_PRESETS, RobotPreset, preset_names, robot_preset};
 pub use scenario_error::ScenarioError;

@@ -72,6 +72,63 @@ fn a_value_that_breaks_the_scenario_names_run_axis_and_value() {
     );
 }
 
+/// A point's error is placed in the files as written: the campaign file's axis value,
+/// then the key in the base scenario (not in the run's generated text), and nothing runs.
+#[test]
+fn a_breaking_value_points_at_the_campaign_value_and_the_base_file() {
+    let campaign = "scenario = \"base.toml\"\nreplicates = 2\n[[axis]]\nkey = \"controller.k\"\nvalues = [1.0, 2.0]\n[[axis]]\nkey = \"obstacles.0.radius\"\nvalues = [0.3, -1.0]\n";
+    let e = refused(campaign, &[]);
+    assert!(
+        e.contains("campaign.toml:8:16: run r00002: axis `obstacles.0.radius` = -1: "),
+        "{e}"
+    );
+    assert!(
+        e.contains("base.toml:24:10: `obstacles[0].radius` = -1.0: must be a finite number greater than zero (the value is the override obstacles.0.radius=-1.0)"),
+        "{e}"
+    );
+    assert!(!e.contains("[run "), "the generated text is named: {e}");
+    // An axis whose value breaks another key of the base: that key, at its line there.
+    let campaign =
+        "scenario = \"base.toml\"\n[[axis]]\nkey = \"robot.radius\"\nvalues = [0.1, 0.2]\n";
+    let e = refused(campaign, &[]);
+    assert!(
+        e.contains("campaign.toml:4:16: run r00001: axis `robot.radius` = 0.2: "),
+        "{e}"
+    );
+    assert!(
+        e.contains(
+            "base.toml:20:15: `spawn[0].min_spacing` = 0.25: must exceed the robot diameter"
+        ),
+        "{e}"
+    );
+    assert!(!e.contains("[run "), "the generated text is named: {e}");
+    // `sweep plan` refuses it the same way, before writing anything.
+    let folder = CampaignFolder::new(campaign, Some(SPAWN_SCENARIO));
+    let (ok, _, plan) =
+        crate::common::swarmsim(&["sweep", "plan", folder.campaign().to_str().expect("utf-8")]);
+    assert!(
+        !ok && plan.contains("base.toml:20:15: `spawn[0].min_spacing`"),
+        "{plan}"
+    );
+    assert_eq!(
+        std::fs::read_dir(folder.dir.path()).expect("list").count(),
+        2,
+        "`sweep plan` wrote a file"
+    );
+}
+
+/// A value on no line of the campaign (a range axis) names the axis's key instead.
+#[test]
+fn a_breaking_range_value_points_at_the_axis_key() {
+    let campaign = "scenario = \"base.toml\"\n[[axis]]\nkey = \"obstacles.0.radius\"\nstart = 0.3\nstop = -1.0\nnum = 3\n";
+    let e = refused(campaign, &[]);
+    assert!(
+        e.contains("campaign.toml:3:7: run r00001: axis `obstacles.0.radius` = -0.35"),
+        "{e}"
+    );
+    assert!(e.contains("base.toml:24:10: `obstacles[0].radius`"), "{e}");
+}
+
 #[test]
 fn empty_axis() {
     let e = refused(
