@@ -236,8 +236,8 @@ impl Scenario {
     }
 
     /// A hash of every resolved value the run is built from (generated robots and
-    /// obstacles included), but not of the path it was read from, the file's text or
-    /// which values came from `--duration` / `--seed`: a file differing only in comments
+    /// obstacles included), but not of the path it was read from, the file's text, the
+    /// lines its `[expect]` entries stand on or which values came from `--duration` / `--seed`: a file differing only in comments
     /// or layout, or an override equal to the file's value, hashes the same. A checkpoint
     /// records it, so that a run is resumed only with the scenario it was written for.
     pub fn resolved_hash(&self) -> u64 {
@@ -245,6 +245,11 @@ impl Scenario {
         resolved.path = std::path::PathBuf::new();
         resolved.source = String::new();
         resolved.overrides = super::ScenarioOverrides::default();
+        // Where an `[expect]` entry stands in the file is layout: a comment above it
+        // moves it without changing the run.
+        for expectation in &mut resolved.expectations {
+            expectation.location = (0, 0);
+        }
         twox_hash::XxHash64::oneshot(0, format!("{resolved:?}").as_bytes())
     }
 

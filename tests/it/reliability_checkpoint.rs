@@ -96,6 +96,31 @@ fn resume_accepts_a_scenario_differing_only_in_comments_and_layout() {
     );
 }
 
+/// An `[expect]` table is part of the scenario, but the lines it stands on are not: a
+/// comment added above it still resumes.
+#[test]
+fn resume_accepts_an_expect_table_moved_by_a_comment() {
+    let s = Small::new();
+    let text = format!(
+        "{}\n[expect]\n\"collisions.robot_obstacle\" = 0\n",
+        Small::TEXT
+    );
+    fs::write(s.path().join("s.toml"), &text).unwrap();
+    s.killed("k");
+    fs::write(
+        s.path().join("s.toml"),
+        format!("# moved down a line\n{text}"),
+    )
+    .unwrap();
+    let out = s.run(&["run", "s.toml", "--out", "k", "--resume", "--quiet"]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    // A changed condition is another scenario.
+    s.killed("changed");
+    fs::write(s.path().join("s.toml"), text.replace("= 0\n", "= 1\n")).unwrap();
+    let out = s.run(&["run", "s.toml", "--out", "changed", "--resume", "--quiet"]);
+    assert_error(&out, &["the scenario differs"]);
+}
+
 /// Runs `text` through into `dir/out` on `threads` threads.
 fn run_through(dir: &Path, text: &str, out: &str, threads: &str) {
     fs::write(dir.join(format!("{out}.toml")), text).unwrap();
