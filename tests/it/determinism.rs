@@ -4,7 +4,9 @@
 
 use crate::common;
 
+use std::collections::BTreeMap;
 use std::path::Path;
+use std::sync::{Mutex, OnceLock};
 
 fn run_to(scenario: &str, out: &Path, threads: &str, duration: &str) {
     let (ok, _, stderr) = common::swarmsim(&[
@@ -21,21 +23,49 @@ fn run_to(scenario: &str, out: &Path, threads: &str, duration: &str) {
     assert!(ok, "{scenario}: {stderr}");
 }
 
+/// The files the comparisons read.
+const COMPARED: [&str; 2] = ["trajectory.csv", "events.csv"];
+
 fn assert_same_files(a: &Path, b: &Path) {
-    for file in ["trajectory.csv", "events.csv"] {
-        let left = std::fs::read(a.join(file)).unwrap();
+    let left = COMPARED.map(|file| std::fs::read(a.join(file)).unwrap());
+    assert_same_as(&left, &a.display().to_string(), b);
+}
+
+/// Asserts that `b` holds `left` (the [`COMPARED`] files of the run `a` names).
+fn assert_same_as(left: &[Vec<u8>; 2], a: &str, b: &Path) {
+    for (file, left) in COMPARED.iter().zip(left) {
         let right = std::fs::read(b.join(file)).unwrap();
         assert!(
-            left.len() > 100 || file == "events.csv",
+            left.len() > 100 || *file == "events.csv",
             "{file} is suspiciously short"
         );
         assert!(
-            left == right,
-            "{file} differs between {} and {}",
-            a.display(),
+            *left == right,
+            "{file} differs between {a} and {}",
             b.display()
         );
     }
+}
+
+/// The [`COMPARED`] files of `swarmsim run scenario --threads 2 --duration duration`, run
+/// once per test binary: the thread-count test and the engine-membership test of one
+/// scenario both compare against this same run; running it for each would repeat a
+/// byte-identical run, the determinism the first of them asserts.
+fn two_thread_run(scenario: &str, duration: &str) -> &'static [Vec<u8>; 2] {
+    type Slot = &'static OnceLock<[Vec<u8>; 2]>;
+    static RUNS: Mutex<BTreeMap<String, Slot>> = Mutex::new(BTreeMap::new());
+    let slot: Slot = *RUNS
+        .lock()
+        .unwrap()
+        .entry(format!("{scenario} {duration}"))
+        .or_insert_with(|| Box::leak(Box::default()));
+    // The second test waits here for the first one's run.
+    slot.get_or_init(|| {
+        let dir = tempfile::tempdir().unwrap();
+        let out = dir.path().join("2-threads");
+        run_to(scenario, &out, "2", duration);
+        COMPARED.map(|file| std::fs::read(out.join(file)).unwrap())
+    })
 }
 
 /// Runs `scenario` twice on one thread and once on each of `threads`; all must match.
@@ -47,6 +77,11 @@ fn check_threads(scenario: &str, duration: &str, threads: &[&str]) {
     run_to(scenario, &again, "1", duration);
     assert_same_files(&first, &again);
     for n in threads {
+        if *n == "2" {
+            let shared = two_thread_run(scenario, duration);
+            assert_same_as(shared, "the 2-thread run", &first);
+            continue;
+        }
         let other = dir.path().join(format!("{n}-threads"));
         run_to(scenario, &other, n, duration);
         assert_same_files(&first, &other);
@@ -106,12 +141,12 @@ fn check_against_all_robots(scenario: &str, duration: &str) {
     assert_ne!(all, source);
     let all_path = dir.path().join("all_robots.toml");
     std::fs::write(&all_path, all).unwrap();
-    let default_out = dir.path().join("near-contacts");
     let all_out = dir.path().join("all-robots");
     let path = format!("scenarios/{scenario}");
-    run_to(&path, &default_out, "2", duration);
     run_to(all_path.to_str().unwrap(), &all_out, "2", duration);
-    assert_same_files(&default_out, &all_out);
+    // The default run is the 2-thread run the thread-count test compares too.
+    let near_contacts = two_thread_run(&path, duration);
+    assert_same_as(near_contacts, "the default (near-contacts) run", &all_out);
 }
 
 #[test]
