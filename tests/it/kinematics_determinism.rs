@@ -79,31 +79,25 @@ fn run(
     )
 }
 
+/// Per model: 1 and 2 threads give the same records, and the 2-thread run is also the
+/// uninterrupted reference of the killed and resumed run (one run serves both checks;
+/// a second byte-identical 2-thread run would check nothing more).
 #[test]
-fn one_and_two_threads_are_byte_identical() {
+fn one_and_two_threads_are_byte_identical_and_a_killed_run_resumes_to_the_same_output() {
     for model in MODELS {
         let dir = TempDir::new().unwrap();
-        fs::write(dir.path().join("s.toml"), crowd(model, false)).unwrap();
-        for (out, threads) in [("one", "1"), ("two", "2")] {
-            let o = run(&dir, "s.toml", out, threads, &[]);
+        fs::write(dir.path().join("plain.toml"), crowd(model, false)).unwrap();
+        fs::write(dir.path().join("checkpointed.toml"), crowd(model, true)).unwrap();
+        for (out, threads) in [("one", "1"), ("whole", "2")] {
+            let o = run(&dir, "plain.toml", out, threads, &[]);
             assert!(o.status.success(), "{model}: {}", stderr(&o));
         }
         // summary.json names the thread count, so only the records are compared.
         for file in ["trajectory.csv", "events.csv"] {
             let read = |run: &str| fs::read(dir.path().join(run).join(file)).unwrap();
-            assert!(read("one") == read("two"), "{model}: {file} differs");
+            assert!(read("one") == read("whole"), "{model}: {file} differs");
         }
-    }
-}
 
-#[test]
-fn a_killed_run_resumes_to_the_same_output() {
-    for model in MODELS {
-        let dir = TempDir::new().unwrap();
-        fs::write(dir.path().join("plain.toml"), crowd(model, false)).unwrap();
-        fs::write(dir.path().join("checkpointed.toml"), crowd(model, true)).unwrap();
-        let o = run(&dir, "plain.toml", "whole", "2", &[]);
-        assert!(o.status.success(), "{model}: {}", stderr(&o));
         let killed = run(
             &dir,
             "checkpointed.toml",
