@@ -6,15 +6,18 @@
 
 use crate::common;
 
+use std::sync::OnceLock;
+
 use serde_json::Value;
 use swarmsim::default_plugins;
+use swarmsim::record::RunSummary;
 use swarmsim::sim::{Simulation, SimulationOptions};
 use swarmsim_transport::{SensingCoverage, TransportControl};
 
 const SCENARIO: &str = "transport/through_obstacles.toml";
 
 /// Runs the shipped scenario with each robot's sensor covering `coverage`.
-fn run_with(coverage: SensingCoverage) -> (Value, swarmsim::record::RunSummary) {
+fn run_with(coverage: SensingCoverage) -> (Value, RunSummary) {
     let scenario = common::load(SCENARIO);
     let mut sim = Simulation::new(&scenario, &default_plugins(), SimulationOptions::default())
         .unwrap_or_else(|e| panic!("{e}"));
@@ -23,9 +26,16 @@ fn run_with(coverage: SensingCoverage) -> (Value, swarmsim::record::RunSummary) 
     (summary.extras["transport"].clone(), summary)
 }
 
+/// The run with the shipped sensing ([`SensingCoverage::Assembly`]), made once per test
+/// binary: both tests read it, and a second run would be byte for byte the same.
+fn assembly_run() -> &'static (Value, RunSummary) {
+    static RUN: OnceLock<(Value, RunSummary)> = OnceLock::new();
+    RUN.get_or_init(|| run_with(SensingCoverage::Assembly))
+}
+
 #[test]
 fn through_obstacles_counts_agree_and_the_payload_crosses_and_settles() {
-    let (transport, summary) = run_with(SensingCoverage::Assembly);
+    let (transport, summary) = assembly_run();
     // The core's counts and the plugin's must agree.
     assert_eq!(
         summary.collisions.payload_obstacle,
@@ -61,9 +71,9 @@ fn through_obstacles_counts_agree_and_the_payload_crosses_and_settles() {
 
 #[test]
 fn sensing_from_the_robot_disks_alone_lets_the_payload_hit() {
-    let (assembly, _) = run_with(SensingCoverage::Assembly);
+    let (assembly, _) = assembly_run();
     let (own_disk, summary) = run_with(SensingCoverage::OwnDisk);
-    for (label, t) in [("assembly", &assembly), ("own disk", &own_disk)] {
+    for (label, t) in [("assembly", assembly), ("own disk", &own_disk)] {
         eprintln!(
             "{label} sensing: payload-obstacle collisions {}, robot-obstacle collisions {}, min payload clearance {}, \
              min robot clearance {}",
