@@ -1,8 +1,8 @@
 //! What every world stepped from Python is built with (the plugins, the robots in id
 //! order) and reads of its robots in that order.
 
-use bevy_ecs::prelude::{Entity, World};
-use swarmsim_api::{DVec2, DriveState, Kinematics, Plugin, Robot, WheelCommand};
+use bevy_ecs::prelude::{Entity, Has, World};
+use swarmsim_api::{DVec2, DriveState, Kinematics, Plugin, Removed, Robot, WheelCommand};
 use swarmsim_core::goals::goal_of;
 
 use crate::external_control::ExternalControlPlugin;
@@ -17,12 +17,13 @@ pub fn python_plugins() -> Vec<Box<dyn Plugin>> {
     plugins
 }
 
-/// The robot entities of `world`, indexed by robot id.
+/// The robot entities of `world`, indexed by robot id, removed robots included (they
+/// keep their ids and report their state at arrival).
 pub fn robots_by_id(world: &mut World) -> Vec<Entity> {
     let mut rows: Vec<(u32, Entity)> = world
-        .query::<(Entity, &Robot)>()
+        .query::<(Entity, &Robot, Has<Removed>)>()
         .iter(world)
-        .map(|(e, r)| (r.id, e))
+        .map(|(e, r, _)| (r.id, e))
         .collect();
     rows.sort_unstable_by_key(|&(id, _)| id);
     rows.into_iter().map(|(_, e)| e).collect()

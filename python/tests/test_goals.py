@@ -85,3 +85,22 @@ def test_bad_goals_and_velocities_are_value_errors():
     without_goals = swarmsim.Simulation(scenario("paper/fig12_four_convex.toml"))
     with pytest.raises(ValueError, match=r"needs a `\[goals\]` table"):
         without_goals.set_goals(np.zeros((1, 2)))
+
+
+def test_a_removed_robot_reports_its_arrival_and_nothing_senses_it():
+    removing = TWO_ROBOTS.replace("stop_when_arrived = false", 'on_arrival = "remove"\nstop_when_arrived = false')
+    sim = swarmsim.Simulation(removing)
+    sim.step(1500)
+    assert sim.arrived.tolist() == [True, False]
+    # Robot 0 left the world where it arrived: its state is frozen there, finite.
+    at = sim.positions[0].copy()
+    assert np.linalg.norm(at - sim.goals[0]) < 0.05
+    sim.step(200)
+    assert sim.positions[0].tolist() == at.tolist()
+    assert np.isfinite(sim.positions).all() and np.isfinite(sim.velocities).all()
+    assert sim.goals[0].tolist() == [2.0, 0.0]
+    # Its entry of new goals is checked but not used: it stays removed and arrived.
+    sim.set_goals(np.array([[5.0, 5.0], [0.0, 4.0]]))
+    sim.step(500)
+    assert sim.arrived.tolist() == [True, True]
+    assert sim.positions[0].tolist() == at.tolist()

@@ -3,9 +3,9 @@
 
 use std::sync::Arc;
 
-use bevy_ecs::prelude::{Entity, World};
+use bevy_ecs::prelude::{Entity, Has, World};
 use glam::DVec2;
-use swarmsim_api::{Kinematics, Robot, SimClock};
+use swarmsim_api::{Kinematics, Removed, Robot, SimClock};
 
 use super::goal_progress::GoalProgress;
 use super::goal_systems::{GoalTable, start_task};
@@ -27,7 +27,9 @@ pub fn has_arrived(world: &World, entity: Entity) -> bool {
 
 /// Gives every robot one new goal, `goals[id]`, from its current position: its
 /// waypoints, arrival and path so far are dropped, and the new path is measured from
-/// here. Needs the goal stage, which `[goals]` in the scenario installs.
+/// here. A robot that has left the world (`on_arrival = "remove"`) keeps its task and
+/// arrival: its entry of `goals` is checked but not used. Needs the goal stage, which
+/// `[goals]` in the scenario installs.
 pub fn assign_goals(world: &mut World, goals: &[DVec2]) -> Result<(), String> {
     let Some(table) = world.get_resource::<GoalTable>() else {
         return Err(
@@ -36,10 +38,10 @@ pub fn assign_goals(world: &mut World, goals: &[DVec2]) -> Result<(), String> {
         );
     };
     let params = table.params;
-    let robots: Vec<(Entity, u32, DVec2)> = world
-        .query::<(Entity, &Robot, &Kinematics)>()
+    let robots: Vec<(Entity, u32, DVec2, bool)> = world
+        .query::<(Entity, &Robot, &Kinematics, Has<Removed>)>()
         .iter(world)
-        .map(|(e, r, k)| (e, r.id, k.position))
+        .map(|(e, r, k, removed)| (e, r.id, k.position, removed))
         .collect();
     if goals.len() != robots.len() {
         return Err(format!(
@@ -57,7 +59,12 @@ pub fn assign_goals(world: &mut World, goals: &[DVec2]) -> Result<(), String> {
     let clock = world.resource::<SimClock>();
     let time = swarmsim_api::step_time(clock.step, clock.dt);
     let mut tasks = vec![None; robots.len()];
-    for &(entity, id, position) in &robots {
+    let old = world.resource::<GoalTable>().tasks.clone();
+    for &(entity, id, position, removed) in &robots {
+        if removed {
+            tasks[id as usize] = old.get(id as usize).cloned().flatten();
+            continue;
+        }
         let task = RobotTask {
             points: vec![goals[id as usize]],
             looping: false,

@@ -3,19 +3,21 @@
 use std::sync::Arc;
 
 use bevy_ecs::prelude::{IntoScheduleConfigs, Query, Res, ResMut};
+use bevy_ecs::query::Allow;
 use glam::DVec2;
 use swarmsim_api::config_checks::{check_keys, table};
 use swarmsim_api::{
-    Kinematics, OutputDirectory, Plugin, PluginContext, PluginError, Robot, RunFailure, RunStop,
-    StepSystems, SummaryExtras, flatten_summary,
+    Kinematics, OutputDirectory, Plugin, PluginContext, PluginError, Removed, Robot, RunStop,
+    SenseSystems, StepSystems, SummaryExtras, flatten_summary,
 };
 
 use super::goal_progress::GoalProgress;
-use super::goal_results_table::{GoalResultRow, write_goal_results};
+use super::goal_removal::{remove_arrived, removed_robots, restore_removed};
+use super::goal_results_table::{GoalResultRow, GoalResults};
 use super::goal_systems::{GoalTable, seek_goals, start_task, track_goals};
 use super::navigation_metrics::{NavigationSummary, RobotOutcome, navigation_summary};
 use super::stuck_detector::StuckDetector;
-use crate::scenario::Scenario;
+use crate::scenario::{OnArrival, Scenario};
 
 /// The summary section this plugin writes.
 const SECTION: &str = "navigation";
@@ -24,8 +26,11 @@ const SECTION: &str = "navigation";
 /// [`StepSystems::Plan`] each one's `DesiredVelocity` becomes
 /// [`goal_velocity`](super::goal_velocity) towards the point it heads for; in
 /// [`StepSystems::Record`] waypoints, arrivals and path lengths are tracked and the run
-/// stops once all have arrived (`[goals] stop_when_arrived`). When the run finishes it
-/// writes the `navigation` summary section and `goals.csv`. Without `[goals]` it installs
+/// stops once all have arrived (`[goals] stop_when_arrived`); with `on_arrival = "remove"`
+/// arrived robots leave the world at the start of the next step
+/// ([`remove_arrived`](super::goal_removal::remove_arrived)). When the run finishes it
+/// writes the `navigation` summary section and the goals table (`goals.csv` or
+/// `goals.parquet`). Without `[goals]` it installs
 /// nothing.
 #[derive(Debug, Default, Clone, Copy)]
 pub struct GoalsPlugin;
@@ -95,9 +100,33 @@ impl Plugin for GoalsPlugin {
         }
         world.insert_resource(table);
         world.insert_resource(stuck);
-        let mut snapshot = ctx.snapshot();
-        snapshot.component::<GoalProgress>("goals.progress");
-        snapshot.resource::<StuckDetector>("goals.stuck");
+        world.init_resource::<GoalResults>();
+        {
+            let mut snapshot = ctx.snapshot();
+            snapshot.component::<GoalProgress>("goals.progress");
+            snapshot.resource::<StuckDetector>("goals.stuck");
+            if params.on_arrival == OnArrival::Remove {
+                // Saved as (step, id) pairs and removed again in that order on restore, so
+                // the ECS tables come out as the run left them.
+                snapshot.custom(
+                    "goals.removed",
+                    |world| swarmsim_api::snapshot::encode(&removed_robots(world)),
+                    |world, bytes, _| {
+                        restore_removed(
+                            world,
+                            &swarmsim_api::snapshot::decode::<Vec<(u64, u32)>>(bytes)?,
+                        )
+                    },
+                );
+            }
+        }
+        if params.on_arrival == OnArrival::Remove {
+            ctx.step.add_systems(
+                remove_arrived
+                    .in_set(StepSystems::Sense)
+                    .before(SenseSystems::Index),
+            );
+        }
         ctx.step.add_systems(seek_goals.in_set(StepSystems::Plan));
         ctx.step
             .add_systems(track_goals.in_set(StepSystems::Record));
@@ -106,20 +135,21 @@ impl Plugin for GoalsPlugin {
     }
 }
 
-/// Writes the `navigation` section and `goals.csv`.
+/// Writes the `navigation` section, and hands the goals table to the recording stage
+/// ([`GoalResults`]), which writes it in the run's record format.
 #[expect(
     clippy::too_many_arguments,
     reason = "one finishing system reads every resource the navigation summary comes from"
 )]
-fn finish_navigation(
+pub fn finish_navigation(
     table: Res<GoalTable>,
     stuck: Res<StuckDetector>,
     stop: Res<RunStop>,
     output: Res<OutputDirectory>,
-    mut failure: ResMut<RunFailure>,
+    mut results: ResMut<GoalResults>,
     mut extras: ResMut<SummaryExtras>,
     scenario: Res<Scenario>,
-    robots: Query<(&Robot, &Kinematics, &GoalProgress)>,
+    robots: Query<(&Robot, &Kinematics, &GoalProgress), Allow<Removed>>,
 ) {
     let mut outcomes: Vec<RobotOutcome> = robots
         .iter()
@@ -147,17 +177,14 @@ fn finish_navigation(
     let v0 = table.params.v0;
     let ended_by = stop.0.as_deref().unwrap_or("duration");
     let summary = navigation_summary(&outcomes, v0, ended_by, stuck.window, stuck.threshold);
-    if let Some(dir) = &output.0 {
-        let rows: Vec<GoalResultRow> = outcomes
+    if output.0.is_some() {
+        results.0 = outcomes
             .iter()
             .map(|o| {
                 let is_stuck = summary.stuck.robots.iter().any(|s| s.robot == o.robot);
                 GoalResultRow::of(o, v0, is_stuck)
             })
             .collect();
-        if let Err(message) = write_goal_results(dir, &rows) {
-            failure.fail(message);
-        }
     }
     let mut section = serde_json::to_value(&summary).expect("the navigation summary serializes");
     // Robots of several groups: the same metrics over each group's robots.

@@ -1,13 +1,11 @@
-//! `goals.csv`: one row per robot with a task, written when the run finishes.
+//! The goals table: one row per robot with a task, handed to the recording stage when
+//! the run finishes (it writes `goals.csv` or `goals.parquet`, in the run's record
+//! format).
 
-use std::path::Path;
-
+use bevy_ecs::prelude::Resource;
 use serde::{Deserialize, Serialize};
 
 use super::navigation_metrics::RobotOutcome;
-
-/// The per-robot results file in the run directory.
-pub const GOAL_RESULTS_FILE: &str = "goals.csv";
 
 /// One robot's row; an empty cell is a value that does not exist (no arrival, a start on
 /// the goal).
@@ -41,7 +39,7 @@ pub struct GoalResultRow {
     pub arrival_x: Option<f64>,
     /// Arrival position y (m).
     pub arrival_y: Option<f64>,
-    /// Final position x (m).
+    /// Final position x (m): for a removed robot, where it arrived.
     pub final_x: f64,
     /// Final position y (m).
     pub final_y: f64,
@@ -74,25 +72,7 @@ impl GoalResultRow {
     }
 }
 
-/// Writes `rows` to `dir/goals.csv`; the error names the file.
-pub fn write_goal_results(dir: &Path, rows: &[GoalResultRow]) -> Result<(), String> {
-    let path = dir.join(GOAL_RESULTS_FILE);
-    let fail = |e: &dyn std::fmt::Display| format!("cannot write {}: {e}", path.display());
-    let mut writer = csv::Writer::from_path(&path).map_err(|e| fail(&e))?;
-    for row in rows {
-        writer.serialize(row).map_err(|e| fail(&e))?;
-    }
-    writer.flush().map_err(|e| fail(&e))
-}
-
-/// Reads `dir/goals.csv`, or `None` when the run had no goals (no such file).
-pub fn read_goal_results(dir: &Path) -> Result<Option<Vec<GoalResultRow>>, csv::Error> {
-    let path = dir.join(GOAL_RESULTS_FILE);
-    if !path.exists() {
-        return Ok(None);
-    }
-    csv::Reader::from_path(&path)?
-        .deserialize()
-        .collect::<Result<Vec<GoalResultRow>, _>>()
-        .map(Some)
-}
+/// The goals table of a finished run, by robot id, for the recording stage to write;
+/// inserted only when the run has goals and an output directory.
+#[derive(Resource, Clone, Debug, Default, PartialEq)]
+pub struct GoalResults(pub Vec<GoalResultRow>);

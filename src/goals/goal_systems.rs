@@ -2,9 +2,11 @@
 
 use std::sync::Arc;
 
-use bevy_ecs::prelude::{Query, Res, ResMut, Resource};
+use bevy_ecs::prelude::{Has, Query, Res, ResMut, Resource};
 use glam::DVec2;
-use swarmsim_api::{DesiredVelocity, Kinematics, Robot, RunStop, SimClock, for_each_robot};
+use swarmsim_api::{
+    DesiredVelocity, Kinematics, Removed, Robot, RunStop, SimClock, for_each_robot,
+};
 
 use super::goal_progress::GoalProgress;
 use super::goal_velocity::goal_velocity;
@@ -91,13 +93,14 @@ pub fn seek_goals(
 }
 
 /// `Record`: path lengths, waypoints and arrivals from the state after the step, the
-/// stuck snapshot at the start of its window, and the stop once all have arrived.
+/// stuck snapshot at the start of its window, and the stop once all have arrived. Removed
+/// robots are seen too (they arrived, and keep their slots in the snapshot).
 pub fn track_goals(
     table: Res<GoalTable>,
     clock: Res<SimClock>,
     mut stuck: ResMut<StuckDetector>,
     mut stop: ResMut<RunStop>,
-    mut robots: Query<(&Robot, &Kinematics, &mut GoalProgress)>,
+    mut robots: Query<(&Robot, &Kinematics, &mut GoalProgress, Has<Removed>)>,
 ) {
     // The final observation sees the state the last step already recorded.
     if clock.final_observation {
@@ -106,7 +109,7 @@ pub fn track_goals(
     let table = &*table;
     let time = swarmsim_api::step_time(clock.step + 1, clock.dt);
     let radius = table.params.arrival_radius;
-    for_each_robot!(robots, |(robot, k, mut progress)| {
+    for_each_robot!(robots, |(robot, k, mut progress, _)| {
         if let Some(task) = table.task(robot.id)
             && progress.arrived_at.is_none()
         {
@@ -116,14 +119,15 @@ pub fn track_goals(
         }
     });
     if clock.step + 1 == stuck.snapshot_step {
-        stuck.take_snapshot(robots.iter().map(|(r, k, _)| (r.id, k.position)));
+        stuck.take_snapshot(robots.iter().map(|(r, k, _, _)| (r.id, k.position)));
     }
     if table.params.stop_when_arrived {
         let mut finite_tasks = robots
             .iter()
-            .filter(|(r, _, _)| table.task(r.id).is_some_and(|t| !t.looping))
+            .filter(|(r, _, _, _)| table.task(r.id).is_some_and(|t| !t.looping))
             .peekable();
-        if finite_tasks.peek().is_some() && finite_tasks.all(|(_, _, p)| p.arrived_at.is_some()) {
+        if finite_tasks.peek().is_some() && finite_tasks.all(|(_, _, p, _)| p.arrived_at.is_some())
+        {
             stop.request(ALL_ARRIVED);
         }
     }

@@ -4,6 +4,7 @@
 mod goal_assignment;
 mod goal_plugin;
 mod goal_progress;
+mod goal_removal;
 mod goal_results_table;
 mod goal_systems;
 mod goal_velocity;
@@ -11,9 +12,10 @@ mod navigation_metrics;
 mod stuck_detector;
 
 pub use goal_assignment::{assign_goals, goal_of, has_arrived};
-pub use goal_plugin::GoalsPlugin;
+pub use goal_plugin::{GoalsPlugin, finish_navigation};
 pub use goal_progress::GoalProgress;
-pub use goal_results_table::{GOAL_RESULTS_FILE, GoalResultRow, read_goal_results};
+pub use goal_removal::remove_arrived;
+pub use goal_results_table::{GoalResultRow, GoalResults};
 pub use goal_systems::{ALL_ARRIVED, GoalTable, advance, seek_goals, track_goals};
 pub use goal_velocity::goal_velocity;
 pub use navigation_metrics::{NavigationSummary, RobotOutcome, StuckRobot, navigation_summary};

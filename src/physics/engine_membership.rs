@@ -22,6 +22,9 @@ pub struct RobotState {
     pub in_engine: bool,
     /// Robots that may turn (welded to a payload) always stay in the engine.
     pub rotation_locked: bool,
+    /// The robot has left the world (`[goals] on_arrival = "remove"`): its body stays
+    /// disabled and its state frozen, and no pass moves it again.
+    pub removed: bool,
     /// The robot's body: its index among the distinct [`BodyParams`] of the world. Kept
     /// out of this state, which every pass over the robots streams through.
     pub body: u32,

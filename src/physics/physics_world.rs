@@ -128,6 +128,7 @@ impl PhysicsWorld {
                 idle_steps: 0,
                 in_engine: false,
                 rotation_locked: r.rotation_locked,
+                removed: false,
                 body: body_of(r.radius, r.mass),
             })
             .collect();

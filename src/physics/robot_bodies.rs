@@ -28,11 +28,29 @@ impl PhysicsWorld {
             self.give_contact_shape(i);
         }
         for id in 0..self.robots.len() as u32 {
-            if !self.robots[id as usize].in_engine {
+            let state = &self.robots[id as usize];
+            if !state.in_engine && !state.removed {
                 self.engage(id);
             }
         }
-        self.engine_robots = (0..self.robots.len() as u32).collect();
+        self.engine_robots = (0..self.robots.len() as u32)
+            .filter(|&id| !self.robots[id as usize].removed)
+            .collect();
+    }
+
+    /// Takes robot `id` out of the world for good: its engine body is disabled (rapier
+    /// drops a disabled body's collider from the broad phase, so nothing touches it
+    /// again), it leaves the engine's robot list, and the membership pass skips it, so
+    /// its state stays where it was. The body is disabled rather than deleted so that the
+    /// engine's sets, and with them every other robot's handles and contact order, stay
+    /// as they were.
+    pub fn remove_robot(&mut self, id: u32) {
+        if self.robots[id as usize].removed {
+            return;
+        }
+        self.disengage(id);
+        self.robots[id as usize].removed = true;
+        self.engine_robots.retain(|&other| other != id);
     }
 
     /// Creates the engine body of robot `id` (the next id) at its current state, enabled.
@@ -90,6 +108,9 @@ impl PhysicsWorld {
         let changes = map_chunks(&mut self.robots, |first, chunk| {
             let mut changes = MembershipChanges::default();
             for (offset, state) in chunk.iter_mut().enumerate() {
+                if state.removed {
+                    continue;
+                }
                 let id = (first + offset) as u32;
                 let body = &bodies[state.body as usize];
                 let needed = membership.needs_engine(id, state, body, grid);

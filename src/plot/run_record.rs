@@ -4,8 +4,11 @@ use std::path::{Path, PathBuf};
 
 use serde::Deserialize;
 
-use crate::goals::{GOAL_RESULTS_FILE, GoalResultRow, read_goal_results};
-use crate::record::{EventRow, ROBOT_TABLE_FILE, RecordReader, RobotTableRow, TrajectoryRow};
+use crate::goals::GoalResultRow;
+use crate::record::{
+    EventRow, ROBOT_TABLE_FILE, RecordFormat, RecordReader, RecordRow, RobotTableRow,
+    TrajectoryRow, read_goal_table,
+};
 use crate::scenario::{Scenario, ScenarioOverrides, parse_scenario};
 
 use super::collision_events::{CollisionEvent, CollisionEventKind, read_collision_events};
@@ -83,7 +86,8 @@ pub struct RunRecord {
     pub trajectory: Option<TrajectoryTable>,
     /// Collisions, in time order.
     pub collisions: Vec<CollisionEvent>,
-    /// `goals.csv`: one row per robot with a goal; empty for a run without goals.
+    /// `goals.csv` or `goals.parquet`: one row per robot with a goal; empty for a run
+    /// without goals.
     pub goals: Vec<GoalResultRow>,
     /// Each robot's radius from `robots.csv`, by id; empty when the run wrote none (one
     /// group: every robot has `[robot] radius`).
@@ -133,14 +137,11 @@ impl RunRecord {
         let events_path = events.path().to_path_buf();
         let collisions = read_collision_events(events)?;
         check_event_ids(&events_path, &collisions, &scenario)?;
-        let goals = read_goal_results(dir)
-            .map_err(|e| PlotError::Format {
-                path: dir.join(GOAL_RESULTS_FILE),
-                line: e.position().map_or(0, |p| p.line()),
-                message: e.to_string(),
-            })?
-            .unwrap_or_default();
-        check_goal_rows(&dir.join(GOAL_RESULTS_FILE), &goals)?;
+        // `goals.csv` or `goals.parquet`, whichever the run wrote.
+        let goals = read_goal_table(dir)?.unwrap_or_default();
+        if let Some((goals_path, _)) = RecordFormat::find(dir, GoalResultRow::STEM) {
+            check_goal_rows(&goals_path, &goals)?;
+        }
         let (radii, sensing_ranges): (Vec<f64>, Vec<f64>) =
             read_bodies(&dir.join(ROBOT_TABLE_FILE), scenario.robots.len())?
                 .into_iter()

@@ -170,6 +170,11 @@ impl<'a> BatchColumns<'a> {
         self.primitive::<UInt32Type>(name, required, "uint32")
     }
 
+    /// The required `u8` column `name` (flags).
+    pub(super) fn u8(&self, name: &str) -> Result<&'a arrow_array::UInt8Array, String> {
+        self.primitive::<arrow_array::types::UInt8Type>(name, true, "uint8")
+    }
+
     fn primitive<T: arrow_array::ArrowPrimitiveType>(
         &self,
         name: &str,

@@ -11,6 +11,9 @@ mod event_log;
 mod event_row;
 #[cfg(feature = "parquet")]
 mod float_encoding;
+#[cfg(feature = "parquet")]
+mod goal_columns;
+mod goal_table;
 mod lock_file;
 #[cfg(feature = "parquet")]
 mod pandas_dtypes;
@@ -39,6 +42,7 @@ pub use create_sink::{create_sink, create_sink_with_columns};
 pub use csv_sink::CsvSink;
 pub use event_log::{EventLog, GroupCollisions, record_events};
 pub use event_row::EventRow;
+pub use goal_table::{finish_goal_table, read_goal_table, write_goal_table};
 pub use lock_file::{LockError, LockFile, LockMode};
 #[cfg(feature = "parquet")]
 pub use pandas_dtypes::pandas_dtypes;

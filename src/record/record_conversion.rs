@@ -10,6 +10,7 @@ use super::event_row::EventRow;
 use super::record_reader::{RecordReadError, RecordReader};
 use super::record_sink::{RecordMetadata, RecordRow};
 use super::trajectory_row::TrajectoryRow;
+use crate::goals::GoalResultRow;
 use crate::model::RecordFormat;
 
 /// Rows handed to the new file at once.
@@ -36,7 +37,7 @@ struct SummaryProvenance {
     swarmsim_version: String,
 }
 
-/// Rewrites the trajectory and event records of `dir` in `to`; with `replace`, removes
+/// Rewrites the trajectory and event records and the goals table of `dir` in `to`; with `replace`, removes
 /// the old files once the new ones are in place, otherwise keeps both.
 ///
 /// Nothing is moved or removed until every record is copied: each new file is written
@@ -58,6 +59,7 @@ pub fn convert_run(
     }
     check_both_formats_agree::<TrajectoryRow>(dir)?;
     check_both_formats_agree::<EventRow>(dir)?;
+    check_both_formats_agree::<GoalResultRow>(dir)?;
     let summary_path = dir.join("summary.json");
     let text = std::fs::read_to_string(&summary_path)
         .map_err(|e| format!("cannot read {}: {e}", summary_path.display()))?;
@@ -69,12 +71,17 @@ pub fn convert_run(
         swarmsim_version: provenance.swarmsim_version,
     };
     let mut staged = Vec::new();
-    let copied = stage_record::<TrajectoryRow>(dir, to, &metadata).and_then(|trajectory| {
-        staged.extend(trajectory);
-        stage_record::<EventRow>(dir, to, &metadata)
-    });
+    let copied = stage_record::<TrajectoryRow>(dir, to, &metadata)
+        .and_then(|trajectory| {
+            staged.extend(trajectory);
+            stage_record::<EventRow>(dir, to, &metadata)
+        })
+        .and_then(|events| {
+            staged.extend(events);
+            stage_record::<GoalResultRow>(dir, to, &metadata)
+        });
     match copied {
-        Ok(events) => staged.extend(events),
+        Ok(goals) => staged.extend(goals),
         Err(e) => {
             for record in &staged {
                 let _ = std::fs::remove_file(&record.staging);

@@ -11,6 +11,7 @@ use swarmsim_api::snapshot::{decode, encode, output_entry};
 
 use super::event_log::{EventLog, GroupCollisions, record_events};
 use super::event_row::EventRow;
+use super::goal_table::finish_goal_table;
 use super::record_sink::{RecordMetadata, RecordWriteError};
 use super::robot_table::{ROBOT_TABLE_FILE, write_robot_table};
 use super::trajectory_row::TrajectoryRow;
@@ -138,6 +139,9 @@ impl Plugin for RecordingPlugin {
             .add_systems(record_trajectory.in_set(ActuateSystems::Sample));
         ctx.step
             .add_systems(record_events.in_set(StepSystems::Record));
+        // The goal stage fills the goals table in its own finishing system.
+        ctx.finish
+            .add_systems(finish_goal_table.after(crate::goals::finish_navigation));
         ctx.finish.add_systems(close_records);
         Ok(())
     }

@@ -1,8 +1,8 @@
 //! Trapped robots: no net progress over the last `trap_time` seconds, and not converged.
 
-use bevy_ecs::prelude::{Query, Res, ResMut, Resource};
+use bevy_ecs::prelude::{Has, Query, Res, ResMut, Resource};
 use glam::DVec2;
-use swarmsim_api::{Kinematics, Robot, SimClock};
+use swarmsim_api::{Kinematics, Removed, Robot, SimClock};
 
 /// Positions snapshotted `trap_time` before the end of the run.
 ///
@@ -43,15 +43,16 @@ impl TrapDetector {
 pub fn snapshot_for_traps(
     clock: Res<SimClock>,
     mut detector: ResMut<TrapDetector>,
-    robots: Query<(&Robot, &Kinematics)>,
+    robots: Query<(&Robot, &Kinematics, Has<Removed>)>,
 ) {
-    // Runs in `Sense`, so `clock.step` is the state at the start of this step.
+    // Runs in `Sense`, so `clock.step` is the state at the start of this step. Removed
+    // robots keep their slots (ids index the snapshot).
     if clock.step != detector.snapshot_step {
         return;
     }
     let n = robots.iter().len();
     detector.snapshot = vec![DVec2::ZERO; n];
-    for (robot, k) in &robots {
+    for (robot, k, _) in &robots {
         detector.snapshot[robot.id as usize] = k.position;
     }
 }

@@ -22,8 +22,8 @@ pub struct GoalsSection {
     /// A robot within this distance of its goal (m) has reached it.
     #[serde(default = "default_arrival_radius")]
     pub arrival_radius: f64,
-    /// What a robot does once it reached its last goal: `hold` (the only choice so far;
-    /// robots never leave the world).
+    /// What a robot does once it reached its last goal: `hold` (it stays) or `remove`
+    /// (it leaves the world).
     #[serde(default)]
     pub on_arrival: OnArrival,
     /// End the run once every robot with a final goal has reached it.
@@ -45,6 +45,10 @@ pub enum OnArrival {
     /// The robot stays in the world; its desired velocity keeps pulling it to the goal.
     #[default]
     Hold,
+    /// The robot leaves the world, as in RVO2's examples: from the next step on it has no
+    /// engine body, nothing senses or drives it, and it writes no trajectory rows; the
+    /// summary still counts its arrival.
+    Remove,
 }
 
 /// A `[[spawn]]` group's `goal` table: one rule giving every robot of the group a goal.

@@ -1,10 +1,10 @@
 //! The systems of the `Sense` stage.
 
-use bevy_ecs::prelude::{Local, Query, Res, ResMut, Resource};
+use bevy_ecs::prelude::{Has, Local, Query, Res, ResMut, Resource};
 use glam::DVec2;
 use swarmsim_api::for_each_robot;
 use swarmsim_api::{
-    ForceAccumulator, Kinematics, NeighborGrid, Percept, Robot, RobotDisk, SimClock,
+    ForceAccumulator, Kinematics, NeighborGrid, Percept, Removed, Robot, RobotDisk, SimClock,
 };
 
 use super::contact_sensor::{NeighborRadii, SensorParams, sense_contacts_mixed};
@@ -42,12 +42,13 @@ pub struct MixedRadii(pub Vec<f64>);
 /// Rebuilds the robot neighbour grid from the current state.
 ///
 /// It is always built: even when robots do not sense each other, exact robot-robot
-/// overlaps are counted from it as ground truth.
+/// overlaps are counted from it as ground truth. Removed robots keep their ids' slots but
+/// are left out of it, so nothing that finds neighbours through it sees them.
 pub fn rebuild_neighbor_grid(
     config: Res<SensingConfig>,
     mut grid: ResMut<NeighborGrid>,
-    mut states: Local<Vec<(DVec2, DVec2)>>,
-    robots: Query<(&Robot, &Kinematics)>,
+    mut states: Local<Vec<Option<(DVec2, DVec2)>>>,
+    robots: Query<(&Robot, &Kinematics, Has<Removed>)>,
 ) {
     // Cells as wide as the widest query of this stage, so that each query reads the 3x3
     // block of cells around the robot.
@@ -58,22 +59,25 @@ pub fn rebuild_neighbor_grid(
     };
     let reach = own_reach.max(grid.requested_reach());
     // Robots are listed by id. The query's order follows the ECS tables: id order unless
-    // plugins added robots or components moved some, and only then do the states go
-    // through a buffer (a million robots' copy is 32 MB and a pass).
+    // plugins added robots or components moved some (a removal does), and only then do
+    // the states go through a buffer (a million robots' copy is 32 MB and a pass).
     if robots
         .iter()
         .enumerate()
-        .all(|(i, (robot, _))| robot.id as usize == i)
+        .all(|(i, (robot, _, removed))| robot.id as usize == i && !removed)
     {
-        grid.rebuild(reach, robots.iter().map(|(_, k)| (k.position, k.velocity)));
+        grid.rebuild(
+            reach,
+            robots.iter().map(|(_, k, _)| (k.position, k.velocity)),
+        );
         return;
     }
     states.clear();
-    states.resize(robots.iter().len(), (DVec2::ZERO, DVec2::ZERO));
-    for (robot, k) in &robots {
-        states[robot.id as usize] = (k.position, k.velocity);
+    states.resize(robots.iter().len(), None);
+    for (robot, k, removed) in &robots {
+        states[robot.id as usize] = (!removed).then_some((k.position, k.velocity));
     }
-    grid.rebuild(reach, states.iter().copied());
+    grid.rebuild_present(reach, states.iter().copied());
 }
 
 /// Fills every robot's percept from exact geometry, notes its nearest gaps, updates its

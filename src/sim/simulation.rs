@@ -7,8 +7,8 @@ use bevy_ecs::message::MessageRegistry;
 use bevy_ecs::prelude::*;
 use swarmsim_api::{
     CollisionStarted, DesiredVelocity, ForceAccumulator, Kinematics, PaperTerms, Payload,
-    PayloadForce, PayloadState, Percept, Plugin, RestoreContext, Robot, RobotDisk, RobotSpawn,
-    RunFailure, RunStop, SimClock, SnapshotRegistry, SummaryExtras,
+    PayloadForce, PayloadState, Percept, Plugin, Removed, RestoreContext, Robot, RobotDisk,
+    RobotSpawn, RunFailure, RunStop, SimClock, SnapshotRegistry, SummaryExtras,
 };
 
 use crate::physics::PhysicsWorld;
@@ -440,9 +440,16 @@ impl Simulation {
             .resource::<Scenario>()
             .simulation
             .trap_speed_given;
-        let mut query = self
-            .world
-            .query::<(&Robot, &Kinematics, &Percept, &DesiredVelocity, &GapMonitor)>();
+        // Removed robots count too: their gaps and collisions before they left are part
+        // of the run, but they are neither converged nor trapped.
+        let mut query = self.world.query::<(
+            &Robot,
+            &Kinematics,
+            &Percept,
+            &DesiredVelocity,
+            &GapMonitor,
+            Has<Removed>,
+        )>();
         let mut rows: Vec<_> = query.iter(&self.world).collect();
         rows.sort_by_key(|r| r.0.id);
         let mut analytic = CollisionCounts::default();
@@ -452,12 +459,15 @@ impl Simulation {
         let mut converged = 0usize;
         let mut error_max = 0.0f64;
         let mut trapped = Vec::new();
-        for (robot, k, percept, v_des, monitor) in &rows {
+        for (robot, k, percept, v_des, monitor, removed) in &rows {
             analytic.robot_obstacle += monitor.analytic_obstacle_collisions as u64;
             analytic.robot_robot += monitor.analytic_robot_collisions as u64;
             min_gap = min_gap.min(monitor.min_obstacle_gap);
             min_robot_gap = min_robot_gap.min(monitor.min_robot_gap);
             switches += monitor.switches as u64;
+            if *removed {
+                continue;
+            }
             let error = (k.velocity - v_des.0).length();
             error_max = error_max.max(error);
             let is_converged = error < v_tolerance && percept.closest_obstacle().is_none();
@@ -569,6 +579,8 @@ fn spawn_world(world: &mut World, scenario: &Scenario, robots: &[RobotSpawn]) {
     world.init_resource::<StepPart>();
     world.init_resource::<RunStop>();
     world.init_resource::<SummaryExtras>();
+    // Robots that left the world are invisible to every query that does not name them.
+    world.register_disabling_component::<Removed>();
     // What every robot and payload carries; `Robot` and `Payload` themselves are fixed
     // and name the entities. `RunFailure` is empty between steps and `SummaryExtras`
     // is filled only when the run finishes.

@@ -224,10 +224,13 @@ fn bad_goals_are_errors_naming_file_key_and_position() {
             .replace("v0 = 0.1", "v0 = -1.0"),
     );
     assert_mentions(&e, &["goals.v0", "greater than zero"]);
-    // Robots never leave the world yet: a run that asks for it must not silently hold.
+    // An unknown arrival behaviour names the key and both choices.
     let e = error(
         &scenario("[[robots]]\nposition = [0.0, 0.0]\ngoal = [1.0, 0.0]\n")
-            .replace("v0 = 0.1", "v0 = 0.1\non_arrival = \"remove\""),
+            .replace("v0 = 0.1", "v0 = 0.1\non_arrival = \"vanish\""),
     );
-    assert_mentions(&e, &["goals.toml:", "on_arrival", "remove", "hold"]);
+    assert_mentions(
+        &e,
+        &["goals.toml:", "on_arrival", "vanish", "hold", "remove"],
+    );
 }

@@ -243,7 +243,8 @@ goal = { rule = "antipodal", through = [-0.5, 0.5] }
     name.to_string()
 }
 
-fn swarmsim_in(dir: &Path, args: &[&str], env: &[(&str, &str)]) -> std::process::Output {
+/// Runs the binary in `dir` with `args` and the environment `env`.
+pub(crate) fn swarmsim_in(dir: &Path, args: &[&str], env: &[(&str, &str)]) -> std::process::Output {
     let mut command = Command::new(env!("CARGO_BIN_EXE_swarmsim"));
     command.args(args).current_dir(dir);
     for (k, v) in env {
@@ -252,7 +253,8 @@ fn swarmsim_in(dir: &Path, args: &[&str], env: &[(&str, &str)]) -> std::process:
     command.output().expect("the swarmsim binary runs")
 }
 
-fn read(dir: &Path, file: &str) -> Vec<u8> {
+/// The bytes of `dir/file`.
+pub(crate) fn read(dir: &Path, file: &str) -> Vec<u8> {
     fs::read(dir.join(file)).unwrap_or_else(|e| panic!("{}: {e}", dir.join(file).display()))
 }
 

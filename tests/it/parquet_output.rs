@@ -79,7 +79,7 @@ fn colliding_run(dir: &Path, format: &str) -> PathBuf {
 }
 
 /// `swarmsim convert RUN_DIR --to FORMAT [--replace]`: (ok, stdout, stderr).
-fn convert(run: &Path, format: &str, replace: bool) -> (bool, String, String) {
+pub(crate) fn convert(run: &Path, format: &str, replace: bool) -> (bool, String, String) {
     let mut args = vec!["convert", run.to_str().unwrap(), "--to", format];
     if replace {
         args.push("--replace");

@@ -32,6 +32,7 @@ mod payload;
 mod per_robot;
 mod plugin;
 mod potential_field;
+mod removed;
 mod robot_entities;
 mod robot_kinematics;
 mod robot_model;
@@ -60,6 +61,7 @@ pub use plugin::{
     Plugin, PluginConfigError, PluginContext, PluginError, RobotSpawn, ScenarioInfo, SummaryExtras,
 };
 pub use potential_field::{ForceLaw, PotentialField};
+pub use removed::Removed;
 pub use robot_entities::for_every_robot_entity;
 pub use robot_kinematics::{DifferentialDrive, DriveState, KinematicsModel, WheelCommand};
 pub use robot_model::{RobotDisk, RobotModel};

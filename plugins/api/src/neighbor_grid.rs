@@ -26,6 +26,10 @@ pub struct NeighborGrid {
     requested_reach: f64,
 }
 
+/// The cell of a robot that has left the world: no real position maps to it (a position
+/// that far out is refused long before).
+const ABSENT: (i64, i64) = (i64::MIN, i64::MIN);
+
 #[derive(Debug, Default, Clone, Copy)]
 enum Layout {
     #[default]
@@ -59,6 +63,18 @@ impl NeighborGrid {
         cell_size: f64,
         states: impl ExactSizeIterator<Item = (DVec2, DVec2)>,
     ) {
+        self.rebuild_present(cell_size, states.map(Some));
+    }
+
+    /// Rebuilds from the states of robots indexed by id, `None` for a robot that has left
+    /// the world ([`Removed`](crate::Removed)): its id keeps its slot, so every other id
+    /// means what it did, but no query visits it and it is not
+    /// [`present`](Self::is_present).
+    pub fn rebuild_present(
+        &mut self,
+        cell_size: f64,
+        states: impl ExactSizeIterator<Item = Option<(DVec2, DVec2)>>,
+    ) {
         assert!(
             cell_size > 0.0 && cell_size.is_finite(),
             "cell size {cell_size}"
@@ -70,7 +86,15 @@ impl NeighborGrid {
         // Each robot's cell is computed once; the bucket pass and the placing pass reuse it.
         self.cells.clear();
         let (mut lo, mut hi) = ((i64::MAX, i64::MAX), (i64::MIN, i64::MIN));
-        for (p, v) in states {
+        let mut present = 0usize;
+        for state in states {
+            let Some((p, v)) = state else {
+                self.positions.push(DVec2::ZERO);
+                self.velocities.push(DVec2::ZERO);
+                self.cells.push(ABSENT);
+                continue;
+            };
+            present += 1;
             self.positions.push(p);
             self.velocities.push(v);
             let c = self.cell_of(p);
@@ -78,14 +102,14 @@ impl NeighborGrid {
             lo = (lo.0.min(c.0), lo.1.min(c.1));
             hi = (hi.0.max(c.0), hi.1.max(c.1));
         }
-        if n == 0 {
+        if present == 0 {
             self.layout = Layout::Empty;
             self.entries.clear();
             return;
         }
         let (nx, ny) = (hi.0 - lo.0 + 1, hi.1 - lo.1 + 1);
         let dense_cells = (nx as u128) * (ny as u128);
-        let buckets = if dense_cells <= (4 * n + 1024) as u128 {
+        let buckets = if dense_cells <= (4 * present + 1024) as u128 {
             self.layout = Layout::Dense {
                 min_x: lo.0,
                 min_y: lo.1,
@@ -94,7 +118,7 @@ impl NeighborGrid {
             };
             dense_cells as usize
         } else {
-            let buckets = (2 * n).next_power_of_two().max(16);
+            let buckets = (2 * present).next_power_of_two().max(16);
             self.layout = Layout::Hashed { mask: buckets - 1 };
             buckets
         };
@@ -102,6 +126,10 @@ impl NeighborGrid {
         self.bucket_start.resize(buckets + 1, 0);
         self.buckets.clear();
         for i in 0..n {
+            if self.cells[i] == ABSENT {
+                self.buckets.push(u32::MAX);
+                continue;
+            }
             let b = self.bucket_of_cell(self.cells[i]);
             self.buckets.push(b as u32);
             self.bucket_start[b + 1] += 1;
@@ -110,17 +138,29 @@ impl NeighborGrid {
             self.bucket_start[b + 1] += self.bucket_start[b];
         }
         self.entries.clear();
-        self.entries.resize(n, (DVec2::ZERO, 0));
+        self.entries.resize(present, (DVec2::ZERO, 0));
         self.cursor.clear();
         self.cursor.extend_from_slice(&self.bucket_start[..buckets]);
         for id in 0..n {
-            let b = self.buckets[id] as usize;
+            let b = self.buckets[id];
+            if b == u32::MAX {
+                continue;
+            }
+            let b = b as usize;
             self.entries[self.cursor[b] as usize] = (self.positions[id], id as u32);
             self.cursor[b] += 1;
         }
     }
 
-    /// Number of robots indexed.
+    /// Whether robot `id` is in the world (not [`Removed`](crate::Removed)) and so visited
+    /// by queries.
+    pub fn is_present(&self, id: u32) -> bool {
+        self.cells
+            .get(id as usize)
+            .is_some_and(|&cell| cell != ABSENT)
+    }
+
+    /// Number of robot ids indexed, removed robots' included.
     pub fn len(&self) -> usize {
         self.positions.len()
     }
@@ -130,7 +170,7 @@ impl NeighborGrid {
         self.positions.is_empty()
     }
 
-    /// Position of robot `id` when the grid was built.
+    /// Position of robot `id` when the grid was built (zero for a removed robot).
     pub fn position(&self, id: u32) -> DVec2 {
         self.positions[id as usize]
     }
@@ -252,6 +292,35 @@ mod tests {
                     assert_eq!(found, expected, "{layout}: query {qi} radius {radius}");
                 }
             }
+        }
+    }
+
+    #[test]
+    fn absent_robots_keep_their_ids_and_are_never_visited() {
+        let mut grid = NeighborGrid::default();
+        let points: Vec<DVec2> = (0..50).map(|i| DVec2::new(i as f64 * 0.1, 0.0)).collect();
+        for far in [false, true] {
+            let absent = |id: usize| id % 3 == 1;
+            let states = points.iter().enumerate().map(|(id, &p)| {
+                let p = if far && id == 0 {
+                    DVec2::new(1e7, 0.0)
+                } else {
+                    p
+                };
+                (!absent(id)).then_some((p, DVec2::X))
+            });
+            grid.rebuild_present(0.25, states);
+            assert_eq!(grid.len(), points.len());
+            let mut found = Vec::new();
+            grid.for_each_within(DVec2::new(2.5, 0.0), 10.0, |id| found.push(id));
+            found.sort_unstable();
+            let expected: Vec<u32> = (0..points.len() as u32)
+                .filter(|&id| !absent(id as usize) && !(far && id == 0))
+                .collect();
+            assert_eq!(found, expected, "far {far}");
+            assert!(grid.is_present(3) && !grid.is_present(4));
+            assert_eq!(grid.position(3), points[3]);
+            assert_eq!(grid.velocity(3), DVec2::X);
         }
     }
 }

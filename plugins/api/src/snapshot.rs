@@ -197,23 +197,36 @@ impl SnapshotRegistry {
         self.entries.iter().map(|e| e.name.clone()).collect()
     }
 
-    /// Saves every entry, in registration order.
+    /// Saves every entry, in registration order. Entries see every entity, disabled ones
+    /// ([`Removed`](crate::Removed) robots) included: their state is part of the run.
     pub fn save_all(&self, world: &mut World) -> Result<Vec<(String, Vec<u8>)>, SnapshotError> {
-        self.entries
-            .iter()
-            .map(|e| {
-                (e.save)(world)
-                    .map(|bytes| (e.name.clone(), bytes))
-                    .map_err(|message| SnapshotError {
-                        entry: e.name.clone(),
-                        message,
-                    })
-            })
-            .collect()
+        with_every_entity(world, |world| {
+            self.entries
+                .iter()
+                .map(|e| {
+                    (e.save)(world)
+                        .map(|bytes| (e.name.clone(), bytes))
+                        .map_err(|message| SnapshotError {
+                            entry: e.name.clone(),
+                            message,
+                        })
+                })
+                .collect()
+        })
     }
 
-    /// Restores every entry from `saved`, which must hold exactly the registered names.
+    /// Restores every entry from `saved`, which must hold exactly the registered names;
+    /// entries see every entity, as when saved.
     pub fn restore_all(
+        &self,
+        world: &mut World,
+        saved: &[(String, Vec<u8>)],
+        ctx: RestoreContext<'_>,
+    ) -> Result<(), SnapshotError> {
+        with_every_entity(world, |world| self.restore_entries(world, saved, ctx))
+    }
+
+    fn restore_entries(
         &self,
         world: &mut World,
         saved: &[(String, Vec<u8>)],
@@ -243,6 +256,20 @@ impl SnapshotRegistry {
             (e.restore)(world, bytes, ctx).map_err(error)?;
         }
         Ok(())
+    }
+}
+
+/// Runs `f` with the world's default query filters lifted, so that the queries it makes
+/// see disabled entities too; the filters are put back afterwards. Systems' queries are
+/// unaffected: each took the filters when it was first built.
+fn with_every_entity<T>(world: &mut World, f: impl FnOnce(&mut World) -> T) -> T {
+    match world.remove_resource::<bevy_ecs::entity_disabling::DefaultQueryFilters>() {
+        Some(filters) => {
+            let out = f(world);
+            world.insert_resource(filters);
+            out
+        }
+        None => f(world),
     }
 }
 

@@ -39,11 +39,15 @@ impl FlockMetrics {
     /// The metrics of the state held by `grid` (robot ids `0..N`, radii by id), for
     /// interaction `range` and desired `spacing`; `None` when there are no robots.
     pub fn measure(grid: &NeighborGrid, radii: &[f64], spacing: f64, range: f64) -> Option<Self> {
-        let n = grid.len();
+        // Robots that left the world are not part of the flock.
+        let present: Vec<u32> = (0..grid.len() as u32)
+            .filter(|&i| grid.is_present(i))
+            .collect();
+        let n = present.len();
         if n == 0 {
             return None;
         }
-        let ids = 0..n as u32;
+        let ids = present.iter().copied();
         let inv_n = 1.0 / n as f64;
         let q_mean = ids.clone().map(|i| grid.position(i)).sum::<DVec2>() * inv_n;
         let p_sum = ids.clone().map(|i| grid.velocity(i)).sum::<DVec2>();
@@ -56,6 +60,7 @@ impl FlockMetrics {
         let velocity_mismatch = 0.5
             * inv_n
             * ids
+                .clone()
                 .map(|i| (grid.velocity(i) - p_mean).length_squared())
                 .sum::<f64>();
         let graph = NeighborGraph::build(grid, range);

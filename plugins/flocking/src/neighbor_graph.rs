@@ -5,18 +5,26 @@ use swarmsim_api::NeighborGrid;
 /// Every pair of robots whose centres are at most `range` apart, each pair once.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct NeighborGraph {
-    /// Number of robots (vertices).
+    /// Number of robot ids, removed robots' included.
     pub robots: usize,
+    /// Robots that left the world: ids without a vertex.
+    pub absent: usize,
     /// `(i, j, distance)` with `i < j`, in the grid's deterministic order.
     pub edges: Vec<(u32, u32, f64)>,
 }
 
 impl NeighborGraph {
-    /// The graph of the robots in `grid` (ids `0..grid.len()`) for interaction `range`.
+    /// The graph of the robots in `grid` (ids `0..grid.len()`) for interaction `range`;
+    /// robots that left the world are not in it.
     pub fn build(grid: &NeighborGrid, range: f64) -> Self {
         let robots = grid.len();
         let mut edges = Vec::new();
+        let mut absent = 0;
         for i in 0..robots as u32 {
+            if !grid.is_present(i) {
+                absent += 1;
+                continue;
+            }
             let q = grid.position(i);
             grid.for_each_within(q, range, |j| {
                 if j > i {
@@ -24,7 +32,11 @@ impl NeighborGraph {
                 }
             });
         }
-        Self { robots, edges }
+        Self {
+            robots,
+            absent,
+            edges,
+        }
     }
 
     /// Number of connected components (isolated robots count as one each).
@@ -38,7 +50,7 @@ impl NeighborGraph {
             }
             x
         }
-        let mut components = self.robots;
+        let mut components = self.robots - self.absent;
         for &(i, j, _) in &self.edges {
             let (a, b) = (root(&mut parent, i), root(&mut parent, j));
             if a != b {
@@ -54,7 +66,7 @@ impl NeighborGraph {
 /// are within `search`; `None` when no pair is that close.
 pub fn near_rim_gap(grid: &NeighborGrid, radii: &[f64], search: f64) -> Option<f64> {
     let mut best = f64::INFINITY;
-    for i in 0..grid.len() as u32 {
+    for i in (0..grid.len() as u32).filter(|&i| grid.is_present(i)) {
         let q = grid.position(i);
         grid.for_each_within(q, search, |j| {
             if j > i {
@@ -74,6 +86,7 @@ pub fn min_rim_gap(grid: &NeighborGrid, radii: &[f64], search: f64) -> Option<f6
         let n = grid.len() as u32;
         (0..n)
             .flat_map(|i| (i + 1..n).map(move |j| (i, j)))
+            .filter(|&(i, j)| grid.is_present(i) && grid.is_present(j))
             .map(|(i, j)| rim_gap(grid, radii, i, j))
             .reduce(f64::min)
     })
