@@ -328,3 +328,30 @@ fn removal_is_byte_identical_on_one_and_two_threads_and_after_resume() {
         "{times:?}"
     );
 }
+
+#[test]
+fn no_control_law_senses_a_removed_robot() {
+    // Under every law robot 1 drives straight up x = 1 through the spot where robot 0
+    // left the world; held there, robot 0 turns each law's robot 1 aside.
+    for law in ["social_force", "orca", "cbf"] {
+        let with_law = |on_arrival: &str| {
+            crossing(on_arrival, true, 120.0).replace(
+                "avoid_robots = true\n",
+                &format!("avoid_robots = true\nlaw = \"{law}\"\n"),
+            )
+        };
+        let (mut sim, summary) = run(&parse(&with_law("remove")));
+        assert_eq!(navigation(&summary)["arrived"], 2, "{law}");
+        assert_eq!(
+            final_state(&mut sim, 1).0.x,
+            1.0,
+            "{law}: robot 1 was deflected"
+        );
+        let (mut sim, _) = run(&parse(&with_law("hold")));
+        let end = final_state(&mut sim, 1).0;
+        assert!(
+            (end.x - 1.0).abs() > 1e-6,
+            "{law}: robot 1 passed a held robot: {end}"
+        );
+    }
+}
