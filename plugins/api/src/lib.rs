@@ -34,6 +34,7 @@ pub mod physical_bounds;
 mod plugin;
 mod potential_field;
 mod readable_number;
+mod removed;
 mod robot_entities;
 mod robot_kinematics;
 mod robot_model;
@@ -63,6 +64,7 @@ pub use plugin::{
 };
 pub use potential_field::{ForceLaw, PotentialField};
 pub use readable_number::readable_number;
+pub use removed::Removed;
 pub use robot_entities::for_every_robot_entity;
 pub use robot_kinematics::{DifferentialDrive, DriveState, KinematicsModel, WheelCommand};
 pub use robot_model::{RobotDisk, RobotModel};
