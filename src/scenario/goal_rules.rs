@@ -13,6 +13,7 @@ use super::navigation_plan::{GoalParams, NavigationPlan, RobotTask};
 use super::numeric_limits::{MAX_COORDINATE, MAX_LENGTH, MAX_SPEED};
 use super::schema::{ScenarioFile, SpawnEntry, SpawnKind};
 use super::validated_scenario::RobotInit;
+use swarmsim_api::physical_bounds::length_rule;
 
 /// A bad goal key: the dotted key, the value to show, and what is wrong.
 #[derive(Clone, Debug, PartialEq)]
@@ -169,18 +170,19 @@ fn goal_params(section: &GoalsSection, radius: f64) -> Result<GoalParams, GoalEr
             ))
         }
     };
+    // Radii and distances are lengths, with the one rule every size has.
+    let length = |key: &str, value: f64| match length_rule(value) {
+        None => Ok(value),
+        Some(reason) => Err(error(format!("goals.{key}"), value, reason)),
+    };
     Ok(GoalParams {
         v0: positive("v0", section.v0, MAX_SPEED)?,
-        slow_radius: positive("slow_radius", section.slow_radius, MAX_LENGTH)?,
-        arrival_radius: positive("arrival_radius", section.arrival_radius, MAX_LENGTH)?,
+        slow_radius: length("slow_radius", section.slow_radius)?,
+        arrival_radius: length("arrival_radius", section.arrival_radius)?,
         on_arrival: section.on_arrival,
         stop_when_arrived: section.stop_when_arrived,
         stuck_window: positive("stuck_window", section.stuck_window, MAX_LENGTH)?,
-        stuck_distance: positive(
-            "stuck_distance",
-            section.stuck_distance.unwrap_or(radius),
-            MAX_LENGTH,
-        )?,
+        stuck_distance: length("stuck_distance", section.stuck_distance.unwrap_or(radius))?,
     })
 }
 

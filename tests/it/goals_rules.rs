@@ -233,4 +233,22 @@ fn bad_goals_are_errors_naming_file_key_and_position() {
         &e,
         &["goals.toml:", "on_arrival", "vanish", "hold", "remove"],
     );
+    // The radii and the stuck distance are lengths, with the lower bound of every size:
+    // an arrival radius of 1e-300 m could never be met.
+    for key in ["arrival_radius", "slow_radius", "stuck_distance"] {
+        let line = format!("{key} = 1e-300");
+        let text = scenario("[[robots]]\nposition = [0.0, 0.0]\ngoal = [1.0, 0.0]\n")
+            .replace("v0 = 0.1", &format!("v0 = 0.1\n{line}"));
+        let at = 1 + text.lines().position(|l| l == line).unwrap();
+        let e = error(&text);
+        assert_mentions(
+            &e,
+            &[
+                &format!("goals.toml:{at}:"),
+                &format!("goals.{key}"),
+                "1e-300",
+                "lengths must be at least 1e-6 m",
+            ],
+        );
+    }
 }
