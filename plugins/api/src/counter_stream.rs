@@ -157,7 +157,17 @@ mod tests {
                 (got - z).abs() <= 1.2e-9 * z.abs().max(1.0),
                 "{u}: {got} vs {z}"
             );
-            assert!((inverse_normal_cdf(1.0 - u) + z).abs() <= 1.2e-9 * z.abs().max(1.0));
+            // The mirrored probability: 1 - u rounds to the nearest f64, so its tail is
+            // 1 - (1 - u), not u (for u = 1e-10 they differ by 8.3e-8 of u); the quantile
+            // of that tail is the one the upper quantile must mirror.
+            let upper = 1.0 - u;
+            let z_tail = inverse_normal_cdf(1.0 - upper);
+            assert!(
+                (inverse_normal_cdf(upper) + z_tail).abs() <= 1.2e-9 * z.abs().max(1.0),
+                "{u}: {} vs {}",
+                inverse_normal_cdf(upper),
+                -z_tail
+            );
         }
     }
 
