@@ -36,6 +36,7 @@ mod flocking_open_arena;
 mod flocking_split_rejoin;
 mod flocking_through_obstacles;
 mod geometry_closest_point;
+mod goals_campaign;
 mod goals_check;
 mod goals_removal;
 mod goals_rules;
