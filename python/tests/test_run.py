@@ -65,7 +65,7 @@ def test_record_dtypes_name_every_column_in_file_order(tmp_path):
         ("events.csv", swarmsim.EVENT_DTYPES),
     ]:
         header = (out / file).read_text().splitlines()[0].split(",")
-        # `theta` is written only when every robot has a heading; this run has none.
+        # `theta` is written only when some robot has a heading; this run has none.
         assert header == [c for c in dtypes if c != "theta"], file
     assert list(swarmsim.TRAJECTORY_DTYPES)[-1] == "theta"
     drives = tmp_path / "drives"
@@ -76,6 +76,21 @@ def test_record_dtypes_name_every_column_in_file_order(tmp_path):
     )
     header = (drives / "trajectory.csv").read_text().splitlines()[0].split(",")
     assert header == list(swarmsim.TRAJECTORY_DTYPES)
+
+
+def test_a_mixed_run_reads_nan_headings_for_robots_without_one(tmp_path):
+    pd = pytest.importorskip("pandas")
+    out = tmp_path / "mixed"
+    swarmsim.run(
+        scenario("robots/mixed_drives.toml"), out=out, overrides={"simulation.duration": 1.0}
+    )
+    trajectory = pd.read_csv(out / "trajectory.csv", dtype=swarmsim.TRAJECTORY_DTYPES)
+    robots = pd.read_csv(out / "robots.csv")
+    drives = set(robots.loc[robots["kinematics"] == "differential-drive", "robot"])
+    assert len(drives) == 16
+    has_heading = trajectory["theta"].notna()
+    assert (has_heading == trajectory["robot"].isin(drives)).all()
+    assert "nan" not in (out / "trajectory.csv").read_text().lower()
 
 
 def test_record_dtypes_come_from_the_writer_and_read_csv_as_parquet_types(tmp_path):

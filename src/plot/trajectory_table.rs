@@ -134,6 +134,20 @@ impl TrajectoryTable {
         self.samples.iter().any(|s| !s.theta.is_nan())
     }
 
+    /// The ids of the robots with no heading in any frame, in a record that has some
+    /// headings (a run mixing differential drives with holonomic robots); empty when no
+    /// robot or every robot has one.
+    pub fn robots_without_heading(&self) -> Vec<usize> {
+        if !self.has_headings() {
+            return Vec::new();
+        }
+        (0..self.robots)
+            .filter(|&robot| {
+                (0..self.frames()).all(|frame| self.sample(frame, robot).theta.is_nan())
+            })
+            .collect()
+    }
+
     /// All robots at frame `frame`.
     pub fn frame(&self, frame: usize) -> &[RobotSample] {
         &self.samples[frame * self.robots..(frame + 1) * self.robots]

@@ -49,6 +49,13 @@ pub trait ColumnBuffers<R>: Sized + Send + Sync + 'static {
     /// Appends `rows`, in order.
     fn append(&mut self, rows: &[R]);
 
+    /// These buffers for a file that has the optional columns (the trajectory's
+    /// `theta`): every batch then carries them, null where a row has no value, so the
+    /// batches of one file share one schema whatever their rows hold.
+    fn with_optional_columns(self) -> Self {
+        self
+    }
+
     /// Rows appended so far.
     fn len(&self) -> usize;
 

@@ -20,7 +20,8 @@ pub fn create_sink<R: RecordRow>(
 
 /// Creates `path`, a file of `format` for rows that do (`optional`) or do not carry
 /// [`RecordRow::OPTIONAL_COLUMNS`], and returns its sink. A CSV header is written at
-/// once; a Parquet file takes its columns from the first batch of rows.
+/// once; a Parquet file takes its columns from its first batch, which has the optional
+/// ones when `optional` (null where a row has no value).
 pub fn create_sink_with_columns<R: RecordRow>(
     path: &Path,
     format: RecordFormat,
@@ -33,9 +34,9 @@ pub fn create_sink_with_columns<R: RecordRow>(
             &R::columns(optional),
         )?)),
         #[cfg(feature = "parquet")]
-        RecordFormat::Parquet => Ok(Box::new(super::parquet_sink::ParquetSink::<R>::create(
-            path, metadata,
-        )?)),
+        RecordFormat::Parquet => Ok(Box::new(
+            super::parquet_sink::ParquetSink::<R>::create_with_columns(path, metadata, optional)?,
+        )),
         #[cfg(not(feature = "parquet"))]
         RecordFormat::Parquet => {
             let _ = metadata;

@@ -19,6 +19,8 @@ pub struct CsvSink<R> {
     writer: Option<csv::Writer<BufWriter<File>>>,
     /// Rows written so far, header not counted (a checkpoint records it).
     written: u64,
+    /// Whether the header has [`RecordRow::OPTIONAL_COLUMNS`].
+    optional: bool,
     rows: PhantomData<fn(R)>,
 }
 
@@ -41,6 +43,7 @@ impl<R: RecordRow> CsvSink<R> {
             path: path.to_path_buf(),
             writer: Some(writer),
             written: 0,
+            optional: columns.len() > R::COLUMNS.len(),
             rows: PhantomData,
         })
     }
@@ -52,8 +55,7 @@ impl<R: RecordRow> RecordSink<R> for CsvSink<R> {
             return Err(RecordWriteError::new(&self.path, "already finished"));
         };
         for row in rows {
-            writer
-                .serialize(row)
+            row.write_csv(writer, self.optional)
                 .map_err(|e| RecordWriteError::new(&self.path, e))?;
         }
         self.written += rows.len() as u64;

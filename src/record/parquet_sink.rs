@@ -51,6 +51,9 @@ pub struct ParquetSink<R: RecordRow> {
     writer: Option<JoinHandle<Result<(), String>>>,
     /// Rows of small writes, gathered until there are [`MIN_SEND_ROWS`].
     pending: Vec<R>,
+    /// Whether the file has [`RecordRow::OPTIONAL_COLUMNS`] (null where a row has no
+    /// value), rather than taking them from the rows.
+    optional: bool,
 }
 
 /// A created file and its metadata, whose Parquet writer is opened with the first batch:
@@ -81,6 +84,17 @@ impl UnopenedWriter {
 impl<R: RecordRow> ParquetSink<R> {
     /// Creates `path`; `metadata` goes into the file's key-value metadata.
     pub fn create(path: &Path, metadata: &RecordMetadata) -> Result<Self, RecordWriteError> {
+        Self::create_with_columns(path, metadata, false)
+    }
+
+    /// Creates `path` for rows that do (`optional`) or do not carry
+    /// [`RecordRow::OPTIONAL_COLUMNS`]: with `optional`, every batch has them, so a file
+    /// keeps them whatever its first rows hold.
+    pub fn create_with_columns(
+        path: &Path,
+        metadata: &RecordMetadata,
+        optional: bool,
+    ) -> Result<Self, RecordWriteError> {
         let file = File::create(path).map_err(|e| RecordWriteError::new(path, e))?;
         let key_values = metadata
             .pairs()
@@ -94,6 +108,7 @@ impl<R: RecordRow> ParquetSink<R> {
             spare: Mutex::new(None),
             writer: None,
             pending: Vec::new(),
+            optional,
         })
     }
 
@@ -106,6 +121,15 @@ impl<R: RecordRow> ParquetSink<R> {
         let queued = (QUEUED_ROWS / rows_per_write.max(1)).max(1);
         let (frames, received) = sync_channel::<Vec<R>>(queued);
         let (emptied, spare) = sync_channel::<Vec<R>>(queued + 1);
+        let optional = self.optional;
+        let new_columns = move || {
+            let columns = Columns::<R>::with_capacity(BATCH_ROWS);
+            if optional {
+                columns.with_optional_columns()
+            } else {
+                columns
+            }
+        };
         // One thread per file, rows in order, batches cut by row count: the bytes do not
         // depend on timing.
         let thread = std::thread::Builder::new()
@@ -113,7 +137,7 @@ impl<R: RecordRow> ParquetSink<R> {
             .spawn(move || {
                 let mut unopened = Some(unopened);
                 let mut writer: Option<ArrowWriter<File>> = None;
-                let mut columns = Columns::<R>::with_capacity(BATCH_ROWS);
+                let mut columns = new_columns();
                 let mut write_batch = |columns: Columns<R>| -> Result<Columns<R>, String> {
                     let batch = columns.into_batch().map_err(|e| e.to_string())?;
                     let writer = match (&mut writer, unopened.take()) {
@@ -122,8 +146,7 @@ impl<R: RecordRow> ParquetSink<R> {
                         (None, None) => return Err("the writer was not opened".to_string()),
                     };
                     writer.write(&batch).map_err(|e| e.to_string())?;
-                    Ok(Columns::<R>::reclaim(batch)
-                        .unwrap_or_else(|| Columns::<R>::with_capacity(BATCH_ROWS)))
+                    Ok(Columns::<R>::reclaim(batch).unwrap_or_else(new_columns))
                 };
                 for mut rows in received {
                     columns.append(&rows);
@@ -224,7 +247,11 @@ impl<R: RecordRow> RecordSink<R> for ParquetSink<R> {
         let unstarted = self.unstarted.get_mut().ok().and_then(Option::take);
         let closed_unstarted = match unstarted {
             Some(unopened) => unopened
-                .open::<R>(&RecordBatch::new_empty(R::schema()))
+                .open::<R>(&RecordBatch::new_empty(if self.optional {
+                    R::full_schema()
+                } else {
+                    R::schema()
+                }))
                 .and_then(|writer| writer.close().map(drop).map_err(|e| e.to_string()))
                 .map_err(|e| RecordWriteError::new(&self.path, e)),
             None => Ok(()),

@@ -183,12 +183,10 @@ fn copy_rows<R: RecordRow>(
     to: RecordFormat,
     metadata: &RecordMetadata,
 ) -> Result<u64, String> {
-    let mut reader = RecordReader::<R>::open(from_path, from)
-        .map_err(|e| e.to_string())?
-        .peekable();
-    // The first row says whether the file has the optional columns (a trajectory's
-    // `theta`); the copy gets the same ones.
-    let optional = matches!(reader.peek(), Some(Ok((_, row))) if row.has_optional_columns());
+    let reader = RecordReader::<R>::open(from_path, from).map_err(|e| e.to_string())?;
+    // The copy has the optional columns (a trajectory's `theta`) when the file has them,
+    // whatever its first rows hold.
+    let optional = reader.has_optional_columns();
     let mut sink = create_sink_with_columns::<R>(to_path, to, metadata, optional)
         .map_err(|e| e.to_string())?;
     let mut chunk = Vec::with_capacity(CHUNK_ROWS);

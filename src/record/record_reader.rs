@@ -149,6 +149,24 @@ impl<R: RecordRow> RecordReader<R> {
         &self.path
     }
 
+    /// Whether the file has [`RecordRow::OPTIONAL_COLUMNS`] (a trajectory's `theta`):
+    /// its CSV header or Parquet schema names them, whether or not its rows hold values.
+    pub fn has_optional_columns(&self) -> bool {
+        let named = |has: &dyn Fn(&str) -> bool| {
+            !R::OPTIONAL_COLUMNS.is_empty() && R::OPTIONAL_COLUMNS.iter().all(|c| has(c))
+        };
+        match &self.source {
+            Source::Csv { header, .. } => named(&|c| header.iter().any(|h| h == c)),
+            #[cfg(feature = "parquet")]
+            Source::Parquet { batches } => {
+                use arrow_array::RecordBatchReader;
+                let schema = batches.schema();
+                named(&|c| schema.column_with_name(c).is_some())
+            }
+            Source::Done => false,
+        }
+    }
+
     fn next_row(&mut self) -> Option<Result<LocatedRow<R>, RecordReadError>> {
         let path = &self.path;
         match &mut self.source {

@@ -107,15 +107,22 @@ pub trait RecordRow:
     const STEM: &'static str;
     /// Column names, in file order, of a file whose rows carry no optional column.
     const COLUMNS: &'static [&'static str];
-    /// Columns written after [`COLUMNS`](Self::COLUMNS) only in a file whose rows carry
-    /// them (the trajectory's `theta`, when the robots have a heading), so a file without
-    /// them is the one written before they existed.
+    /// Columns written after [`COLUMNS`](Self::COLUMNS) only in a file that has them
+    /// (the trajectory's `theta`, when some robot has a heading), so a file without them
+    /// is the one written before they existed. A row of such a file may still have no
+    /// value in them: an empty CSV field, a Parquet null.
     const OPTIONAL_COLUMNS: &'static [&'static str] = &[];
 
-    /// Whether this row carries the optional columns: a file's first row decides its
-    /// columns, and every row of a file carries the same ones.
-    fn has_optional_columns(&self) -> bool {
-        false
+    /// Writes this row as one CSV record of a file that does (`optional`) or does not
+    /// have the optional columns: in one that does, a row without their values ends in
+    /// empty fields, so every line has the header's fields.
+    fn write_csv<W: std::io::Write>(
+        &self,
+        writer: &mut csv::Writer<W>,
+        optional: bool,
+    ) -> csv::Result<()> {
+        let _ = optional;
+        writer.serialize(self)
     }
 
     /// The columns of a file whose rows do (`optional`) or do not carry the optional
@@ -138,8 +145,18 @@ impl RecordRow for super::TrajectoryRow {
     const COLUMNS: &'static [&'static str] = &super::TrajectoryRow::COLUMNS;
     const OPTIONAL_COLUMNS: &'static [&'static str] = &[super::TrajectoryRow::THETA];
 
-    fn has_optional_columns(&self) -> bool {
-        self.theta.is_some()
+    fn write_csv<W: std::io::Write>(
+        &self,
+        writer: &mut csv::Writer<W>,
+        optional: bool,
+    ) -> csv::Result<()> {
+        // A row without a heading skips its `theta` field; in a file with the column it
+        // gets an empty one after its own ten.
+        if optional && self.theta.is_none() {
+            writer.serialize((self, None::<f64>))
+        } else {
+            writer.serialize(self)
+        }
     }
 
     fn first_non_finite(&self) -> Option<(&'static str, f64)> {

@@ -52,9 +52,9 @@ impl Plugin for RecordingPlugin {
             write_robot_table(dir, scenario).map_err(PluginError::Output)?;
         }
         let write_trajectory = scenario.write_trajectory;
-        // The column holds every robot's heading: a run mixing robots with and without
-        // one records none (the column would have holes).
-        let headings = scenario.every_robot_has_heading();
+        // The column is there when any robot has a heading; robots without one leave it
+        // empty (never NaN).
+        let headings = scenario.any_robot_has_heading();
         let format = scenario.record_format;
         let source = scenario.source.clone();
         let metadata = RecordMetadata {

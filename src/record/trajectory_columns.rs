@@ -1,6 +1,7 @@
 //! The trajectory record as typed columns: `t` f64, `robot` u32, state and force f64,
-//! `gap` nullable f64, `obstacle` nullable u32, and `theta` nullable f64 in the batches of
-//! robots that have a heading (a batch of rows without one has no `theta` column).
+//! `gap` nullable f64, `obstacle` nullable u32, and `theta` nullable f64 in a file of a run
+//! where some robot has a heading (null in the rows of robots without one; a file of
+//! robots none of which has a heading has no `theta` column).
 
 use std::sync::Arc;
 
@@ -32,6 +33,9 @@ pub struct TrajectoryColumns {
     /// a run without headings spends nothing on them.
     theta: Vec<f64>,
     theta_valid: Vec<bool>,
+    /// Whether every batch has the `theta` column, even one whose rows have no heading:
+    /// the file has it.
+    with_theta: bool,
 }
 
 impl ColumnBuffers<TrajectoryRow> for TrajectoryColumns {
@@ -45,6 +49,14 @@ impl ColumnBuffers<TrajectoryRow> for TrajectoryColumns {
             obstacle_valid: Vec::with_capacity(rows),
             theta: Vec::new(),
             theta_valid: Vec::new(),
+            with_theta: false,
+        }
+    }
+
+    fn with_optional_columns(self) -> Self {
+        Self {
+            with_theta: true,
+            ..self
         }
     }
 
@@ -85,7 +97,7 @@ impl ColumnBuffers<TrajectoryRow> for TrajectoryColumns {
     }
 
     fn into_batch(mut self) -> Result<RecordBatch, ArrowError> {
-        let with_theta = !self.theta_valid.is_empty();
+        let with_theta = self.with_theta || !self.theta_valid.is_empty();
         if with_theta {
             fill_missing_theta(&mut self.theta, &mut self.theta_valid, self.robot.len());
         }
@@ -141,6 +153,7 @@ impl ColumnBuffers<TrajectoryRow> for TrajectoryColumns {
             gap_valid: Vec::with_capacity(rows),
             obstacle: reclaim_values::<UInt32Type>(obstacle)?,
             obstacle_valid: Vec::with_capacity(rows),
+            with_theta: theta.is_some(),
             theta: match theta {
                 Some(theta) => reclaim_values::<Float64Type>(theta)?,
                 None => Vec::new(),

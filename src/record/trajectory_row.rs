@@ -31,7 +31,9 @@ pub struct TrajectoryRow {
     pub obstacle: Option<u32>,
     /// Heading `theta` (rad, in `[-pi, pi)`) of a differential-drive robot. A run whose
     /// robots have none writes no `theta` column at all (the field is skipped, so the
-    /// file keeps the ten columns it always had); reading such a file gives `None`.
+    /// file keeps the ten columns it always had); reading such a file gives `None`. In a
+    /// run where only some robots have one, the others' rows hold no value there (an
+    /// empty CSV field, a Parquet null; never NaN), and read back as `None`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub theta: Option<f64>,
 }

@@ -27,8 +27,8 @@ pub struct TrajectoryWriter {
 }
 
 impl TrajectoryWriter {
-    /// Creates `dir/trajectory.<format>`, with a `theta` column when the robots have a
-    /// heading (`headings`).
+    /// Creates `dir/trajectory.<format>`, with a `theta` column when some robot has a
+    /// heading (`headings`); it is empty for the others.
     pub fn create(
         dir: &Path,
         format: RecordFormat,

@@ -57,6 +57,10 @@ pub struct ReplayMeta {
     /// Each robot's last goal `[id, x, y, arrival time]` (m, s); the time is -1 for a
     /// robot that never arrived.
     pub goals: Vec<[f64; 4]>,
+    /// The robots drawn without a heading line in a run whose other robots have one
+    /// (their `headings` bytes are placeholders); absent when none.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub without_heading: Vec<usize>,
 }
 
 /// Everything a replay page embeds.
@@ -188,6 +192,7 @@ impl ReplayData {
                     [g.robot as f64, g.goal_x, g.goal_y, arrived]
                 })
                 .collect(),
+            without_heading: table.robots_without_heading(),
         };
         Self {
             meta,

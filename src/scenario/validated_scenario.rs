@@ -184,14 +184,12 @@ impl Scenario {
         self.groups[self.robots[id].group as usize].kinematics
     }
 
-    /// Whether every robot has a heading (all are differential drives): the trajectory
-    /// then records `theta`.
-    pub fn every_robot_has_heading(&self) -> bool {
-        !self.robots.is_empty()
-            && self
-                .robots
-                .iter()
-                .all(|r| self.groups[r.group as usize].kinematics.has_heading())
+    /// Whether some robot has a heading (is a differential drive): the trajectory then
+    /// records `theta`, empty for the robots without one.
+    pub fn any_robot_has_heading(&self) -> bool {
+        self.robots
+            .iter()
+            .any(|r| self.groups[r.group as usize].kinematics.has_heading())
     }
 
     /// Whether the robots differ: more than one group.

@@ -1,6 +1,7 @@
 //! Kinematics per robot group: a group's `kinematics`, wheel keys and `preset` reach its
 //! robots and no others, a double integrator in a mixed run moves as it does alone, and
-//! wheel keys or a heading on robots without a drive are located errors.
+//! wheel keys or a heading on robots without a drive are located errors; a mixed run
+//! records the drives' headings and leaves the others' empty.
 
 use std::path::Path;
 
@@ -40,7 +41,7 @@ fn a_group_kinematics_reaches_its_robots_and_no_others() {
             look_ahead: 0.05,
         })
     );
-    assert!(!s.every_robot_has_heading(), "robot 0 has none");
+    assert!(s.any_robot_has_heading(), "robot 1 has one");
     assert_eq!(
         s.kinematics,
         KinematicsModel::DoubleIntegrator,
@@ -116,28 +117,104 @@ fn a_double_integrator_in_a_mixed_run_moves_as_it_does_alone() {
     assert!(m[1].1.length() > 0.05, "{:?}", m[1]);
 }
 
-#[test]
-fn a_run_mixing_drives_and_double_integrators_records_no_heading_column() {
-    // The column would have holes for the double integrators: it is left out.
-    let dir = tempfile::tempdir().unwrap();
-    let out = dir.path().join("mixed");
-    let (ok, _, stderr) = common::swarmsim(&[
+/// Runs `scenarios/robots/mixed_drives.toml` for `duration` seconds into `out`, with the
+/// extra arguments `extra`.
+fn run_mixed_drives(out: &Path, duration: &str, extra: &[&str]) -> std::path::PathBuf {
+    let set = format!("simulation.duration={duration}");
+    let mut args = vec![
         "run",
         "scenarios/robots/mixed_drives.toml",
         "--out",
         out.to_str().unwrap(),
         "--quiet",
-    ]);
+        "--set",
+        &set,
+    ];
+    args.extend_from_slice(extra);
+    let (ok, _, stderr) = common::swarmsim(&args);
     assert!(ok, "{stderr}");
-    let trajectory = std::fs::read_to_string(out.join("trajectory.csv")).unwrap();
+    out.to_path_buf()
+}
+
+#[test]
+fn a_run_mixing_drives_and_double_integrators_records_the_drives_headings_only() {
+    use swarmsim::record::{RecordFormat, RecordReader, TrajectoryRow, convert_run};
+    let dir = tempfile::tempdir().unwrap();
+    let run = |name: &str, extra: &[&str]| run_mixed_drives(&dir.path().join(name), "3.0", extra);
+    let csv = run("csv", &[]);
+    let kinds: Vec<bool> = std::fs::read_to_string(csv.join("robots.csv"))
+        .unwrap()
+        .lines()
+        .skip(1)
+        .map(|l| l.ends_with(",differential-drive"))
+        .collect();
+    assert_eq!(kinds.iter().filter(|&&d| d).count(), 16, "{kinds:?}");
+    let trajectory = std::fs::read_to_string(csv.join("trajectory.csv")).unwrap();
+    let mut lines = trajectory.lines();
     assert_eq!(
-        trajectory.lines().next(),
-        Some("t,robot,x,y,vx,vy,ux,uy,gap,obstacle")
+        lines.next(),
+        Some("t,robot,x,y,vx,vy,ux,uy,gap,obstacle,theta")
     );
+    let mut rows = 0;
+    for line in lines {
+        let fields: Vec<&str> = line.split(',').collect();
+        assert_eq!(fields.len(), 11, "{line}");
+        let robot: usize = fields[1].parse().unwrap();
+        let theta = fields[10];
+        if kinds[robot] {
+            let theta: f64 = theta.parse().unwrap();
+            assert!((-std::f64::consts::PI..std::f64::consts::PI).contains(&theta));
+        } else {
+            // No heading: an empty field, never NaN.
+            assert_eq!(theta, "", "{line}");
+        }
+        rows += 1;
+    }
+    assert_eq!(rows, 40 * 7, "frames at 0, 0.5, ..., 3 s");
+    let read = |out: &std::path::Path| -> Vec<TrajectoryRow> {
+        RecordReader::<TrajectoryRow>::find(out)
+            .unwrap()
+            .unwrap()
+            .map(|r| r.unwrap().1)
+            .collect()
+    };
+    let from_csv = read(&csv);
     assert!(
-        trajectory
-            .lines()
-            .skip(1)
-            .all(|l| l.split(',').count() == 10)
+        from_csv
+            .iter()
+            .all(|r| r.theta.is_some() == kinds[r.robot as usize])
     );
+    // Parquet holds nulls where the CSV is empty, and convert goes both ways byte for byte.
+    let parquet = run("parquet", &["--format", "parquet"]);
+    assert_eq!(read(&parquet), from_csv);
+    convert_run(&parquet, RecordFormat::Csv, true).unwrap();
+    let written = std::fs::read(csv.join("trajectory.csv")).unwrap();
+    assert!(std::fs::read(parquet.join("trajectory.csv")).unwrap() == written);
+    let original_parquet =
+        std::fs::read(run("again", &["--format", "parquet"]).join("trajectory.parquet")).unwrap();
+    convert_run(&csv, RecordFormat::Parquet, true).unwrap();
+    assert!(std::fs::read(csv.join("trajectory.parquet")).unwrap() == original_parquet);
+    convert_run(&csv, RecordFormat::Csv, true).unwrap();
+    assert!(std::fs::read(csv.join("trajectory.csv")).unwrap() == written);
+}
+
+#[test]
+fn a_mixed_record_draws_heading_lines_for_the_drives_only() {
+    use swarmsim::plot::{RobotMark, RunRecord};
+    use swarmsim::replay::ReplayData;
+    let dir = tempfile::tempdir().unwrap();
+    let out = run_mixed_drives(&dir.path().join("mixed"), "1.0", &[]);
+    let record = RunRecord::load(&out).unwrap();
+    let table = record.trajectory.as_ref().unwrap();
+    assert!(table.has_headings());
+    // The 24 small double integrators come first (the first spawn group).
+    let small: Vec<usize> = (0..24).collect();
+    assert_eq!(table.robots_without_heading(), small);
+    let data = ReplayData::pack(&record, table);
+    assert_eq!(data.meta.without_heading, small);
+    assert_eq!(data.headings.len(), data.speed_errors.len());
+    for robot in 0..40 {
+        let mark = RobotMark::of(&record, robot, table.sample(0, robot)).unwrap();
+        assert_eq!(mark.heading_tip.is_some(), robot >= 24, "robot {robot}");
+    }
 }
