@@ -18,6 +18,11 @@ pub struct GapMonitor {
     pub analytic_obstacle_collisions: u32,
     /// Starts of exact overlaps with robots of higher id (each pair counted once).
     pub analytic_robot_collisions: u32,
+    /// In a run of several groups, the starts counted in `analytic_robot_collisions` by
+    /// the other robot's group (indexed by group, as long as the highest one met); empty
+    /// otherwise. The summary's `groups` counts each pair under both robots' groups.
+    #[serde(default)]
+    pub analytic_robot_collisions_by_group: Vec<u32>,
     last_closest: Option<u32>,
     overlapping: Vec<ContactSource>,
 }
@@ -30,6 +35,7 @@ impl Default for GapMonitor {
             switches: 0,
             analytic_obstacle_collisions: 0,
             analytic_robot_collisions: 0,
+            analytic_robot_collisions_by_group: Vec::new(),
             last_closest: None,
             overlapping: Vec::new(),
         }
@@ -39,13 +45,15 @@ impl Default for GapMonitor {
 impl GapMonitor {
     /// Updates from the exact contacts of robot `id`: its percept, plus robot overlaps the
     /// robot itself does not sense (`extra_robot_gaps`, used when robots do not avoid
-    /// each other).
+    /// each other). `groups`, each robot's group by id in a run of several groups,
+    /// splits the robot-robot touches by the other robot's group.
     pub fn observe(
         &mut self,
         id: u32,
         percept: &Percept,
         extra_robot_gaps: &[(u32, f64)],
         thresholds: ContactThresholds,
+        groups: Option<&[u32]>,
     ) {
         for c in &percept.contacts {
             match c.source {
@@ -97,7 +105,14 @@ impl GapMonitor {
                     match source {
                         ContactSource::Obstacle(_) => self.analytic_obstacle_collisions += 1,
                         ContactSource::Robot(other) if other > id => {
-                            self.analytic_robot_collisions += 1
+                            self.analytic_robot_collisions += 1;
+                            if let Some(&group) = groups.and_then(|g| g.get(other as usize)) {
+                                let by_group = &mut self.analytic_robot_collisions_by_group;
+                                if by_group.len() <= group as usize {
+                                    by_group.resize(group as usize + 1, 0);
+                                }
+                                by_group[group as usize] += 1;
+                            }
                         }
                         ContactSource::Robot(_) => {}
                     }

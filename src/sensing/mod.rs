@@ -13,4 +13,4 @@ pub use gap_monitor::GapMonitor;
 pub use obstacle_grid::ObstacleGrid;
 pub use ray_sensor::RaySensor;
 pub use sensing_plugin::SensingPlugin;
-pub use sensing_systems::{MixedRadii, SensingConfig, rebuild_neighbor_grid, sense};
+pub use sensing_systems::{MixedRadii, RobotGroups, SensingConfig, rebuild_neighbor_grid, sense};

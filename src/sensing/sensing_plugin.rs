@@ -12,7 +12,9 @@ use crate::model::{NearestGaps, SensorModel, core_stage_identity, refuse_stage_k
 use super::gap_monitor::GapMonitor;
 use super::obstacle_grid::ObstacleGrid;
 use super::ray_sensor::RaySensor;
-use super::sensing_systems::{MixedRadii, SensingConfig, rebuild_neighbor_grid, sense};
+use super::sensing_systems::{
+    MixedRadii, RobotGroups, SensingConfig, rebuild_neighbor_grid, sense,
+};
 use crate::physics::PhysicsWorld;
 use crate::scenario::Scenario;
 
@@ -52,6 +54,11 @@ impl Plugin for SensingPlugin {
             contact_reach: PhysicsWorld::robot_contact_reach(),
         };
         let heterogeneous = scenario.heterogeneous();
+        let groups: Vec<u32> = if heterogeneous {
+            scenario.robots.iter().map(|r| r.group).collect()
+        } else {
+            Vec::new()
+        };
         let rays = match scenario.sensor {
             SensorModel::Exact => None,
             SensorModel::Rays {
@@ -73,6 +80,7 @@ impl Plugin for SensingPlugin {
                 radii[id] = disk.radius;
             }
             world.insert_resource(MixedRadii(radii));
+            world.insert_resource(RobotGroups(groups));
         }
         world.insert_resource(ObstacleGrid::new(
             index.clone(),

@@ -39,6 +39,11 @@ pub struct SensingConfig {
 #[derive(Resource, Clone, Debug, PartialEq)]
 pub struct MixedRadii(pub Vec<f64>);
 
+/// Every scenario robot's group by id, when there are several groups: the gap monitor
+/// splits exact robot-robot touches by the other robot's group with it.
+#[derive(Resource, Clone, Debug, PartialEq)]
+pub struct RobotGroups(pub Vec<u32>);
+
 /// Rebuilds the robot neighbour grid from the current state.
 ///
 /// It is always built: even when robots do not sense each other, exact robot-robot
@@ -94,6 +99,7 @@ pub fn sense(
     rays: Option<Res<RaySensor>>,
     clock: Res<SimClock>,
     mixed: Option<Res<MixedRadii>>,
+    groups: Option<Res<RobotGroups>>,
     mut robots: Query<(
         &RobotDisk,
         &Robot,
@@ -115,6 +121,7 @@ pub fn sense(
         radii: &m.0,
         max: config.max_radius,
     });
+    let groups = groups.as_deref().map(|g| g.0.as_slice());
     let neighbors = config.avoid_robots.then_some(&*grid);
     let obstacles = &*obstacles;
     let grid = &*grid;
@@ -151,7 +158,7 @@ pub fn sense(
         force.force = DVec2::ZERO;
         monitor_gaps(
             &config,
-            (grid, mixed),
+            (grid, mixed, groups),
             robot.id,
             k.position,
             percept,
@@ -177,7 +184,7 @@ pub fn sense(
 /// the nearest robot within the contact reach for the physics stage.
 fn monitor_gaps(
     config: &SensingConfig,
-    (grid, mixed): (&NeighborGrid, Option<NeighborRadii<'_>>),
+    (grid, mixed, groups): (&NeighborGrid, Option<NeighborRadii<'_>>, Option<&[u32]>),
     id: u32,
     position: DVec2,
     percept: &Percept,
@@ -241,5 +248,5 @@ fn monitor_gaps(
     } else {
         &many[..]
     };
-    monitor.observe(id, percept, overlaps, thresholds);
+    monitor.observe(id, percept, overlaps, thresholds, groups);
 }

@@ -28,9 +28,12 @@ struct GroupSummary {
     kinematics: &'static str,
     /// Engine collisions: a robot-robot collision counts in each group it involves.
     collisions: GroupCollisionCounts,
-    /// Exact-gap robot-obstacle collisions (the exact robot-robot ones are counted per
-    /// pair, not per group, in the run's `analytic_collisions`).
+    /// Exact-gap robot-obstacle collisions.
     analytic_robot_obstacle: u64,
+    /// Exact-gap robot-robot collisions, each pair once in each group it involves (once
+    /// when both robots are of this group), as the engine's are counted: the run's
+    /// `analytic_collisions.robot_robot` counts each pair once overall.
+    analytic_robot_robot: u64,
     min_gap: Option<f64>,
     min_robot_gap: Option<f64>,
     trapped: usize,
@@ -73,6 +76,7 @@ pub(super) fn group_section(
                 })
                 .unwrap_or_default(),
             analytic_robot_obstacle: 0,
+            analytic_robot_robot: 0,
             min_gap: None,
             min_robot_gap: None,
             trapped: 0,
@@ -84,7 +88,20 @@ pub(super) fn group_section(
         None => Some(b),
     };
     for (id, monitor) in monitors {
-        let g = &mut groups[group_of(*id)];
+        let own = group_of(*id);
+        for (other, &n) in monitor
+            .analytic_robot_collisions_by_group
+            .iter()
+            .enumerate()
+        {
+            groups[own].analytic_robot_robot += u64::from(n);
+            if other != own
+                && let Some(g) = groups.get_mut(other)
+            {
+                g.analytic_robot_robot += u64::from(n);
+            }
+        }
+        let g = &mut groups[own];
         g.robots += 1;
         g.analytic_robot_obstacle += monitor.analytic_obstacle_collisions as u64;
         g.min_gap = min(g.min_gap, monitor.min_obstacle_gap);
