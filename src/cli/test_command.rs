@@ -331,8 +331,24 @@ fn bless(test: &mut ScenarioTest, plugins: &[Box<dyn Plugin>]) {
     if table.is_some_and(|t| t.contains_key(crate::scenario::GOALS_TABLE)) {
         enabled.push(crate::scenario::GOALS_TABLE.to_string());
     }
-    let recheck = expectations_for(&path, text, enabled.iter().map(String::as_str), plugins)
-        .map_err(|e| e.to_string());
+    let groups: Vec<&str> = summary
+        .get(crate::model::GROUPS_SECTION)
+        .and_then(serde_json::Value::as_array)
+        .map(|entries| {
+            entries
+                .iter()
+                .filter_map(|g| g.get("name")?.as_str())
+                .collect()
+        })
+        .unwrap_or_default();
+    let recheck = expectations_for(
+        &path,
+        text,
+        enabled.iter().map(String::as_str),
+        &groups,
+        plugins,
+    )
+    .map_err(|e| e.to_string());
     test.outcome = match recheck {
         Ok(expectations) => TestOutcome::Ran {
             outcomes: evaluate(&expectations, summary),

@@ -16,9 +16,9 @@
 use std::collections::BTreeMap;
 
 use serde_json::Value as Json;
-use swarmsim_api::flatten_summary;
 use toml_edit::{DocumentMut, Item, TableLike, Value};
 
+use crate::model::expectation_leaves;
 use crate::scenario::is_condition_table;
 
 /// A scenario's text after `--bless`, and what changed.
@@ -49,7 +49,7 @@ pub fn bless_source(source: &str, summary: &Json) -> Result<BlessedFile, BlessEr
     let mut document: DocumentMut = source
         .parse()
         .map_err(|e: toml_edit::TomlError| BlessError::Parse(e.message().to_string()))?;
-    let measured: BTreeMap<String, Json> = flatten_summary(summary).into_iter().collect();
+    let measured: BTreeMap<String, Json> = expectation_leaves(summary).into_iter().collect();
     let table = document
         .get_mut("expect")
         .and_then(Item::as_table_like_mut)

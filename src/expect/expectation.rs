@@ -2,14 +2,14 @@
 
 use std::collections::BTreeMap;
 
+use crate::model::{
+    Expectation, ExpectationOutcome, MeasuredValue, RunSummary, expectation_leaves,
+};
 use serde_json::Value;
-use swarmsim_api::flatten_summary;
-
-use crate::model::{Expectation, ExpectationOutcome, MeasuredValue, RunSummary};
 
 /// Checks every expectation against `summary` (the run's summary as JSON).
 pub fn evaluate(expectations: &[Expectation], summary: &Value) -> Vec<ExpectationOutcome> {
-    let leaves: BTreeMap<String, Value> = flatten_summary(summary).into_iter().collect();
+    let leaves: BTreeMap<String, Value> = expectation_leaves(summary).into_iter().collect();
     expectations
         .iter()
         .map(|e| {

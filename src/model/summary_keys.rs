@@ -67,4 +67,32 @@ impl SummaryKeys {
             .retain(|key, _| !keys.available.contains(key));
         keys
     }
+
+    /// These keys with those of a run of the robot groups named `groups` (the groups
+    /// that hold robots): each group's entry of the `groups` array as
+    /// `groups.<name>.<key>`, and, when the navigation metrics are available, the same
+    /// metrics of its robots as `navigation.groups.<name>.<key>`.
+    pub fn with_groups<'a>(mut self, groups: impl IntoIterator<Item = &'a str>) -> Self {
+        let entry = super::group_entry_keys();
+        let navigation: Vec<String> = self
+            .available
+            .iter()
+            .filter_map(|key| key.strip_prefix(NAVIGATION_PREFIX))
+            .map(str::to_string)
+            .collect();
+        for name in groups {
+            for key in &entry {
+                self.available
+                    .insert(format!("{}.{name}.{key}", super::GROUPS_SECTION));
+            }
+            for key in &navigation {
+                self.available
+                    .insert(format!("{NAVIGATION_PREFIX}groups.{name}.{key}"));
+            }
+        }
+        self
+    }
 }
+
+/// The prefix of the navigation metrics' keys, whose section breaks them down by group.
+const NAVIGATION_PREFIX: &str = "navigation.";

@@ -23,19 +23,20 @@ pub fn is_condition_table(table: &dyn TableLike) -> bool {
 }
 
 /// The conditions of the `[expect]` table of `source` for a scenario that enables the
-/// plugins named `enabled`, checked against the keys its summary will have with the
-/// linked `plugins`.
+/// plugins named `enabled` and has the robot groups `groups` (none for a single group),
+/// checked against the keys its summary will have with the linked `plugins`.
 pub fn expectations_for<'a>(
     path: &Path,
     source: &str,
     enabled: impl IntoIterator<Item = &'a str>,
+    groups: &[&str],
     plugins: &[Box<dyn Plugin>],
 ) -> Result<Vec<Expectation>, ScenarioError> {
     let expectations = read_expect_table(path, source)?;
     check_expectation_keys(
         path,
         &expectations,
-        &SummaryKeys::for_plugins(enabled, plugins),
+        &SummaryKeys::for_plugins(enabled, plugins).with_groups(groups.iter().copied()),
     )?;
     Ok(expectations)
 }
@@ -55,8 +56,23 @@ pub fn check_scenario_expectations(
         .map(|_| super::GOALS_TABLE)
         .into_iter();
     let enabled = scenario.plugins.keys().map(String::as_str).chain(tables);
-    let keys = SummaryKeys::for_plugins(enabled, plugins);
+    let keys = SummaryKeys::for_plugins(enabled, plugins).with_groups(groups_with_robots(scenario));
     check_expectation_keys(&scenario.path, &scenario.expectations, &keys)
+}
+
+/// The names of `scenario`'s groups that hold robots, when it has several (the entries
+/// of the summary's `groups`); none for a single group.
+fn groups_with_robots(scenario: &Scenario) -> Vec<&str> {
+    if !scenario.heterogeneous() {
+        return Vec::new();
+    }
+    scenario
+        .groups
+        .iter()
+        .enumerate()
+        .filter(|(g, _)| scenario.robots.iter().any(|r| r.group as usize == *g))
+        .map(|(_, group)| group.name.as_str())
+        .collect()
 }
 
 /// The conditions of the `[expect]` table of `source`, in file order; empty without one.

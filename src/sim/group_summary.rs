@@ -1,43 +1,10 @@
 //! The `groups` section of `summary.json`: collisions, gaps and trapped robots of each
 //! robot group, written when a scenario has more than one group.
 
-use serde::Serialize;
-
-use crate::model::TrappedRobot;
+pub use crate::model::GROUPS_SECTION;
+use crate::model::{GroupCollisionCounts, GroupSummary, TrappedRobot};
 use crate::record::{EventLog, GapMonitor};
 use crate::scenario::Scenario;
-
-/// The section's key in `summary.json`.
-pub const GROUPS_SECTION: &str = "groups";
-
-/// Collisions of one group, by kind.
-#[derive(Serialize, Clone, Copy, Debug, Default, PartialEq)]
-struct GroupCollisionCounts {
-    robot_obstacle: u64,
-    robot_robot: u64,
-}
-
-/// One group's share of the run.
-#[derive(Serialize, Clone, Debug, PartialEq)]
-struct GroupSummary {
-    name: String,
-    robots: usize,
-    radius: f64,
-    mass: f64,
-    sensing_range: f64,
-    kinematics: &'static str,
-    /// Engine collisions: a robot-robot collision counts in each group it involves.
-    collisions: GroupCollisionCounts,
-    /// Exact-gap robot-obstacle collisions.
-    analytic_robot_obstacle: u64,
-    /// Exact-gap robot-robot collisions, each pair once in each group it involves (once
-    /// when both robots are of this group), as the engine's are counted: the run's
-    /// `analytic_collisions.robot_robot` counts each pair once overall.
-    analytic_robot_robot: u64,
-    min_gap: Option<f64>,
-    min_robot_gap: Option<f64>,
-    trapped: usize,
-}
 
 /// The section for `scenario`'s groups, from each robot's gap record (by id) and the
 /// trapped robots; `None` for a single group.

@@ -5,8 +5,8 @@ use std::collections::BTreeSet;
 
 use swarmsim::default_plugins;
 use swarmsim::expect::{SummaryKeys, is_testable};
-use swarmsim::scenario::{GOALS_TABLE, ScenarioOverrides, load_scenario};
-use swarmsim_api::flatten_summary;
+use swarmsim::model::expectation_leaves;
+use swarmsim::scenario::{GOALS_TABLE, Scenario, ScenarioOverrides, load_scenario};
 
 use crate::common;
 
@@ -19,9 +19,22 @@ fn keys_match(relative: &str) {
         },
     )
     .unwrap_or_else(|e| panic!("{e}"));
-    let (_, summary) = common::run(&scenario);
+    let (measured, declared) = measured_and_declared(&scenario, &[]);
+    assert_eq!(declared.available, measured, "{relative}");
+    for key in &declared.available {
+        assert!(!declared.of_disabled_plugins.contains_key(key), "{key}");
+    }
+}
+
+/// The testable keys of a run of `scenario`'s summary, and the keys declared for it
+/// before the run with its robot groups `groups`.
+pub(crate) fn measured_and_declared(
+    scenario: &Scenario,
+    groups: &[&str],
+) -> (BTreeSet<String>, SummaryKeys) {
+    let (_, summary) = common::run(scenario);
     let json = serde_json::to_value(&summary).expect("summary");
-    let measured: BTreeSet<String> = flatten_summary(&json)
+    let measured: BTreeSet<String> = expectation_leaves(&json)
         .into_iter()
         .filter(|(_, leaf)| is_testable(leaf))
         .map(|(k, _)| k)
@@ -30,11 +43,9 @@ fn keys_match(relative: &str) {
     let declared = SummaryKeys::for_plugins(
         scenario.plugins.keys().map(String::as_str).chain(goals),
         &default_plugins(),
-    );
-    assert_eq!(declared.available, measured, "{relative}");
-    for key in &declared.available {
-        assert!(!declared.of_disabled_plugins.contains_key(key), "{key}");
-    }
+    )
+    .with_groups(groups.iter().copied());
+    (measured, declared)
 }
 
 #[test]

@@ -61,10 +61,8 @@ fn a_single_group_run_writes_no_robot_table_and_no_group_summary() {
     assert!(summary.get("groups").is_none());
 }
 
-#[test]
-fn with_goals_the_navigation_metrics_are_broken_down_by_group() {
-    // Three small robots and two large ones each go 2 m to the right.
-    let text = r#"
+/// Three robots of group 0 (`default`) and two large ones each go 2 m to the right.
+pub(crate) const GROUPS_GOALS: &str = r#"
 name = "groups-goals"
 [simulation]
 dt = 0.01
@@ -95,6 +93,10 @@ group = "large"
 robot_radius = 0.2
 goal = { rule = "offset", offset = [2.0, 0.0] }
 "#;
+
+#[test]
+fn with_goals_the_navigation_metrics_are_broken_down_by_group() {
+    let text = GROUPS_GOALS;
     let (_, summary) = common::run(&common::parse(text));
     let navigation = &summary.extras["navigation"];
     assert_eq!(navigation["robots_with_goals"].as_u64(), Some(5));

@@ -27,6 +27,7 @@ mod determinism;
 mod differential_drive;
 mod docs_links;
 mod expect_cli;
+mod expect_groups;
 mod expect_junit;
 mod expect_shipped_scenarios;
 mod expect_summary_keys;
