@@ -84,6 +84,13 @@ pub fn check_table(report: &CheckReport) -> String {
         report.robot_radius,
         report.v_des
     );
+    if let Some(l) = report.look_ahead {
+        let _ = writeln!(
+            out,
+            "differential drive: the controllers steer the hand point l = {l} m ahead; every bound below is of the disk of radius r + l = {} m around it, which contains the body",
+            report.safety_radius
+        );
+    }
     if !report.law.is_paper() {
         let _ = writeln!(
             out,
@@ -150,14 +157,27 @@ fn quantity_rows(report: &CheckReport) -> Vec<(String, String, String)> {
     row(
         "Assumption 2.4 holds",
         yes_no(report.assumption_2_4).into(),
-        &format!("min obstacle gap > 2r = {} m", 2.0 * report.robot_radius),
+        &if report.look_ahead.is_some() {
+            format!(
+                "min obstacle gap > 2 (r + l) = {} m",
+                2.0 * report.safety_radius
+            )
+        } else {
+            format!("min obstacle gap > 2r = {} m", 2.0 * report.robot_radius)
+        },
     );
     row(
         "p max (theorem)",
         bound(report.p_max_theorem),
         &format!(
-            "Eq. (49) at delta_s = r = {} m, {} law",
-            report.delta_s_theorem, report.force_law
+            "Eq. (49) at delta_s = {} = {} m, {} law",
+            if report.look_ahead.is_some() {
+                "r + l"
+            } else {
+                "r"
+            },
+            report.delta_s_theorem,
+            report.force_law
         ),
     );
     row(
@@ -249,9 +269,13 @@ fn write_groups(out: &mut String, groups: &[crate::theory::GroupCheck]) {
     for g in groups {
         let _ = writeln!(
             out,
-            "  {}: r = {} m, dc = {} m, k = {}, k_R = {}, p = {}; delta_e = {}, p bound (geometric) = {}, p ok = {}, head-on clearance = {}; holds: {}{}",
+            "  {}: r = {} m{}, dc = {} m, k = {}, k_R = {}, p = {}; delta_e = {}, p bound (geometric) = {}, p ok = {}, head-on clearance = {}; holds: {}{}",
             g.name,
             g.radius,
+            g.look_ahead.map_or(String::new(), |l| format!(
+                " (differential drive, l = {l} m: bounds at r + l = {} m)",
+                g.safety_radius
+            )),
             g.sensing_range,
             g.k,
             g.k_r,

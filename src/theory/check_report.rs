@@ -57,6 +57,12 @@ pub struct CheckReport {
     pub sensing_range: f64,
     /// Robot radius `r` (m).
     pub robot_radius: f64,
+    /// Hand-point look-ahead `l` of a differential drive (m); null for holonomic robots.
+    pub look_ahead: Option<f64>,
+    /// The radius every bound below is computed at (m): `r`, or `r + l` for a
+    /// differential drive (Assumption 2.4's `2 (r + l)`, `delta_s`, the head-on and
+    /// equilibrium gaps of the disk around the hand point, which contains the body).
+    pub safety_radius: f64,
     /// `|v_des|` (m/s).
     pub v_des: f64,
     /// Time step of the scenario (s).
@@ -284,7 +290,9 @@ impl CheckReport {
             k_r: params.k_r,
             p,
             sensing_range: dc,
-            robot_radius: r,
+            robot_radius: scenario.robot_radius,
+            look_ahead: super::theory_params::look_ahead(scenario),
+            safety_radius: r,
             v_des: params.speed,
             dt: scenario.dt,
             delta_e: equilibrium.delta_e,

@@ -15,6 +15,10 @@ pub struct GroupCheck {
     pub name: String,
     /// Robot radius (m).
     pub radius: f64,
+    /// Hand-point look-ahead `l` of a differential-drive group (m); null otherwise.
+    pub look_ahead: Option<f64>,
+    /// The radius the group's bounds use (m): `r`, or `r + l` for a differential drive.
+    pub safety_radius: f64,
     /// Sensing range (m).
     pub sensing_range: f64,
     /// Gains `k`, `k_R` and `p`.
@@ -41,13 +45,14 @@ pub struct GroupCheck {
     pub holds: bool,
 }
 
-/// `scenario` as if every robot were of `group`: its body and gains in `[robot]` and
-/// `[controller]`, and one group.
+/// `scenario` as if every robot were of `group`: its body, kinematics and gains in
+/// `[robot]` and `[controller]`, and one group.
 fn as_group(scenario: &Scenario, group: &RobotGroup) -> Scenario {
     let mut one = scenario.clone();
     one.robot_radius = group.body.radius;
     one.robot_mass = group.body.mass;
     one.sensing_range = group.body.sensing_range;
+    one.kinematics = group.kinematics;
     one.controller = ControllerParams {
         k: group.gains.k,
         k_r: group.gains.k_r,
@@ -81,6 +86,8 @@ pub fn group_checks(scenario: &Scenario, v0: Option<f64>) -> Option<Vec<GroupChe
             GroupCheck {
                 name: group.name.clone(),
                 radius: report.robot_radius,
+                look_ahead: report.look_ahead,
+                safety_radius: report.safety_radius,
                 sensing_range: report.sensing_range,
                 k: report.k,
                 k_r: report.k_r,

@@ -1,6 +1,6 @@
 //! The parameters every theoretical quantity depends on, taken from a scenario.
 
-use swarmsim_api::PotentialField;
+use swarmsim_api::{KinematicsModel, PotentialField};
 
 use crate::scenario::Scenario;
 
@@ -15,8 +15,20 @@ pub struct TheoryParams {
     pub field: PotentialField,
     /// Desired speed `|v_des|` (m/s).
     pub speed: f64,
-    /// Robot radius `r` (m).
+    /// The safety radius (m): the robot radius `r`, or `r + l` for a differential drive
+    /// steered through its hand point `l` ahead (docs/robot_models.md: the theory's
+    /// statements hold for the disk of radius `r + l` around the hand point, which
+    /// contains the body).
     pub radius: f64,
+}
+
+/// The look-ahead `l` of `scenario`'s `[robot]` kinematics, when it is a differential
+/// drive; `None` for holonomic robots.
+pub fn look_ahead(scenario: &Scenario) -> Option<f64> {
+    match scenario.kinematics {
+        KinematicsModel::DifferentialDrive(d) => Some(d.look_ahead),
+        _ => None,
+    }
 }
 
 impl TheoryParams {
@@ -29,7 +41,7 @@ impl TheoryParams {
             field: scenario.potential_field(),
             // Goals and per-robot velocities bound `|v_des|` by their largest speed.
             speed: c.v_des.length().max(scenario.navigation.speed_bound()),
-            radius: scenario.robot_radius,
+            radius: scenario.robot_radius + look_ahead(scenario).unwrap_or(0.0),
         }
     }
 
