@@ -98,8 +98,8 @@ pub fn sense(
     grid: Res<NeighborGrid>,
     rays: Option<Res<RaySensor>>,
     clock: Res<SimClock>,
-    mixed: Option<Res<MixedRadii>>,
-    groups: Option<Res<RobotGroups>>,
+    // The tables of a run of several groups: radii, and groups for the gap monitor.
+    (mixed, groups): (Option<Res<MixedRadii>>, Option<Res<RobotGroups>>),
     mut robots: Query<(
         &RobotDisk,
         &Robot,
