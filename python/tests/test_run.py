@@ -1,6 +1,8 @@
 """swarmsim.run gives what the command line gives."""
 
+import csv
 import json
+import math
 import subprocess
 
 import pytest
@@ -78,19 +80,24 @@ def test_record_dtypes_name_every_column_in_file_order(tmp_path):
     assert header == list(swarmsim.TRAJECTORY_DTYPES)
 
 
-def test_a_mixed_run_reads_nan_headings_for_robots_without_one(tmp_path):
-    pd = pytest.importorskip("pandas")
+def test_a_mixed_run_leaves_theta_empty_for_robots_without_a_heading(tmp_path):
     out = tmp_path / "mixed"
     swarmsim.run(
         scenario("robots/mixed_drives.toml"), out=out, overrides={"simulation.duration": 1.0}
     )
-    trajectory = pd.read_csv(out / "trajectory.csv", dtype=swarmsim.TRAJECTORY_DTYPES)
-    robots = pd.read_csv(out / "robots.csv")
-    drives = set(robots.loc[robots["kinematics"] == "differential-drive", "robot"])
+    with open(out / "robots.csv", newline="") as f:
+        robots = list(csv.DictReader(f))
+    drives = {int(r["robot"]) for r in robots if r["kinematics"] == "differential-drive"}
     assert len(drives) == 16
-    has_heading = trajectory["theta"].notna()
-    assert (has_heading == trajectory["robot"].isin(drives)).all()
-    assert "nan" not in (out / "trajectory.csv").read_text().lower()
+    with open(out / "trajectory.csv", newline="") as f:
+        rows = list(csv.DictReader(f))
+    assert rows and list(rows[0])[-1] == "theta"
+    for row in rows:
+        if int(row["robot"]) in drives:
+            assert -math.pi <= float(row["theta"]) < math.pi
+        else:
+            # Empty, never NaN: pandas reads it as NaN with TRAJECTORY_DTYPES.
+            assert row["theta"] == "", row
 
 
 def test_record_dtypes_come_from_the_writer_and_read_csv_as_parquet_types(tmp_path):
