@@ -12,8 +12,8 @@ use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 use swarmsim_api::{
-    CollisionStarted, DVec2, DesiredVelocity, Kinematics, KinematicsModel, Percept, RobotModel,
-    SimClock, step_time,
+    CollisionStarted, DVec2, DesiredVelocity, Kinematics, KinematicsModel, Percept, RobotDisk,
+    RobotModel, SimClock, step_time,
 };
 use swarmsim_core::control::PaperControl;
 use swarmsim_core::goals::{assign_goals, goal_of, has_arrived};
@@ -70,6 +70,10 @@ struct SimState {
     /// Each robot's desired velocity as the scenario set it, by id, given back when a
     /// Python plan is cleared (robots with goals get theirs from the goal stage).
     scenario_v_des: Vec<DVec2>,
+    /// The scenario's robot group names, by group index (`[robot]`'s first).
+    group_names: Vec<String>,
+    /// Each robot's group index, by id; -1 for a robot a plugin added.
+    group_of: Vec<i64>,
     /// The run directory being written (`out=`), if any.
     recording: Option<RunRecording>,
     /// The obstacles' contact polygons, once `obstacles` has been read.
@@ -171,10 +175,15 @@ impl SimState {
             .iter()
             .map(|&e| world.get::<DesiredVelocity>(e).map_or(c.v_des, |v| v.0))
             .collect();
+        let group_of = (0..entities.len())
+            .map(|id| scenario.robots.get(id).map_or(-1, |r| i64::from(r.group)))
+            .collect();
         Self {
             recording,
             contact_polygons: None,
             scenario_v_des,
+            group_names: scenario.groups.iter().map(|g| g.name.clone()).collect(),
+            group_of,
             external: world.get_resource::<ExternalForces>().is_some(),
             entities,
             cursor: MessageCursor::default(),
@@ -421,6 +430,37 @@ impl PySimulation {
     fn positions<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
         let this = self.lock()?;
         Ok(this.vectors(py, |w, e| kinematics(w, e).position))
+    }
+
+    /// Each robot's radius (m), shape (N,), float64: its group's (robots of several
+    /// sizes each have their own).
+    #[getter]
+    fn radii<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let this = self.lock()?;
+        let radii: Array1<f64> = this
+            .per_robot(|w, e| {
+                w.get::<RobotDisk>(e)
+                    .map_or(this.values.radius, |d| d.radius)
+            })
+            .into();
+        Ok(PyArray1::from_owned_array(py, radii))
+    }
+
+    /// The scenario's robot group names, by group index; ``group_ids`` indexes it.
+    #[getter]
+    fn groups(&self) -> PyResult<Vec<String>> {
+        Ok(self.lock()?.group_names.clone())
+    }
+
+    /// Each robot's group index into ``groups``, shape (N,), int64; -1 for a robot a
+    /// plugin added.
+    #[getter]
+    fn group_ids<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray1<i64>>> {
+        let this = self.lock()?;
+        Ok(PyArray1::from_owned_array(
+            py,
+            Array1::from(this.group_of.clone()),
+        ))
     }
 
     /// Robot velocities (m/s), shape (N, 2), float64.

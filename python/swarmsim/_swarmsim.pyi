@@ -202,6 +202,16 @@ class Simulation:
     def velocities(self) -> npt.NDArray[np.float64]:
         """Robot velocities (m/s), a new (N, 2) float64 array."""
     @property
+    def radii(self) -> npt.NDArray[np.float64]:
+        """Each robot's radius (m), a new (N,) float64 array."""
+    @property
+    def groups(self) -> list[str]:
+        """The scenario's robot group names, by group index (``[robot]``'s first)."""
+    @property
+    def group_ids(self) -> npt.NDArray[np.int64]:
+        """Each robot's index into ``groups``, a new (N,) int64 array; -1 for a robot a
+        plugin added."""
+    @property
     def percepts(self) -> Percepts:
         """What each robot senses in the current state: its closest obstacle."""
     def paper_obstacle_force(self) -> npt.NDArray[np.float64]:

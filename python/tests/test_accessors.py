@@ -160,3 +160,19 @@ def test_obstacles_are_fresh_each_read():
     again = sim.obstacles
     assert again[0]["center"] == (0.0, 0.95)
     assert np.all(again[0]["contact_polygon"] != 0.0)
+
+
+def test_radii_and_groups_give_each_robots_body_and_group():
+    sim = swarmsim.Simulation(scenario("swarm/mixed_sizes.toml"))
+    assert sim.groups[1:] == ["small", "large"]
+    ids = sim.group_ids
+    assert ids.dtype == np.int64 and ids.shape == (40,)
+    names = [sim.groups[i] for i in ids]
+    assert names == ["small"] * 24 + ["large"] * 16
+    radii = sim.radii
+    assert radii.dtype == np.float64 and radii.shape == (40,)
+    assert (radii[:24] == 0.05).all() and (radii[24:] == 0.15).all()
+    plain = swarmsim.Simulation(scenario("paper/fig08_single_ellipse.toml"))
+    assert plain.groups == ["default"]
+    assert (plain.group_ids == 0).all()
+    assert (plain.radii == plain.parameters["radius"]).all()
