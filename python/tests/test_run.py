@@ -1,6 +1,8 @@
 """swarmsim.run gives what the command line gives."""
 
+import csv
 import json
+import math
 import subprocess
 
 import pytest
@@ -65,7 +67,7 @@ def test_record_dtypes_name_every_column_in_file_order(tmp_path):
         ("events.csv", swarmsim.EVENT_DTYPES),
     ]:
         header = (out / file).read_text().splitlines()[0].split(",")
-        # `theta` is written only when every robot has a heading; this run has none.
+        # `theta` is written only when some robot has a heading; this run has none.
         assert header == [c for c in dtypes if c != "theta"], file
     assert list(swarmsim.TRAJECTORY_DTYPES)[-1] == "theta"
     drives = tmp_path / "drives"
@@ -76,6 +78,26 @@ def test_record_dtypes_name_every_column_in_file_order(tmp_path):
     )
     header = (drives / "trajectory.csv").read_text().splitlines()[0].split(",")
     assert header == list(swarmsim.TRAJECTORY_DTYPES)
+
+
+def test_a_mixed_run_leaves_theta_empty_for_robots_without_a_heading(tmp_path):
+    out = tmp_path / "mixed"
+    swarmsim.run(
+        scenario("robots/mixed_drives.toml"), out=out, overrides={"simulation.duration": 1.0}
+    )
+    with open(out / "robots.csv", newline="") as f:
+        robots = list(csv.DictReader(f))
+    drives = {int(r["robot"]) for r in robots if r["kinematics"] == "differential-drive"}
+    assert len(drives) == 16
+    with open(out / "trajectory.csv", newline="") as f:
+        rows = list(csv.DictReader(f))
+    assert rows and list(rows[0])[-1] == "theta"
+    for row in rows:
+        if int(row["robot"]) in drives:
+            assert -math.pi <= float(row["theta"]) < math.pi
+        else:
+            # Empty, never NaN: pandas reads it as NaN with TRAJECTORY_DTYPES.
+            assert row["theta"] == "", row
 
 
 def test_record_dtypes_come_from_the_writer_and_read_csv_as_parquet_types(tmp_path):

@@ -1,40 +1,10 @@
 //! The `groups` section of `summary.json`: collisions, gaps and trapped robots of each
 //! robot group, written when a scenario has more than one group.
 
-use serde::Serialize;
-
-use crate::model::TrappedRobot;
+pub use crate::model::GROUPS_SECTION;
+use crate::model::{GroupCollisionCounts, GroupSummary, TrappedRobot};
 use crate::record::{EventLog, GapMonitor};
 use crate::scenario::Scenario;
-
-/// The section's key in `summary.json`.
-pub const GROUPS_SECTION: &str = "groups";
-
-/// Collisions of one group, by kind.
-#[derive(Serialize, Clone, Copy, Debug, Default, PartialEq)]
-struct GroupCollisionCounts {
-    robot_obstacle: u64,
-    robot_robot: u64,
-}
-
-/// One group's share of the run.
-#[derive(Serialize, Clone, Debug, PartialEq)]
-struct GroupSummary {
-    name: String,
-    robots: usize,
-    radius: f64,
-    mass: f64,
-    sensing_range: f64,
-    kinematics: &'static str,
-    /// Engine collisions: a robot-robot collision counts in each group it involves.
-    collisions: GroupCollisionCounts,
-    /// Exact-gap robot-obstacle collisions (the exact robot-robot ones are counted per
-    /// pair, not per group, in the run's `analytic_collisions`).
-    analytic_robot_obstacle: u64,
-    min_gap: Option<f64>,
-    min_robot_gap: Option<f64>,
-    trapped: usize,
-}
 
 /// The section for `scenario`'s groups, from each robot's gap record (by id) and the
 /// trapped robots; `None` for a single group.
@@ -73,6 +43,7 @@ pub(super) fn group_section(
                 })
                 .unwrap_or_default(),
             analytic_robot_obstacle: 0,
+            analytic_robot_robot: 0,
             min_gap: None,
             min_robot_gap: None,
             trapped: 0,
@@ -84,7 +55,20 @@ pub(super) fn group_section(
         None => Some(b),
     };
     for (id, monitor) in monitors {
-        let g = &mut groups[group_of(*id)];
+        let own = group_of(*id);
+        for (other, &n) in monitor
+            .analytic_robot_collisions_by_group
+            .iter()
+            .enumerate()
+        {
+            groups[own].analytic_robot_robot += u64::from(n);
+            if other != own
+                && let Some(g) = groups.get_mut(other)
+            {
+                g.analytic_robot_robot += u64::from(n);
+            }
+        }
+        let g = &mut groups[own];
         g.robots += 1;
         g.analytic_robot_obstacle += monitor.analytic_obstacle_collisions as u64;
         g.min_gap = min(g.min_gap, monitor.min_obstacle_gap);
