@@ -47,12 +47,15 @@ fn navigation_metrics_are_merged_and_plotted_over_an_axis() {
     assert!(ok, "{stdout}{stderr}");
     let dir = folder.out("dir");
     let table = table_without_wall_time(&dir);
-    assert_eq!(column(&table, "navigation.arrived"), ["1", "1"]);
-    assert_eq!(column(&table, "navigation.success_rate"), ["1", "1"]);
-    let times: Vec<f64> = column(&table, "navigation.time_to_goal.mean")
-        .iter()
-        .map(|t| t.parse().expect("a time"))
-        .collect();
+    let numbers = |key: &str| -> Vec<f64> {
+        column(&table, key)
+            .iter()
+            .map(|t| t.parse().unwrap_or_else(|_| panic!("{key}: {t:?}")))
+            .collect()
+    };
+    assert_eq!(numbers("navigation.arrived"), [1.0, 1.0]);
+    assert_eq!(numbers("navigation.success_rate"), [1.0, 1.0]);
+    let times = numbers("navigation.time_to_goal.mean");
     // Twice the speed: the 1.55 m at v0 take half the time, and so does the tail inside
     // the slow-down radius, whose rate is v0 / slow_radius.
     assert!(
@@ -75,5 +78,8 @@ fn navigation_metrics_are_merged_and_plotted_over_an_axis() {
     assert!(ok, "{stdout}{stderr}");
     let svg = std::fs::read_to_string(dir.join("plots").join("time_to_goal.svg"))
         .expect("the plot was written");
-    assert!(svg.contains("navigation.time_to_goal.mean"), "the axis is labelled");
+    assert!(
+        svg.contains("navigation.time_to_goal.mean"),
+        "the axis is labelled"
+    );
 }
