@@ -11,8 +11,10 @@ import swarmsim
 
 from conftest import REPO, scenario
 
-# Columns of results.csv that depend on the machine and the moment.
-WALL = {"wall_time_s", "robot_steps_per_s"}
+# Columns of results.csv that depend on the machine and the moment, and the worker
+# pool's size: a sweep runs each run on one thread, Python on the process's pool, which
+# the first simulation of the process sized (the records do not depend on it).
+WALL = {"wall_time_s", "robot_steps_per_s", "threads"}
 
 
 def write_campaign(tmp_path, text=None, replicates=2, output=""):
@@ -55,7 +57,7 @@ def test_python_runs_merge_into_the_table_swarmsim_sweep_writes(tmp_path, swarms
         assert [r.id for r in runs] == ["r00000", "r00001", "r00002", "r00003"]
         assert [r.values["controller.p"] for r in runs] == [0.3, 0.3, 0.5, 0.5]
         for run in runs:
-            with c.simulation(run, threads=1) as sim:
+            with c.simulation(run) as sim:
                 step_to_end(sim)
             assert run.complete
         assert c.pending() == []
