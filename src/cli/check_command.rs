@@ -63,6 +63,12 @@ fn bound(value: Option<f64>) -> String {
     value.map_or("no bound".to_string(), |v| format!("{v:.6}"))
 }
 
+/// A length the scenario's own values make (`r + l`, `2 (r + l)`), rounded to 1e-12 m
+/// and printed short: `0.0525`, not the `0.052500000000000005` of its f64 sum.
+fn sum_length(value: f64) -> f64 {
+    format!("{value:.12}").parse().unwrap_or(value)
+}
+
 fn yes_no(ok: bool) -> &'static str {
     if ok { "yes" } else { "NO" }
 }
@@ -88,7 +94,7 @@ pub fn check_table(report: &CheckReport) -> String {
         let _ = writeln!(
             out,
             "differential drive: the controllers steer the hand point l = {l} m ahead; every bound below is of the disk of radius r + l = {} m around it, which contains the body",
-            report.safety_radius
+            sum_length(report.safety_radius)
         );
     }
     if !report.law.is_paper() {
@@ -160,10 +166,13 @@ fn quantity_rows(report: &CheckReport) -> Vec<(String, String, String)> {
         &if report.look_ahead.is_some() {
             format!(
                 "min obstacle gap > 2 (r + l) = {} m",
-                2.0 * report.safety_radius
+                sum_length(2.0 * report.safety_radius)
             )
         } else {
-            format!("min obstacle gap > 2r = {} m", 2.0 * report.robot_radius)
+            format!(
+                "min obstacle gap > 2r = {} m",
+                sum_length(2.0 * report.robot_radius)
+            )
         },
     );
     row(
@@ -176,7 +185,7 @@ fn quantity_rows(report: &CheckReport) -> Vec<(String, String, String)> {
             } else {
                 "r"
             },
-            report.delta_s_theorem,
+            sum_length(report.delta_s_theorem),
             report.force_law
         ),
     );
@@ -274,7 +283,7 @@ fn write_groups(out: &mut String, groups: &[crate::theory::GroupCheck]) {
             g.radius,
             g.look_ahead.map_or(String::new(), |l| format!(
                 " (differential drive, l = {l} m: bounds at r + l = {} m)",
-                g.safety_radius
+                sum_length(g.safety_radius)
             )),
             g.sensing_range,
             g.k,

@@ -123,11 +123,11 @@ fn check_grows_a_differential_drive_s_radius_by_its_look_ahead() {
     let (ok, table, _) = common::swarmsim(&["check", file.to_str().unwrap()]);
     assert!(ok);
     assert!(
-        table.contains("differential drive: the controllers steer the hand point l = 0.05 m ahead; every bound below is of the disk of radius r + l = "),
+        table.contains("differential drive: the controllers steer the hand point l = 0.05 m ahead; every bound below is of the disk of radius r + l = 0.15 m around it"),
         "{table}"
     );
     assert!(
-        table.contains("min obstacle gap > 2 (r + l) = 0.3"),
+        table.contains("min obstacle gap > 2 (r + l) = 0.3 m"),
         "{table}"
     );
 }
@@ -152,7 +152,7 @@ fn check_of_a_mixed_run_grows_only_the_drives_group_radius() {
     assert!(ok);
     assert!(
         table.contains(
-            "  foot-bots: r = 0.085 m (differential drive, l = 0.05 m: bounds at r + l = "
+            "  foot-bots: r = 0.085 m (differential drive, l = 0.05 m: bounds at r + l = 0.135 m)"
         ),
         "{table}"
     );
