@@ -341,11 +341,19 @@ fn bless(test: &mut ScenarioTest, plugins: &[Box<dyn Plugin>]) {
                 .collect()
         })
         .unwrap_or_default();
+    // The groups whose navigation metrics the summary breaks down (those with goals).
+    let navigation_groups: Vec<&str> = summary
+        .get("navigation")
+        .and_then(|n| n.get(crate::model::GROUPS_SECTION))
+        .and_then(serde_json::Value::as_object)
+        .map(|groups| groups.keys().map(String::as_str).collect())
+        .unwrap_or_default();
     let recheck = expectations_for(
         &path,
         text,
         enabled.iter().map(String::as_str),
         &groups,
+        &navigation_groups,
         plugins,
     )
     .map_err(|e| e.to_string());

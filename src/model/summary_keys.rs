@@ -71,8 +71,14 @@ impl SummaryKeys {
     /// These keys with those of a run of the robot groups named `groups` (the groups
     /// that hold robots): each group's entry of the `groups` array as
     /// `groups.<name>.<key>`, and, when the navigation metrics are available, the same
-    /// metrics of its robots as `navigation.groups.<name>.<key>`.
-    pub fn with_groups<'a>(mut self, groups: impl IntoIterator<Item = &'a str>) -> Self {
+    /// metrics of the robots of each group in `navigation_groups` (those with a robot
+    /// that has a goal, the only ones the summary breaks them down for) as
+    /// `navigation.groups.<name>.<key>`.
+    pub fn with_groups<'a>(
+        mut self,
+        groups: impl IntoIterator<Item = &'a str>,
+        navigation_groups: impl IntoIterator<Item = &'a str>,
+    ) -> Self {
         let entry = super::group_entry_keys();
         let navigation: Vec<String> = self
             .available
@@ -85,6 +91,8 @@ impl SummaryKeys {
                 self.available
                     .insert(format!("{}.{name}.{key}", super::GROUPS_SECTION));
             }
+        }
+        for name in navigation_groups {
             for key in &navigation {
                 self.available
                     .insert(format!("{NAVIGATION_PREFIX}groups.{name}.{key}"));

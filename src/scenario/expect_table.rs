@@ -24,19 +24,22 @@ pub fn is_condition_table(table: &dyn TableLike) -> bool {
 
 /// The conditions of the `[expect]` table of `source` for a scenario that enables the
 /// plugins named `enabled` and has the robot groups `groups` (none for a single group),
-/// checked against the keys its summary will have with the linked `plugins`.
+/// of which `navigation_groups` hold robots with goals, checked against the keys its
+/// summary will have with the linked `plugins`.
 pub fn expectations_for<'a>(
     path: &Path,
     source: &str,
     enabled: impl IntoIterator<Item = &'a str>,
     groups: &[&str],
+    navigation_groups: &[&str],
     plugins: &[Box<dyn Plugin>],
 ) -> Result<Vec<Expectation>, ScenarioError> {
     let expectations = read_expect_table(path, source)?;
     check_expectation_keys(
         path,
         &expectations,
-        &SummaryKeys::for_plugins(enabled, plugins).with_groups(groups.iter().copied()),
+        &SummaryKeys::for_plugins(enabled, plugins)
+            .with_groups(groups.iter().copied(), navigation_groups.iter().copied()),
     )?;
     Ok(expectations)
 }
@@ -50,14 +53,20 @@ pub fn check_scenario_expectations(
     if scenario.expectations.is_empty() {
         return Ok(());
     }
+    let keys = summary_keys_of(scenario, plugins);
+    check_expectation_keys(&scenario.path, &scenario.expectations, &keys)
+}
+
+/// The keys `scenario`'s summary will have when it runs with `plugins`.
+pub fn summary_keys_of(scenario: &Scenario, plugins: &[Box<dyn Plugin>]) -> SummaryKeys {
     let tables = scenario
         .navigation
         .params
         .map(|_| super::GOALS_TABLE)
         .into_iter();
     let enabled = scenario.plugins.keys().map(String::as_str).chain(tables);
-    let keys = SummaryKeys::for_plugins(enabled, plugins).with_groups(groups_with_robots(scenario));
-    check_expectation_keys(&scenario.path, &scenario.expectations, &keys)
+    SummaryKeys::for_plugins(enabled, plugins)
+        .with_groups(groups_with_robots(scenario), groups_with_goals(scenario))
 }
 
 /// The names of `scenario`'s groups that hold robots, when it has several (the entries
@@ -72,6 +81,20 @@ fn groups_with_robots(scenario: &Scenario) -> Vec<&str> {
         .enumerate()
         .filter(|(g, _)| scenario.robots.iter().any(|r| r.group as usize == *g))
         .map(|(_, group)| group.name.as_str())
+        .collect()
+}
+
+/// The names of `scenario`'s groups that hold a robot with a goal, when it has several
+/// (the entries of the summary's `navigation.groups`); none for a single group.
+fn groups_with_goals(scenario: &Scenario) -> Vec<&str> {
+    groups_with_robots(scenario)
+        .into_iter()
+        .filter(|name| {
+            scenario.robots.iter().enumerate().any(|(i, r)| {
+                scenario.groups[r.group as usize].name == *name
+                    && scenario.navigation.task(i).is_some()
+            })
+        })
         .collect()
 }
 

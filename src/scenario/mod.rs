@@ -33,7 +33,7 @@ pub use cbf_params::CbfParams;
 pub use controller_law::ControllerLaw;
 pub use expect_table::{
     CONDITION_KEYS, check_expectation_keys, check_scenario_expectations, expectations_for,
-    is_condition_table, read_expect_table,
+    is_condition_table, read_expect_table, summary_keys_of,
 };
 pub use fixed_overrides::{
     apply_fixed_overrides, flatten_set_table, parse_set_argument, parse_with_sets,

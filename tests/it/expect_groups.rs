@@ -74,3 +74,53 @@ fn a_key_of_a_group_the_scenario_lacks_is_refused_at_its_line_and_column() {
         assert!(output.contains("groups.default.min_gap"), "{output}");
     }
 }
+
+/// A group without goals has no navigation metrics: its `navigation.groups` keys are
+/// refused when the scenario is read, not left to fail as "not measured" after the run;
+/// the scenario's own key list equals a real summary's.
+#[test]
+fn a_group_without_goals_has_no_navigation_keys() {
+    let without = GROUPS.replacen(
+        "group = \"large\"\nrobot_radius = 0.2\ngoal = { rule = \"offset\", offset = [2.0, 0.0] }\n",
+        "group = \"large\"\nrobot_radius = 0.2\n",
+        1,
+    );
+    assert_ne!(without, GROUPS, "the large group's goal rule was removed");
+    let scenario = common::parse(&without);
+    let declared = swarmsim::scenario::summary_keys_of(&scenario, &swarmsim::default_plugins());
+    assert!(
+        declared
+            .available
+            .contains("navigation.groups.default.arrived")
+    );
+    assert!(
+        !declared
+            .available
+            .contains("navigation.groups.large.arrived")
+    );
+    assert!(declared.available.contains("groups.large.min_robot_gap"));
+    let (_, summary) = common::run(&scenario);
+    let groups = summary.extras["navigation"]["groups"]
+        .as_object()
+        .expect("navigation.groups");
+    assert_eq!(groups.keys().collect::<Vec<_>>(), ["default"]);
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("groups.toml");
+    std::fs::write(
+        &file,
+        format!("{without}[expect]\n\"navigation.groups.large.arrived\" = 0\n"),
+    )
+    .unwrap();
+    let file = file.to_str().unwrap();
+    let lines = without.lines().count();
+    for args in [vec!["check", file], vec!["test", file]] {
+        let (ok, stdout, stderr) = common::swarmsim(&args);
+        let output = format!("{stdout}{stderr}");
+        assert!(!ok, "{args:?}: {output}");
+        let at = format!(
+            "{file}:{}:1: `expect.navigation.groups.large.arrived`",
+            lines + 2
+        );
+        assert!(output.contains(&at), "{args:?}: {output}");
+    }
+}

@@ -44,7 +44,7 @@ pub(crate) fn measured_and_declared(
         scenario.plugins.keys().map(String::as_str).chain(goals),
         &default_plugins(),
     )
-    .with_groups(groups.iter().copied());
+    .with_groups(groups.iter().copied(), groups.iter().copied());
     (measured, declared)
 }
 
