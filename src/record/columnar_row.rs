@@ -72,6 +72,39 @@ pub trait ColumnBuffers<R>: Sized + Send + Sync + 'static {
     fn reclaim(batch: RecordBatch) -> Option<Self>;
 }
 
+/// A table of few rows (events, goals) as it gets them: kept as rows and turned into
+/// columns only when written, by the row type's [`RowsBatch::batch`]. Its buffers are
+/// not reclaimed: there are too few rows to be worth keeping them.
+pub struct RowList<R>(Vec<R>);
+
+/// How the rows of a [`RowList`] become one batch of their schema.
+pub trait RowsBatch: Sized {
+    /// `rows` as one batch of the row type's schema.
+    fn batch(rows: &[Self]) -> Result<RecordBatch, ArrowError>;
+}
+
+impl<R: RowsBatch + Clone + Send + Sync + 'static> ColumnBuffers<R> for RowList<R> {
+    fn with_capacity(rows: usize) -> Self {
+        Self(Vec::with_capacity(rows))
+    }
+
+    fn append(&mut self, rows: &[R]) {
+        self.0.extend_from_slice(rows);
+    }
+
+    fn len(&self) -> usize {
+        self.0.len()
+    }
+
+    fn into_batch(self) -> Result<RecordBatch, ArrowError> {
+        R::batch(&self.0)
+    }
+
+    fn reclaim(_: RecordBatch) -> Option<Self> {
+        None
+    }
+}
+
 /// The values of a primitive column that nothing else holds, back as an empty vector that
 /// keeps its allocation (its pages stay mapped: filling it again costs no page faults).
 pub(super) fn reclaim_values<T: arrow_array::ArrowPrimitiveType>(

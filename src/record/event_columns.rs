@@ -8,27 +8,13 @@ use arrow_array::{ArrayRef, DictionaryArray, Float64Array, RecordBatch, UInt32Ar
 use arrow_schema::{ArrowError, DataType, SchemaRef};
 use parquet::file::properties::WriterPropertiesBuilder;
 
-use super::columnar_row::{BatchColumns, ColumnBuffers, ColumnarRow, schema_of, string_dictionary};
+use super::columnar_row::{
+    BatchColumns, ColumnarRow, RowList, RowsBatch, schema_of, string_dictionary,
+};
 use super::event_row::EventRow;
 
-/// Event rows as they came: a few a collision, turned into columns only when written.
-pub struct EventColumns(Vec<EventRow>);
-
-impl ColumnBuffers<EventRow> for EventColumns {
-    fn with_capacity(rows: usize) -> Self {
-        Self(Vec::with_capacity(rows))
-    }
-
-    fn append(&mut self, rows: &[EventRow]) {
-        self.0.extend_from_slice(rows);
-    }
-
-    fn len(&self) -> usize {
-        self.0.len()
-    }
-
-    fn into_batch(self) -> Result<RecordBatch, ArrowError> {
-        let rows = &self.0;
+impl RowsBatch for EventRow {
+    fn batch(rows: &[Self]) -> Result<RecordBatch, ArrowError> {
         let f64_column = |value: fn(&EventRow) -> f64| -> ArrayRef {
             Arc::new(Float64Array::from_iter_values(rows.iter().map(value)))
         };
@@ -47,15 +33,10 @@ impl ColumnBuffers<EventRow> for EventColumns {
         ];
         RecordBatch::try_new(EventRow::schema(), columns)
     }
-
-    fn reclaim(_: RecordBatch) -> Option<Self> {
-        // Too few rows to be worth keeping buffers for.
-        None
-    }
 }
 
 impl ColumnarRow for EventRow {
-    type Columns = EventColumns;
+    type Columns = RowList<EventRow>;
 
     fn schema() -> SchemaRef {
         schema_of(&[

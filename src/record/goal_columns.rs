@@ -7,27 +7,11 @@ use arrow_array::{Array, ArrayRef, Float64Array, RecordBatch, UInt8Array, UInt32
 use arrow_schema::{ArrowError, DataType, SchemaRef};
 use parquet::file::properties::WriterPropertiesBuilder;
 
-use super::columnar_row::{BatchColumns, ColumnBuffers, ColumnarRow, schema_of};
+use super::columnar_row::{BatchColumns, ColumnarRow, RowList, RowsBatch, schema_of};
 use crate::goals::GoalResultRow;
 
-/// The rows of a goals table: one per robot, turned into columns when written.
-pub struct GoalColumns(Vec<GoalResultRow>);
-
-impl ColumnBuffers<GoalResultRow> for GoalColumns {
-    fn with_capacity(rows: usize) -> Self {
-        Self(Vec::with_capacity(rows))
-    }
-
-    fn append(&mut self, rows: &[GoalResultRow]) {
-        self.0.extend_from_slice(rows);
-    }
-
-    fn len(&self) -> usize {
-        self.0.len()
-    }
-
-    fn into_batch(self) -> Result<RecordBatch, ArrowError> {
-        let rows = &self.0;
+impl RowsBatch for GoalResultRow {
+    fn batch(rows: &[Self]) -> Result<RecordBatch, ArrowError> {
         let f64_column = |value: fn(&GoalResultRow) -> f64| -> ArrayRef {
             Arc::new(Float64Array::from_iter_values(rows.iter().map(value)))
         };
@@ -58,15 +42,10 @@ impl ColumnBuffers<GoalResultRow> for GoalColumns {
         ];
         RecordBatch::try_new(GoalResultRow::schema(), columns)
     }
-
-    fn reclaim(_: RecordBatch) -> Option<Self> {
-        // One batch per run: nothing to reuse.
-        None
-    }
 }
 
 impl ColumnarRow for GoalResultRow {
-    type Columns = GoalColumns;
+    type Columns = RowList<GoalResultRow>;
 
     fn schema() -> SchemaRef {
         let f = |name| (name, DataType::Float64, false);
