@@ -18,6 +18,7 @@ use crate::errors::{scenario_error, sim_error, without_panic};
 use crate::observation_layout::{Frame, ObservationLayout, beams_observed};
 use crate::parallel_envs::map_envs;
 use crate::reward_terms::{DEFAULT_WEIGHTS, RewardWeights};
+use crate::robot_groups::RobotGroupTable;
 use crate::scenario_input::ScenarioText;
 use crate::thread_count::pool_with;
 
@@ -43,6 +44,9 @@ struct BatchState {
     /// The scenario's own seed: the base when `reset` gets none.
     scenario_seed: u64,
     threads: usize,
+    /// Each agent's group and radius: the same in every world, whose robots the
+    /// scenario's entries give in one order whatever the seed.
+    groups: RobotGroupTable,
     /// Empty until the first `reset`.
     envs: Vec<EnvSlot>,
 }
@@ -197,6 +201,7 @@ impl PyBatchedEnv {
                     num_envs,
                     scenario_seed: scenario.seed,
                     threads,
+                    groups: probe.groups(),
                     envs: Vec::new(),
                 }),
             })
@@ -355,6 +360,28 @@ impl PyBatchedEnv {
     #[getter]
     fn n_agents(&self) -> PyResult<usize> {
         Ok(self.lock()?.config.agents)
+    }
+
+    /// Each agent's radius (m), shape (n_agents,), float64, by robot id: its group's. The
+    /// same for every world.
+    #[getter]
+    fn radii<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let radii = Array1::from(self.lock()?.groups.radii.clone());
+        Ok(PyArray1::from_owned_array(py, radii))
+    }
+
+    /// The scenario's robot group names, by group index; ``group_ids`` indexes it.
+    #[getter]
+    fn groups(&self) -> PyResult<Vec<String>> {
+        Ok(self.lock()?.groups.names.clone())
+    }
+
+    /// Each agent's group index into ``groups``, shape (n_agents,), int64, by robot id
+    /// (-1 for a robot a plugin added). The same for every world.
+    #[getter]
+    fn group_ids<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray1<i64>>> {
+        let ids = Array1::from(self.lock()?.groups.group_of.clone());
+        Ok(PyArray1::from_owned_array(py, ids))
     }
 
     /// Numbers per agent observation: ``4 + 3 k_obstacles + 5 k_robots`` plus one per

@@ -16,6 +16,7 @@ use crate::python_planner::PlannedVelocities;
 use crate::python_world::{
     goals_of, headings_of, hold_wheel_speeds, kinematics_of, python_plugins, robots_by_id,
 };
+use crate::robot_groups::RobotGroupTable;
 
 /// A simulation with its robots in id order and the collisions of the last `advance`.
 pub struct EnvWorld {
@@ -82,6 +83,11 @@ impl EnvWorld {
             .iter()
             .map(|&e| world.get::<KinematicsModel>(e).copied().unwrap_or_default())
             .collect()
+    }
+
+    /// Each robot's group and radius, by id.
+    pub fn groups(&self) -> RobotGroupTable {
+        RobotGroupTable::of(self.world(), &self.entities)
     }
 
     /// Whether each robot has reached its goal, by id.

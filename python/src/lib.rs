@@ -17,6 +17,7 @@ mod py_simulation;
 mod python_planner;
 mod python_world;
 mod reward_terms;
+mod robot_groups;
 mod run_function;
 mod run_recording;
 mod scenario_input;

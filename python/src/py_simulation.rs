@@ -32,6 +32,7 @@ use crate::observation_layout::{Frame, ObservationLayout, beams_observed, in_wor
 use crate::obstacle_geometry::{ContactPolygons, obstacles_list};
 use crate::python_planner::PlannedVelocities;
 use crate::python_world::{headings_of, hold_wheel_speeds, python_plugins, robots_by_id};
+use crate::robot_groups::RobotGroupTable;
 use crate::run_recording::{RunRecording, SIGINT};
 use crate::scenario_input::load;
 use crate::thread_count::pool_with;
@@ -205,15 +206,13 @@ impl SimState {
             .iter()
             .map(|&e| world.get::<DesiredVelocity>(e).map_or(c.v_des, |v| v.0))
             .collect();
-        let group_of = (0..entities.len())
-            .map(|id| scenario.robots.get(id).map_or(-1, |r| i64::from(r.group)))
-            .collect();
+        let groups = RobotGroupTable::of(world, &entities);
         Self {
             recording,
             contact_polygons: None,
             scenario_v_des,
-            group_names: scenario.groups.iter().map(|g| g.name.clone()).collect(),
-            group_of,
+            group_names: groups.names,
+            group_of: groups.group_of,
             external: world.get_resource::<ExternalForces>().is_some(),
             entities,
             cursor: MessageCursor::default(),

@@ -346,6 +346,17 @@ class BatchedEnv:
     @property
     def n_agents(self) -> int: ...
     @property
+    def radii(self) -> npt.NDArray[np.float64]:
+        """Each agent's radius (m), a new (n_agents,) float64 array by robot id; the same
+        in every world."""
+    @property
+    def groups(self) -> list[str]:
+        """The scenario's robot group names, by group index (``[robot]``'s first)."""
+    @property
+    def group_ids(self) -> npt.NDArray[np.int64]:
+        """Each agent's index into ``groups``, a new (n_agents,) int64 array by robot id;
+        the same in every world."""
+    @property
     def observation_dim(self) -> int:
         """``4 + 3 k_obstacles + 5 k_robots``, plus one per beam with ``rays``."""
     @property

@@ -110,6 +110,11 @@ class NavigationEnv(ParallelEnv):
         probe = Simulation(text, self._overrides, threads)
         params = probe.parameters
         self._n = probe.robots
+        # The scenario's entries give every episode's robots in one order, whatever the
+        # seed, so the groups are read once.
+        self._radii = probe.radii
+        self._groups = probe.groups
+        self._group_ids = probe.group_ids
         self._range = (
             robot_range
             if robot_range is not None
@@ -222,6 +227,25 @@ class NavigationEnv(ParallelEnv):
         )
         self.agents = [] if truncated else [a for a in live if not out[2][a]]
         return out
+
+    @property
+    def radii(self) -> np.ndarray:
+        """Each agent's radius (m), (N,) float64 in ``possible_agents`` order."""
+        return self._radii.copy()
+
+    @property
+    def groups(self) -> list[str]:
+        """The scenario's robot group names, by group index (``[robot]``'s first)."""
+        return list(self._groups)
+
+    @property
+    def group_ids(self) -> np.ndarray:
+        """Each agent's index into ``groups``, (N,) int64 in ``possible_agents`` order."""
+        return self._group_ids.copy()
+
+    def agent_group(self, agent: str) -> str:
+        """The name of ``agent``'s group."""
+        return self._groups[self._group_ids[self.possible_agents.index(agent)]]
 
     @property
     def simulation(self) -> Simulation:

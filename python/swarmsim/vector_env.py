@@ -57,6 +57,21 @@ class NavigationVectorEnv(VectorEnv):
         self.action_space = batch_space(self.single_action_space, num_envs)
         self.render_mode = None
 
+    @property
+    def radii(self) -> np.ndarray:
+        """Each agent's radius (m), (n_agents,) float64, the same in every world."""
+        return self.batch.radii
+
+    @property
+    def groups(self) -> list[str]:
+        """The scenario's robot group names, by group index (``[robot]``'s first)."""
+        return self.batch.groups
+
+    @property
+    def group_ids(self) -> np.ndarray:
+        """Each agent's index into ``groups``, (n_agents,) int64, the same in every world."""
+        return self.batch.group_ids
+
     def reset(self, *, seed: Optional[int | list[int]] = None, options: Optional[dict] = None):
         observations, infos = self.batch.reset(seed)
         return observations, self._with_masks(infos)
