@@ -63,6 +63,7 @@ mod parquet_output;
 mod plot_outputs;
 mod plugin_guide;
 mod precision;
+mod reference_groups;
 mod reference_integrator;
 mod reliability;
 mod reliability_bounds;

@@ -86,7 +86,7 @@ fn engine_for_contacts_only_gives_the_same_bits_as_engine_for_every_robot() {
 }
 
 /// Robots among obstacles, sensing them and each other: repulsion acts, nobody touches.
-const SENSING_ONLY: &str = r#"
+pub(crate) const SENSING_ONLY: &str = r#"
 name = "sensing-only"
 [simulation]
 dt = 0.01
