@@ -14,12 +14,36 @@ use crate::sensing::{NeighborRadii, ObstacleGrid, SensorParams, sense_contacts_m
 
 /// One group's body, law and limits.
 #[derive(Clone, Copy, Debug)]
-struct GroupParams {
-    sensor: SensorParams,
-    mass: f64,
-    controller: PaperController,
-    limits: ActuatorLimits,
+pub(super) struct GroupParams {
+    pub(super) sensor: SensorParams,
+    pub(super) mass: f64,
+    pub(super) controller: PaperController,
+    pub(super) limits: ActuatorLimits,
     kinematics: KinematicsModel,
+}
+
+impl GroupParams {
+    /// `[robot]` and `[controller]`: every robot's when there is one group.
+    pub(super) fn shared(scenario: &Scenario) -> Self {
+        let c = scenario.controller;
+        Self {
+            sensor: SensorParams {
+                radius: scenario.robot_radius,
+                sensing_range: scenario.sensing_range,
+            },
+            mass: scenario.robot_mass,
+            controller: PaperController {
+                k: c.k,
+                k_r: c.k_r,
+                field: scenario.potential_field(),
+            },
+            limits: ActuatorLimits {
+                max_force: c.max_force,
+                max_speed: c.max_speed,
+            },
+            kinematics: scenario.kinematics,
+        }
+    }
 }
 
 /// The smallest gaps one group's robots sensed, over the steps taken.
@@ -96,23 +120,7 @@ impl ReferenceGroups {
                 })
                 .collect()
         } else {
-            vec![GroupParams {
-                sensor: SensorParams {
-                    radius: scenario.robot_radius,
-                    sensing_range: scenario.sensing_range,
-                },
-                mass: scenario.robot_mass,
-                controller: PaperController {
-                    k: c.k,
-                    k_r: c.k_r,
-                    field: scenario.potential_field(),
-                },
-                limits: ActuatorLimits {
-                    max_force: c.max_force,
-                    max_speed: c.max_speed,
-                },
-                kinematics: scenario.kinematics,
-            }]
+            vec![GroupParams::shared(scenario)]
         };
         let group_of: Vec<u32> = if scenario.heterogeneous() {
             scenario.robots.iter().map(|r| r.group).collect()

@@ -5,7 +5,9 @@ use bevy_tasks::ComputeTaskPool;
 use glam::DVec2;
 use swarmsim_api::{NeighborGrid, Percept};
 
-use super::reference_groups::{GroupStepContext, ReferenceGroupFigures, ReferenceGroups};
+use super::reference_groups::{
+    GroupParams, GroupStepContext, ReferenceGroupFigures, ReferenceGroups,
+};
 use crate::control::{ActuatorLimits, PaperController};
 use crate::scenario::Scenario;
 use crate::sensing::{ObstacleGrid, SensorParams, sense_contacts};
@@ -99,26 +101,17 @@ impl ReferenceIntegrator {
     /// The shared-value integrator: `[robot]` and `[controller]` for every robot.
     fn shared(scenario: &Scenario) -> Self {
         let c = scenario.controller;
+        let shared = GroupParams::shared(scenario);
         Self {
             positions: scenario.robots.iter().map(|r| r.position).collect(),
             velocities: scenario.robots.iter().map(|r| r.velocity).collect(),
             v_des: c.v_des,
-            mass: scenario.robot_mass,
+            mass: shared.mass,
             dt: scenario.dt,
-            sensor: SensorParams {
-                radius: scenario.robot_radius,
-                sensing_range: scenario.sensing_range,
-            },
+            sensor: shared.sensor,
             avoid_robots: c.avoid_robots,
-            controller: PaperController {
-                k: c.k,
-                k_r: c.k_r,
-                field: scenario.potential_field(),
-            },
-            limits: ActuatorLimits {
-                max_force: c.max_force,
-                max_speed: c.max_speed,
-            },
+            controller: shared.controller,
+            limits: shared.limits,
             // The widest obstacle query of any robot; for one group `[robot]`'s.
             obstacles: ObstacleGrid::new(
                 scenario.obstacles.clone(),
