@@ -49,6 +49,11 @@ impl<'p> PluginList<'p> {
         Ok(Self { active })
     }
 
+    /// Whether the plugin named `name` is among the selected ones.
+    pub fn builds(&self, name: &str) -> bool {
+        self.active.iter().any(|(plugin, _)| plugin.name() == name)
+    }
+
     /// Every robot of the run: the scenario's, then each plugin's
     /// [`Plugin::extra_robots`] in list order; and the ids each plugin asked for. A robot
     /// a plugin places inside or touching an obstacle is an error.

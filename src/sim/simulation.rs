@@ -17,6 +17,7 @@ use crate::record::{
     TrappedRobot,
 };
 use crate::scenario::Scenario;
+use crate::sensing::{NearestGaps, SensingPlugin};
 
 use super::checkpoint::{Checkpoint, RunOrigin};
 use super::plugin_list::PluginList;
@@ -95,6 +96,9 @@ impl Simulation {
         let info = scenario.plugin_info();
         let (robots, own) = plugins.robots(scenario, &info)?;
         let mut world = World::new();
+        if plugins.builds(SensingPlugin.name()) {
+            spawn_robots_with_sensing_state(&mut world);
+        }
         spawn_world(&mut world, scenario, &robots);
         world.insert_resource(swarmsim_api::OutputDirectory(options.output_dir.clone()));
         let (mut step, mut finish) = step_schedules();
@@ -615,6 +619,15 @@ fn spawn_world(world: &mut World, scenario: &Scenario, robots: &[RobotSpawn]) {
             disk,
         )
     }));
+}
+
+/// Robots spawn with the components the sensing plugin gives every robot (at their
+/// defaults, which the plugin sets again), so that they are written once, into the table
+/// they keep: bevy keeps a table's storage when its entities move to another, and the
+/// empty spawn table of a million robots held 188 MiB.
+fn spawn_robots_with_sensing_state(world: &mut World) {
+    world.register_required_components::<Robot, NearestGaps>();
+    world.register_required_components::<Robot, GapMonitor>();
 }
 
 /// Makes the payloads the plugins spawned engine bodies, in id order; `true` if there
