@@ -47,7 +47,7 @@ impl EngineAlone {
                     id,
                 ));
                 colliders.insert_with_parent(
-                    robot_collider(robot.radius, robot.mass, filter, id),
+                    robot_collider(SharedShape::ball(robot.radius), robot.mass, filter, id),
                     body,
                     &mut bodies,
                 );

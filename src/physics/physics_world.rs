@@ -76,6 +76,9 @@ pub struct PhysicsWorld {
     pub(super) robots: Vec<RobotState>,
     /// The distinct robot bodies, indexed by [`RobotState::body`].
     pub(super) body_params: Vec<BodyParams>,
+    /// The ball of each distinct robot body, shared by the colliders of its robots (one
+    /// allocation per body, not per robot).
+    pub(super) robot_shapes: Vec<SharedShape>,
     pub(super) robot_bodies: Vec<RigidBodyHandle>,
     /// Robots whose engine body is enabled, in id order.
     pub(super) engine_robots: Vec<u32>,
@@ -132,6 +135,10 @@ impl PhysicsWorld {
                 body: body_of(r.radius, r.mass),
             })
             .collect();
+        let robot_shapes = body_params
+            .iter()
+            .map(|b| SharedShape::ball(b.radius))
+            .collect();
         let mut world = Self {
             // Sized once: the arenas grow by doubling and fill every slot they reserve, so
             // a million robots would otherwise hold up to twice the memory they need.
@@ -149,6 +156,7 @@ impl PhysicsWorld {
             events: EventCollector::default(),
             robots: robot_states,
             body_params,
+            robot_shapes,
             robot_bodies: Vec::with_capacity(robots.len()),
             engine_robots: Vec::new(),
             released: Vec::new(),

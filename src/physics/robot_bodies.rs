@@ -64,7 +64,7 @@ impl PhysicsWorld {
         ));
         self.colliders.insert_with_parent(
             robot_collider(
-                self.body_params[state.body as usize].radius,
+                self.robot_shapes[state.body as usize].clone(),
                 self.body_params[state.body as usize].mass,
                 self.robot_filter,
                 id,
@@ -222,11 +222,16 @@ pub(super) fn robot_body(
         .user_data(id as u128)
 }
 
-/// The collider of robot `id`: a frictionless, inelastic ball meeting the groups of
-/// `filter`, raising collision events.
-pub(super) fn robot_collider(radius: f64, mass: f64, filter: Group, id: u32) -> ColliderBuilder {
+/// The collider of robot `id`: a frictionless, inelastic ball (`ball`, a shared
+/// [`SharedShape::ball`]) meeting the groups of `filter`, raising collision events.
+pub(super) fn robot_collider(
+    ball: SharedShape,
+    mass: f64,
+    filter: Group,
+    id: u32,
+) -> ColliderBuilder {
     owned_collider(
-        ColliderBuilder::ball(radius).mass(mass),
+        ColliderBuilder::new(ball).mass(mass),
         ColliderOwner::Robot(id),
         ROBOTS,
         filter,
