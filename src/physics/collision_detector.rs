@@ -92,12 +92,13 @@ impl CollisionDetector {
         }
         let mut started = Vec::new();
         for (owners, pair) in &mut self.near {
-            let contact = physics.deepest_contact(pair.a, pair.b);
-            let distance = contact.map_or(f64::INFINITY, |c| -c.depth);
-            let pushed = contact.is_some_and(|c| c.impulse > 0.0);
+            let deepest = physics.deepest_point(pair.a, pair.b);
+            let distance = deepest.map_or(f64::INFINITY, |c| -c.depth);
+            let pushed = deepest.is_some_and(|c| c.impulse > 0.0);
             if !pair.touching && (distance <= ContactThresholds::TOUCH || pushed) {
                 pair.touching = true;
-                let mut contact = contact.expect("a finite distance comes from a contact");
+                let deepest = deepest.expect("a finite distance comes from a contact");
+                let mut contact = physics.contact_sample(deepest);
                 contact.depth = contact.depth.max(0.0);
                 started.push(CollisionStart {
                     owners: *owners,

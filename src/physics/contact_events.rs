@@ -60,23 +60,54 @@ impl PhysicsWorld {
     /// The deepest point of the current contact manifolds between two colliders, if the
     /// pair has any manifold point.
     pub fn deepest_contact(&self, a: ColliderHandle, b: ColliderHandle) -> Option<ContactSample> {
+        self.deepest_point(a, b).map(|p| self.contact_sample(p))
+    }
+
+    /// The deepest manifold point of two colliders, left in the first collider's frame:
+    /// the collision detector checks every tracked pair each step, but needs the world
+    /// point only of a collision that starts.
+    pub(super) fn deepest_point(
+        &self,
+        a: ColliderHandle,
+        b: ColliderHandle,
+    ) -> Option<DeepestPoint> {
         let pair = self.narrow_phase.contact_pair(a, b)?;
-        let first = &self.colliders[pair.collider1];
-        let mut best: Option<ContactSample> = None;
+        let mut best: Option<DeepestPoint> = None;
         let mut impulse: f64 = 0.0;
         for manifold in pair.manifolds() {
             for point in &manifold.points {
                 impulse = impulse.max(point.data.impulse);
                 let depth = -point.dist;
                 if best.is_none_or(|b| depth > b.depth) {
-                    best = Some(ContactSample {
-                        point: first.position() * point.local_p1,
+                    best = Some(DeepestPoint {
+                        collider1: pair.collider1,
+                        local_point: point.local_p1,
                         depth,
                         impulse: 0.0,
                     });
                 }
             }
         }
-        best.map(|b| ContactSample { impulse, ..b })
+        best.map(|b| DeepestPoint { impulse, ..b })
     }
+
+    /// The contact of `point`, in world coordinates.
+    pub(super) fn contact_sample(&self, point: DeepestPoint) -> ContactSample {
+        ContactSample {
+            point: self.colliders[point.collider1].position() * point.local_point,
+            depth: point.depth,
+            impulse: point.impulse,
+        }
+    }
+}
+
+/// The deepest manifold point of a pair, in the frame of the pair's first collider.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(super) struct DeepestPoint {
+    collider1: ColliderHandle,
+    local_point: DVec2,
+    /// Penetration depth, as [`ContactSample::depth`] (m).
+    pub(super) depth: f64,
+    /// Largest normal impulse, as [`ContactSample::impulse`] (N s).
+    pub(super) impulse: f64,
 }
