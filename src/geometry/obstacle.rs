@@ -24,6 +24,12 @@ pub struct Projection {
     pub signed_distance: f64,
 }
 
+/// Relative margin (of the reach plus the shape's size) by which a lower bound on the
+/// distance must exceed the reach before [`Obstacle::project_within`] drops the
+/// obstacle: far above the rounding of the bounds and of the projection itself (about
+/// 1e-15 relative), so no obstacle whose computed distance is within the reach is lost.
+const PROOF_MARGIN: f64 = 1e-9;
+
 impl Obstacle {
     /// An obstacle with rotation `rotation_rad` (counter-clockwise).
     pub fn new(shape: Shape, center: DVec2, rotation_rad: f64) -> Self {
@@ -55,6 +61,29 @@ impl Obstacle {
             point: self.to_world(boundary.point),
             signed_distance: if boundary.inside { -distance } else { distance },
         }
+    }
+
+    /// [`Obstacle::project`] when the obstacle may have a boundary point within `reach`
+    /// of `q` (or contains `q`); `None` only when every boundary point is provably
+    /// farther, the projection's distance then exceeding `reach`. A returned projection
+    /// is bit for bit `project(q)`.
+    ///
+    /// The proofs are a test against the local bounding box (the distance is at least
+    /// the larger excess of `|local|` over the half extents) and the shape's own bound;
+    /// both must clear `reach` by a margin well above their rounding.
+    pub fn project_within(&self, q: DVec2, reach: f64) -> Option<Projection> {
+        let local = self.to_local(q);
+        let h = self.shape.half_extents();
+        let limit = reach + PROOF_MARGIN * (reach.abs() + h.x + h.y);
+        if (local.abs() - h).max_element() > limit {
+            return None;
+        }
+        let boundary = self.shape.closest_point_within(local, limit)?;
+        let distance = (local - boundary.point).length();
+        Some(Projection {
+            point: self.to_world(boundary.point),
+            signed_distance: if boundary.inside { -distance } else { distance },
+        })
     }
 
     /// `true` when world point `q` lies strictly inside.

@@ -42,6 +42,16 @@ impl Shape {
         }
     }
 
+    /// [`Shape::closest_point`], or `None` when `q` is outside and provably farther than
+    /// `reach` from the boundary (only superellipses, whose iteration is costly, look for
+    /// such a proof; the other shapes always answer).
+    pub fn closest_point_within(&self, q: DVec2, reach: f64) -> Option<BoundaryPoint> {
+        match self {
+            Shape::Superellipse(s) => s.closest_point_within(q, reach),
+            _ => Some(self.closest_point(q)),
+        }
+    }
+
     /// `true` when `q` lies strictly inside.
     pub fn contains(&self, q: DVec2) -> bool {
         match self {

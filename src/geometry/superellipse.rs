@@ -48,21 +48,46 @@ impl Superellipse {
     /// Newton finds the root. Inside, all sign changes on a grid are refined and the
     /// nearest wins.
     pub fn closest_point(&self, q: DVec2) -> BoundaryPoint {
+        self.closest_point_within(q, f64::INFINITY)
+            .expect("every point is within an infinite reach")
+    }
+
+    /// [`Superellipse::closest_point`], or `None` when `q` lies outside and provably
+    /// farther than `reach` from the boundary; then the iteration is skipped. The point
+    /// returned is bit for bit the one `closest_point` returns.
+    ///
+    /// The bound: the level function's n-th root `g` is a norm of `(x/a, y/b)`, so for
+    /// the closest boundary point `P` (where `g(P) = 1`) the triangle inequality gives
+    /// `g(q) <= 1 + g(q - P)`, and `g(v) <= |v| / (min(a, b) k)` with `k = 1` for
+    /// `n >= 2` (the n-norm is at most the 2-norm) and `k = 2^(1/2 - 1/n) >= 1/sqrt(2)`
+    /// below. Hence `|q - P| >= (g(q) - 1) min(a, b) k`. Callers leave a margin for the
+    /// rounding of `g`.
+    pub fn closest_point_within(&self, q: DVec2, reach: f64) -> Option<BoundaryPoint> {
         let y = q.abs();
         let exponent = Exponent::new(self.exponent);
         let z = y / self.semi_axes;
         let norm = exponent.norm(z);
         let inside = norm < 1.0;
+        if !inside {
+            let k = if self.exponent >= 2.0 {
+                1.0
+            } else {
+                std::f64::consts::FRAC_1_SQRT_2
+            };
+            if (norm - 1.0) * (self.semi_axes.min_element() * k) > reach {
+                return None;
+            }
+        }
         let p = if inside {
             self.nearest_interior_point(y, exponent)
         } else {
             // The boundary point on the ray through q, in normalised coordinates.
             self.nearest_exterior_point(y, exponent, z / norm)
         };
-        BoundaryPoint {
+        Some(BoundaryPoint {
             point: DVec2::new(p.x.copysign(q.x), p.y.copysign(q.y)),
             inside,
-        }
+        })
     }
 
     /// `|x/a|^n + |y/b|^n`: below 1 inside, 1 on the boundary.
@@ -191,7 +216,8 @@ struct Exponent {
     integer_inv_p: Option<i32>,
     /// `2^(-1/n)`: `X = Y` where the first-quadrant arc is split.
     split: f64,
-    /// `split^(n-1)`.
+    /// `split^(n-1)`, the split point's parameter for `n < 2`; not computed (NaN) for
+    /// larger `n`, where the parameter is `Y` and this is never read.
     split_p: f64,
 }
 
@@ -209,7 +235,11 @@ impl Exponent {
             integer_p: small_integer(p),
             integer_inv_p: small_integer(inv_p),
             split: (-inv_n).exp2(),
-            split_p: (-p * inv_n).exp2(),
+            split_p: if n < 2.0 {
+                (-p * inv_n).exp2()
+            } else {
+                f64::NAN
+            },
         }
     }
 

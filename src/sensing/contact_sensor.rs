@@ -68,8 +68,12 @@ fn sense_all(
         radius,
         sensing_range,
     } = params;
-    obstacles.for_each_near(q, radius + sensing_range, |index, obstacle| {
-        let projection = obstacle.project(q);
+    let reach = radius + sensing_range;
+    obstacles.for_each_near(q, reach, |index, obstacle| {
+        // Obstacles provably beyond the reach would fail the gap test below.
+        let Some(projection) = obstacle.project_within(q, reach) else {
+            return;
+        };
         let gap = projection.signed_distance - radius;
         if gap <= sensing_range {
             let outward = q - projection.point;

@@ -37,6 +37,7 @@ mod flocking_open_arena;
 mod flocking_split_rejoin;
 mod flocking_through_obstacles;
 mod geometry_closest_point;
+mod geometry_project_within;
 mod goals_campaign;
 mod goals_check;
 mod goals_removal;
