@@ -184,7 +184,10 @@ fn linear_program3(
         projected.clear();
         projected.extend_from_slice(&lines[..hard]);
         let li = lines[i];
-        for lj in &lines[hard..i] {
+        // A hard line violated (the hard lines alone have no common point in the disk)
+        // is taken with the hard lines only, as RVO2's loop over `numObstLines..i` is
+        // then empty.
+        for lj in &lines[hard..i.max(hard)] {
             let determinant = li.direction.perp_dot(lj.direction);
             let point = if determinant.abs() <= PARALLEL {
                 if li.direction.dot(lj.direction) > 0.0 {

@@ -12,6 +12,8 @@ mod half_plane_program;
 mod kinematics_setup;
 mod neighbour_state;
 mod orca;
+mod orca_obstacle_edges;
+mod orca_polygons;
 mod orca_systems;
 mod paper_control_plugin;
 mod paper_controller;
@@ -32,7 +34,8 @@ pub use control_systems::{
 };
 pub use drive_systems::{drive_robots, turn_robots};
 pub use half_plane_program::{HalfPlane, Solution, solve};
-pub use orca::Orca;
+pub use orca::{ObstacleGeometry, Orca};
+pub use orca_polygons::{OrcaPolygon, OrcaPolygons};
 pub use orca_systems::{OrcaControl, accumulate_orca};
 pub use paper_control_plugin::PaperControlPlugin;
 pub use paper_controller::PaperController;

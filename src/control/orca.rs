@@ -5,6 +5,7 @@ use glam::DVec2;
 use swarmsim_api::{ContactSource, Percept};
 
 use super::half_plane_program::{HalfPlane, Solution, solve};
+use super::orca_obstacle_edges::{Edge, push_edge_lines, push_edges};
 use crate::scenario::OrcaParams;
 
 /// ORCA for a robot of radius `radius` among neighbours of their own radii.
@@ -44,8 +45,14 @@ use crate::scenario::OrcaParams;
 ///   zero after the horizon's cut-off, where the supporting half-plane would have
 ///   forbidden everything that closes the gap faster than `delta / time_horizon_obst`. A
 ///   robot already touching the circle (`delta <= 0`) keeps the supporting half-plane,
-///   which asks it out. Ellipses, superellipses and flat-sided shapes keep the supporting
-///   half-plane.
+///   which asks it out.
+/// - **Polygons** (with `polygon_edges`, the default; boxes, convex polygons, segments,
+///   and ellipses and superellipses by their contact polygons): RVO2's obstacle lines,
+///   one per edge that faces the robot within sensing range, nearest edge first, each
+///   skipped when the lines before it already cover both its vertices' cut-off disks
+///   ([`push_edge_lines`]). The polygon comes from [`ObstacleGeometry::Polygon`], placed
+///   so that its closest point is where the sensor put it. A robot already touching the
+///   obstacle (`delta <= 0`) keeps the supporting half-plane, as at a circle.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Orca {
     /// The parameters.
@@ -53,20 +60,46 @@ pub struct Orca {
     /// The robot's radius (m); each neighbour's comes from the look-up the half-planes
     /// are given.
     pub radius: f64,
+    /// The robot's sensing range `delta_c` (m): polygon edges whose gap is beyond it are
+    /// left out, as the sensor leaves out obstacles.
+    pub sensing_range: f64,
+}
+
+/// What ORCA is given of a sensed obstacle beyond its closest point.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum ObstacleGeometry<'a> {
+    /// Nothing: the supporting half-plane at the closest point.
+    ClosestPoint,
+    /// A circle of this radius (m).
+    Circle(f64),
+    /// The convex polygon `vertices` (world frame, counter-clockwise; two vertices make a
+    /// segment) grown by `rounding` (m), whose boundary point closest to the robot is
+    /// `closest` (world frame). ORCA places the vertices relative to the robot by the
+    /// sensed collision vector `d`: vertex `p` is at `p - closest - d`.
+    Polygon {
+        /// The vertices, world frame, counter-clockwise.
+        vertices: &'a [DVec2],
+        /// The distance by which the obstacle extends beyond the polygon (m): a segment's
+        /// half thickness, 0 for a polygon.
+        rounding: f64,
+        /// The obstacle's boundary point closest to the robot, world frame.
+        closest: DVec2,
+    },
 }
 
 /// A neighbour ORCA keeps: squared centre distance, id, relative position, sum of radii.
 type Neighbor = (f64, u32, DVec2, f64);
 
 impl Orca {
-    /// The half-planes of a percept, obstacles first; returns how many are obstacles'.
-    /// `neighbor` gives a sensed robot's velocity and radius by id, `circle` a sensed
-    /// obstacle's radius by id when it is a circle (`None` for any other shape).
-    pub fn half_planes(
+    /// The half-planes of a percept, obstacles first (polygon edges, nearest first, then
+    /// the other obstacles in percept order); returns how many are obstacles'.
+    /// `neighbor` gives a sensed robot's velocity and radius by id, `obstacle` what ORCA
+    /// is given of a sensed obstacle by id.
+    pub fn half_planes<'a>(
         &self,
         percept: &Percept,
         neighbor: impl Fn(u32) -> (DVec2, f64),
-        circle: impl Fn(u32) -> Option<f64>,
+        obstacle: impl Fn(u32) -> ObstacleGeometry<'a>,
         dt: f64,
         lines: &mut Vec<HalfPlane>,
     ) -> usize {
@@ -74,39 +107,54 @@ impl Orca {
         let r = self.radius;
         let p = &self.params;
         let v = percept.velocity;
+        // Polygon edges come first, nearest first; the other obstacles' half-planes
+        // follow in percept order (all of them, with no edges, as before edges existed).
+        let mut edges: Vec<Edge> = Vec::new();
+        let mut others: Vec<HalfPlane> = Vec::new();
         for c in &percept.contacts {
             if let ContactSource::Obstacle(id) = c.source {
                 let n = c.direction();
                 if n == DVec2::ZERO {
                     continue;
                 }
-                if p.circle_cones
-                    && c.gap > 0.0
-                    && let Some(radius) = circle(id)
-                {
-                    let combined = r + radius;
-                    let distance = c.gap + combined;
-                    let relative = -n * distance;
-                    let (direction, u) = velocity_obstacle_change(
-                        relative,
-                        v,
-                        distance * distance,
-                        combined,
-                        1.0 / p.time_horizon_obst,
-                        dt,
-                    );
-                    lines.push(HalfPlane {
-                        point: v + u,
-                        direction,
-                    });
-                    continue;
+                match obstacle(id) {
+                    ObstacleGeometry::Polygon {
+                        vertices,
+                        rounding,
+                        closest,
+                    } if p.polygon_edges && c.gap > 0.0 => {
+                        // The robot where the sensor puts it relative to the obstacle.
+                        let origin = closest + c.collision_vector;
+                        let relative: Vec<DVec2> = vertices.iter().map(|&q| q - origin).collect();
+                        let radius = r + rounding;
+                        push_edges(&relative, radius, radius + self.sensing_range, &mut edges);
+                    }
+                    ObstacleGeometry::Circle(radius) if p.circle_cones && c.gap > 0.0 => {
+                        let combined = r + radius;
+                        let distance = c.gap + combined;
+                        let relative = -n * distance;
+                        let (direction, u) = velocity_obstacle_change(
+                            relative,
+                            v,
+                            distance * distance,
+                            combined,
+                            1.0 / p.time_horizon_obst,
+                            dt,
+                        );
+                        others.push(HalfPlane {
+                            point: v + u,
+                            direction,
+                        });
+                    }
+                    _ => others.push(HalfPlane {
+                        point: -n * (c.gap / p.time_horizon_obst),
+                        direction: DVec2::new(n.y, -n.x),
+                    }),
                 }
-                lines.push(HalfPlane {
-                    point: -n * (c.gap / p.time_horizon_obst),
-                    direction: DVec2::new(n.y, -n.x),
-                });
             }
         }
+        push_edge_lines(&mut edges, v, 1.0 / p.time_horizon_obst, lines);
+        lines.append(&mut others);
         let obstacles = lines.len();
         let mut neighbors: Vec<Neighbor> = percept
             .contacts
@@ -161,16 +209,16 @@ impl Orca {
     /// The new velocity: the point of the `max_speed` disk closest to `preferred` within
     /// every half-plane, or, when there is none, the least-violation velocity that keeps
     /// the obstacle half-planes.
-    pub fn new_velocity(
+    pub fn new_velocity<'a>(
         &self,
         percept: &Percept,
         neighbor: impl Fn(u32) -> (DVec2, f64),
-        circle: impl Fn(u32) -> Option<f64>,
+        obstacle: impl Fn(u32) -> ObstacleGeometry<'a>,
         preferred: DVec2,
         dt: f64,
     ) -> Solution {
         let mut lines = Vec::with_capacity(percept.contacts.len());
-        let obstacles = self.half_planes(percept, neighbor, circle, dt, &mut lines);
+        let obstacles = self.half_planes(percept, neighbor, obstacle, dt, &mut lines);
         solve(&lines, obstacles, self.params.max_speed, preferred)
     }
 }
@@ -238,6 +286,8 @@ fn velocity_obstacle_change(
 
 #[cfg(test)]
 mod tests {
+    use std::f64::consts::FRAC_PI_2;
+
     use super::super::test_contact::contact;
     use super::*;
 
@@ -245,6 +295,7 @@ mod tests {
         Orca {
             params: OrcaParams::default(),
             radius: 0.1,
+            sensing_range: 0.5,
         }
     }
 
@@ -267,7 +318,7 @@ mod tests {
         let s = orca().new_velocity(
             &percept,
             |_| (DVec2::ZERO, 0.1),
-            |_| None,
+            |_| ObstacleGeometry::ClosestPoint,
             DVec2::new(0.1, 0.0),
             0.01,
         );
@@ -289,7 +340,7 @@ mod tests {
         orca().half_planes(
             &percept,
             |_| (DVec2::new(-0.05, 0.0), 0.1),
-            |_| None,
+            |_| ObstacleGeometry::ClosestPoint,
             0.01,
             &mut lines,
         );
@@ -313,7 +364,7 @@ mod tests {
         orca().half_planes(
             &percept,
             |_| (DVec2::new(-0.1, 0.0), 0.1),
-            |_| None,
+            |_| ObstacleGeometry::ClosestPoint,
             0.01,
             &mut lines,
         );
@@ -337,7 +388,7 @@ mod tests {
         let s = orca().new_velocity(
             &percept,
             |_| (DVec2::ZERO, 0.1),
-            |_| None,
+            |_| ObstacleGeometry::ClosestPoint,
             DVec2::new(0.1, 0.05),
             0.01,
         );
@@ -353,7 +404,14 @@ mod tests {
         circle: Option<f64>,
         preferred: DVec2,
     ) -> Solution {
-        o.new_velocity(percept, |_| (DVec2::ZERO, 0.1), |_| circle, preferred, 0.01)
+        let geometry = circle.map_or(ObstacleGeometry::ClosestPoint, ObstacleGeometry::Circle);
+        o.new_velocity(
+            percept,
+            |_| (DVec2::ZERO, 0.1),
+            |_| geometry,
+            preferred,
+            0.01,
+        )
     }
 
     #[test]
@@ -384,6 +442,7 @@ mod tests {
                 ..OrcaParams::default()
             },
             radius: 0.1,
+            sensing_range: 0.5,
         };
         let s = beside_circle(&half_plane, &percept, Some(0.3), preferred);
         assert!(
@@ -413,6 +472,167 @@ mod tests {
         assert!(s.point.x < 0.15 - 1e-3, "{s:?}");
     }
 
+    /// ORCA's velocity at `velocity` (also the preferred one) beside the polygon
+    /// `vertices` (counter-clockwise, world frame, grown by `rounding`) whose closest
+    /// point to the robot at `position` is `closest`, alone.
+    fn beside_polygon(
+        o: &Orca,
+        position: DVec2,
+        vertices: &[DVec2],
+        rounding: f64,
+        closest: DVec2,
+        velocity: DVec2,
+    ) -> Solution {
+        let d = position - closest;
+        let percept = Percept {
+            velocity,
+            contacts: vec![swarmsim_api::SensedContact {
+                collision_vector: d,
+                gap: d.length() - rounding - 0.1,
+                source: ContactSource::Obstacle(0),
+            }],
+        };
+        let geometry = ObstacleGeometry::Polygon {
+            vertices,
+            rounding,
+            closest,
+        };
+        o.new_velocity(
+            &percept,
+            |_| (DVec2::ZERO, 0.1),
+            |_| geometry,
+            velocity,
+            0.01,
+        )
+    }
+
+    /// ORCA with `polygon_obstacles = "half_plane"`.
+    fn half_plane_orca() -> Orca {
+        Orca {
+            params: OrcaParams {
+                polygon_edges: false,
+                ..OrcaParams::default()
+            },
+            ..orca()
+        }
+    }
+
+    /// The unit square from the origin, counter-clockwise.
+    const SQUARE: [DVec2; 4] = [
+        DVec2::new(0.0, 0.0),
+        DVec2::new(1.0, 0.0),
+        DVec2::new(1.0, 1.0),
+        DVec2::new(0.0, 1.0),
+    ];
+
+    #[test]
+    fn a_robot_beside_a_vertex_gets_the_vertex_cone() {
+        // The robot at (-0.35, -0.05), just below the line of the square's bottom edge,
+        // heading +x at 0.1 m/s. RVO2 sees that edge obliquely: its left vertex, the
+        // corner at the origin, p = (0.35, 0.05) relative, defines the velocity obstacle,
+        // the cone of the disk of radius r about p. Its left leg points into the square
+        // (foreign, replaced by the left edge's direction); the velocity is nearer the
+        // right leg, at angle atan2(0.05, 0.35) - asin(0.1 / |p|) = -8.3 degrees, which
+        // passes through the origin (the horizon's cut-off lies behind), so the robot
+        // takes the point of that tangent nearest (0.1, 0). The left edge's vertices lie
+        // beyond that line: it is covered and adds nothing.
+        let p = DVec2::new(0.35, 0.05);
+        let angle = p.y.atan2(p.x) - (0.1 / p.length()).asin();
+        let tangent = DVec2::from_angle(angle);
+        let expected = 0.1 * angle.cos() * tangent;
+        let position = DVec2::new(-0.35, -0.05);
+        let v = DVec2::new(0.1, 0.0);
+        let s = beside_polygon(&orca(), position, &SQUARE, 0.0, DVec2::ZERO, v);
+        assert!(
+            s.feasible && (s.point - expected).length() < 1e-15,
+            "{s:?} {expected}"
+        );
+        let mut lines = Vec::new();
+        let percept = Percept {
+            velocity: v,
+            contacts: vec![swarmsim_api::SensedContact {
+                collision_vector: position,
+                gap: position.length() - 0.1,
+                source: ContactSource::Obstacle(0),
+            }],
+        };
+        let geometry = ObstacleGeometry::Polygon {
+            vertices: &SQUARE,
+            rounding: 0.0,
+            closest: DVec2::ZERO,
+        };
+        let obstacles = orca().half_planes(
+            &percept,
+            |_| (DVec2::ZERO, 0.1),
+            |_| geometry,
+            0.01,
+            &mut lines,
+        );
+        assert_eq!((obstacles, lines.len()), (1, 1), "{lines:?}");
+        // The supporting half-plane at the corner instead holds the approach along
+        // -d / |d| to gap / horizon, slowing the robot without turning it onto the
+        // tangent.
+        let s = beside_polygon(&half_plane_orca(), position, &SQUARE, 0.0, DVec2::ZERO, v);
+        let n = position / position.length();
+        assert!(
+            (s.point.dot(-n) - (position.length() - 0.1) / 10.0).abs() < 1e-15,
+            "{s:?}"
+        );
+    }
+
+    #[test]
+    fn a_robot_heading_at_a_face_is_held_by_its_cut_off_line() {
+        // Straight at the middle of the square's left face, 0.5 m away: the velocity
+        // obstacle's nearest boundary is the edge's cut-off line, v_x <= gap / horizon =
+        // 0.04 m/s, as the supporting half-plane; the face's neighbours are covered.
+        let position = DVec2::new(-0.5, 0.5);
+        let closest = DVec2::new(0.0, 0.5);
+        let v = DVec2::new(0.1, 0.0);
+        let s = beside_polygon(&orca(), position, &SQUARE, 0.0, closest, v);
+        assert!(
+            s.feasible && (s.point - DVec2::new(0.04, 0.0)).length() < 1e-15,
+            "{s:?}"
+        );
+    }
+
+    #[test]
+    fn a_segment_seen_end_on_turns_the_robot_onto_the_end_cone() {
+        // A segment from (0, -0.5) to (0, 0.5), 0.1 m thick (rounding 0.05 m), and the
+        // robot 0.01 m to its left, below it, heading +y at it. As RVO2 stores a
+        // two-vertex obstacle, its two edges run opposite ways; only the edge from
+        // (0, 0.5) to (0, -0.5) has the robot on its right, and it is seen obliquely past
+        // its right vertex, the end a = (0, -0.5): the velocity obstacle is the cone of
+        // the disk of radius r + 0.05 about a, and the velocity is nearer its left leg,
+        // at atan2(a_y, a_x) + asin(0.15 / |a|) relative, through the origin.
+        let ends = [DVec2::new(0.0, -0.5), DVec2::new(0.0, 0.5)];
+        let position = DVec2::new(-0.01, -0.9);
+        let a = ends[0] - position;
+        let angle = a.y.atan2(a.x) + (0.15 / a.length()).asin();
+        let expected = 0.1 * (angle - FRAC_PI_2).cos() * DVec2::from_angle(angle);
+        // The closest boundary point of the capsule is on its end cap.
+        let closest = ends[0] - a.normalize() * 0.05;
+        let v = DVec2::new(0.0, 0.1);
+        let s = beside_polygon(&orca(), position, &ends, 0.05, closest, v);
+        assert!(
+            s.feasible && (s.point - expected).length() < 1e-15,
+            "{s:?} {expected}"
+        );
+        // Head-on at its middle, 0.5 m away, the cut-off line holds v_x to gap /
+        // horizon = (0.5 - 0.15) / 10 m/s.
+        let s = beside_polygon(
+            &orca(),
+            DVec2::new(-0.5, 0.0),
+            &ends,
+            0.05,
+            DVec2::new(-0.05, 0.0),
+            DVec2::new(0.1, 0.0),
+        );
+        assert!(
+            s.feasible && (s.point - DVec2::new(0.035, 0.0)).length() < 1e-15,
+            "{s:?}"
+        );
+    }
+
     #[test]
     fn only_the_nearest_max_neighbors_within_neighbor_dist_count() {
         let o = Orca {
@@ -422,6 +642,7 @@ mod tests {
                 ..OrcaParams::default()
             },
             radius: 0.1,
+            sensing_range: 0.5,
         };
         let percept = Percept {
             velocity: DVec2::ZERO,
@@ -433,7 +654,13 @@ mod tests {
             ],
         };
         let mut lines = Vec::new();
-        let obstacles = o.half_planes(&percept, |_| (DVec2::ZERO, 0.1), |_| None, 0.01, &mut lines);
+        let obstacles = o.half_planes(
+            &percept,
+            |_| (DVec2::ZERO, 0.1),
+            |_| ObstacleGeometry::ClosestPoint,
+            0.01,
+            &mut lines,
+        );
         assert_eq!((obstacles, lines.len()), (0, 2));
     }
 }

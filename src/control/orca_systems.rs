@@ -2,10 +2,13 @@
 
 use bevy_ecs::prelude::{Query, Res, ResMut, Resource};
 use swarmsim_api::for_each_robot;
-use swarmsim_api::{DesiredVelocity, ForceAccumulator, NeighborGrid, Percept, RobotDisk, SimClock};
+use swarmsim_api::{
+    DesiredVelocity, ForceAccumulator, Kinematics, NeighborGrid, Percept, RobotDisk, SimClock,
+};
 
 use super::neighbour_state::neighbour_state;
-use super::orca::Orca;
+use super::orca::{ObstacleGeometry, Orca};
+use super::orca_polygons::OrcaPolygons;
 use super::program_counts::{ProgramCounts, StepTally};
 use crate::geometry::Shape;
 use crate::sensing::{MixedRadii, ObstacleGrid, RaySensor};
@@ -26,9 +29,12 @@ pub struct OrcaControl {
 /// intervene. Neighbour velocities come from the [`NeighborGrid`], by id; each robot
 /// uses its own radius and mass ([`RobotDisk`]) and, with robots of several radii
 /// ([`MixedRadii`]), each neighbour's radius. A sensed circle's radius comes from the
-/// [`ObstacleGrid`] by id; under the [`RaySensor`] an obstacle contact is a beam's hit,
-/// not the closest point, so its direction does not lead to the centre and every
-/// obstacle keeps the supporting half-plane.
+/// [`ObstacleGrid`] by id, another shape's polygon from [`OrcaPolygons`] and its
+/// closest point to the robot's position by the exact projection (the baseline is given
+/// the geometry of what it senses, as RVO2 gives its agents the obstacles' vertices);
+/// under the [`RaySensor`] an obstacle contact is a beam's hit, not the closest point, so
+/// its direction does not lead to the centre and every obstacle keeps the supporting
+/// half-plane.
 #[expect(
     clippy::too_many_arguments,
     reason = "a system's parameters are the resources it reads"
@@ -40,9 +46,11 @@ pub fn accumulate_orca(
     obstacles: Res<ObstacleGrid>,
     rays: Option<Res<RaySensor>>,
     mixed: Option<Res<MixedRadii>>,
+    polygons: Res<OrcaPolygons>,
     mut counts: ResMut<ProgramCounts>,
     mut robots: Query<(
         &RobotDisk,
+        &Kinematics,
         &Percept,
         &DesiredVelocity,
         &mut ForceAccumulator,
@@ -54,17 +62,33 @@ pub fn accumulate_orca(
     let neighbor = neighbour_state(&grid, mixed.as_deref(), shared.radius);
     let shapes = obstacles.obstacles();
     let exact = rays.is_none();
-    let circle = |id: u32| match shapes.get(id as usize).map(|o| &o.shape) {
-        Some(Shape::Circle(c)) if exact => Some(c.radius),
-        _ => None,
-    };
+    let edges = shared.params.polygon_edges;
+    let polygons = &*polygons;
     let tally = StepTally::default();
-    for_each_robot!(robots, |(disk, percept, v_des, mut force)| {
+    for_each_robot!(robots, |(disk, k, percept, v_des, mut force)| {
         let orca = Orca {
             radius: disk.radius,
+            sensing_range: disk.sensing_range,
             ..shared
         };
-        let s = orca.new_velocity(percept, neighbor, circle, v_des.0, dt);
+        let geometry = |id: u32| {
+            let Some(o) = shapes.get(id as usize).filter(|_| exact) else {
+                return ObstacleGeometry::ClosestPoint;
+            };
+            match &o.shape {
+                Shape::Circle(c) => ObstacleGeometry::Circle(c.radius),
+                _ if edges => match polygons.get(id as usize, o) {
+                    Some(p) => ObstacleGeometry::Polygon {
+                        vertices: &p.vertices,
+                        rounding: p.rounding,
+                        closest: o.project(k.position).point,
+                    },
+                    None => ObstacleGeometry::ClosestPoint,
+                },
+                _ => ObstacleGeometry::ClosestPoint,
+            }
+        };
+        let s = orca.new_velocity(percept, neighbor, geometry, v_des.0, dt);
         force.add_acceleration(disk.mass, (s.point - percept.velocity) / tau);
         tally.note(s.feasible);
     });

@@ -15,6 +15,7 @@ use super::control_systems::{
 };
 use super::kinematics_setup::install_kinematics;
 use super::orca::Orca;
+use super::orca_polygons::OrcaPolygons;
 use super::orca_systems::{OrcaControl, accumulate_orca};
 use super::paper_controller::PaperController;
 use super::program_counts::ProgramCounts;
@@ -32,7 +33,7 @@ use crate::scenario::{ControllerLaw, Scenario};
 /// ([`saturate_forces`], in [`ActuateSystems::Limit`]) for every law.
 ///
 /// Installs [`PaperControl`] always (its limits serve every law), [`SocialForceControl`]
-/// under the social force, [`OrcaControl`] or [`CbfControl`] and [`ProgramCounts`] under
+/// under the social force, [`OrcaControl`] (with [`OrcaPolygons`]) or [`CbfControl`] and [`ProgramCounts`] under
 /// ORCA or the barrier law. At the end
 /// of the run `summary.json` gets `law` (the law's name) and the `controller` section:
 /// the robot-steps `solved` by a law's per-robot program and those `infeasible` (null
@@ -121,11 +122,19 @@ impl Plugin for PaperControlPlugin {
                     .add_systems(accumulate_social_force.in_set(StepSystems::Control));
             }
             ControllerLaw::Orca => {
-                let radius = ctx.world.resource::<Scenario>().robot_model().radius;
+                let scenario = ctx.world.resource::<Scenario>();
+                let (radius, sensing_range) =
+                    (scenario.robot_model().radius, scenario.sensing_range);
+                let polygons = OrcaPolygons::new(
+                    scenario.obstacles.obstacles().len(),
+                    scenario.simulation.collider_tolerance,
+                );
+                ctx.world.insert_resource(polygons);
                 ctx.world.insert_resource(OrcaControl {
                     orca: Orca {
                         params: c.orca,
                         radius,
+                        sensing_range,
                     },
                     tracking_time: c.orca.tracking_time,
                 });

@@ -22,6 +22,11 @@ pub struct OrcaParams {
     /// (`circle_obstacles = "cone"`), or by the supporting half-plane at the closest
     /// point as every other shape (`"half_plane"`).
     pub circle_cones: bool,
+    /// Boxes, convex polygons, segments, ellipses and superellipses (the last two by their
+    /// contact polygons) by RVO2's half-plane per edge, built from the polygon's vertices
+    /// (`polygon_obstacles = "edges"`), or by the supporting half-plane at the closest
+    /// point (`"half_plane"`).
+    pub polygon_edges: bool,
 }
 
 impl Default for OrcaParams {
@@ -36,6 +41,7 @@ impl Default for OrcaParams {
             max_speed: 2.0,
             tracking_time: None,
             circle_cones: true,
+            polygon_edges: true,
         }
     }
 }

@@ -339,6 +339,9 @@ pub struct OrcaSection {
     /// How circles constrain the velocity: `cone` (default) or `half_plane`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub circle_obstacles: Option<String>,
+    /// How the other shapes constrain the velocity: `edges` (default) or `half_plane`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub polygon_obstacles: Option<String>,
 }
 
 /// `[controller.social_force]`; every key optional, defaults in

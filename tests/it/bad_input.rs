@@ -481,6 +481,12 @@ fn bad_baseline_parameters_are_rejected() {
             "\"tangent\"",
             "must be \"cone\"",
         ),
+        (
+            "orca",
+            "polygon_obstacles",
+            "\"vertices\"",
+            "must be \"edges\"",
+        ),
         ("cbf", "max_acceleration", "0.0", "must be"),
         ("cbf", "safety_distance", "-0.1", "must be"),
         ("cbf", "safety_distance", "1e300", too_long),

@@ -247,3 +247,96 @@ fn a_small_and_a_large_robot_turn_by_the_cone_of_the_sum_of_their_radii() {
     }
     panic!("the robots never turned");
 }
+
+#[test]
+fn a_robot_heading_at_a_box_face_turns_along_it_before_contact() {
+    // A 1 m box whose left face is at x = 1, the robot heading +x at it 0.35 m below the
+    // face's middle, v_des = (0.1, 0). Under the default `polygon_obstacles = "edges"`
+    // the face's velocity obstacle (RVO2's, from its two corners) reaches the robot's
+    // velocity once the box is sensed; the nearer boundary is the leg past the lower
+    // corner, so the robot turns down along the leg before reaching the face, passes the
+    // corner and is beyond the box at the end. Under `"half_plane"` the supporting
+    // half-plane of the face only holds it to gap / horizon: it stops at the face.
+    let block = "[[obstacles]]\nshape = \"box\"\ncenter = [1.5, 0.0]\nsize = [1.0, 1.0]\n";
+    let robots = "[[robots]]\nposition = [0.0, -0.35]\n";
+    let (edges, summary) = common::run_law("orca", robots, block, 60.0);
+    let [(p, v)] = edges[..] else {
+        panic!("one robot expected")
+    };
+    // It leaves along the bottom face, r below it (y = -0.6), at v_des.
+    assert!(
+        p.x > 2.5 && (-1e-4..0.0).contains(&(p.y + 0.6)),
+        "passed below the box: {p}"
+    );
+    assert!((v - glam::DVec2::new(0.1, 0.0)).length() < 1e-9, "{v}");
+    // The leg passes the corner at a gap of zero: the exact gap stays positive (4e-6 m
+    // in this run), and rapier registers the graze, at depth 0, as one contact.
+    let min_gap = summary.min_gap.expect("the box was sensed");
+    assert!(
+        min_gap > 0.0 && min_gap < 1e-4,
+        "grazes the corner: {min_gap}"
+    );
+    assert_eq!(summary.collisions.robot_obstacle, 1);
+    let half_plane = "[controller.orca]\npolygon_obstacles = \"half_plane\"\n";
+    let (plane, _) = common::run_law("orca", robots, &format!("{half_plane}{block}"), 60.0);
+    let [(q, _)] = plane[..] else {
+        panic!("one robot expected")
+    };
+    assert!(
+        q.x < 0.9 && (q.y + 0.35).abs() < 1e-9,
+        "held at the face: {q}"
+    );
+}
+
+#[test]
+fn robots_passing_polygons_never_penetrate_them() {
+    // Robots driven +x past a polygon, a segment, an ellipse and a superellipse (the last
+    // two by their contact polygons), each in the way of some: RVO2's edge half-planes
+    // keep every one out: none penetrates.
+    let obstacles = "[[obstacles]]\nshape = \"polygon\"\n\
+        vertices = [[1.0, -1.6], [1.8, -1.4], [1.5, -0.8]]\n\
+        [[obstacles]]\nshape = \"segment\"\nfrom = [1.5, -0.4]\nto = [1.2, 0.3]\nthickness = 0.1\n\
+        [[obstacles]]\nshape = \"ellipse\"\ncenter = [1.5, 1.0]\nsemi_axes = [0.4, 0.25]\nrotation_deg = 20.0\n\
+        [[obstacles]]\nshape = \"superellipse\"\ncenter = [1.5, 1.8]\nsemi_axes = [0.3, 0.2]\nexponent = 4.0\n";
+    let robots: String = (0..9)
+        .map(|i| {
+            format!(
+                "[[robots]]\nposition = [0.0, {:.2}]\n",
+                -1.6 + 0.45 * i as f64
+            )
+        })
+        .collect();
+    let (states, summary) = common::run_law("orca", &robots, obstacles, 60.0);
+    assert!(
+        states.iter().all(|(p, _)| p.x > 3.0),
+        "all passed: {states:?}"
+    );
+    // Each robot in the way passes along a leg, at a gap of zero: the exact gap stays
+    // positive (1.4e-6 m in this run) and rapier registers at most one graze per robot.
+    let min_gap = summary.min_gap.expect("the obstacles were sensed");
+    assert!(min_gap > 0.0, "min gap {min_gap}");
+    assert!(
+        summary.collisions.robot_obstacle <= 9,
+        "{:?}",
+        summary.collisions
+    );
+}
+
+#[test]
+fn orca_edges_are_byte_identical_across_runs_and_thread_counts() {
+    // 1,200 robots, enough for the control stage to run on the worker pool with two
+    // threads, driven into boxes (the arena walls), a polygon, a segment, an ellipse and a
+    // superellipse, whose polygons are made when a robot first senses them.
+    let dir = tempfile::tempdir().unwrap();
+    let obstacles = "[arena]\nkind = \"box\"\nmin = [-10.0, -10.0]\nmax = [10.0, 10.0]\n\
+        [[obstacles]]\nshape = \"polygon\"\nvertices = [[1.0, -6.0], [3.0, -5.0], [1.5, -3.0]]\n\
+        [[obstacles]]\nshape = \"segment\"\nfrom = [1.0, -2.0]\nto = [1.5, 1.0]\nthickness = 0.1\n\
+        [[obstacles]]\nshape = \"ellipse\"\ncenter = [2.0, 3.0]\nsemi_axes = [1.0, 0.5]\n\
+        [[obstacles]]\nshape = \"superellipse\"\ncenter = [2.0, 6.0]\nsemi_axes = [0.8, 0.6]\nexponent = 4.0\n\
+        [[spawn]]\nkind = \"grid\"\ncount = 1200\nmin = [-9.5, -9.5]\nmax = [0.5, 9.5]\nmin_spacing = 0.25\n";
+    let path = dir.path().join("edges.toml");
+    std::fs::write(&path, common::law_scenario("orca", "", obstacles, 30.0)).unwrap();
+    let first = common::assert_law_runs_identical(dir.path(), path.to_str().unwrap(), "orca", "10");
+    let summary = common::summary_json(&first);
+    assert_eq!(summary["controller"]["solved"], 1200 * 1000, "{summary}");
+}

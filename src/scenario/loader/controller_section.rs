@@ -131,18 +131,42 @@ impl Checker<'_> {
                 .tracking_time
                 .map(|t| self.tracking_time(&key("tracking_time"), t, dt))
                 .transpose()?,
-            circle_cones: match s.circle_obstacles.as_deref() {
-                None | Some("cone") => true,
-                Some("half_plane") => false,
-                Some(other) => {
-                    return Err(self.error(
-                        &key("circle_obstacles"),
-                        format!("{other:?}"),
-                        "must be \"cone\" (the truncated velocity obstacle of the circle) or \"half_plane\" (the supporting half-plane at the closest point)",
-                    ));
-                }
-            },
+            circle_cones: self.obstacle_form(
+                &key("circle_obstacles"),
+                s.circle_obstacles.as_deref(),
+                "cone",
+                "\"cone\" (the truncated velocity obstacle of the circle)",
+            )?,
+            polygon_edges: self.obstacle_form(
+                &key("polygon_obstacles"),
+                s.polygon_obstacles.as_deref(),
+                "edges",
+                "\"edges\" (RVO2's half-plane per edge of the polygon)",
+            )?,
         })
+    }
+
+    /// How ORCA treats a kind of obstacle: `true` for its RVO2 form `rvo2` (the default,
+    /// described by `described`), `false` for `"half_plane"`.
+    fn obstacle_form(
+        &self,
+        key: &str,
+        value: Option<&str>,
+        rvo2: &str,
+        described: &str,
+    ) -> Result<bool, ScenarioError> {
+        match value {
+            None => Ok(true),
+            Some(v) if v == rvo2 => Ok(true),
+            Some("half_plane") => Ok(false),
+            Some(other) => Err(self.error(
+                key,
+                format!("{other:?}"),
+                &format!(
+                    "must be {described} or \"half_plane\" (the supporting half-plane at the closest point)"
+                ),
+            )),
+        }
     }
 
     /// ORCA's tracking time: the force `m (v_new - v) / tau` changes the velocity by
