@@ -216,7 +216,7 @@ fn edge_line(
         return Some(on_cutoff_circle(right_cutoff));
     }
     // The nearest of the cut-off line and the two legs.
-    let dist_sq_cutoff = if t < 0.0 || t > 1.0 || single {
+    let dist_sq_cutoff = if !(0.0..=1.0).contains(&t) || single {
         f64::INFINITY
     } else {
         (velocity - (left_cutoff + t * cutoff_vector)).length_squared()
