@@ -77,7 +77,9 @@ impl Plugin for PaperControlPlugin {
             params: c.social_force,
         };
         // Robots of several groups read their group's gains; one group keeps the shared
-        // resource alone, without a per-robot look-up.
+        // resource alone, without a per-robot look-up. So do groups that differ only in
+        // radius, sensing or kinematics: each has the shared gains, limits and mass, so
+        // the shared path computes the same bits without reading a group per robot.
         let groups = scenario.heterogeneous().then(|| {
             GroupControl(
                 scenario
@@ -100,6 +102,14 @@ impl Plugin for PaperControlPlugin {
                     })
                     .collect(),
             )
+        });
+        let mass_bits = scenario.robot_mass.to_bits();
+        let groups = groups.filter(|g| {
+            g.0.iter().any(|group| !same_bits(group, &control))
+                || scenario
+                    .groups
+                    .iter()
+                    .any(|g| g.body.mass.to_bits() != mass_bits)
         });
         let mixed = groups.is_some();
         ctx.world.insert_resource(control);
@@ -171,6 +181,22 @@ impl Plugin for PaperControlPlugin {
         install_kinematics(ctx);
         Ok(())
     }
+}
+
+/// Whether two controls hold the same values, bit for bit (so `-0.0` differs from
+/// `0.0`): the shared path may then stand in for a group's without changing a result.
+fn same_bits(a: &PaperControl, b: &PaperControl) -> bool {
+    let bits = |c: &PaperControl| {
+        let limit = |l: Option<f64>| l.map(f64::to_bits);
+        let f = c.controller.field;
+        (
+            [c.controller.k, c.controller.k_r, f.p, f.sensing_range].map(f64::to_bits),
+            f.law,
+            limit(c.limits.max_force),
+            limit(c.limits.max_speed),
+        )
+    };
+    bits(a) == bits(b)
 }
 
 /// The name of the law that ran, for the summary.

@@ -117,6 +117,40 @@ fn a_file_without_per_group_keys_has_one_group_and_no_group_table() {
     assert!(sim.world_mut().get_resource::<GroupControl>().is_none());
 }
 
+#[test]
+fn groups_of_the_shared_gains_and_mass_run_the_shared_control_path() {
+    // Robot 1 differs in radius and sensing range only, but its sensing range is its
+    // potential field's, so keep that shared: then only radii (and a drive) differ.
+    let shared = GROUPS
+        .replace("sensing_range = 0.7\n", "")
+        .replace("mass = 3.0\nk = 2.0\nmax_speed = 0.5\n", "");
+    let drives = shared.replace(
+        "group = \"heavy\"\n",
+        "group = \"heavy\"\nkinematics = \"differential-drive\"\nwheel_base = 0.2\nmax_wheel_speed = 0.3\n",
+    );
+    for text in [&shared, &drives] {
+        let scenario = common::parse(text);
+        assert!(scenario.heterogeneous(), "{text}");
+        let (mut sim, disks) = disks(text);
+        assert_eq!(disks[1].radius, 0.2);
+        assert_eq!(disks[6].radius, 0.3);
+        assert!(sim.world_mut().get_resource::<GroupControl>().is_none());
+    }
+    // One group's mass alone keeps the per-group path (the force is its own mass times
+    // the acceleration), as does one group's gain.
+    for extra in ["mass = 3.0\n", "k_r = 0.1\n", "max_speed = 0.5\n"] {
+        let text = shared.replace(
+            "group = \"heavy\"\n",
+            &format!("group = \"heavy\"\n{extra}"),
+        );
+        let (mut sim, _) = disks(&text);
+        assert!(
+            sim.world_mut().get_resource::<GroupControl>().is_some(),
+            "{extra}"
+        );
+    }
+}
+
 /// The error `text` gives, as printed.
 fn error(text: &str) -> String {
     parse_scenario(
