@@ -9,7 +9,7 @@ use swarmsim_api::{
 };
 
 use super::control_systems::{saturate_forces, saturate_group_forces};
-use super::drive_systems::{drive_robots, turn_robots};
+use super::drive_systems::{HeadingTrig, drive_robots, turn_robots};
 use crate::scenario::Scenario;
 
 /// Gives every robot the scenario's kinematics and, for a differential drive, its initial
@@ -66,6 +66,7 @@ pub(super) fn install_kinematics(ctx: &mut PluginContext<'_>) {
                 left_wheel: forward,
                 right_wheel: forward,
             });
+            entity.insert(HeadingTrig::EMPTY);
         }
     });
     ctx.step.add_systems(

@@ -47,7 +47,16 @@ pub fn tracking_force(
 /// `p = q + l (cos theta, sin theta)` at `hand_velocity`: `v = e . v_p`,
 /// `omega = (e_perp . v_p) / l` with `e = (cos theta, sin theta)`.
 pub fn hand_point_command(heading: f64, hand_velocity: DVec2, look_ahead: f64) -> (f64, f64) {
-    let (s, c) = heading.sin_cos();
+    hand_point_command_at(heading.sin_cos(), hand_velocity, look_ahead)
+}
+
+/// [`hand_point_command`] from the heading's `(sin theta, cos theta)`, for a caller that
+/// has them already.
+pub fn hand_point_command_at(
+    (s, c): (f64, f64),
+    hand_velocity: DVec2,
+    look_ahead: f64,
+) -> (f64, f64) {
     let v = c * hand_velocity.x + s * hand_velocity.y;
     let omega = (-s * hand_velocity.x + c * hand_velocity.y) / look_ahead;
     (v, omega)
