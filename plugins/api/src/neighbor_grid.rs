@@ -186,13 +186,6 @@ impl NeighborGrid {
         let rings = ceil_to_i64(radius / self.cell_size).max(1);
         let (cx, cy) = self.cell_of(q);
         let r2 = radius * radius;
-        let mut scan = |range: std::ops::Range<usize>| {
-            for &(p, id) in &self.entries[range] {
-                if (p - q).length_squared() <= r2 {
-                    visit(id);
-                }
-            }
-        };
         match self.layout {
             Layout::Empty => {}
             Layout::Dense {
@@ -210,7 +203,9 @@ impl NeighborGrid {
                 for y in (cy - rings - min_y).max(0)..=(cy + rings - min_y).min(ny - 1) {
                     let first = (y * nx + x0) as usize;
                     let last = (y * nx + x1) as usize;
-                    scan(self.bucket_start[first] as usize..self.bucket_start[last + 1] as usize);
+                    let range =
+                        self.bucket_start[first] as usize..self.bucket_start[last + 1] as usize;
+                    self.scan_entries(range, q, r2, &mut visit);
                 }
             }
             Layout::Hashed { mask } => {
@@ -223,9 +218,29 @@ impl NeighborGrid {
                             continue;
                         }
                         seen.push(b);
-                        scan(self.bucket_start[b] as usize..self.bucket_start[b + 1] as usize);
+                        let range =
+                            self.bucket_start[b] as usize..self.bucket_start[b + 1] as usize;
+                        self.scan_entries(range, q, r2, &mut visit);
                     }
                 }
+            }
+        }
+    }
+
+    /// Calls `visit(id)` for the entries of `range` within `sqrt(r2)` of `q`. Always
+    /// inlined: a caller's larger `visit` (the mixed-radius sensor's) otherwise leaves it a
+    /// call per row of cells, about 50 instructions per query.
+    #[inline(always)]
+    fn scan_entries(
+        &self,
+        range: std::ops::Range<usize>,
+        q: DVec2,
+        r2: f64,
+        visit: &mut impl FnMut(u32),
+    ) {
+        for &(p, id) in &self.entries[range] {
+            if (p - q).length_squared() <= r2 {
+                visit(id);
             }
         }
     }
