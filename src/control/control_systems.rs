@@ -4,12 +4,13 @@ use bevy_ecs::prelude::{Query, Res, Resource, Without};
 use glam::DVec2;
 use swarmsim_api::for_each_robot;
 use swarmsim_api::{
-    DesiredVelocity, ForceAccumulator, Kinematics, KinematicsModel, PaperTerms, Percept, RobotDisk,
-    RobotModel, SimClock,
+    DesiredVelocity, ForceAccumulator, ForceLaw, Kinematics, KinematicsModel, PaperTerms, Percept,
+    PotentialField, RobotDisk, RobotModel, SimClock,
 };
 
 use super::actuator_limits::ActuatorLimits;
 use super::paper_controller::PaperController;
+use crate::scenario::{RobotGroup, Scenario};
 
 /// The paper's controller and the actuator limits, shared by every robot.
 #[derive(Resource, Clone, Copy, Debug, PartialEq)]
@@ -18,6 +19,39 @@ pub struct PaperControl {
     pub controller: PaperController,
     /// Saturation and speed limit.
     pub limits: ActuatorLimits,
+}
+
+impl PaperControl {
+    /// `[controller]`'s gains and limits: every robot's when the scenario has one group.
+    pub fn shared(scenario: &Scenario) -> Self {
+        let c = scenario.controller;
+        Self {
+            controller: PaperController {
+                k: c.k,
+                k_r: c.k_r,
+                field: scenario.potential_field(),
+            },
+            limits: ActuatorLimits {
+                max_force: c.max_force,
+                max_speed: c.max_speed,
+            },
+        }
+    }
+
+    /// One group's gains and limits, its potential reaching its own sensing range.
+    pub fn of_group(group: &RobotGroup, force_law: ForceLaw) -> Self {
+        Self {
+            controller: PaperController {
+                k: group.gains.k,
+                k_r: group.gains.k_r,
+                field: PotentialField::new(group.gains.p, group.body.sensing_range, force_law),
+            },
+            limits: ActuatorLimits {
+                max_force: group.gains.max_force,
+                max_speed: group.gains.max_speed,
+            },
+        }
+    }
 }
 
 /// Each group's controller and limits, by group index, when robots differ (several

@@ -3,10 +3,9 @@
 
 use bevy_ecs::prelude::{IntoScheduleConfigs, Res, ResMut};
 use swarmsim_api::{
-    ActuateSystems, Plugin, PluginContext, PluginError, PotentialField, StepSystems, SummaryExtras,
+    ActuateSystems, Plugin, PluginContext, PluginError, StepSystems, SummaryExtras,
 };
 
-use super::actuator_limits::ActuatorLimits;
 use super::cbf::Cbf;
 use super::cbf_systems::{CbfControl, accumulate_cbf};
 use super::control_systems::{
@@ -17,7 +16,6 @@ use super::kinematics_setup::install_kinematics;
 use super::orca::Orca;
 use super::orca_polygons::OrcaPolygons;
 use super::orca_systems::{OrcaControl, accumulate_orca};
-use super::paper_controller::PaperController;
 use super::program_counts::ProgramCounts;
 use super::social_force::SocialForce;
 use super::social_force_systems::{SocialForceControl, accumulate_social_force};
@@ -62,17 +60,7 @@ impl Plugin for PaperControlPlugin {
         refuse_stage_keys(&config)?;
         let scenario = ctx.world.resource::<Scenario>();
         let c = scenario.controller;
-        let control = PaperControl {
-            controller: PaperController {
-                k: c.k,
-                k_r: c.k_r,
-                field: scenario.potential_field(),
-            },
-            limits: ActuatorLimits {
-                max_force: c.max_force,
-                max_speed: c.max_speed,
-            },
-        };
+        let control = PaperControl::shared(scenario);
         let law = c.law;
         let social_force = SocialForce {
             params: c.social_force,
@@ -86,21 +74,7 @@ impl Plugin for PaperControlPlugin {
                 scenario
                     .groups
                     .iter()
-                    .map(|g| PaperControl {
-                        controller: PaperController {
-                            k: g.gains.k,
-                            k_r: g.gains.k_r,
-                            field: PotentialField::new(
-                                g.gains.p,
-                                g.body.sensing_range,
-                                c.force_law,
-                            ),
-                        },
-                        limits: ActuatorLimits {
-                            max_force: g.gains.max_force,
-                            max_speed: g.gains.max_speed,
-                        },
-                    })
+                    .map(|g| PaperControl::of_group(g, c.force_law))
                     .collect(),
             )
         });

@@ -3,11 +3,11 @@
 //! and the smallest gaps each robot sensed, for per-group figures.
 
 use glam::DVec2;
-use swarmsim_api::{DriveState, KinematicsModel, NeighborGrid, Percept, PotentialField};
+use swarmsim_api::{DriveState, KinematicsModel, NeighborGrid, Percept};
 
 use crate::control::{
-    ActuatorLimits, PaperController, hand_point_command, limit_wheels, tracking_force, unicycle,
-    velocity_command, wheel_speeds, wrap_angle,
+    ActuatorLimits, PaperControl, PaperController, hand_point_command, limit_wheels,
+    tracking_force, unicycle, velocity_command, wheel_speeds, wrap_angle,
 };
 use crate::scenario::Scenario;
 use crate::sensing::{NeighborRadii, ObstacleGrid, SensorParams, sense_contacts_mixed};
@@ -25,22 +25,15 @@ pub(super) struct GroupParams {
 impl GroupParams {
     /// `[robot]` and `[controller]`: every robot's when there is one group.
     pub(super) fn shared(scenario: &Scenario) -> Self {
-        let c = scenario.controller;
+        let shared = PaperControl::shared(scenario);
         Self {
             sensor: SensorParams {
                 radius: scenario.robot_radius,
                 sensing_range: scenario.sensing_range,
             },
             mass: scenario.robot_mass,
-            controller: PaperController {
-                k: c.k,
-                k_r: c.k_r,
-                field: scenario.potential_field(),
-            },
-            limits: ActuatorLimits {
-                max_force: c.max_force,
-                max_speed: c.max_speed,
-            },
+            controller: shared.controller,
+            limits: shared.limits,
             kinematics: scenario.kinematics,
         }
     }
@@ -101,22 +94,18 @@ impl ReferenceGroups {
             scenario
                 .groups
                 .iter()
-                .map(|g| GroupParams {
-                    sensor: SensorParams {
-                        radius: g.body.radius,
-                        sensing_range: g.body.sensing_range,
-                    },
-                    mass: g.body.mass,
-                    controller: PaperController {
-                        k: g.gains.k,
-                        k_r: g.gains.k_r,
-                        field: PotentialField::new(g.gains.p, g.body.sensing_range, c.force_law),
-                    },
-                    limits: ActuatorLimits {
-                        max_force: g.gains.max_force,
-                        max_speed: g.gains.max_speed,
-                    },
-                    kinematics: g.kinematics,
+                .map(|g| {
+                    let control = PaperControl::of_group(g, c.force_law);
+                    GroupParams {
+                        sensor: SensorParams {
+                            radius: g.body.radius,
+                            sensing_range: g.body.sensing_range,
+                        },
+                        mass: g.body.mass,
+                        controller: control.controller,
+                        limits: control.limits,
+                        kinematics: g.kinematics,
+                    }
                 })
                 .collect()
         } else {
