@@ -229,6 +229,27 @@ mod tests {
     }
 
     #[test]
+    fn hard_lines_without_a_common_point_give_an_infeasible_answer_not_a_panic() {
+        // x <= -1 and x >= 1 are both hard (obstacle lines) and exclude each other; the
+        // soft line y <= 0 comes after them. The least-violation pass then starts at a
+        // hard line, below `hard`, where slicing the soft lines before it once panicked.
+        let lines = [
+            plane([1.0, 0.0], -1.0),
+            plane([-1.0, 0.0], -1.0),
+            plane([0.0, 1.0], 0.0),
+        ];
+        let s = solve(&lines, 2, 5.0, DVec2::new(3.0, 3.0));
+        assert!(!s.feasible, "{s:?}");
+        assert!(
+            s.point.is_finite() && s.point.length() <= 5.0 + 1e-12,
+            "{s:?}"
+        );
+        // The program keeps what it had when the second hard line failed: inside the
+        // first hard line and the disk.
+        assert!(lines[0].violation(s.point) <= 1e-12, "{s:?}");
+    }
+
+    #[test]
     fn from_inequality_allows_exactly_its_side() {
         let h = plane([2.0, 0.0], 1.0); // x <= 0.5
         assert!(h.violation(DVec2::new(0.4, 3.0)) < 0.0);
