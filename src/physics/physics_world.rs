@@ -216,13 +216,6 @@ impl PhysicsWorld {
         for &id in &self.engine_robots {
             let force = self.robots[id as usize].force;
             let body = self.robot_bodies[id as usize];
-            // Mutable access marks the body as changed by the user, and one such body makes
-            // the engine rebuild its whole solver contact graph: a force the body already
-            // holds is left alone. (A stored force is never -0.0, the sum 0.0 + force, so
-            // equality means the same bits; a NaN force is always set.)
-            if self.bodies[body].user_force() == force {
-                continue;
-            }
             let body = &mut self.bodies[body];
             body.reset_forces(false);
             body.add_force(force, false);
