@@ -381,6 +381,22 @@ fn missing_required_key() {
 }
 
 #[test]
+fn missing_top_level_key_in_a_file_that_starts_with_a_table() {
+    // The document's span starts on the first table's header; the error must name the
+    // top-level key, not a key of that table.
+    let text = BASE.replace("name = \"bad-input-base\"\n", "").replace(
+        "description = \"one robot, three obstacles, a fraction of a second\"\n\n",
+        "",
+    );
+    assert!(text.starts_with("[simulation]"), "{text}");
+    let stderr = Case::new(&text).fails();
+    assert!(
+        stderr.contains("`name`: missing field `name`"),
+        "stderr must name the top-level key `name`; got:\n{stderr}"
+    );
+}
+
+#[test]
 fn syntax_error() {
     let text = edit("k = 1.0", "k = 1.0 1");
     Case::new(&text).fails_naming(
