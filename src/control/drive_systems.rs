@@ -2,7 +2,7 @@
 //! of its kinematics (`ActuateSystems::Limit`), and integrate differential-drive headings
 //! after the engine step (`StepSystems::Writeback`).
 
-use bevy_ecs::prelude::{Component, Query, Res};
+use bevy_ecs::prelude::{Component, Query, Res, Without};
 use glam::DVec2;
 use swarmsim_api::for_each_robot;
 use swarmsim_api::{
@@ -52,30 +52,88 @@ impl HeadingTrig {
     }
 }
 
-/// What `drive_robots` reads and writes of each robot.
-type DrivenRobot<'a> = (
+/// What `drive_robots` reads and writes of each holonomic robot with a model.
+type HolonomicRobot<'a> = (
     &'a KinematicsModel,
     &'a RobotDisk,
     &'a Percept,
     &'a Kinematics,
     &'a mut ForceAccumulator,
-    Option<(&'a mut DriveState, Option<&'a mut HeadingTrig>)>,
+);
+
+/// What `drive_wheeled_robots` reads and writes of each differential drive.
+type WheeledRobot<'a> = (
+    &'a KinematicsModel,
+    &'a RobotDisk,
+    &'a Percept,
+    &'a Kinematics,
+    &'a mut ForceAccumulator,
+    &'a mut DriveState,
+    Option<&'a mut HeadingTrig>,
     Option<&'a WheelCommand>,
 );
 
-/// Replaces the accumulated force of every robot with a [`KinematicsModel`] by the force
+/// The `[controller]` law and limits of a robot's group, and its velocity-form gain.
+fn control_of<'a>(
+    shared: &'a PaperControl,
+    groups: Option<&'a [PaperControl]>,
+    gain: VelocityGain,
+    disk: &RobotDisk,
+) -> (f64, &'a PaperControl) {
+    let control = groups.map_or(shared, |g| &g[disk.group as usize]);
+    (gain.gain(control.controller.k), control)
+}
+
+/// Replaces the accumulated force of every holonomic robot with a [`KinematicsModel`]
+/// (robots without one are double integrators limited by `saturate_forces`) by the force
 /// its body is driven with: the force itself, limited, for a double integrator; the
-/// force tracking the velocity command for a single integrator; the force tracking the
-/// wheels' motion along the new heading, without lateral velocity, for a differential
-/// drive (docs/robot_models.md). Each robot is driven with its own mass and, when robots
-/// form several groups ([`GroupControl`]), its group's `k` and limits; the velocity form
-/// reads the force with the law's [`VelocityGain`].
+/// force tracking the velocity command for a single integrator (docs/robot_models.md).
+/// Each robot is driven with its own mass and, when robots form several groups
+/// ([`GroupControl`]), its group's `k` and limits; the velocity form reads the force
+/// with the law's [`VelocityGain`]. Differential drives, which carry a [`DriveState`],
+/// are `drive_wheeled_robots`' work, so this pass fetches no wheel state.
 pub fn drive_robots(
     control: Res<PaperControl>,
     gain: Res<VelocityGain>,
     groups: Option<Res<GroupControl>>,
     clock: Res<SimClock>,
-    mut robots: Query<DrivenRobot>,
+    mut robots: Query<HolonomicRobot, Without<DriveState>>,
+) {
+    let dt = clock.dt;
+    let gain = *gain;
+    let shared = *control;
+    let groups = groups.as_deref().map(|g| &g.0[..]);
+    for_each_robot!(robots, |(kinematics, disk, percept, body, mut force)| {
+        let mass = disk.mass;
+        let (g, control) = control_of(&shared, groups, gain, disk);
+        let limits = control.limits;
+        match kinematics {
+            KinematicsModel::DoubleIntegrator => {
+                force.force = limits.apply(force.force, body.velocity, mass, dt);
+            }
+            KinematicsModel::SingleIntegrator => {
+                let command =
+                    velocity_command(percept.velocity, force.force, mass, g, limits.max_speed);
+                force.force = tracking_force(command, body.velocity, mass, dt, limits.max_force);
+            }
+            // A drive without its wheel state has nothing to turn its force into; set-up
+            // gives every drive one, so none is left here.
+            KinematicsModel::DifferentialDrive(_) => {}
+        }
+    });
+}
+
+/// Replaces the accumulated force of every differential drive by the force tracking the
+/// wheels' motion along its new heading, without lateral velocity (docs/robot_models.md):
+/// the wheels a plugin commands ([`WheelCommand`]), else the hand point's command from
+/// the velocity form of the force, both within the wheel limits. Mass, group and gain as
+/// in [`drive_robots`].
+pub fn drive_wheeled_robots(
+    control: Res<PaperControl>,
+    gain: Res<VelocityGain>,
+    groups: Option<Res<GroupControl>>,
+    clock: Res<SimClock>,
+    mut robots: Query<WheeledRobot>,
 ) {
     let dt = clock.dt;
     let gain = *gain;
@@ -87,63 +145,48 @@ pub fn drive_robots(
         percept,
         body,
         mut force,
-        state,
+        mut state,
+        mut trig,
         wheels,
     )| {
+        // A wheel state on a robot of another model (a plugin's) drives nothing.
+        let KinematicsModel::DifferentialDrive(drive) = kinematics else {
+            return;
+        };
         let mass = disk.mass;
-        let control = groups.map_or(&shared, |g| &g[disk.group as usize]);
-        let (g, limits) = (gain.gain(control.controller.k), control.limits);
-        match kinematics {
-            KinematicsModel::DoubleIntegrator => {
-                force.force = limits.apply(force.force, body.velocity, mass, dt);
-            }
-            KinematicsModel::SingleIntegrator => {
-                let command =
+        let (g, control) = control_of(&shared, groups, gain, disk);
+        let limits = control.limits;
+        let command = match wheels {
+            Some(w) => (w.left, w.right),
+            None => {
+                let hand =
                     velocity_command(percept.velocity, force.force, mass, g, limits.max_speed);
-                force.force = tracking_force(command, body.velocity, mass, dt, limits.max_force);
+                let now = trig
+                    .as_deref()
+                    .map_or_else(|| state.heading.sin_cos(), |t| t.of(state.heading));
+                let (v, omega) = hand_point_command_at(now, hand, drive.look_ahead);
+                wheel_speeds(v, omega, drive.wheel_base)
             }
-            KinematicsModel::DifferentialDrive(drive) => {
-                let Some((mut state, mut trig)) = state else {
-                    return;
-                };
-                let command = match wheels {
-                    Some(w) => (w.left, w.right),
-                    None => {
-                        let hand = velocity_command(
-                            percept.velocity,
-                            force.force,
-                            mass,
-                            g,
-                            limits.max_speed,
-                        );
-                        let now = trig
-                            .as_deref()
-                            .map_or_else(|| state.heading.sin_cos(), |t| t.of(state.heading));
-                        let (v, omega) = hand_point_command_at(now, hand, drive.look_ahead);
-                        wheel_speeds(v, omega, drive.wheel_base)
-                    }
-                };
-                let previous = (state.left_wheel, state.right_wheel);
-                let (left, right) = limit_wheels(command, previous, drive, dt);
-                let (v, omega) = unicycle(left, right, drive.wheel_base);
-                state.left_wheel = left;
-                state.right_wheel = right;
-                state.turn_rate = omega;
-                // The body moves along the heading it has at the end of the step, the one
-                // `turn_robots` integrates, so its velocity has no sideways part then.
-                let next = wrap_angle(state.heading + omega * dt);
-                let (s, c) = next.sin_cos();
-                if let Some(t) = trig.as_deref_mut() {
-                    *t = HeadingTrig {
-                        heading: next,
-                        sin: s,
-                        cos: c,
-                    };
-                }
-                let target = v * DVec2::new(c, s);
-                force.force = tracking_force(target, body.velocity, mass, dt, limits.max_force);
-            }
+        };
+        let previous = (state.left_wheel, state.right_wheel);
+        let (left, right) = limit_wheels(command, previous, drive, dt);
+        let (v, omega) = unicycle(left, right, drive.wheel_base);
+        state.left_wheel = left;
+        state.right_wheel = right;
+        state.turn_rate = omega;
+        // The body moves along the heading it has at the end of the step, the one
+        // `turn_robots` integrates, so its velocity has no sideways part then.
+        let next = wrap_angle(state.heading + omega * dt);
+        let (s, c) = next.sin_cos();
+        if let Some(t) = trig.as_deref_mut() {
+            *t = HeadingTrig {
+                heading: next,
+                sin: s,
+                cos: c,
+            };
         }
+        let target = v * DVec2::new(c, s);
+        force.force = tracking_force(target, body.velocity, mass, dt, limits.max_force);
     });
 }
 

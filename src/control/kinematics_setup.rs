@@ -9,7 +9,7 @@ use swarmsim_api::{
 };
 
 use super::control_systems::{saturate_forces, saturate_group_forces};
-use super::drive_systems::{HeadingTrig, drive_robots, turn_robots};
+use super::drive_systems::{HeadingTrig, drive_robots, drive_wheeled_robots, turn_robots};
 use crate::scenario::Scenario;
 
 /// Gives every robot the scenario's kinematics and, for a differential drive, its initial
@@ -70,7 +70,7 @@ pub(super) fn install_kinematics(ctx: &mut PluginContext<'_>) {
         }
     });
     ctx.step.add_systems(
-        drive_robots
+        (drive_robots, drive_wheeled_robots)
             .after(saturate_forces)
             .after(saturate_group_forces)
             .in_set(ActuateSystems::Limit),

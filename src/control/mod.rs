@@ -32,7 +32,7 @@ pub use control_systems::{
     GroupControl, PaperControl, accumulate_group_control, accumulate_paper_control,
     saturate_forces, saturate_group_forces,
 };
-pub use drive_systems::{drive_robots, turn_robots};
+pub use drive_systems::{drive_robots, drive_wheeled_robots, turn_robots};
 pub use half_plane_program::{HalfPlane, Solution, solve};
 pub use orca::{ObstacleGeometry, Orca};
 pub use orca_polygons::{OrcaPolygon, OrcaPolygons};
