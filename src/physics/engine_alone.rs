@@ -64,7 +64,7 @@ impl EngineAlone {
             multibody_joints: MultibodyJointSet::new(),
             soft_bodies: SoftBodySet::new(),
             ccd: CCDSolver::new(),
-            pipeline: PhysicsPipeline::new(),
+            pipeline: super::engine_pipeline::engine_pipeline(),
             integration: integration_parameters(params.dt, params.substeps),
             handles,
         }

@@ -5,6 +5,7 @@ mod collision_detector;
 mod contact_events;
 mod engine_alone;
 mod engine_membership;
+mod engine_pipeline;
 mod engine_settings;
 mod obstacle_colliders;
 mod payload_bodies;

@@ -151,7 +151,7 @@ impl PhysicsWorld {
             multibody_joints: MultibodyJointSet::new(),
             soft_bodies: SoftBodySet::new(),
             ccd: CCDSolver::new(),
-            pipeline: PhysicsPipeline::new(),
+            pipeline: super::engine_pipeline::engine_pipeline(),
             integration,
             events: EventCollector::default(),
             robots: robot_states,
