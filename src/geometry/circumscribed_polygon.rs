@@ -36,43 +36,95 @@ impl CircumscribedPolygon {
     /// along a segment, so the largest deviation of the polygon is at a vertex, where the
     /// exact projection measures it.
     pub fn around(obstacle: &Obstacle, tolerance: f64) -> Self {
-        let mut count = Self::MIN_VERTICES;
+        let mut tangents = tangent_lines(obstacle, Self::MIN_VERTICES);
         loop {
-            let polygon = Self::with_vertex_count(obstacle, count);
-            if polygon.deviation <= tolerance || count >= Self::MAX_VERTICES {
-                return polygon;
+            let vertices = corners(&tangents);
+            let last = tangents.len() >= Self::MAX_VERTICES;
+            // A polygon that will be refined is dropped at its first vertex beyond the
+            // tolerance: only the one returned needs its whole deviation.
+            if let Some(deviation) =
+                deviation_within(obstacle, &vertices, (!last).then_some(tolerance))
+            {
+                return Self {
+                    vertices,
+                    deviation,
+                };
             }
-            count *= 2;
+            tangents = refined(obstacle, &tangents);
         }
     }
 
     /// The polygon tangent to `obstacle` at `count` evenly spaced normal angles.
     pub fn with_vertex_count(obstacle: &Obstacle, count: usize) -> Self {
-        let step = TAU / count as f64;
-        let tangents: Vec<(DVec2, f64)> = (0..count)
-            .map(|i| {
-                let beta = step * i as f64;
-                let normal = DVec2::from_angle(beta);
-                let point = obstacle.point_with_normal(beta);
-                (normal, normal.dot(point) + Self::ROUNDING_MARGIN)
-            })
-            .collect();
-        let vertices: Vec<DVec2> = (0..count)
-            .map(|i| {
-                let (n1, h1) = tangents[i];
-                let (n2, h2) = tangents[(i + 1) % count];
-                intersect(n1, h1, n2, h2)
-            })
-            .collect();
-        let deviation = vertices
-            .iter()
-            .map(|&v| obstacle.project(v).signed_distance)
-            .fold(0.0, f64::max);
+        let vertices = corners(&tangent_lines(obstacle, count));
+        let deviation = deviation_within(obstacle, &vertices, None)
+            .expect("without a bound every polygon has a deviation");
         Self {
             vertices,
             deviation,
         }
     }
+}
+
+/// The tangent line `n . x = h` (moved out by the rounding margin) at the `i`-th of
+/// `count` evenly spaced normal angles.
+fn tangent_line(obstacle: &Obstacle, count: usize, i: usize) -> (DVec2, f64) {
+    let step = TAU / count as f64;
+    let beta = step * i as f64;
+    let normal = DVec2::from_angle(beta);
+    let point = obstacle.point_with_normal(beta);
+    (
+        normal,
+        normal.dot(point) + CircumscribedPolygon::ROUNDING_MARGIN,
+    )
+}
+
+fn tangent_lines(obstacle: &Obstacle, count: usize) -> Vec<(DVec2, f64)> {
+    (0..count)
+        .map(|i| tangent_line(obstacle, count, i))
+        .collect()
+}
+
+/// The tangent lines at twice as many angles. The even ones are those of `coarse`, bit
+/// for bit: `TAU / 2n` is exactly half of `TAU / n`, so `(TAU / 2n) * 2i` rounds to the
+/// same angle as `(TAU / n) * i`.
+fn refined(obstacle: &Obstacle, coarse: &[(DVec2, f64)]) -> Vec<(DVec2, f64)> {
+    let count = 2 * coarse.len();
+    (0..count)
+        .map(|i| {
+            if i % 2 == 0 {
+                coarse[i / 2]
+            } else {
+                tangent_line(obstacle, count, i)
+            }
+        })
+        .collect()
+}
+
+/// The polygon's vertices: consecutive tangent lines' intersections.
+fn corners(tangents: &[(DVec2, f64)]) -> Vec<DVec2> {
+    let count = tangents.len();
+    (0..count)
+        .map(|i| {
+            let (n1, h1) = tangents[i];
+            let (n2, h2) = tangents[(i + 1) % count];
+            intersect(n1, h1, n2, h2)
+        })
+        .collect()
+}
+
+/// The largest signed distance from `vertices` to `obstacle` (at least 0), or `None` as
+/// soon as one is beyond `bound`, or when the largest is not within it (a NaN bound).
+fn deviation_within(obstacle: &Obstacle, vertices: &[DVec2], bound: Option<f64>) -> Option<f64> {
+    let mut deviation = 0.0;
+    for &v in vertices {
+        let distance = obstacle.project(v).signed_distance;
+        if bound.is_some_and(|b| distance > b) {
+            return None;
+        }
+        deviation = f64::max(deviation, distance);
+    }
+    bound.is_none_or(|b| deviation <= b).then_some(deviation)
 }
 
 /// The intersection of the lines `n1 . x = h1` and `n2 . x = h2`.

@@ -363,3 +363,75 @@ fn polygons_contain_the_shape_and_report_their_deviation() {
         TOLERANCES[0]
     );
 }
+
+/// `around` as first written: `with_vertex_count` at 16, 32, ... vertices, each polygon
+/// built from scratch and measured at every vertex, until one is within the tolerance.
+fn around_from_scratch(obstacle: &Obstacle, tolerance: f64) -> CircumscribedPolygon {
+    let mut count = CircumscribedPolygon::MIN_VERTICES;
+    loop {
+        let polygon = CircumscribedPolygon::with_vertex_count(obstacle, count);
+        if polygon.deviation <= tolerance || count >= CircumscribedPolygon::MAX_VERTICES {
+            return polygon;
+        }
+        count *= 2;
+    }
+}
+
+fn assert_bit_identical(a: &CircumscribedPolygon, b: &CircumscribedPolygon, label: &str) {
+    assert_eq!(a.vertices.len(), b.vertices.len(), "{label}: vertex count");
+    for (i, (u, v)) in a.vertices.iter().zip(&b.vertices).enumerate() {
+        assert!(
+            u.x.to_bits() == v.x.to_bits() && u.y.to_bits() == v.y.to_bits(),
+            "{label}: vertex {i} {u} against {v}"
+        );
+    }
+    assert_eq!(
+        a.deviation.to_bits(),
+        b.deviation.to_bits(),
+        "{label}: deviation {} against {}",
+        a.deviation,
+        b.deviation
+    );
+}
+
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig::with_cases(64))]
+
+    /// Refining by reusing the coarser polygon's tangent lines, and dropping a coarse
+    /// polygon at its first vertex beyond the tolerance, gives the polygon built from
+    /// scratch, bit for bit (the contact engine and every output depend on it).
+    #[test]
+    fn refinement_gives_the_polygon_built_from_scratch(
+        a in 0.05f64..3.0,
+        aspect in 0.05f64..1.0,
+        exponent in 1.05f64..12.0,
+        rotation in -180.0f64..180.0,
+        tolerance_exponent in -6.0f64..-1.0,
+        superelliptic in proptest::bool::ANY,
+    ) {
+        let obstacle = if superelliptic {
+            superellipse(a, a * aspect, exponent, rotation)
+        } else {
+            ellipse(a, a * aspect, rotation)
+        };
+        let tolerance = 10f64.powf(tolerance_exponent);
+        assert_bit_identical(
+            &CircumscribedPolygon::around(&obstacle, tolerance),
+            &around_from_scratch(&obstacle, tolerance),
+            &format!("{obstacle:?} at tolerance {tolerance}"),
+        );
+    }
+}
+
+#[test]
+fn refinement_gives_the_shipped_obstacles_polygons_built_from_scratch() {
+    for (label, obstacle) in scenario_obstacles() {
+        for tolerance in [1e-3, 1e-4, 1e-5] {
+            assert_bit_identical(
+                &CircumscribedPolygon::around(&obstacle, tolerance),
+                &around_from_scratch(&obstacle, tolerance),
+                &format!("{label} at tolerance {tolerance}"),
+            );
+        }
+    }
+}
