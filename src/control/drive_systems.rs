@@ -3,7 +3,6 @@
 //! after the engine step (`StepSystems::Writeback`).
 
 use bevy_ecs::prelude::{Component, Query, Res, Without};
-use glam::DVec2;
 use swarmsim_api::for_each_robot;
 use swarmsim_api::{
     DriveState, ForceAccumulator, Kinematics, KinematicsModel, Percept, RobotDisk, SimClock,
@@ -12,14 +11,13 @@ use swarmsim_api::{
 
 use super::control_systems::{GroupControl, PaperControl};
 use super::robot_drive::{
-    hand_point_command_at, limit_wheels, tracking_force, unicycle, velocity_command, wheel_speeds,
-    wrap_angle,
+    drive_wheels, hand_point_command_at, tracking_force, velocity_command, wheel_speeds, wrap_angle,
 };
 use super::velocity_gain::VelocityGain;
 
 /// The sine and cosine of a differential drive's heading, kept from the step before.
 ///
-/// `drive_robots` takes them of the heading the robot will have after the step, the one
+/// `drive_wheeled_robots` takes them of the heading the robot will have after the step, the one
 /// `turn_robots` then sets by the same arithmetic; the next step's hand point reads them
 /// instead of taking `sin_cos` again. They are used only while `heading` is the robot's
 /// heading bit for bit, so a heading set otherwise (a resumed run, whose cache starts
@@ -168,25 +166,24 @@ pub fn drive_wheeled_robots(
                 wheel_speeds(v, omega, drive.wheel_base)
             }
         };
-        let previous = (state.left_wheel, state.right_wheel);
-        let (left, right) = limit_wheels(command, previous, drive, dt);
-        let (v, omega) = unicycle(left, right, drive.wheel_base);
-        state.left_wheel = left;
-        state.right_wheel = right;
-        state.turn_rate = omega;
-        // The body moves along the heading it has at the end of the step, the one
-        // `turn_robots` integrates, so its velocity has no sideways part then.
-        let next = wrap_angle(state.heading + omega * dt);
-        let (s, c) = next.sin_cos();
+        let step = drive_wheels(
+            &mut state,
+            command,
+            drive,
+            body.velocity,
+            mass,
+            dt,
+            limits.max_force,
+        );
         if let Some(t) = trig.as_deref_mut() {
+            let (sin, cos) = step.heading_trig;
             *t = HeadingTrig {
-                heading: next,
-                sin: s,
-                cos: c,
+                heading: step.heading,
+                sin,
+                cos,
             };
         }
-        let target = v * DVec2::new(c, s);
-        force.force = tracking_force(target, body.velocity, mass, dt, limits.max_force);
+        force.force = step.force;
     });
 }
 

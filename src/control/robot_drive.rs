@@ -3,7 +3,7 @@
 //! Pure functions; `drive_systems.rs` applies them to the robots.
 
 use glam::DVec2;
-use swarmsim_api::DifferentialDrive;
+use swarmsim_api::{DifferentialDrive, DriveState};
 
 /// The velocity command of a velocity-input robot whose controllers asked for `force`.
 ///
@@ -106,6 +106,47 @@ pub fn limit_wheels(
         }
     }
     (left, right)
+}
+
+/// What one step of a differential drive turns its wheel command into.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct WheelStep {
+    /// The body force along the heading at the end of the step.
+    pub force: DVec2,
+    /// That heading (rad), the one the heading pass then sets by the same arithmetic.
+    pub heading: f64,
+    /// Its `(sin, cos)`.
+    pub heading_trig: (f64, f64),
+}
+
+/// One step of a differential drive from its wheel command: the wheels within their
+/// limits (kept in `state` with the turn rate they give), then the force that moves the
+/// body along the heading it has at the end of the step, so that its velocity has no
+/// sideways part then. The pipeline's drive pass and the reference integrator share it.
+// Inlined into the per-drive loop, as the pass's own code was before it was shared.
+#[inline]
+pub fn drive_wheels(
+    state: &mut DriveState,
+    command: (f64, f64),
+    drive: &DifferentialDrive,
+    velocity: DVec2,
+    mass: f64,
+    dt: f64,
+    max_force: Option<f64>,
+) -> WheelStep {
+    let previous = (state.left_wheel, state.right_wheel);
+    let (left, right) = limit_wheels(command, previous, drive, dt);
+    let (forward, omega) = unicycle(left, right, drive.wheel_base);
+    state.left_wheel = left;
+    state.right_wheel = right;
+    state.turn_rate = omega;
+    let heading = wrap_angle(state.heading + omega * dt);
+    let (s, c) = heading.sin_cos();
+    WheelStep {
+        force: tracking_force(forward * DVec2::new(c, s), velocity, mass, dt, max_force),
+        heading,
+        heading_trig: (s, c),
+    }
 }
 
 /// `angle` wrapped into `[-pi, pi)`.

@@ -6,8 +6,8 @@ use glam::DVec2;
 use swarmsim_api::{DriveState, KinematicsModel, NeighborGrid, Percept};
 
 use crate::control::{
-    ActuatorLimits, PaperControl, PaperController, hand_point_command, limit_wheels,
-    tracking_force, unicycle, velocity_command, wheel_speeds, wrap_angle,
+    ActuatorLimits, PaperControl, PaperController, drive_wheels, hand_point_command,
+    tracking_force, velocity_command, wheel_speeds, wrap_angle,
 };
 use crate::scenario::Scenario;
 use crate::sensing::{NeighborRadii, ObstacleGrid, SensorParams, sense_contacts_mixed};
@@ -256,14 +256,7 @@ impl GroupStepContext<'_> {
                     let (forward, omega) =
                         hand_point_command(drive.heading, hand, model.look_ahead);
                     let command = wheel_speeds(forward, omega, model.wheel_base);
-                    let previous = (drive.left_wheel, drive.right_wheel);
-                    let (left, right) = limit_wheels(command, previous, &model, dt);
-                    let (forward, omega) = unicycle(left, right, model.wheel_base);
-                    drive.left_wheel = left;
-                    drive.right_wheel = right;
-                    drive.turn_rate = omega;
-                    let (s, c) = wrap_angle(drive.heading + omega * dt).sin_cos();
-                    tracking_force(forward * DVec2::new(c, s), *v, mass, dt, g.limits.max_force)
+                    drive_wheels(drive, command, &model, *v, mass, dt, g.limits.max_force).force
                 }
             };
             *v += force * (dt / mass);

@@ -17,7 +17,7 @@ pub(crate) fn parse_error(path: &Path, source: &str, error: &toml::de::Error) ->
     // An error about the document itself (a missing top-level key) comes with an empty
     // span at its start, which is also the first table's header when the file begins
     // with one: that table is not where the key is missing from.
-    let whole_document = span.start == 0 && (span.is_empty() || span.end >= source.len());
+    let whole_document = span.start == 0 && span.is_empty();
     let (mut key, mut value) = match key_at(source, span.start) {
         _ if whole_document => (String::new(), None),
         Some(at) if !(at.table || at.path.is_empty()) => (at.path, at.value),
