@@ -65,7 +65,7 @@ impl EngineAlone {
             soft_bodies: SoftBodySet::new(),
             ccd: CCDSolver::new(),
             pipeline: super::engine_pipeline::engine_pipeline(),
-            integration: integration_parameters(params.dt, params.substeps),
+            integration: integration_parameters(params.dt, params.substeps, params.length_unit),
             handles,
         }
     }

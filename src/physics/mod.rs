@@ -6,6 +6,7 @@ mod contact_events;
 mod engine_alone;
 mod engine_membership;
 mod engine_pipeline;
+mod engine_scale;
 mod engine_settings;
 mod obstacle_colliders;
 mod payload_bodies;
@@ -20,6 +21,10 @@ pub use collision_detector::CollisionDetector;
 pub use contact_events::ContactSample;
 pub use engine_alone::EngineAlone;
 pub use engine_membership::{BodyParams, EngineMembership, ProximityCoverage, RobotState};
+pub use engine_scale::{
+    CLOSING_MARGIN, STANDARD_ROBOT_RADIUS, contact_prediction, engine_length_unit,
+    scenario_length_unit,
+};
 pub use physics_plugin::{PhysicsPlugin, physics_params};
 pub use physics_systems::{
     StepEvents, apply_forces, apply_payload_forces, detect_collisions, refresh_final_contacts,

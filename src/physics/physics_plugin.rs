@@ -8,6 +8,7 @@ use swarmsim_api::{
 
 use super::collision_detector::CollisionDetector;
 use super::engine_membership::ProximityCoverage;
+use super::engine_scale::scenario_length_unit;
 use super::physics_systems::{
     StepEvents, apply_forces, apply_payload_forces, detect_collisions, refresh_final_contacts,
     step_physics, write_back, write_back_payloads,
@@ -104,6 +105,7 @@ impl Plugin for PhysicsPlugin {
 pub fn physics_params(scenario: &Scenario) -> PhysicsParams {
     let sim = scenario.simulation;
     let thresholds = scenario.contact_thresholds();
+    let length_unit = scenario_length_unit(scenario);
     PhysicsParams {
         dt: scenario.dt,
         substeps: sim.substeps,
@@ -117,9 +119,10 @@ pub fn physics_params(scenario: &Scenario) -> PhysicsParams {
             robots: if scenario.controller.avoid_robots {
                 scenario.min_sensing_range()
             } else {
-                PhysicsWorld::robot_contact_reach().max(thresholds.release)
+                PhysicsWorld::robot_contact_reach(length_unit).max(thresholds.release)
             },
         },
+        length_unit,
         every_robot_in_engine: sim.engine_bodies == EngineBodies::AllRobots,
     }
 }

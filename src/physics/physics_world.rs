@@ -46,6 +46,9 @@ pub struct PhysicsParams {
     pub collider_deviation: f64,
     /// What sensing measures each step, which decides the robots the engine must step.
     pub coverage: ProximityCoverage,
+    /// The engine's length unit (m), which its tolerances scale with
+    /// ([`engine_length_unit`](super::engine_length_unit)).
+    pub length_unit: f64,
     /// Keep every robot in the engine all the time instead of only those near a contact
     /// (the same trajectories, slower; for checks and comparisons).
     pub every_robot_in_engine: bool,
@@ -103,7 +106,7 @@ impl PhysicsWorld {
         obstacles: std::sync::Arc<ObstacleIndex>,
         robots: &[RobotBody],
     ) -> Self {
-        let integration = integration_parameters(params.dt, params.substeps);
+        let integration = integration_parameters(params.dt, params.substeps, params.length_unit);
         // One probe body per distinct body, not per robot.
         let mut body_params: Vec<BodyParams> = Vec::new();
         let mut body_of = |radius: f64, mass: f64| {
@@ -161,7 +164,7 @@ impl PhysicsWorld {
             engine_robots: Vec::new(),
             released: Vec::new(),
             membership: EngineMembership {
-                prediction: Self::contact_prediction(),
+                prediction: integration.prediction_distance(),
                 collider_deviation: params.collider_deviation,
                 robot_radius: params.robot_radius,
                 robot_contacts: params.robot_contacts,
@@ -192,16 +195,10 @@ impl PhysicsWorld {
         world
     }
 
-    /// The engine's contact prediction distance (m): contacts exist only between colliders
-    /// closer than this at the start of a step.
-    pub fn contact_prediction() -> f64 {
-        IntegrationParameters::default().prediction_distance()
-    }
-
     /// The rim-to-rim distance within which another robot's gap must be measured for the
-    /// engine membership rule (m).
-    pub fn robot_contact_reach() -> f64 {
-        EngineMembership::robot_reach(Self::contact_prediction())
+    /// engine membership rule (m), at length unit `length_unit`.
+    pub fn robot_contact_reach(length_unit: f64) -> f64 {
+        EngineMembership::robot_reach(super::contact_prediction(length_unit))
     }
 
     /// Advances one step and puts the collision events it raised in `events` (replacing
@@ -275,7 +272,7 @@ impl PhysicsWorld {
             body.set_translation(translation, false);
         }
         CollisionPipeline::new().step(
-            Self::contact_prediction(),
+            self.integration.prediction_distance(),
             &mut self.islands,
             &mut self.broad_phase,
             &mut self.narrow_phase,

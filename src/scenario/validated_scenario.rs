@@ -205,6 +205,51 @@ impl Scenario {
             .fold(self.robot_radius, f64::max)
     }
 
+    /// The groups some robot belongs to.
+    fn populated_groups(&self) -> impl Iterator<Item = &super::RobotGroup> {
+        let mut populated = vec![false; self.groups.len()];
+        for robot in &self.robots {
+            populated[robot.group as usize] = true;
+        }
+        self.groups
+            .iter()
+            .zip(populated)
+            .filter_map(|(group, populated)| populated.then_some(group))
+    }
+
+    /// The smallest radius of any robot (m); `None` without robots.
+    pub fn min_robot_radius(&self) -> Option<f64> {
+        self.populated_groups()
+            .map(|g| g.body.radius)
+            .reduce(f64::min)
+    }
+
+    /// The fastest any robot is commanded to move (m/s), when every robot's group bounds
+    /// it: by `max_speed`, or a differential drive's `max_wheel_speed` (its forward speed
+    /// is the mean of its wheels'). `None` when some robot's speed is unbounded, or there
+    /// are no robots. Contacts can push a robot past its own bound; users of this allow
+    /// for that.
+    pub fn speed_bound(&self) -> Option<f64> {
+        self.populated_groups()
+            .map(|g| {
+                let wheels = match g.kinematics {
+                    swarmsim_api::KinematicsModel::DifferentialDrive(drive) => {
+                        drive.max_wheel_speed
+                    }
+                    swarmsim_api::KinematicsModel::DoubleIntegrator
+                    | swarmsim_api::KinematicsModel::SingleIntegrator => None,
+                };
+                match (g.gains.max_speed, wheels) {
+                    (Some(a), Some(b)) => Some(a.min(b)),
+                    (a, b) => a.or(b),
+                }
+            })
+            .try_fold(None, |fastest: Option<f64>, bound| {
+                bound.map(|b| Some(fastest.map_or(b, |f| f.max(b))))
+            })
+            .flatten()
+    }
+
     /// The shortest sensing range of any robot (m).
     pub fn min_sensing_range(&self) -> f64 {
         self.groups

@@ -15,7 +15,7 @@ use super::ray_sensor::RaySensor;
 use super::sensing_systems::{
     MixedRadii, RobotGroups, SensingConfig, rebuild_neighbor_grid, sense,
 };
-use crate::physics::PhysicsWorld;
+use crate::physics::{PhysicsWorld, scenario_length_unit};
 use crate::scenario::Scenario;
 
 /// The paper's sensor: every robot's collision vectors to the obstacles (and, with
@@ -51,7 +51,7 @@ impl Plugin for SensingPlugin {
             avoid_robots: scenario.controller.avoid_robots,
             thresholds: scenario.contact_thresholds(),
             // Sensing measures every robot gap the engine membership rule needs.
-            contact_reach: PhysicsWorld::robot_contact_reach(),
+            contact_reach: PhysicsWorld::robot_contact_reach(scenario_length_unit(scenario)),
         };
         let heterogeneous = scenario.heterogeneous();
         let groups: Vec<u32> = if heterogeneous {

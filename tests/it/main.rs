@@ -26,6 +26,7 @@ mod coordinate_bounds;
 mod determinism;
 mod differential_drive;
 mod docs_links;
+mod engine_scale;
 mod expect_cli;
 mod expect_groups;
 mod expect_junit;

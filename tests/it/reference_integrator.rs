@@ -67,9 +67,15 @@ fn run_pipeline(
 
 #[test]
 fn engine_for_contacts_only_gives_the_same_bits_as_engine_for_every_robot() {
-    let scenario = common::parse(CRASHING);
-    let (free, free_summary) = run_pipeline(&scenario, false);
-    let (engine, engine_summary) = run_pipeline(&scenario, true);
+    assert_contacts_only_engine_matches_every_robot(&common::parse(CRASHING));
+}
+
+/// Runs `scenario`, which must make robots hit obstacles and each other, with the engine
+/// stepping only robots near a contact and with it stepping every robot, and asserts
+/// that both give the same summary and the same final states, bit for bit.
+pub(crate) fn assert_contacts_only_engine_matches_every_robot(scenario: &Scenario) {
+    let (free, free_summary) = run_pipeline(scenario, false);
+    let (engine, engine_summary) = run_pipeline(scenario, true);
     let collisions = &engine_summary["collisions"];
     assert!(
         collisions["robot_obstacle"].as_u64().unwrap() > 0
