@@ -8,7 +8,7 @@ use rapier2d_f64::prelude::{ColliderHandle, CollisionEvent};
 use swarmsim_api::ContactThresholds;
 
 use super::collider_owner::ColliderOwner;
-use super::contact_events::ContactSample;
+use super::contact_events::{ContactSample, DeepestPoint};
 use super::physics_world::PhysicsWorld;
 
 /// A pair the engine reports as near (inside the prediction distance).
@@ -45,6 +45,34 @@ pub struct CollisionDetector {
     thresholds: ContactThresholds,
     near: BTreeMap<(ColliderOwner, ColliderOwner), NearPair>,
     proximity_events: u64,
+    /// Each collider's owner by collider index, with the handle it is for; rebuilt from
+    /// the engine whenever its collider count changes (colliders are only ever added).
+    #[serde(skip)]
+    owners: Vec<Option<(ColliderHandle, ColliderOwner)>>,
+    /// How many colliders the engine held when `owners` was built.
+    #[serde(skip)]
+    owned_colliders: usize,
+    /// This step's engine pairs that can start or continue a collision, sorted by owners
+    /// (kept to reuse its buffer).
+    #[serde(skip)]
+    close: Vec<ClosePair>,
+}
+
+/// An engine pair within the release distance, or pushed by the solver: the only pairs
+/// whose state a step can change, besides touching pairs that let go.
+#[derive(Clone, Copy, Debug)]
+struct ClosePair {
+    owners: (ColliderOwner, ColliderOwner),
+    a: ColliderHandle,
+    b: ColliderHandle,
+    deepest: DeepestPoint,
+}
+
+impl ClosePair {
+    /// Whether this is the engine pair of colliders `a` and `b`.
+    fn is_of(&self, pair: &NearPair) -> bool {
+        (self.a, self.b) == (pair.a, pair.b) || (self.a, self.b) == (pair.b, pair.a)
+    }
 }
 
 impl CollisionDetector {
@@ -54,7 +82,62 @@ impl CollisionDetector {
             thresholds,
             near: BTreeMap::new(),
             proximity_events: 0,
+            owners: Vec::new(),
+            owned_colliders: 0,
+            close: Vec::new(),
         }
+    }
+
+    /// Who owns collider `handle`, from the table when it is current.
+    fn owner_of(&self, physics: &PhysicsWorld, handle: ColliderHandle) -> Option<ColliderOwner> {
+        match self.owners.get(handle.into_raw_parts().0 as usize) {
+            Some(Some((known, owner))) if *known == handle => Some(*owner),
+            _ => physics.owner(handle),
+        }
+    }
+
+    /// Gathers into `close`, sorted by owners, every engine pair whose deepest manifold
+    /// point is within the release distance or which the solver pushed. Every other pair
+    /// is farther than the release distance without a push, as is a pair with no
+    /// manifold point: it starts no collision and ends any it was in.
+    fn gather_close_pairs(&mut self, physics: &PhysicsWorld) {
+        if physics.collider_count() != self.owned_colliders {
+            self.owned_colliders = physics.collider_count();
+            self.owners.clear();
+            for (handle, owner) in physics.collider_owners() {
+                let index = handle.into_raw_parts().0 as usize;
+                if self.owners.len() <= index {
+                    self.owners.resize(index + 1, None);
+                }
+                self.owners[index] = Some((handle, owner));
+            }
+        }
+        let release = self.thresholds.release;
+        let mut close = std::mem::take(&mut self.close);
+        close.clear();
+        for (a, b, deepest) in physics.contact_pairs_deepest() {
+            let Some(deepest) = deepest else {
+                continue;
+            };
+            // Written as the negation of "far and not pushed", so that a NaN is kept and
+            // judged below exactly as a looked-up pair would be.
+            if -deepest.depth > release && deepest.impulse <= 0.0 {
+                continue;
+            }
+            let (Some(oa), Some(ob)) = (self.owner_of(physics, a), self.owner_of(physics, b))
+            else {
+                continue;
+            };
+            let owners = if oa <= ob { (oa, ob) } else { (ob, oa) };
+            close.push(ClosePair {
+                owners,
+                a,
+                b,
+                deepest,
+            });
+        }
+        close.sort_unstable_by_key(|c| c.owners);
+        self.close = close;
     }
 
     /// Applies this step's events, then returns the collisions that started, in owner
@@ -90,9 +173,19 @@ impl CollisionDetector {
                 self.near.remove(&key);
             }
         }
+        self.gather_close_pairs(physics);
         let mut started = Vec::new();
+        let mut close = self.close.iter().peekable();
         for (owners, pair) in &mut self.near {
-            let deepest = physics.deepest_point(pair.a, pair.b);
+            while close.next_if(|c| c.owners < *owners).is_some() {}
+            // Several engine pairs share owners only for an owner with several
+            // colliders; the tracked pair is the one of its two colliders.
+            let mut deepest = None;
+            while let Some(c) = close.next_if(|c| c.owners == *owners) {
+                if c.is_of(pair) {
+                    deepest = Some(c.deepest);
+                }
+            }
             let distance = deepest.map_or(f64::INFINITY, |c| -c.depth);
             let pushed = deepest.is_some_and(|c| c.impulse > 0.0);
             if !pair.touching && (distance <= ContactThresholds::TOUCH || pushed) {

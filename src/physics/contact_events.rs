@@ -71,24 +71,33 @@ impl PhysicsWorld {
         a: ColliderHandle,
         b: ColliderHandle,
     ) -> Option<DeepestPoint> {
-        let pair = self.narrow_phase.contact_pair(a, b)?;
-        let mut best: Option<DeepestPoint> = None;
-        let mut impulse: f64 = 0.0;
-        for manifold in pair.manifolds() {
-            for point in &manifold.points {
-                impulse = impulse.max(point.data.impulse);
-                let depth = -point.dist;
-                if best.is_none_or(|b| depth > b.depth) {
-                    best = Some(DeepestPoint {
-                        collider1: pair.collider1,
-                        local_point: point.local_p1,
-                        depth,
-                        impulse: 0.0,
-                    });
-                }
-            }
-        }
-        best.map(|b| DeepestPoint { impulse, ..b })
+        deepest_of(self.narrow_phase.contact_pair(a, b)?)
+    }
+
+    /// Every contact pair of the engine (its two colliders) with its deepest manifold
+    /// point, in the engine's storage order: one pass over the pairs reads them in the
+    /// order they lie in memory, where looking each up by its colliders walks the contact
+    /// graph.
+    pub(super) fn contact_pairs_deepest(
+        &self,
+    ) -> impl Iterator<Item = (ColliderHandle, ColliderHandle, Option<DeepestPoint>)> + '_ {
+        self.narrow_phase
+            .contact_pairs()
+            .map(|pair| (pair.collider1, pair.collider2, deepest_of(pair)))
+    }
+
+    /// Who owns every collider, by collider index (colliders are never removed, so the
+    /// indices run from 0 without gaps).
+    pub(super) fn collider_owners(&self) -> Vec<(ColliderHandle, ColliderOwner)> {
+        self.colliders
+            .iter()
+            .map(|(handle, collider)| (handle, ColliderOwner::decode(collider.user_data)))
+            .collect()
+    }
+
+    /// How many colliders the engine holds.
+    pub(super) fn collider_count(&self) -> usize {
+        self.colliders.len()
     }
 
     /// The contact of `point`, in world coordinates.
@@ -99,6 +108,28 @@ impl PhysicsWorld {
             impulse: point.impulse,
         }
     }
+}
+
+/// The deepest manifold point of `pair`, with the largest normal impulse of any of its
+/// points; `None` when it has no manifold point.
+fn deepest_of(pair: &ContactPair) -> Option<DeepestPoint> {
+    let mut best: Option<DeepestPoint> = None;
+    let mut impulse: f64 = 0.0;
+    for manifold in pair.manifolds() {
+        for point in &manifold.points {
+            impulse = impulse.max(point.data.impulse);
+            let depth = -point.dist;
+            if best.is_none_or(|b| depth > b.depth) {
+                best = Some(DeepestPoint {
+                    collider1: pair.collider1,
+                    local_point: point.local_p1,
+                    depth,
+                    impulse: 0.0,
+                });
+            }
+        }
+    }
+    best.map(|b| DeepestPoint { impulse, ..b })
 }
 
 /// The deepest manifold point of a pair, in the frame of the pair's first collider.
