@@ -30,6 +30,17 @@ impl ColliderOwner {
         }
     }
 
+    /// A number that orders owners as `Ord` does (robots, then payloads, then obstacles,
+    /// each by id), for sorting many of them by a plain integer compare.
+    pub(super) fn rank(self) -> u64 {
+        let (variant, id) = match self {
+            ColliderOwner::Robot(id) => (0, id),
+            ColliderOwner::Payload(id) => (1, id),
+            ColliderOwner::Obstacle(i) => (2, i),
+        };
+        (variant << 32) | u64::from(id)
+    }
+
     pub(super) fn decode(data: u128) -> Self {
         match data >> 64 {
             1 => ColliderOwner::Obstacle(data as u32),

@@ -56,12 +56,84 @@ pub struct CollisionDetector {
     /// (kept to reuse its buffer).
     #[serde(skip)]
     close: Vec<ClosePair>,
+    /// Scratch space for sorting `close`.
+    #[serde(skip)]
+    sorting: CloseSort,
+}
+
+/// Buffers for sorting close pairs in linear time (kept to reuse them).
+#[derive(Default)]
+struct CloseSort {
+    sorted: Vec<ClosePair>,
+    starts: Vec<u32>,
+}
+
+impl CloseSort {
+    /// Sorts `pairs` by rank. Nearly every pair has a robot as its lower owner, so those
+    /// are placed by a counting sort on that robot's id and each robot's few pairs then
+    /// ordered among themselves; a comparison sort of tens of thousands of pairs a step
+    /// would cost more than finding them. The others (a payload and an obstacle) follow,
+    /// sorted by comparison.
+    fn sort(&mut self, pairs: &mut Vec<ClosePair>) {
+        let Some(&first) = pairs.first() else {
+            return;
+        };
+        let robot_of = |c: &ClosePair| match c.owners.0 {
+            ColliderOwner::Robot(id) => Some(id as usize),
+            ColliderOwner::Payload(_) | ColliderOwner::Obstacle(_) => None,
+        };
+        let robots = pairs
+            .iter()
+            .filter_map(robot_of)
+            .max()
+            .map_or(0, |id| id + 1);
+        self.starts.clear();
+        self.starts.resize(robots + 1, 0);
+        let mut others = 0;
+        for pair in pairs.iter() {
+            match robot_of(pair) {
+                Some(id) => self.starts[id + 1] += 1,
+                None => others += 1,
+            }
+        }
+        for id in 0..robots {
+            self.starts[id + 1] += self.starts[id];
+        }
+        let placed = self.starts[robots] as usize;
+        self.sorted.clear();
+        // Every slot is written below; `first` only fills them until then.
+        self.sorted.resize(placed + others, first);
+        let mut next = self.starts.clone();
+        let mut other = placed;
+        for pair in pairs.iter() {
+            let slot = match robot_of(pair) {
+                Some(id) => {
+                    let slot = next[id] as usize;
+                    next[id] += 1;
+                    slot
+                }
+                None => {
+                    other += 1;
+                    other - 1
+                }
+            };
+            self.sorted[slot] = *pair;
+        }
+        for id in 0..robots {
+            let (from, to) = (self.starts[id] as usize, self.starts[id + 1] as usize);
+            self.sorted[from..to].sort_unstable_by_key(|c| c.rank);
+        }
+        self.sorted[placed..].sort_unstable_by_key(|c| c.rank);
+        std::mem::swap(pairs, &mut self.sorted);
+    }
 }
 
 /// An engine pair within the release distance, or pushed by the solver: the only pairs
 /// whose state a step can change, besides touching pairs that let go.
 #[derive(Clone, Copy, Debug)]
 struct ClosePair {
+    /// The owners, lower first, as one number ordered as the pair of owners is.
+    rank: u128,
     owners: (ColliderOwner, ColliderOwner),
     a: ColliderHandle,
     b: ColliderHandle,
@@ -85,6 +157,7 @@ impl CollisionDetector {
             owners: Vec::new(),
             owned_colliders: 0,
             close: Vec::new(),
+            sorting: CloseSort::default(),
         }
     }
 
@@ -130,13 +203,14 @@ impl CollisionDetector {
             };
             let owners = if oa <= ob { (oa, ob) } else { (ob, oa) };
             close.push(ClosePair {
+                rank: (u128::from(owners.0.rank()) << 64) | u128::from(owners.1.rank()),
                 owners,
                 a,
                 b,
                 deepest,
             });
         }
-        close.sort_unstable_by_key(|c| c.owners);
+        self.sorting.sort(&mut close);
         self.close = close;
     }
 
@@ -213,5 +287,76 @@ impl CollisionDetector {
     /// Pairs currently inside the prediction distance.
     pub fn near_pairs(&self) -> usize {
         self.near.len()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rapier2d_f64::prelude::ColliderHandle;
+
+    fn pair(lower: ColliderOwner, upper: ColliderOwner, tag: u32) -> ClosePair {
+        ClosePair {
+            rank: (u128::from(lower.rank()) << 64) | u128::from(upper.rank()),
+            owners: (lower, upper),
+            a: ColliderHandle::from_raw_parts(tag, 0),
+            b: ColliderHandle::from_raw_parts(tag + 1, 0),
+            deepest: DeepestPoint {
+                collider1: ColliderHandle::from_raw_parts(tag, 0),
+                local_point: glam::DVec2::ZERO,
+                depth: f64::from(tag),
+                impulse: 0.0,
+            },
+        }
+    }
+
+    #[test]
+    fn ranks_order_owners_as_their_ord_does() {
+        let owners = [
+            ColliderOwner::Robot(0),
+            ColliderOwner::Robot(7),
+            ColliderOwner::Robot(u32::MAX),
+            ColliderOwner::Payload(0),
+            ColliderOwner::Payload(3),
+            ColliderOwner::Obstacle(0),
+            ColliderOwner::Obstacle(u32::MAX),
+        ];
+        for a in owners {
+            for b in owners {
+                assert_eq!(a.cmp(&b), a.rank().cmp(&b.rank()), "{a:?} {b:?}");
+            }
+        }
+    }
+
+    #[test]
+    fn the_counting_sort_orders_pairs_as_a_comparison_sort_does() {
+        use ColliderOwner::{Obstacle, Payload, Robot};
+        // A fixed shuffle of robot-robot, robot-obstacle, robot-payload and
+        // payload-obstacle pairs, several per robot, robots out of order and with gaps.
+        let mut pairs = Vec::new();
+        let mut tag = 0;
+        for i in [9u32, 2, 40, 2, 0, 9, 17, 40, 3] {
+            for other in [Robot(i + 5), Obstacle(i % 4), Payload(i % 3), Robot(i + 1)] {
+                pairs.push(pair(Robot(i), other, tag));
+                tag += 2;
+            }
+        }
+        pairs.push(pair(Payload(2), Obstacle(1), tag));
+        pairs.push(pair(Payload(0), Obstacle(5), tag + 2));
+        pairs.reverse();
+        let mut expected = pairs.clone();
+        expected.sort_by_key(|c| (c.rank, c.deepest.depth.to_bits()));
+        let mut sorting = CloseSort::default();
+        sorting.sort(&mut pairs);
+        let ranks = |v: &[ClosePair]| v.iter().map(|c| c.rank).collect::<Vec<_>>();
+        assert_eq!(ranks(&pairs), ranks(&expected));
+        // Every pair is kept, once.
+        let mut tags: Vec<u64> = pairs.iter().map(|c| c.deepest.depth.to_bits()).collect();
+        tags.sort_unstable();
+        tags.dedup();
+        assert_eq!(tags.len(), expected.len());
+        let mut empty = Vec::new();
+        sorting.sort(&mut empty);
+        assert!(empty.is_empty());
     }
 }

@@ -135,8 +135,8 @@ fn deepest_of(pair: &ContactPair) -> Option<DeepestPoint> {
 /// The deepest manifold point of a pair, in the frame of the pair's first collider.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(super) struct DeepestPoint {
-    collider1: ColliderHandle,
-    local_point: DVec2,
+    pub(super) collider1: ColliderHandle,
+    pub(super) local_point: DVec2,
     /// Penetration depth, as [`ContactSample::depth`] (m).
     pub(super) depth: f64,
     /// Largest normal impulse, as [`ContactSample::impulse`] (N s).
