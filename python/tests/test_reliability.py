@@ -28,11 +28,18 @@ def test_ctrl_c_interrupts_a_long_step_at_a_step_boundary():
         threading.Event().wait(0.3)
         os.kill(os.getpid(), signal.SIGINT)
 
-    thread = threading.Thread(target=interrupt)
-    thread.start()
-    with pytest.raises(KeyboardInterrupt):
-        sim.step(requested)
-    thread.join()
+    # Python raises KeyboardInterrupt only with its own SIGINT handler, which it does not
+    # install when it starts with SIGINT ignored (as a shell's background job does): put
+    # it in place, as an interactive session has it.
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+    try:
+        thread = threading.Thread(target=interrupt)
+        thread.start()
+        with pytest.raises(KeyboardInterrupt):
+            sim.step(requested)
+        thread.join()
+    finally:
+        signal.signal(signal.SIGINT, previous)
     reached = sim.steps
     assert reached < requested
     # The state is whole: stepping on continues from the boundary reached.
