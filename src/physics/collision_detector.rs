@@ -66,6 +66,8 @@ pub struct CollisionDetector {
 struct CloseSort {
     sorted: Vec<ClosePair>,
     starts: Vec<u32>,
+    /// The next free slot of each robot's pairs while they are placed.
+    next: Vec<u32>,
 }
 
 impl CloseSort {
@@ -103,13 +105,13 @@ impl CloseSort {
         self.sorted.clear();
         // Every slot is written below; `first` only fills them until then.
         self.sorted.resize(placed + others, first);
-        let mut next = self.starts.clone();
+        self.next.clone_from(&self.starts);
         let mut other = placed;
         for pair in pairs.iter() {
             let slot = match robot_of(pair) {
                 Some(id) => {
-                    let slot = next[id] as usize;
-                    next[id] += 1;
+                    let slot = self.next[id] as usize;
+                    self.next[id] += 1;
                     slot
                 }
                 None => {
