@@ -143,6 +143,11 @@ struct ClosePair {
 }
 
 impl ClosePair {
+    /// The rank of a pair of owners, lower first: one number ordered as the pair is.
+    fn rank_of((lower, upper): (ColliderOwner, ColliderOwner)) -> u128 {
+        (u128::from(lower.rank()) << 64) | u128::from(upper.rank())
+    }
+
     /// Whether this is the engine pair of colliders `a` and `b`.
     fn is_of(&self, pair: &NearPair) -> bool {
         (self.a, self.b) == (pair.a, pair.b) || (self.a, self.b) == (pair.b, pair.a)
@@ -205,7 +210,7 @@ impl CollisionDetector {
             };
             let owners = if oa <= ob { (oa, ob) } else { (ob, oa) };
             close.push(ClosePair {
-                rank: (u128::from(owners.0.rank()) << 64) | u128::from(owners.1.rank()),
+                rank: ClosePair::rank_of(owners),
                 owners,
                 a,
                 b,
@@ -299,7 +304,7 @@ mod tests {
 
     fn pair(lower: ColliderOwner, upper: ColliderOwner, tag: u32) -> ClosePair {
         ClosePair {
-            rank: (u128::from(lower.rank()) << 64) | u128::from(upper.rank()),
+            rank: ClosePair::rank_of((lower, upper)),
             owners: (lower, upper),
             a: ColliderHandle::from_raw_parts(tag, 0),
             b: ColliderHandle::from_raw_parts(tag + 1, 0),
