@@ -20,6 +20,9 @@ pub struct ConvertArgs {
 /// Runs `swarmsim convert`: prints each file written, and whether its original was
 /// kept or removed.
 pub fn convert_command(args: &ConvertArgs) -> Result<(), String> {
+    if let Some(why) = args.to.unavailable() {
+        return Err(format!("--to {}: {why}", args.to));
+    }
     let converted = convert_run(&args.run_dir, args.to, args.replace)?;
     if converted.is_empty() {
         println!(

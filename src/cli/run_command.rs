@@ -43,6 +43,9 @@ pub fn run_command(args: &RunArgs, plugins: &[Box<dyn Plugin>]) -> Result<Finish
             .ok_or("a scenario file is required (or --resume RUN_DIR)")?;
         let mut scenario = load_with_sets(path, overrides, &args.set)?;
         if let Some(format) = args.format {
+            if let Some(why) = format.unavailable() {
+                return Err(format!("--format {format}: {why}"));
+            }
             scenario.record_format = format;
         }
         refuse_parquet_checkpoints(&scenario)?;

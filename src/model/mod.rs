@@ -33,7 +33,7 @@ pub use nearest_gaps::NearestGaps;
 pub use noise_params::{NoiseParams, NoiseTable, SensorModel};
 pub use noise_streams::NoiseStreams;
 pub use range_error::{MIN_MEASURED_RANGE, RangeError, contact_key};
-pub use record_format::RecordFormat;
+pub use record_format::{PARQUET_UNAVAILABLE, RecordFormat};
 pub use robot_noise::{RobotNoise, normal_vector};
 pub use run_summary::{
     ArenaRecord, CollisionCounts, RunStatus, RunSummary, TrappedReport, TrappedRobot,

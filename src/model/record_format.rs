@@ -16,6 +16,9 @@ pub enum RecordFormat {
     Parquet,
 }
 
+/// What a build without the `parquet` feature says of Parquet records.
+pub const PARQUET_UNAVAILABLE: &str = "this swarmsim was built without Parquet support: build it with `--features parquet` (for example `cargo run --release --features parquet -- ...`), or write CSV";
+
 impl RecordFormat {
     /// Both formats, in the order readers look for files.
     pub const ALL: [RecordFormat; 2] = [RecordFormat::Csv, RecordFormat::Parquet];
@@ -36,6 +39,15 @@ impl RecordFormat {
     /// `dir/<stem>.<extension>`.
     pub fn path(self, dir: &Path, stem: &str) -> PathBuf {
         dir.join(self.file_name(stem))
+    }
+
+    /// Why this build cannot write or read the format, when it cannot: Parquet needs the
+    /// `parquet` feature.
+    pub fn unavailable(self) -> Option<&'static str> {
+        match self {
+            RecordFormat::Parquet if !cfg!(feature = "parquet") => Some(PARQUET_UNAVAILABLE),
+            RecordFormat::Csv | RecordFormat::Parquet => None,
+        }
     }
 
     /// The record `stem` in `dir`, in whichever format it exists, with that format.

@@ -42,7 +42,7 @@ pub fn create_sink_with_columns<R: RecordRow>(
             let _ = metadata;
             Err(RecordWriteError::new(
                 path,
-                "this swarmsim was built without the `parquet` feature",
+                crate::model::PARQUET_UNAVAILABLE,
             ))
         }
     }

@@ -131,9 +131,7 @@ impl<R: RecordRow> RecordReader<R> {
             }
             #[cfg(not(feature = "parquet"))]
             RecordFormat::Parquet => {
-                return Err(error(
-                    &"this swarmsim was built without the `parquet` feature",
-                ));
+                return Err(error(&crate::model::PARQUET_UNAVAILABLE));
             }
         };
         Ok(Self {

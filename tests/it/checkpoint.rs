@@ -538,6 +538,7 @@ fn checkpoint_every_must_be_positive_and_finite() {
 
 /// A Parquet file is closed once, at the end: checkpoints with Parquet records are
 /// refused before anything is written, and a resume cannot switch formats.
+#[cfg(feature = "parquet")]
 #[test]
 fn checkpoints_need_csv_records() {
     let s = Small::new();

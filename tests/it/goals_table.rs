@@ -7,8 +7,7 @@ use std::path::{Path, PathBuf};
 
 use swarmsim::record::read_goal_table;
 
-use crate::common::swarmsim;
-use crate::parquet_output::{convert, run_into};
+use crate::common::{convert, run_into, swarmsim};
 
 /// Two robots swap places; the third patrols and never arrives.
 const SWAP: &str = r#"

@@ -138,7 +138,7 @@ fn run_mixed_drives(out: &Path, duration: &str, extra: &[&str]) -> std::path::Pa
 
 #[test]
 fn a_run_mixing_drives_and_double_integrators_records_the_drives_headings_only() {
-    use swarmsim::record::{RecordFormat, RecordReader, TrajectoryRow, convert_run};
+    use swarmsim::record::{RecordReader, TrajectoryRow};
     let dir = tempfile::tempdir().unwrap();
     let run = |name: &str, extra: &[&str]| run_mixed_drives(&dir.path().join(name), "3.0", extra);
     let csv = run("csv", &[]);
@@ -185,17 +185,22 @@ fn a_run_mixing_drives_and_double_integrators_records_the_drives_headings_only()
             .all(|r| r.theta.is_some() == kinds[r.robot as usize])
     );
     // Parquet holds nulls where the CSV is empty, and convert goes both ways byte for byte.
-    let parquet = run("parquet", &["--format", "parquet"]);
-    assert_eq!(read(&parquet), from_csv);
-    convert_run(&parquet, RecordFormat::Csv, true).unwrap();
-    let written = std::fs::read(csv.join("trajectory.csv")).unwrap();
-    assert!(std::fs::read(parquet.join("trajectory.csv")).unwrap() == written);
-    let original_parquet =
-        std::fs::read(run("again", &["--format", "parquet"]).join("trajectory.parquet")).unwrap();
-    convert_run(&csv, RecordFormat::Parquet, true).unwrap();
-    assert!(std::fs::read(csv.join("trajectory.parquet")).unwrap() == original_parquet);
-    convert_run(&csv, RecordFormat::Csv, true).unwrap();
-    assert!(std::fs::read(csv.join("trajectory.csv")).unwrap() == written);
+    #[cfg(feature = "parquet")]
+    {
+        use swarmsim::record::{RecordFormat, convert_run};
+        let parquet = run("parquet", &["--format", "parquet"]);
+        assert_eq!(read(&parquet), from_csv);
+        convert_run(&parquet, RecordFormat::Csv, true).unwrap();
+        let written = std::fs::read(csv.join("trajectory.csv")).unwrap();
+        assert!(std::fs::read(parquet.join("trajectory.csv")).unwrap() == written);
+        let original_parquet =
+            std::fs::read(run("again", &["--format", "parquet"]).join("trajectory.parquet"))
+                .unwrap();
+        convert_run(&csv, RecordFormat::Parquet, true).unwrap();
+        assert!(std::fs::read(csv.join("trajectory.parquet")).unwrap() == original_parquet);
+        convert_run(&csv, RecordFormat::Csv, true).unwrap();
+        assert!(std::fs::read(csv.join("trajectory.csv")).unwrap() == written);
+    }
 }
 
 #[test]

@@ -44,6 +44,7 @@ mod goals_check;
 mod goals_removal;
 mod goals_rules;
 mod goals_runs;
+#[cfg(feature = "parquet")]
 mod goals_table;
 mod groups_check;
 mod groups_contacts;
@@ -61,6 +62,9 @@ mod open_run;
 mod orca;
 mod orca_rvo2_circle;
 mod paper_scenarios;
+#[cfg(not(feature = "parquet"))]
+mod parquet_absent;
+#[cfg(feature = "parquet")]
 mod parquet_output;
 mod plot_outputs;
 mod plugin_guide;

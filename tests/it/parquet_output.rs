@@ -10,7 +10,7 @@ use swarmsim::record::{
 };
 
 use crate::campaign_fixture::{CampaignFolder, column, table_without_wall_time};
-use crate::common::{scenario_path, swarmsim};
+use crate::common::{convert, run_into, scenario_path, swarmsim, try_run_into};
 
 /// Fig. 12's single robot for 30 s: a few hundred rows with gaps both empty and set.
 const DURATION: &str = "30";
@@ -39,19 +39,6 @@ center = [0.5, 2.0]
 radius = 0.5
 "#;
 
-pub(crate) fn run_into(scenario: &Path, out: &Path, extra: &[&str]) {
-    let mut args = vec![
-        "run",
-        scenario.to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-        "--quiet",
-    ];
-    args.extend_from_slice(extra);
-    let (ok, _, stderr) = swarmsim(&args);
-    assert!(ok, "swarmsim run {}: {stderr}", scenario.display());
-}
-
 fn rows<R: RecordRow>(dir: &Path) -> Vec<R> {
     RecordReader::<R>::find(dir)
         .unwrap()
@@ -76,15 +63,6 @@ fn colliding_run(dir: &Path, format: &str) -> PathBuf {
     let out = dir.join(format!("colliding-{format}"));
     run_into(&scenario, &out, &["--format", format]);
     out
-}
-
-/// `swarmsim convert RUN_DIR --to FORMAT [--replace]`: (ok, stdout, stderr).
-pub(crate) fn convert(run: &Path, format: &str, replace: bool) -> (bool, String, String) {
-    let mut args = vec!["convert", run.to_str().unwrap(), "--to", format];
-    if replace {
-        args.push("--replace");
-    }
-    swarmsim(&args)
 }
 
 /// Copies the files of a run directory (not its subdirectories).
@@ -268,15 +246,7 @@ radius = 1.0
     let scenario = dir.path().join("runaway.toml");
     fs::write(&scenario, text).unwrap();
     let out = dir.path().join("runaway");
-    let (ok, _, stderr) = swarmsim(&[
-        "run",
-        scenario.to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-        "--quiet",
-        "--format",
-        "parquet",
-    ]);
+    let (ok, _, stderr) = try_run_into(&scenario, &out, &["--format", "parquet"]);
     assert!(!ok, "the run must fail");
     assert!(stderr.contains("non-finite"), "{stderr}");
     assert!(

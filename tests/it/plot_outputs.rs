@@ -18,18 +18,8 @@ const PAPER_DURATION: &str = "60";
 /// Runs `scenario` into `dir/run` and returns the run directory.
 fn run(scenario: &Path, dir: &Path, duration: Option<&str>) -> PathBuf {
     let out = dir.join("run");
-    let mut args = vec![
-        "run",
-        scenario.to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-        "--quiet",
-    ];
-    if let Some(d) = duration {
-        args.extend(["--duration", d]);
-    }
-    let (ok, _, stderr) = common::swarmsim(&args);
-    assert!(ok, "swarmsim run {}: {stderr}", scenario.display());
+    let extra = duration.map_or(vec![], |d| vec!["--duration", d]);
+    common::run_into(scenario, &out, &extra);
     out
 }
 

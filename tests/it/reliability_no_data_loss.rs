@@ -173,6 +173,7 @@ fn finished_run(w: &TempDir) -> std::path::PathBuf {
     w.path().join("run")
 }
 
+#[cfg(feature = "parquet")]
 #[test]
 fn convert_refuses_when_both_formats_of_a_record_are_present() {
     let w = workspace();
@@ -205,6 +206,7 @@ fn convert_refuses_when_both_formats_of_a_record_are_present() {
     }
 }
 
+#[cfg(feature = "parquet")]
 #[test]
 fn convert_refuses_values_plot_rejects_before_removing_anything() {
     for (file, bad) in [

@@ -5,9 +5,9 @@
 use std::fs;
 use std::path::{Path, PathBuf};
 
-use swarmsim::record::{RecordFormat, RecordReader, TrajectoryRow, convert_run};
+use swarmsim::record::{RecordReader, TrajectoryRow};
 
-use crate::parquet_output::run_into;
+use crate::common::run_into;
 
 /// Two e-puck-like robots turning from their initial headings toward a goal behind
 /// them, and so through every quadrant of the heading.
@@ -128,8 +128,10 @@ fn a_run_without_headings_has_no_theta_column() {
     }
 }
 
+#[cfg(feature = "parquet")]
 #[test]
 fn parquet_holds_the_csv_headings_and_convert_keeps_them_byte_for_byte() {
+    use swarmsim::record::{RecordFormat, convert_run};
     let dir = tempfile::tempdir().unwrap();
     let text = turning(DIFFERENTIAL_DRIVE);
     let csv = run(dir.path(), &text, "csv", &[]);

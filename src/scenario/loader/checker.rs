@@ -61,6 +61,17 @@ impl Checker<'_> {
         Ok(())
     }
 
+    /// `[output] format`, which this build must be able to write.
+    pub(super) fn record_format(
+        &self,
+        format: crate::model::RecordFormat,
+    ) -> Result<crate::model::RecordFormat, ScenarioError> {
+        match format.unavailable() {
+            Some(why) => Err(self.error("output.format", format!("{:?}", format.extension()), why)),
+            None => Ok(format),
+        }
+    }
+
     pub(super) fn non_negative(&self, key: &str, value: f64) -> Result<f64, ScenarioError> {
         if value.is_finite() && value >= 0.0 {
             Ok(value)

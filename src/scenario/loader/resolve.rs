@@ -114,7 +114,7 @@ impl Checker<'_> {
             write_trajectory: file.output.trajectory,
             checkpoint_every,
             overrides: ScenarioOverrides::default(),
-            record_format: file.output.format,
+            record_format: self.record_format(file.output.format)?,
             plugins: file.plugins,
             expectations: Vec::new(),
             navigation,

@@ -71,6 +71,34 @@ pub fn swarmsim(args: &[&str]) -> (bool, String, String) {
     )
 }
 
+/// `swarmsim run SCENARIO --out OUT --quiet EXTRA...`: (ok, stdout, stderr).
+pub fn try_run_into(scenario: &Path, out: &Path, extra: &[&str]) -> (bool, String, String) {
+    let mut args = vec![
+        "run",
+        scenario.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+        "--quiet",
+    ];
+    args.extend_from_slice(extra);
+    swarmsim(&args)
+}
+
+/// [`try_run_into`], which must succeed.
+pub fn run_into(scenario: &Path, out: &Path, extra: &[&str]) {
+    let (ok, _, stderr) = try_run_into(scenario, out, extra);
+    assert!(ok, "swarmsim run {}: {stderr}", scenario.display());
+}
+
+/// `swarmsim convert RUN_DIR --to FORMAT [--replace]`: (ok, stdout, stderr).
+pub fn convert(run: &Path, format: &str, replace: bool) -> (bool, String, String) {
+    let mut args = vec!["convert", run.to_str().unwrap(), "--to", format];
+    if replace {
+        args.push("--replace");
+    }
+    swarmsim(&args)
+}
+
 /// Runs the `swarmsim` binary with `args`; returns (exit code, stdout, stderr). The code
 /// is `None` when a signal ended the process.
 pub fn swarmsim_status(args: &[&str]) -> (Option<i32>, String, String) {
