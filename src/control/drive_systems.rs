@@ -11,7 +11,8 @@ use swarmsim_api::{
 
 use super::control_systems::{GroupControl, PaperControl};
 use super::robot_drive::{
-    drive_wheels, hand_point_command_at, tracking_force, velocity_command, wheel_speeds, wrap_angle,
+    drive_wheels, hand_point_command_at, heading_sin_cos, tracking_force, velocity_command,
+    wheel_speeds, wrap_angle,
 };
 use super::velocity_gain::VelocityGain;
 
@@ -19,7 +20,7 @@ use super::velocity_gain::VelocityGain;
 ///
 /// `drive_wheeled_robots` takes them of the heading the robot will have after the step, the one
 /// `turn_robots` then sets by the same arithmetic; the next step's hand point reads them
-/// instead of taking `sin_cos` again. They are used only while `heading` is the robot's
+/// instead of taking [`heading_sin_cos`] again. They are used only while `heading` is the robot's
 /// heading bit for bit, so a heading set otherwise (a resumed run, whose cache starts
 /// empty, or a plugin) is taken afresh: the result is the same either way.
 #[derive(Component, Clone, Copy, Debug, PartialEq)]
@@ -45,7 +46,7 @@ impl HeadingTrig {
         if self.heading.to_bits() == heading.to_bits() {
             (self.sin, self.cos)
         } else {
-            heading.sin_cos()
+            heading_sin_cos(heading)
         }
     }
 }
@@ -161,7 +162,7 @@ pub fn drive_wheeled_robots(
                     velocity_command(percept.velocity, force.force, mass, g, limits.max_speed);
                 let now = trig
                     .as_deref()
-                    .map_or_else(|| state.heading.sin_cos(), |t| t.of(state.heading));
+                    .map_or_else(|| heading_sin_cos(state.heading), |t| t.of(state.heading));
                 let (v, omega) = hand_point_command_at(now, hand, drive.look_ahead);
                 wheel_speeds(v, omega, drive.wheel_base)
             }

@@ -58,8 +58,8 @@ pub(super) fn install_kinematics(ctx: &mut PluginContext<'_>) {
         if kinematics.has_heading() {
             let heading = super::robot_drive::wrap_angle(headings[id as usize]);
             // The wheels start at the forward part of the initial velocity.
-            let forward =
-                velocities[id as usize].dot(glam::DVec2::new(heading.cos(), heading.sin()));
+            let (sin, cos) = super::robot_drive::heading_sin_cos(heading);
+            let forward = velocities[id as usize].dot(glam::DVec2::new(cos, sin));
             entity.insert(DriveState {
                 heading,
                 turn_rate: 0.0,

@@ -43,11 +43,20 @@ pub fn tracking_force(
     }
 }
 
+/// `(sin heading, cos heading)`, as every differential-drive computation takes them.
+///
+/// `libm`'s `sincos` is the same Rust code on every platform, where the platform's own
+/// `sin_cos` may round differently from one C library to another, and it takes about two
+/// thirds of the time (docs/performance.md). Within 1 ulp of the exact values.
+pub fn heading_sin_cos(heading: f64) -> (f64, f64) {
+    libm::sincos(heading)
+}
+
 /// Forward speed `v` and turn rate `omega` that move the hand point
 /// `p = q + l (cos theta, sin theta)` at `hand_velocity`: `v = e . v_p`,
 /// `omega = (e_perp . v_p) / l` with `e = (cos theta, sin theta)`.
 pub fn hand_point_command(heading: f64, hand_velocity: DVec2, look_ahead: f64) -> (f64, f64) {
-    hand_point_command_at(heading.sin_cos(), hand_velocity, look_ahead)
+    hand_point_command_at(heading_sin_cos(heading), hand_velocity, look_ahead)
 }
 
 /// [`hand_point_command`] from the heading's `(sin theta, cos theta)`, for a caller that
@@ -141,7 +150,7 @@ pub fn drive_wheels(
     state.right_wheel = right;
     state.turn_rate = omega;
     let heading = wrap_angle(state.heading + omega * dt);
-    let (s, c) = heading.sin_cos();
+    let (s, c) = heading_sin_cos(heading);
     WheelStep {
         force: tracking_force(forward * DVec2::new(c, s), velocity, mass, dt, max_force),
         heading,

@@ -7,7 +7,7 @@ use swarmsim_api::{DriveState, KinematicsModel, NeighborGrid, Percept};
 
 use crate::control::{
     ActuatorLimits, PaperControl, PaperController, drive_wheels, hand_point_command,
-    tracking_force, velocity_command, wheel_speeds, wrap_angle,
+    heading_sin_cos, tracking_force, velocity_command, wheel_speeds, wrap_angle,
 };
 use crate::scenario::Scenario;
 use crate::sensing::{NeighborRadii, ObstacleGrid, SensorParams, sense_contacts_mixed};
@@ -190,7 +190,8 @@ fn initial_drive(kinematics: KinematicsModel, heading: Option<f64>, velocity: DV
     } else {
         velocity.y.atan2(velocity.x)
     }));
-    let forward = velocity.dot(DVec2::new(heading.cos(), heading.sin()));
+    let (sin, cos) = heading_sin_cos(heading);
+    let forward = velocity.dot(DVec2::new(cos, sin));
     DriveState {
         heading,
         turn_rate: 0.0,
