@@ -109,11 +109,18 @@ fn the_plugin_guide_builds_when_followed_literally() {
 
 /// `cargo metadata` of the crate in `dir`: the manifest parsed and its dependencies
 /// resolved offline, or the test fails with cargo's message.
+///
+/// The resolve is filtered to the host platform: without the filter cargo reads the
+/// manifest of every package in the lock file, other platforms' too (`anstyle-wincon`
+/// for Windows terminals), and a fresh machine's `cargo test` has downloaded only the
+/// host's.
 fn resolved_manifest(dir: &Path) -> serde_json::Value {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    let host = host_triple();
     let output = Command::new(cargo)
         .current_dir(dir)
         .args(["metadata", "--offline", "--format-version", "1"])
+        .args(["--filter-platform", &host])
         .output()
         .expect("run cargo metadata");
     assert!(
@@ -131,6 +138,21 @@ fn resolved_manifest(dir: &Path) -> serde_json::Value {
         .find(|p| p["id"] == root_id)
         .expect("the guide's package")
         .clone()
+}
+
+/// The target triple rustc builds for by default (`rustc -vV`'s `host:` line).
+fn host_triple() -> String {
+    let rustc = std::env::var("RUSTC").unwrap_or_else(|_| "rustc".into());
+    let output = Command::new(rustc)
+        .arg("-vV")
+        .output()
+        .expect("run rustc -vV");
+    String::from_utf8_lossy(&output.stdout)
+        .lines()
+        .find_map(|l| l.strip_prefix("host: "))
+        .expect("rustc -vV names its host")
+        .trim()
+        .to_string()
 }
 
 /// How to compile the guide's crate with rustc: what cargo would pass it.
