@@ -97,6 +97,38 @@ fn wheel_keys_or_a_heading_without_a_drive_are_located_errors() {
 }
 
 #[test]
+fn a_drive_without_a_wheel_base_or_a_wheel_speed_limit_is_a_located_error() {
+    let e = parse(&scenario(
+        "kinematics = \"differential-drive\"\nmax_wheel_speed = 0.2",
+        "[[robots]]\nposition = [0.0, 0.0]\n",
+    ))
+    .unwrap_err();
+    assert!(
+        e.contains("`robot.kinematics` = \"differential-drive\"")
+            && e.contains("needs `wheel_base`"),
+        "{e}"
+    );
+
+    // A listed robot's own drive names its own key; `[robot]` stays a double integrator.
+    let robots = "[[robots]]\nposition = [0.0, 0.0]\n[[robots]]\nposition = [0.0, 5.0]\nkinematics = \"differential-drive\"\nwheel_base = 0.1\n";
+    let e = parse(&scenario("radius = 0.1", robots)).unwrap_err();
+    assert!(
+        e.contains("`robots[1].kinematics` = \"differential-drive\"")
+            && e.contains("needs `max_wheel_speed`"),
+        "{e}"
+    );
+
+    // A bad wheel figure is named at its key, with its value.
+    let robots = "[[robots]]\nposition = [0.0, 0.0]\nlook_ahead = 0.02\n";
+    let e = parse(&scenario(
+        "kinematics = \"differential-drive\"\nwheel_base = 0.1\nmax_wheel_speed = -0.2",
+        robots,
+    ))
+    .unwrap_err();
+    assert!(e.contains("`robot.max_wheel_speed` = -0.2"), "{e}");
+}
+
+#[test]
 fn a_double_integrator_in_a_mixed_run_moves_as_it_does_alone() {
     // The robots are 5 m apart and sense nothing: robot 0 must follow the same path
     // whether robot 1 is a differential drive or absent.

@@ -27,20 +27,7 @@ impl Checker<'_> {
         let table = self.robot_groups(&file, &robot, &controller)?;
         let max_radius = table.max_radius();
         let listed = self.listed_entries(&file, &table)?;
-        if let Some((i, h)) = listed.robots.iter().enumerate().find_map(|(i, r)| {
-            let model = table.groups[table.listed[i] as usize].kinematics;
-            (!model.has_heading()).then_some((i, r.heading?))
-        }) {
-            let model = table.groups[table.listed[i] as usize].kinematics;
-            return Err(self.error(
-                &format!("robots[{i}].heading"),
-                h,
-                &format!(
-                    "only differential-drive robots have a heading, and this robot's kinematics is {:?}",
-                    model.name()
-                ),
-            ));
-        }
+        self.check_listed_headings(&listed, &table)?;
         let arena = listed.arena;
         let GeneratedLayout {
             obstacles,
@@ -120,6 +107,30 @@ impl Checker<'_> {
             navigation,
             name: file.name,
         })
+    }
+
+    /// Refuses a `heading` on a listed robot whose kinematics has none.
+    fn check_listed_headings(
+        &self,
+        listed: &ListedEntries,
+        table: &GroupTable,
+    ) -> Result<(), ScenarioError> {
+        let with_heading = listed.robots.iter().enumerate().find_map(|(i, r)| {
+            let model = table.groups[table.listed[i] as usize].kinematics;
+            (!model.has_heading()).then_some((i, r.heading?))
+        });
+        let Some((i, h)) = with_heading else {
+            return Ok(());
+        };
+        let model = table.groups[table.listed[i] as usize].kinematics;
+        Err(self.error(
+            &format!("robots[{i}].heading"),
+            h,
+            &format!(
+                "only differential-drive robots have a heading, and this robot's kinematics is {:?}",
+                model.name()
+            ),
+        ))
     }
 
     /// Builds the listed obstacles, robots and arena, and checks every generator's table

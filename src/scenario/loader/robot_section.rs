@@ -112,80 +112,17 @@ impl Checker<'_> {
         } else {
             "robot.kinematics".to_string()
         };
-        // The entry's own key, its preset's figure, then `[robot]`'s key and preset's,
-        // with the key to name in an error.
-        let pick = |own: Option<f64>,
-                    own_preset: Option<f64>,
-                    base: Option<f64>,
-                    base_preset: Option<f64>,
-                    field: &str| {
-            match (own, own_preset, base, base_preset) {
-                (Some(v), ..) => Some((v, key(field))),
-                (None, Some(v), ..) => Some((v, key("preset"))),
-                (None, None, Some(v), _) => Some((v, format!("robot.{field}"))),
-                (None, None, None, Some(v)) => Some((v, "robot.preset".to_string())),
-                _ => None,
-            }
+        let sources = DriveSources {
+            prefix,
+            keys,
+            preset,
+            base: fallback.copied().unwrap_or_default(),
+            base_preset: fallback_preset,
         };
-        let base = fallback.copied().unwrap_or_default();
         let model = match name {
             "double-integrator" => KinematicsModel::DoubleIntegrator,
             "single-integrator" => KinematicsModel::SingleIntegrator,
-            "differential-drive" => {
-                let (wheel_base, wheel_base_key) = pick(
-                    keys.wheel_base,
-                    preset.map(|p| p.wheel_base),
-                    base.wheel_base,
-                    fallback_preset.map(|p| p.wheel_base),
-                    "wheel_base",
-                )
-                .ok_or_else(|| {
-                    self.error(
-                        &kinematics_key,
-                        format!("{name:?}"),
-                        "needs `wheel_base` (or a `preset`)",
-                    )
-                })?;
-                let max_wheel_speed = pick(
-                    keys.max_wheel_speed,
-                    preset.map(|p| p.max_wheel_speed),
-                    base.max_wheel_speed,
-                    fallback_preset.map(|p| p.max_wheel_speed),
-                    "max_wheel_speed",
-                )
-                .map(|(s, k)| self.positive_speed(&k, s))
-                .transpose()?;
-                let max_wheel_acceleration = pick(
-                    keys.max_wheel_acceleration,
-                    None,
-                    base.max_wheel_acceleration,
-                    None,
-                    "max_wheel_acceleration",
-                )
-                .map(|(a, k)| self.positive(&k, a))
-                .transpose()?;
-                let (look_ahead, look_ahead_key) =
-                    pick(keys.look_ahead, None, base.look_ahead, None, "look_ahead")
-                        .unwrap_or((0.5 * radius, key("radius")));
-                let wheel_base = self.length(&wheel_base_key, wheel_base)?;
-                let look_ahead = self.length(&look_ahead_key, look_ahead)?;
-                // Unbounded wheels let a steep repulsion command any turn rate within
-                // one step: the robot spins to an arbitrary heading and its body is
-                // driven at any speed along it, through an obstacle.
-                if max_wheel_speed.is_none() {
-                    return Err(self.error(
-                        &kinematics_key,
-                        format!("{name:?}"),
-                        "needs `max_wheel_speed` (or a `preset`): unbounded wheels let the repulsion spin the robot and drive it at any speed within one step",
-                    ));
-                }
-                KinematicsModel::DifferentialDrive(DifferentialDrive {
-                    wheel_base,
-                    max_wheel_speed,
-                    max_wheel_acceleration,
-                    look_ahead,
-                })
-            }
+            "differential-drive" => self.differential_drive(&sources, &kinematics_key, radius)?,
             other => {
                 return Err(self.error(
                     &kinematics_key,
@@ -204,6 +141,74 @@ impl Checker<'_> {
             ));
         }
         Ok(model)
+    }
+
+    /// The differential drive the keys of `sources` describe; `kinematics_key` is the key
+    /// an error about the model as a whole names.
+    fn differential_drive(
+        &self,
+        sources: &DriveSources<'_>,
+        kinematics_key: &str,
+        radius: f64,
+    ) -> Result<KinematicsModel, ScenarioError> {
+        let (keys, base) = (sources.keys, &sources.base);
+        let name = "differential-drive";
+        let (wheel_base, wheel_base_key) = sources
+            .pick(
+                keys.wheel_base,
+                sources.preset.map(|p| p.wheel_base),
+                base.wheel_base,
+                sources.base_preset.map(|p| p.wheel_base),
+                "wheel_base",
+            )
+            .ok_or_else(|| {
+                self.error(
+                    kinematics_key,
+                    format!("{name:?}"),
+                    "needs `wheel_base` (or a `preset`)",
+                )
+            })?;
+        let max_wheel_speed = sources
+            .pick(
+                keys.max_wheel_speed,
+                sources.preset.map(|p| p.max_wheel_speed),
+                base.max_wheel_speed,
+                sources.base_preset.map(|p| p.max_wheel_speed),
+                "max_wheel_speed",
+            )
+            .map(|(s, k)| self.positive_speed(&k, s))
+            .transpose()?;
+        let max_wheel_acceleration = sources
+            .pick(
+                keys.max_wheel_acceleration,
+                None,
+                base.max_wheel_acceleration,
+                None,
+                "max_wheel_acceleration",
+            )
+            .map(|(a, k)| self.positive(&k, a))
+            .transpose()?;
+        let (look_ahead, look_ahead_key) = sources
+            .pick(keys.look_ahead, None, base.look_ahead, None, "look_ahead")
+            .unwrap_or((0.5 * radius, sources.key("radius")));
+        let wheel_base = self.length(&wheel_base_key, wheel_base)?;
+        let look_ahead = self.length(&look_ahead_key, look_ahead)?;
+        // Unbounded wheels let a steep repulsion command any turn rate within one step:
+        // the robot spins to an arbitrary heading and its body is driven at any speed
+        // along it, through an obstacle.
+        if max_wheel_speed.is_none() {
+            return Err(self.error(
+                kinematics_key,
+                format!("{name:?}"),
+                "needs `max_wheel_speed` (or a `preset`): unbounded wheels let the repulsion spin the robot and drive it at any speed within one step",
+            ));
+        }
+        Ok(KinematicsModel::DifferentialDrive(DifferentialDrive {
+            wheel_base,
+            max_wheel_speed,
+            max_wheel_acceleration,
+            look_ahead,
+        }))
     }
 
     /// A speed greater than zero.
@@ -254,5 +259,45 @@ impl Checker<'_> {
             })
             .collect::<Result<Vec<_>, _>>()?;
         Ok(NoiseSections { default, groups })
+    }
+}
+
+/// Where a robot entry's drive figures come from, in order: the entry's own keys, its
+/// preset, then `[robot]`'s keys and preset (for a group).
+struct DriveSources<'a> {
+    /// The entry's key prefix (`robot`, `spawn[1]`, `robots[0]`).
+    prefix: &'a str,
+    /// The entry's own keys.
+    keys: &'a DriveKeys<'a>,
+    /// The entry's preset.
+    preset: Option<&'static RobotPreset>,
+    /// `[robot]`'s keys for a group, none for `[robot]` itself.
+    base: DriveKeys<'a>,
+    /// `[robot]`'s preset for a group.
+    base_preset: Option<&'static RobotPreset>,
+}
+
+impl DriveSources<'_> {
+    /// `prefix.field`.
+    fn key(&self, field: &str) -> String {
+        format!("{}.{field}", self.prefix)
+    }
+
+    /// The first of the four sources that gives `field`, with the key to name in an error.
+    fn pick(
+        &self,
+        own: Option<f64>,
+        own_preset: Option<f64>,
+        base: Option<f64>,
+        base_preset: Option<f64>,
+        field: &str,
+    ) -> Option<(f64, String)> {
+        match (own, own_preset, base, base_preset) {
+            (Some(v), ..) => Some((v, self.key(field))),
+            (None, Some(v), ..) => Some((v, self.key("preset"))),
+            (None, None, Some(v), _) => Some((v, format!("robot.{field}"))),
+            (None, None, None, Some(v)) => Some((v, "robot.preset".to_string())),
+            _ => None,
+        }
     }
 }
