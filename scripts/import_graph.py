@@ -19,6 +19,7 @@ LAYERS = [
     ["scenario"],
     ["physics"],
     ["sensing"],
+    ["goals"],
     ["control"],
     ["noise"],
     ["record"],
