@@ -8,10 +8,11 @@ use glam::DVec2;
 
 use crate::geometry::{BoxArena, ObstacleIndex};
 
-use super::goal_schema::{GoalRuleEntry, GoalRuleKind, GoalsSection, MirrorAxis};
+use super::goal_schema::GoalsSection;
 use super::navigation_plan::{GoalParams, NavigationPlan, RobotTask};
 use super::numeric_limits::{MAX_COORDINATE, MAX_LENGTH, MAX_SPEED};
-use super::schema::{ScenarioFile, SpawnEntry, SpawnKind};
+use super::schema::ScenarioFile;
+use super::spawn_goal_rule::group_goals;
 use super::validated_scenario::RobotInit;
 use swarmsim_api::physical_bounds::length_rule;
 
@@ -26,7 +27,7 @@ pub struct GoalError {
     pub message: String,
 }
 
-fn error(
+pub(super) fn error(
     key: impl Into<String>,
     value: impl std::fmt::Display,
     message: impl Into<String>,
@@ -248,192 +249,4 @@ fn checked_goal(
         ));
     }
     Ok(point)
-}
-
-/// The goals of spawn group `g` whose robots were placed at `starts`.
-fn group_goals(
-    g: usize,
-    group: &SpawnEntry,
-    rule: &GoalRuleEntry,
-    starts: &[DVec2],
-) -> Result<Vec<DVec2>, GoalError> {
-    let key = |field: &str| format!("spawn[{g}].goal.{field}");
-    let name = format!("{:?}", rule.rule).to_lowercase();
-    let takes: &[&str] = match rule.rule {
-        GoalRuleKind::Point => &["point"],
-        GoalRuleKind::Antipodal => &["through"],
-        GoalRuleKind::Mirror => &["axis", "at"],
-        GoalRuleKind::Offset => &["offset"],
-        GoalRuleKind::Region => match group.kind {
-            SpawnKind::Disk | SpawnKind::Ring => &["center", "radius"],
-            SpawnKind::Grid | SpawnKind::Random => &["min", "max"],
-        },
-        GoalRuleKind::List => &["points"],
-    };
-    let present = [
-        ("point", rule.point.is_some()),
-        ("through", rule.through.is_some()),
-        ("axis", rule.axis.is_some()),
-        ("at", rule.at.is_some()),
-        ("offset", rule.offset.is_some()),
-        ("min", rule.min.is_some()),
-        ("max", rule.max.is_some()),
-        ("center", rule.center.is_some()),
-        ("radius", rule.radius.is_some()),
-        ("points", rule.points.is_some()),
-    ];
-    if let Some((field, _)) = present.iter().find(|(f, set)| *set && !takes.contains(f)) {
-        return Err(error(
-            key(field),
-            "…",
-            format!(
-                "the `{name}` goal rule of a `{}` group does not use `{field}`; it takes {}",
-                format!("{:?}", group.kind).to_lowercase(),
-                takes
-                    .iter()
-                    .map(|t| format!("`{t}`"))
-                    .collect::<Vec<_>>()
-                    .join(", ")
-            ),
-        ));
-    }
-    let missing = |field: &str| {
-        error(
-            format!("spawn[{g}].goal"),
-            "…",
-            format!("the `{name}` goal rule needs `{field}`"),
-        )
-    };
-    let finite_pair = |field: &str, v: Option<[f64; 2]>| -> Result<DVec2, GoalError> {
-        let v = v.ok_or_else(|| missing(field))?;
-        let p = DVec2::from(v);
-        if p.is_finite() && p.abs().max_element() <= MAX_COORDINATE {
-            Ok(p)
-        } else {
-            Err(error(
-                key(field),
-                format!("{v:?}"),
-                "must hold two finite numbers",
-            ))
-        }
-    };
-    Ok(match rule.rule {
-        GoalRuleKind::Point => {
-            let p = finite_pair("point", rule.point)?;
-            vec![p; starts.len()]
-        }
-        GoalRuleKind::Antipodal => {
-            let c = match rule.through {
-                Some(_) => finite_pair("through", rule.through)?,
-                None => group_centre(group),
-            };
-            starts.iter().map(|&s| 2.0 * c - s).collect()
-        }
-        GoalRuleKind::Mirror => {
-            let axis = rule.axis.ok_or_else(|| missing("axis"))?;
-            let at = rule.at.ok_or_else(|| missing("at"))?;
-            if !(at.is_finite() && at.abs() <= MAX_COORDINATE) {
-                return Err(error(key("at"), at, "must be a finite number"));
-            }
-            starts
-                .iter()
-                .map(|&s| match axis {
-                    MirrorAxis::X => DVec2::new(2.0 * at - s.x, s.y),
-                    MirrorAxis::Y => DVec2::new(s.x, 2.0 * at - s.y),
-                })
-                .collect()
-        }
-        GoalRuleKind::Offset => {
-            let d = finite_pair("offset", rule.offset)?;
-            starts.iter().map(|&s| s + d).collect()
-        }
-        GoalRuleKind::Region => match group.kind {
-            SpawnKind::Disk | SpawnKind::Ring => {
-                let c = finite_pair("center", rule.center)?;
-                let r = rule.radius.ok_or_else(|| missing("radius"))?;
-                if !(r.is_finite() && (0.0..=MAX_LENGTH).contains(&r)) {
-                    return Err(error(
-                        key("radius"),
-                        r,
-                        "must be a finite number, zero or greater",
-                    ));
-                }
-                let c0 = DVec2::from(group.center.unwrap_or_default());
-                let r0 = group.radius.unwrap_or(0.0);
-                let scale = if r0 > 0.0 { r / r0 } else { 0.0 };
-                starts.iter().map(|&s| c + (s - c0) * scale).collect()
-            }
-            SpawnKind::Grid | SpawnKind::Random => {
-                let min = finite_pair("min", rule.min)?;
-                let max = finite_pair("max", rule.max)?;
-                if max.x < min.x || max.y < min.y {
-                    return Err(error(
-                        key("max"),
-                        format!("{:?}", max.to_array()),
-                        format!("must be at least `min` = {:?} in x and y", min.to_array()),
-                    ));
-                }
-                let from_min = DVec2::from(group.min.unwrap_or_default());
-                let from_size = DVec2::from(group.max.unwrap_or_default()) - from_min;
-                let size = max - min;
-                // A region of zero width in one direction maps onto the middle of the
-                // goal region in that direction.
-                let along = |s: f64, lo: f64, width: f64, to_lo: f64, to_width: f64| {
-                    if width > 0.0 {
-                        to_lo + (s - lo) / width * to_width
-                    } else {
-                        to_lo + 0.5 * to_width
-                    }
-                };
-                starts
-                    .iter()
-                    .map(|&s| {
-                        DVec2::new(
-                            along(s.x, from_min.x, from_size.x, min.x, size.x),
-                            along(s.y, from_min.y, from_size.y, min.y, size.y),
-                        )
-                    })
-                    .collect()
-            }
-        },
-        GoalRuleKind::List => {
-            let points = rule.points.as_ref().ok_or_else(|| missing("points"))?;
-            if points.len() != starts.len() {
-                return Err(error(
-                    key("points"),
-                    format!("{} points", points.len()),
-                    format!(
-                        "gives {} goals for a group of {} robots: one per robot, in placement order",
-                        points.len(),
-                        starts.len()
-                    ),
-                ));
-            }
-            points
-                .iter()
-                .enumerate()
-                .map(|(j, p)| {
-                    let pair: [f64; 2] = p.as_slice().try_into().map_err(|_| {
-                        error(
-                            format!("spawn[{g}].goal.points[{j}]"),
-                            format!("{p:?}"),
-                            "must be a pair [x, y]",
-                        )
-                    })?;
-                    Ok(DVec2::from(pair))
-                })
-                .collect::<Result<_, _>>()?
-        }
-    })
-}
-
-/// The centre of a group's disk or rectangle.
-fn group_centre(group: &SpawnEntry) -> DVec2 {
-    match group.kind {
-        SpawnKind::Disk | SpawnKind::Ring => DVec2::from(group.center.unwrap_or_default()),
-        SpawnKind::Grid | SpawnKind::Random => {
-            0.5 * (DVec2::from(group.min.unwrap_or_default())
-                + DVec2::from(group.max.unwrap_or_default()))
-        }
-    }
 }

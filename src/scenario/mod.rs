@@ -25,6 +25,7 @@ mod schema;
 mod secret_value;
 mod social_force_params;
 mod spawn;
+mod spawn_goal_rule;
 mod validated_scenario;
 
 pub use bench_scenario::{BenchDensity, BenchScenarioParams};
