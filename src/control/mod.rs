@@ -41,8 +41,8 @@ pub use paper_control_plugin::PaperControlPlugin;
 pub use paper_controller::PaperController;
 pub use program_counts::ProgramCounts;
 pub use robot_drive::{
-    WheelStep, drive_wheels, hand_point_command, heading_sin_cos, limit_wheels, tracking_force,
-    unicycle, velocity_command, wheel_speeds, wrap_angle,
+    WheelStep, WheelTurn, drive_wheels, hand_point_command, heading_sin_cos, limit_wheels,
+    tracking_force, turn_wheels, unicycle, velocity_command, wheel_force, wheel_speeds, wrap_angle,
 };
 pub use social_force::SocialForce;
 pub use social_force_systems::{SocialForceControl, accumulate_social_force};

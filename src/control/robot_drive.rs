@@ -131,9 +131,8 @@ pub struct WheelStep {
 /// One step of a differential drive from its wheel command: the wheels within their
 /// limits (kept in `state` with the turn rate they give), then the force that moves the
 /// body along the heading it has at the end of the step, so that its velocity has no
-/// sideways part then. The pipeline's drive pass and the reference integrator share it.
-// Inlined into the per-drive loop, as the pass's own code was before it was shared.
-#[inline]
+/// sideways part then. The pipeline's drive pass and the reference integrator share its
+/// two halves, [`turn_wheels`] and [`wheel_force`].
 pub fn drive_wheels(
     state: &mut DriveState,
     command: (f64, f64),
@@ -143,19 +142,58 @@ pub fn drive_wheels(
     dt: f64,
     max_force: Option<f64>,
 ) -> WheelStep {
+    let turn = turn_wheels(state, command, drive, dt);
+    let heading_trig = heading_sin_cos(turn.heading);
+    WheelStep {
+        force: wheel_force(turn.forward, heading_trig, velocity, mass, dt, max_force),
+        heading: turn.heading,
+        heading_trig,
+    }
+}
+
+/// The wheels' part of one step of a differential drive.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct WheelTurn {
+    /// Forward speed of the wheels driven (m/s).
+    pub forward: f64,
+    /// The heading at the end of the step (rad).
+    pub heading: f64,
+}
+
+/// The first half of [`drive_wheels`]: the wheels within their limits, kept in `state`
+/// with the turn rate they give, and the forward speed and the heading at the end of the
+/// step they make.
+#[inline]
+pub fn turn_wheels(
+    state: &mut DriveState,
+    command: (f64, f64),
+    drive: &DifferentialDrive,
+    dt: f64,
+) -> WheelTurn {
     let previous = (state.left_wheel, state.right_wheel);
     let (left, right) = limit_wheels(command, previous, drive, dt);
     let (forward, omega) = unicycle(left, right, drive.wheel_base);
     state.left_wheel = left;
     state.right_wheel = right;
     state.turn_rate = omega;
-    let heading = wrap_angle(state.heading + omega * dt);
-    let (s, c) = heading_sin_cos(heading);
-    WheelStep {
-        force: tracking_force(forward * DVec2::new(c, s), velocity, mass, dt, max_force),
-        heading,
-        heading_trig: (s, c),
+    WheelTurn {
+        forward,
+        heading: wrap_angle(state.heading + omega * dt),
     }
+}
+
+/// The second half of [`drive_wheels`]: the force that moves the body at `forward` along
+/// the heading of `(sin, cos)`.
+#[inline]
+pub fn wheel_force(
+    forward: f64,
+    (s, c): (f64, f64),
+    velocity: DVec2,
+    mass: f64,
+    dt: f64,
+    max_force: Option<f64>,
+) -> DVec2 {
+    tracking_force(forward * DVec2::new(c, s), velocity, mass, dt, max_force)
 }
 
 /// `angle` wrapped into `[-pi, pi)`.

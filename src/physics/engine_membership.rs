@@ -109,6 +109,9 @@ impl EngineMembership {
     }
 
     /// Whether the engine must step robot `id` (of body `body`) this step.
+    // Called once per robot per step from another module; inlined there whichever code
+    // unit the compiler puts each in.
+    #[inline]
     pub fn needs_engine(
         &self,
         id: u32,

@@ -34,6 +34,29 @@ macro_rules! for_each_robot {
     }};
 }
 
+/// Runs the closure `$f` on the component slices of every table the dense query `$query`
+/// matches (its contiguous items, see bevy's `Query::contiguous_iter_mut`), in parallel
+/// (each table split into [`robot_batching`] batches) when there are at least
+/// [`MIN_PARALLEL_ROBOTS`] robots. For a pass whose per-robot arithmetic is short and
+/// latency-bound, slices let it run each stage over many robots at once and spare the
+/// per-robot fetch. The closure is expanded twice, as in [`for_each_robot!`]; every
+/// component of the query must be stored in tables (the default).
+#[macro_export]
+macro_rules! for_each_robot_table {
+    ($query:expr, $f:expr) => {{
+        const DENSE: &str = "the per-robot components are stored in tables";
+        if $query.iter().len() < $crate::MIN_PARALLEL_ROBOTS {
+            $query.contiguous_iter_mut().expect(DENSE).for_each($f);
+        } else {
+            $query
+                .contiguous_par_iter_mut()
+                .expect(DENSE)
+                .batching_strategy($crate::robot_batching())
+                .for_each($f);
+        }
+    }};
+}
+
 /// Calls `f(first, chunk)` on consecutive chunks of `items` (`first` is the index of the
 /// chunk's first item) and returns the results in chunk order.
 ///
